@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.25)
+project(motionlab VERSION 0.1.0 LANGUAGES CXX)
+
+option(MOTIONLAB_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(MOTIONLAB_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(MOTIONLAB_WERROR "Treat compiler warnings as errors" OFF)
+option(MOTIONLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Everything comes from Debian packages; nothing is downloaded.
+find_package(glm REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+# Warnings and floating-point rules for all of motionlab's own targets.
+# -ffp-contract=off keeps a*b+c from being fused, so results do not depend on the optimiser.
+add_library(motionlab_options INTERFACE)
+target_compile_options(motionlab_options INTERFACE -Wall -Wextra -Wpedantic -ffp-contract=off)
+if(MOTIONLAB_WERROR)
+  target_compile_options(motionlab_options INTERFACE -Werror)
+endif()
+if(MOTIONLAB_SANITIZE)
+  target_compile_options(motionlab_options INTERFACE
+    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(motionlab_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(core)
+add_subdirectory(app)
+
+if(MOTIONLAB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MOTIONLAB_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,1 @@
+# The executables. Thin: all logic lives in core/ (and ui/ for the editor).

@@ -1,0 +1,9 @@
+# motion_core: geometry, motion, presets. Depends on GLM and nlohmann-json only.
+add_library(motion_core STATIC
+  pose.cpp
+  quaternion.cpp
+)
+target_include_directories(motion_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(motion_core
+  PUBLIC glm::glm
+  PRIVATE nlohmann_json::nlohmann_json motionlab_options)

@@ -1,0 +1,34 @@
+// Key poses as the user edits and stores them (the document form), and the motion settings.
+#pragma once
+
+#include <vector>
+
+#include "math_types.h"
+#include "pose.h"
+
+namespace motionlab {
+
+// How consecutive key poses are joined.
+enum class Interpolation {
+    Screw,      // one screw motion per pair: the polyscrew
+    Decoupled,  // linear position + quaternion slerp, for comparison
+};
+
+// A key pose exactly as stored in a preset: a position and a unit quaternion. Kept apart from
+// the runtime Pose so that load -> save -> load is bit-exact (no frame <-> quaternion round trip).
+struct KeyPose {
+    Vec3 position{0.0, 0.0, 0.0};
+    Quat rotation{1.0, 0.0, 0.0, 0.0};  // (w, x, y, z); unit
+
+    Pose toPose() const { return Pose::fromPositionRotation(position, rotation); }
+    static KeyPose fromPose(const Pose& pose) { return KeyPose{pose.O, pose.rotation()}; }
+};
+
+// The "motion" section of a preset: what a polyscrew is built from.
+struct MotionSpec {
+    std::vector<KeyPose> keyPoses;  // at least two in a valid preset
+    bool closed = false;            // closed: the last key pose is joined back to the first
+    Interpolation interpolation = Interpolation::Screw;
+};
+
+}  // namespace motionlab
