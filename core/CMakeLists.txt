@@ -2,6 +2,10 @@
 add_library(motion_core STATIC
   pose.cpp
   quaternion.cpp
+  screw.cpp
+  decoupled.cpp
+  polyscrew.cpp
+  polytwist.cpp
 )
 target_include_directories(motion_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(motion_core

@@ -2,18 +2,11 @@
 
 #include <cmath>
 
+#include "motion_math.h"
+
 namespace motionlab {
 
 namespace {
-
-// sin(x)/x, accurate for every x (series below 1e-4, where the direct form loses bits).
-double sinc(double x) {
-    if (std::abs(x) < 1e-4) {
-        const double x2 = x * x;
-        return 1.0 - x2 / 6.0 + x2 * x2 / 120.0;
-    }
-    return std::sin(x) / x;
-}
 
 double dot(const Quat& a, const Quat& b) {
     return a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;
@@ -41,22 +34,24 @@ Quat quatFromFrame(const Vec3& I, const Vec3& J, const Vec3& K) {
     const double m01 = J.x, m11 = J.y, m21 = J.z;
     const double m02 = K.x, m12 = K.y, m22 = K.z;
     const double trace = m00 + m11 + m22;
+    // Each branch divides by the largest of 4w^2, 4x^2, 4y^2, 4z^2, so nothing cancels badly.
     Quat q;
     if (trace >= m00 && trace >= m11 && trace >= m22) {
-        const double s = 2.0 * std::sqrt(1.0 + trace);
-        q = Quat(0.25 * s, (m21 - m12) / s, (m02 - m20) / s, (m10 - m01) / s);
+        const double s = 2.0 * std::sqrt(1.0 + trace), r = 1.0 / s;
+        q = Quat(0.25 * s, (m21 - m12) * r, (m02 - m20) * r, (m10 - m01) * r);
     } else if (m00 >= m11 && m00 >= m22) {
-        const double s = 2.0 * std::sqrt(1.0 + m00 - m11 - m22);
-        q = Quat((m21 - m12) / s, 0.25 * s, (m01 + m10) / s, (m02 + m20) / s);
+        const double s = 2.0 * std::sqrt(1.0 + m00 - m11 - m22), r = 1.0 / s;
+        q = Quat((m21 - m12) * r, 0.25 * s, (m01 + m10) * r, (m02 + m20) * r);
     } else if (m11 >= m22) {
-        const double s = 2.0 * std::sqrt(1.0 + m11 - m00 - m22);
-        q = Quat((m02 - m20) / s, (m01 + m10) / s, 0.25 * s, (m12 + m21) / s);
+        const double s = 2.0 * std::sqrt(1.0 + m11 - m00 - m22), r = 1.0 / s;
+        q = Quat((m02 - m20) * r, (m01 + m10) * r, 0.25 * s, (m12 + m21) * r);
     } else {
-        const double s = 2.0 * std::sqrt(1.0 + m22 - m00 - m11);
-        q = Quat((m10 - m01) / s, (m02 + m20) / s, (m12 + m21) / s, 0.25 * s);
+        const double s = 2.0 * std::sqrt(1.0 + m22 - m00 - m11), r = 1.0 / s;
+        q = Quat((m10 - m01) * r, (m02 + m20) * r, (m12 + m21) * r, 0.25 * s);
     }
-    const double n = norm(q);
-    q = Quat(q.w / n, q.x / n, q.y / n, q.z / n);
+    // Renormalise: the frame may be orthonormal only to rounding.
+    const double n = 1.0 / norm(q);
+    q = Quat(q.w * n, q.x * n, q.y * n, q.z * n);
     return canonical(q);
 }
 
@@ -76,20 +71,30 @@ Vec3 rotate(const Quat& q, const Vec3& v) {
     return v + 2.0 * (q.w * uv + glm::cross(u, uv));
 }
 
-Quat slerp(const Quat& q0, const Quat& q1, double u) {
-    Quat b = q1;
-    if (dot(q0, q1) < 0.0) b = Quat(-q1.w, -q1.x, -q1.y, -q1.z);
+SlerpArc makeSlerpArc(const Quat& q0, const Quat& q1) {
+    SlerpArc arc;
+    arc.q0 = q0;
+    arc.q1 = dot(q0, q1) < 0.0 ? Quat(-q1.w, -q1.x, -q1.y, -q1.z) : q1;
+    const Quat& b = arc.q1;
     const Quat diff(q0.w - b.w, q0.x - b.x, q0.y - b.y, q0.z - b.z);
     const Quat sum(q0.w + b.w, q0.x + b.x, q0.y + b.y, q0.z + b.z);
-    // omega is the angle between q0 and b on the unit 3-sphere, in [0, pi/2].
-    const double omega = 2.0 * std::atan2(norm(diff), norm(sum));
-    const double s = sinc(omega);
-    const double w0 = (1.0 - u) * sinc((1.0 - u) * omega) / s;
-    const double w1 = u * sinc(u * omega) / s;
-    const Quat r(w0 * q0.w + w1 * b.w, w0 * q0.x + w1 * b.x, w0 * q0.y + w1 * b.y,
-                 w0 * q0.z + w1 * b.z);
+    arc.omega = 2.0 * std::atan2(norm(diff), norm(sum));
+    arc.sincOmega = detail::sinc(arc.omega);
+    return arc;
+}
+
+Quat SlerpArc::at(double u) const {
+    // sin((1-u) omega) / sin(omega) and sin(u omega) / sin(omega), through sinc.
+    const double w0 = (1.0 - u) * detail::sinc((1.0 - u) * omega) / sincOmega;
+    const double w1 = u * detail::sinc(u * omega) / sincOmega;
+    const Quat r(w0 * q0.w + w1 * q1.w, w0 * q0.x + w1 * q1.x, w0 * q0.y + w1 * q1.y,
+                 w0 * q0.z + w1 * q1.z);
     const double n = norm(r);
     return Quat(r.w / n, r.x / n, r.y / n, r.z / n);
+}
+
+Quat slerp(const Quat& q0, const Quat& q1, double u) {
+    return makeSlerpArc(q0, q1).at(u);
 }
 
 double rotationAngle(const Quat& q) {

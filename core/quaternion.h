@@ -20,10 +20,21 @@ Vec3 rotate(const Quat& q, const Vec3& v);
 // q or -q, whichever has w >= 0 (with the half-turn rule of quatFromFrame).
 Quat canonical(const Quat& q);
 
-// Spherical linear interpolation (Shoemake) along the short arc: q0 at u = 0, q1 (or -q1) at
-// u = 1; any real u extrapolates along the same great circle. The angle is taken with atan2 of
-// |q0 - q1| and |q0 + q1|, and the weights use sin(x)/x, so nearly equal quaternions interpolate
-// without loss and identical ones return q0. Inputs must be unit quaternions.
+// The great-circle arc from q0 to q1 (or -q1, whichever is nearer: the short arc), prepared once
+// for evaluation at many parameters.
+struct SlerpArc {
+    Quat q0, q1;             // q1 on q0's hemisphere
+    double omega = 0.0;      // angle between q0 and q1 on the unit 3-sphere, in [0, pi/2]
+    double sincOmega = 1.0;  // sin(omega) / omega
+
+    // The unit quaternion at u: q0 at 0, q1 at 1, any real u extrapolates. No allocation.
+    Quat at(double u) const;
+};
+// The angle is taken with atan2 of |q0 - q1| and |q0 + q1|, and the weights use sin(x)/x, so nearly
+// equal quaternions interpolate without loss and identical ones give q0. Inputs must be unit.
+SlerpArc makeSlerpArc(const Quat& q0, const Quat& q1);
+
+// Spherical linear interpolation (Shoemake) along the short arc: makeSlerpArc(q0, q1).at(u).
 Quat slerp(const Quat& q0, const Quat& q1, double u);
 
 // Rotation angle in [0, pi] of a unit quaternion, 2 atan2(|v|, |w|).

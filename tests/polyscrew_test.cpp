@@ -1,0 +1,194 @@
+// Polyscrews and polytwists: interpolation of the key poses, the global parameter, closed
+// loops, half-turn continuity, the decoupled variant, and no allocation when sampling.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "alloc_counter.h"
+#include "polyscrew.h"
+#include "polytwist.h"
+#include "test_support.h"
+
+using namespace motionlab;
+using motionlab::test::Random;
+
+namespace {
+
+std::vector<Pose> randomPoses(Random& rng, int n) {
+    std::vector<Pose> poses;
+    for (int i = 0; i < n; ++i)
+        poses.push_back(rng.pose(5));
+    return poses;
+}
+
+}  // namespace
+
+TEST(Polyscrew, PassesThroughEveryKeyPoseAtItsParameter) {
+    Random rng(41);
+    for (bool closed : {false, true}) {
+        const std::vector<Pose> keys = randomPoses(rng, 7);
+        const Polyscrew motion(keys, closed);
+        const int m = motion.segmentCount();
+        EXPECT_EQ(m, closed ? 7 : 6);
+        for (int k = 0; k <= m; ++k) {
+            const Pose expected = keys[static_cast<std::size_t>(k % 7)];
+            EXPECT_LT(poseDistance(motion.evaluate(static_cast<double>(k) / m), expected, 10.0),
+                      1e-12)
+                << "closed " << closed << " k " << k;
+        }
+    }
+}
+
+TEST(Polyscrew, EachSegmentIsTheScrewBetweenItsKeyPoses) {
+    Random rng(42);
+    const std::vector<Pose> keys = randomPoses(rng, 5);
+    const Polyscrew motion(keys, false);
+    for (int k = 0; k < 4; ++k) {
+        const Screw screw =
+            makeScrew(keys[static_cast<std::size_t>(k)], keys[static_cast<std::size_t>(k + 1)]);
+        for (double t : {0.1, 0.5, 0.9}) {
+            const double u = (k + t) / 4.0;
+            EXPECT_LT(poseDistance(motion.evaluate(u), screw.evaluate(t), 10.0), 1e-13);
+        }
+    }
+}
+
+TEST(Polyscrew, OpenMotionsClampAndClosedMotionsWrap) {
+    Random rng(43);
+    const std::vector<Pose> keys = randomPoses(rng, 4);
+    const Polyscrew open(keys, false), loop(keys, true);
+    EXPECT_LT(poseDistance(open.evaluate(-0.5), keys.front()), 1e-15);
+    EXPECT_LT(poseDistance(open.evaluate(1.5), keys.back(), 10.0), 1e-12);
+    EXPECT_LT(poseDistance(loop.evaluate(1.3), loop.evaluate(0.3), 10.0), 1e-12);
+    EXPECT_LT(poseDistance(loop.evaluate(-0.25), loop.evaluate(0.75), 10.0), 1e-12);
+    // The closing segment joins the last key pose back to the first.
+    EXPECT_LT(poseDistance(loop.evaluate(0.999999999), keys.front(), 10.0), 1e-7);
+    int segment = -1;
+    double t = -1;
+    loop.locate(std::nan(""), segment, t);
+    EXPECT_EQ(segment, 0);
+    EXPECT_EQ(t, 0.0);
+}
+
+TEST(Polyscrew, FewerThanTwoKeyPosesGiveAConstantMotion) {
+    const Polyscrew empty;
+    EXPECT_EQ(empty.segmentCount(), 0);
+    EXPECT_EQ(poseDistance(empty.evaluate(0.5), Pose::identity()), 0.0);
+    Random rng(44);
+    const std::vector<Pose> one = randomPoses(rng, 1);
+    const Polyscrew single(one, true);
+    EXPECT_EQ(single.segmentCount(), 0);
+    EXPECT_EQ(poseDistance(single.evaluate(0.7), one[0]), 0.0);
+}
+
+TEST(Polyscrew, ConsecutiveHalfTurnsKeepTheirAxisDirection) {
+    // Two exact half-turns about X in a row: the second must not flip to -X.
+    Pose a;
+    Pose b;
+    b.J = Vec3(0, -1, 0);
+    b.K = Vec3(0, 0, -1);
+    b.O = Vec3(1, 0, 0);
+    Pose c;
+    c.O = Vec3(2, 0, 0);
+    const std::vector<Pose> keys = {a, b, c};
+    const Polyscrew motion(keys, false);
+    EXPECT_EQ(motion.screw(0).angle, kPi);
+    EXPECT_EQ(motion.screw(1).angle, kPi);
+    EXPECT_GT(glm::dot(motion.screw(0).axisDirection, motion.screw(1).axisDirection), 0.99);
+}
+
+TEST(Polyscrew, DecoupledModeInterpolatesPositionsLinearly) {
+    Random rng(45);
+    const std::vector<Pose> keys = randomPoses(rng, 4);
+    const Polyscrew screw(keys, false, Interpolation::Screw);
+    const Polyscrew decoupled(keys, false, Interpolation::Decoupled);
+    EXPECT_EQ(decoupled.segmentCount(), 3);
+    for (int k = 0; k <= 3; ++k) {
+        EXPECT_LT(
+            poseDistance(decoupled.evaluate(k / 3.0), keys[static_cast<std::size_t>(k)], 10.0),
+            1e-12);
+    }
+    const Pose mid = decoupled.evaluate(0.5);  // the middle of segment 1
+    EXPECT_LT(glm::length(mid.O - 0.5 * (keys[1].O + keys[2].O)), 1e-13);
+    EXPECT_GT(poseDistance(mid, screw.evaluate(0.5)), 1e-3);
+}
+
+TEST(Polyscrew, SamplingAllocatesNothing) {
+    Random rng(46);
+    const std::vector<Pose> keys = randomPoses(rng, 20);
+    for (Interpolation mode : {Interpolation::Screw, Interpolation::Decoupled}) {
+        const Polyscrew motion(keys, true, mode);
+        double sum = 0.0;
+        test::AllocationScope scope;
+        for (int i = 0; i <= 10000; ++i)
+            sum += motion.evaluate(i / 10000.0).O.x;
+        EXPECT_EQ(scope.count(), 0u);
+        EXPECT_TRUE(std::isfinite(sum));
+    }
+    const Screw screw = makeScrew(keys[0], keys[1]);
+    std::vector<Vec3> helix(256);
+    test::AllocationScope scope;
+    sampleHelix(screw, Vec3(1, 2, 3), 0, 1, helix);
+    EXPECT_EQ(scope.count(), 0u);
+}
+
+TEST(Polyscrew, TheAllocationCounterSeesAllocations) {
+    // Guards the test above: the counter must count.
+    test::AllocationScope scope;
+    std::vector<int> v(100);
+    EXPECT_GE(scope.count(), 1u);
+    EXPECT_EQ(v.size(), 100u);
+}
+
+// [SECTION] Polytwist
+
+TEST(Polytwist, IsThePlanarCaseOfTheScrew) {
+    Random rng(47);
+    for (int i = 0; i < 200; ++i) {
+        const Pose2 a{Vec2(rng.uniform(-5, 5), rng.uniform(-5, 5)), rng.uniform(-4, 4)};
+        const Pose2 b{Vec2(rng.uniform(-5, 5), rng.uniform(-5, 5)), rng.uniform(-4, 4)};
+        const auto lift = [](const Pose2& p) {
+            Pose q = Pose::fromPositionRotation(
+                Vec3(p.O, 0), Quat(std::cos(p.heading / 2), 0, 0, std::sin(p.heading / 2)));
+            return q;
+        };
+        const Twist twist = makeTwist(a, b);
+        const Screw screw = makeScrew(lift(a), lift(b));
+        EXPECT_NEAR(std::abs(twist.angle), screw.angle, 1e-12);
+        EXPECT_NEAR(screw.distance, 0.0, 1e-12);
+        if (screw.angle > 1e-6) {
+            EXPECT_NEAR(glm::length(Vec3(twist.center, 0) - screw.axisPoint), 0.0, 1e-9);
+        }
+        for (double t : {-0.5, 0.3, 1.0, 1.125}) {
+            const Pose2 p = twist.evaluate(t);
+            EXPECT_LT(poseDistance(lift(p), screw.evaluate(t), 10.0), 1e-12);
+        }
+    }
+}
+
+TEST(Polytwist, TheCentreStaysFixedAndPointsMoveOnCircles) {
+    const Pose2 a{Vec2(1, 0), 0.0}, b{Vec2(0, 1), kPi / 2};  // a quarter turn about the origin
+    const Twist twist = makeTwist(a, b);
+    EXPECT_NEAR(twist.angle, kPi / 2, 1e-15);
+    EXPECT_NEAR(glm::length(twist.center), 0.0, 1e-15);
+    for (double t : {0.0, 0.25, 0.5, 1.0}) {
+        EXPECT_NEAR(glm::length(twist.movePoint(twist.center, t) - twist.center), 0.0, 1e-15);
+        const Vec2 p = twist.evaluate(t).O;
+        EXPECT_NEAR(glm::length(p), 1.0, 1e-15);
+        EXPECT_NEAR(std::atan2(p.y, p.x), t * kPi / 2, 1e-15);
+    }
+}
+
+TEST(Polytwist, TakesTheShorterTurnAndHandlesTranslation) {
+    const Twist turn = makeTwist(Pose2{Vec2(0), 3.0}, Pose2{Vec2(0), -3.0});  // 0.28 rad, not 6
+    EXPECT_NEAR(turn.angle, 2 * kPi - 6.0, 1e-14);
+    const Twist slide = makeTwist(Pose2{Vec2(1, 2), 0.5}, Pose2{Vec2(4, -2), 0.5});
+    EXPECT_TRUE(slide.isTranslation());
+    EXPECT_NEAR(glm::length(slide.evaluate(0.5).O - Vec2(2.5, 0)), 0.0, 1e-15);
+    const std::vector<Pose2> keys = {{Vec2(0), 0}, {Vec2(2, 0), 1}, {Vec2(2, 2), 2}};
+    const Polytwist path(keys, false);
+    EXPECT_EQ(path.segmentCount(), 2);
+    EXPECT_NEAR(glm::length(path.evaluate(0.5).O - Vec2(2, 0)), 0.0, 1e-14);
+    EXPECT_NEAR(path.evaluate(1.0).heading, 2.0, 1e-14);
+}
