@@ -1,6 +1,8 @@
 # motion_core: geometry, motion, presets. Depends on GLM and nlohmann-json only.
 add_library(motion_core STATIC
   pose.cpp
+  preset.cpp
+  preset_json.cpp
   quaternion.cpp
 )
 target_include_directories(motion_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -4,6 +4,7 @@ include(GoogleTest)
 # Unit tests of core/, one file per area. Labelled "core": the sanitizer preset runs them.
 add_executable(motion_core_tests
   pose_test.cpp
+  preset_test.cpp
 )
 target_link_libraries(motion_core_tests PRIVATE motion_core motionlab_options GTest::gtest_main)
 gtest_discover_tests(motion_core_tests

@@ -1,0 +1,262 @@
+// [SECTION] Diagnostics
+// [SECTION] Motion section
+// [SECTION] Document: header and the table of sections
+// [SECTION] parsePreset, serializePreset
+#include "preset.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <exception>
+#include <utility>
+
+#include "preset_json.h"
+#include "quaternion.h"
+
+namespace motionlab {
+
+using preset_json::formatNumber;
+using preset_json::Json;
+using preset_json::JsonObject;
+using preset_json::JsonValue;
+using preset_json::quoteForMessage;
+
+// [SECTION] Diagnostics
+
+std::string PresetDiagnostic::toString() const {
+    if (path.empty()) return file + ": " + message;
+    return file + ": " + path + ": " + message;
+}
+
+namespace {
+
+// [SECTION] Motion section
+
+// A rotation whose norm is within this of 1 is kept exactly as written, so that
+// load -> save -> load is bit-exact; one further off is normalised, with a warning.
+constexpr double kUnitTolerance = 1e-9;
+
+struct InterpolationName {
+    Interpolation interpolation;
+    const char* name;
+};
+constexpr std::array<InterpolationName, 2> kInterpolationNames{{
+    {Interpolation::Screw, "screw"},
+    {Interpolation::Decoupled, "decoupled"},
+}};
+
+// q / |q|, with q first scaled by its largest component so that neither tiny nor huge
+// components under- or overflow. q must be finite and not zero.
+Quat normalized(const Quat& q) {
+    const double scale = std::max({std::abs(q.w), std::abs(q.x), std::abs(q.y), std::abs(q.z)});
+    const Quat s(q.w / scale, q.x / scale, q.y / scale, q.z / scale);
+    const double n = std::sqrt(s.w * s.w + s.x * s.x + s.y * s.y + s.z * s.z);
+    return Quat(s.w / n, s.x / n, s.y / n, s.z / n);
+}
+
+// |q| without overflow or underflow (it may still round to inf for components near DBL_MAX).
+double norm(const Quat& q) {
+    const double scale = std::max({std::abs(q.w), std::abs(q.x), std::abs(q.y), std::abs(q.z)});
+    if (scale == 0.0) return 0.0;
+    const Quat s(q.w / scale, q.x / scale, q.y / scale, q.z / scale);
+    return scale * std::sqrt(s.w * s.w + s.x * s.x + s.y * s.y + s.z * s.z);
+}
+
+// "[x, y, z, w]". Built by appending: GCC 12 warns falsely (-Wrestrict) on "[" + string.
+std::string formatQuat(const Quat& q) {
+    std::string text = "[";
+    for (const double c : {q.x, q.y, q.z, q.w}) {
+        if (text.size() > 1) text += ", ";
+        text += formatNumber(c);
+    }
+    text += ']';
+    return text;
+}
+
+// [x, y, z, w], unit. Zero is an error; a non-unit quaternion is normalised with a warning.
+Quat parseRotation(const JsonValue& value) {
+    const std::array<double, 4> c = value.finiteNumbers<4>("[x, y, z, w]");
+    const Quat q(c[3], c[0], c[1], c[2]);
+    if (q.w == 0.0 && q.x == 0.0 && q.y == 0.0 && q.z == 0.0)
+        value.fail("must not be the zero quaternion; expected a unit quaternion [x, y, z, w]");
+    if (isUnit(q, kUnitTolerance)) return q;
+    const Quat unit = normalized(q);
+    value.warn("not a unit quaternion (norm " + formatNumber(norm(q)) + "); normalised to " +
+               formatQuat(unit));
+    return unit;
+}
+
+KeyPose parseKeyPose(const JsonValue& value) {
+    JsonObject object = value.object();
+    KeyPose keyPose;
+    const std::array<double, 3> p = object.required("position", "an array of 3 numbers [x, y, z]")
+                                        .finiteNumbers<3>("[x, y, z]");
+    keyPose.position = Vec3(p[0], p[1], p[2]);
+    keyPose.rotation = parseRotation(object.required("rotation", "a unit quaternion [x, y, z, w]"));
+    object.warnUnknownFields();
+    return keyPose;
+}
+
+std::vector<KeyPose> parseKeyPoses(const JsonValue& value) {
+    const std::vector<JsonValue> elements = value.elements();
+    if (elements.size() < 2)
+        value.fail("expected at least 2 key poses, found " + std::to_string(elements.size()));
+    std::vector<KeyPose> keyPoses;
+    keyPoses.reserve(elements.size());
+    for (const JsonValue& element : elements)
+        keyPoses.push_back(parseKeyPose(element));
+    return keyPoses;
+}
+
+Interpolation parseInterpolation(const JsonValue& value) {
+    const std::string name = value.string();
+    for (const InterpolationName& entry : kInterpolationNames)
+        if (name == entry.name) return entry.interpolation;
+    value.fail("expected \"screw\" or \"decoupled\", found " + quoteForMessage(name));
+}
+
+const char* interpolationName(Interpolation interpolation) {
+    for (const InterpolationName& entry : kInterpolationNames)
+        if (interpolation == entry.interpolation) return entry.name;
+    return kInterpolationNames[0].name;
+}
+
+void parseMotion(const JsonValue& value, Preset& preset) {
+    JsonObject object = value.object();
+    MotionSpec motion;
+    motion.keyPoses =
+        parseKeyPoses(object.required("keyposes", "an array of at least 2 key poses"));
+    if (const auto closed = object.optional("closed")) motion.closed = closed->boolean();
+    if (const auto interpolation = object.optional("interpolation"))
+        motion.interpolation = parseInterpolation(*interpolation);
+    object.warnUnknownFields();
+    preset.motion = std::move(motion);
+}
+
+Json writeKeyPose(const KeyPose& keyPose) {
+    const Vec3& p = keyPose.position;
+    const Quat& q = keyPose.rotation;
+    Json json = Json::object();
+    json["position"] = Json::array({p.x, p.y, p.z});
+    json["rotation"] = Json::array({q.x, q.y, q.z, q.w});
+    return json;
+}
+
+Json writeMotion(const Preset& preset) {
+    Json keyPoses = Json::array();
+    for (const KeyPose& keyPose : preset.motion.keyPoses)
+        keyPoses.push_back(writeKeyPose(keyPose));
+    Json json = Json::object();
+    json["keyposes"] = std::move(keyPoses);
+    json["closed"] = preset.motion.closed;
+    json["interpolation"] = interpolationName(preset.motion.interpolation);
+    return json;
+}
+
+// [SECTION] Document: header and the table of sections
+
+constexpr const char* kFormatName = "motionlab-preset";
+
+// A top-level section of the document: its key, and how it is read into and written from a
+// Preset. To add a section, write its two functions and add a row here; the header and the
+// other sections do not change. Sections are written in the order of this table.
+struct PresetSection {
+    const char* key;
+    bool required;
+    void (*parse)(const JsonValue& value, Preset& preset);
+    Json (*write)(const Preset& preset);
+};
+constexpr std::array<PresetSection, 1> kSections{{
+    {"motion", true, parseMotion, writeMotion},
+}};
+
+void checkFormat(const JsonValue& value) {
+    const std::string expected = std::string("\"") + kFormatName + "\"";
+    const std::string format = value.string();
+    if (format != kFormatName)
+        value.fail("expected " + expected + ", found " + quoteForMessage(format) +
+                   "; this is not a motionlab preset");
+}
+
+// Versions are whole numbers. A reader accepts every version from 1 to kPresetVersion; a
+// newer file may mean something this build cannot know, so it is refused, not guessed at.
+void checkVersion(const JsonValue& value) {
+    const std::int64_t version = value.integer();
+    if (version < 1)
+        value.fail("expected a format version of 1 or more, found " + std::to_string(version));
+    if (version > kPresetVersion)
+        value.fail("the file has format version " + std::to_string(version) +
+                   ", so it was written by a newer motionlab; this one reads versions up to " +
+                   std::to_string(kPresetVersion));
+}
+
+Preset parseDocument(const JsonValue& root) {
+    JsonObject document = root.object();
+    checkFormat(document.required("format", "the string \"motionlab-preset\""));
+    checkVersion(document.required("version", "the format version, an integer"));
+    Preset preset;
+    if (const auto name = document.optional("name")) preset.name = name->string();
+    for (const PresetSection& section : kSections) {
+        if (section.required) {
+            section.parse(document.required(section.key, "an object"), preset);
+        } else if (const auto value = document.optional(section.key)) {
+            section.parse(*value, preset);
+        }
+    }
+    document.warnUnknownFields();
+    return preset;
+}
+
+bool isBlank(std::string_view text) {
+    return text.find_first_not_of(" \t\r\n") == std::string_view::npos;
+}
+
+// A failed result that can be built even when memory is exhausted: if the message cannot be
+// allocated, the error is left with empty fields rather than thrown.
+PresetLoadResult failedResult(const std::string& file, const char* message) noexcept {
+    PresetLoadResult result;
+    try {
+        result.error = PresetDiagnostic{file, "", message};
+    } catch (...) {
+        result.error.emplace();
+    }
+    return result;
+}
+
+}  // namespace
+
+// [SECTION] parsePreset, serializePreset
+
+PresetLoadResult parsePreset(std::string_view text, const std::string& fileLabel) {
+    try {
+        PresetLoadResult result;
+        preset_json::ParseContext context(fileLabel);
+        try {
+            if (isBlank(text))
+                context.fail("", "the file is empty; expected a motionlab preset (a JSON object)");
+            const Json document = preset_json::parseJson(text, context);
+            result.preset = parseDocument(JsonValue(document, "", context));
+        } catch (const preset_json::ParseFailure& parseFailure) {
+            result.error = parseFailure.diagnostic;
+        }
+        result.warnings = context.takeWarnings();
+        return result;
+    } catch (const std::bad_alloc&) {
+        return failedResult(fileLabel, "out of memory while reading the preset");
+    } catch (...) {
+        return failedResult(fileLabel, "internal error while reading the preset");
+    }
+}
+
+std::string serializePreset(const Preset& preset) {
+    Json document = Json::object();
+    document["format"] = kFormatName;
+    document["version"] = kPresetVersion;
+    document["name"] = preset.name;
+    for (const PresetSection& section : kSections)
+        document[section.key] = section.write(preset);
+    // replace: a name that is not valid UTF-8 is written with U+FFFD instead of throwing.
+    return document.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
+}
+
+}  // namespace motionlab

@@ -1,0 +1,535 @@
+// Presets: parsing with precise diagnostics, serialisation, round trips, files, shipped presets.
+// [SECTION] Helpers
+// [SECTION] Valid documents
+// [SECTION] Bad input: JSON syntax
+// [SECTION] Bad input: header
+// [SECTION] Bad input: motion section
+// [SECTION] Warnings
+// [SECTION] Serialisation and round trips
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <string>
+
+#include "preset.h"
+#include "quaternion.h"
+
+using namespace motionlab;
+
+namespace {
+
+// [SECTION] Helpers
+
+constexpr const char* kLabel = "test.json";
+
+PresetLoadResult parse(const std::string& text) {
+    return parsePreset(text, kLabel);
+}
+
+// A valid preset whose motion section holds the given key poses array and extra fields.
+std::string withKeyPoses(const std::string& keyPoses, const std::string& motionExtra = "") {
+    return R"({"format": "motionlab-preset", "version": 1, "name": "t", "motion": {"keyposes": )" +
+           keyPoses + motionExtra + "}}";
+}
+
+// A valid preset whose first key pose has the given position and rotation texts.
+std::string withFirstKeyPose(const std::string& position, const std::string& rotation) {
+    return withKeyPoses(R"([{"position": )" + position + R"(, "rotation": )" + rotation +
+                        R"(}, {"position": [1, 0, 0], "rotation": [0, 0, 0, 1]}])");
+}
+
+// A valid preset with the given header fields (format, version, name) and a valid motion.
+std::string withHeader(const std::string& header) {
+    return "{" + header +
+           R"(, "motion": {"keyposes": [{"position": [0, 0, 0], "rotation": [0, 0, 0, 1]},
+                                        {"position": [1, 0, 0], "rotation": [0, 0, 0, 1]}]}})";
+}
+
+bool contains(const std::string& text, const std::string& part) {
+    return text.find(part) != std::string::npos;
+}
+
+// Asserts that parsing failed with an error on the test file, at path, whose message contains
+// every one of parts.
+void expectError(const PresetLoadResult& result, const std::string& path,
+                 std::initializer_list<std::string> parts) {
+    ASSERT_FALSE(result.ok());
+    ASSERT_TRUE(result.error.has_value());
+    EXPECT_EQ(result.error->file, kLabel);
+    EXPECT_EQ(result.error->path, path);
+    for (const std::string& part : parts)
+        EXPECT_TRUE(contains(result.error->message, part))
+            << "message: " << result.error->message << "\nexpected to contain: " << part;
+}
+
+bool sameBits(double a, double b) {
+    return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+
+// Bit-exact equality of two presets, field by field.
+void expectBitExact(const Preset& a, const Preset& b) {
+    EXPECT_EQ(a.name, b.name);
+    EXPECT_EQ(a.motion.closed, b.motion.closed);
+    EXPECT_EQ(a.motion.interpolation, b.motion.interpolation);
+    ASSERT_EQ(a.motion.keyPoses.size(), b.motion.keyPoses.size());
+    for (std::size_t i = 0; i < a.motion.keyPoses.size(); ++i) {
+        const KeyPose& p = a.motion.keyPoses[i];
+        const KeyPose& q = b.motion.keyPoses[i];
+        for (int c = 0; c < 3; ++c)
+            EXPECT_TRUE(sameBits(p.position[c], q.position[c]))
+                << "key pose " << i << " [" << c << "]";
+        for (int c = 0; c < 4; ++c)
+            EXPECT_TRUE(sameBits(p.rotation[c], q.rotation[c])) << "key pose " << i << " q" << c;
+    }
+}
+
+}  // namespace
+
+// [SECTION] Valid documents
+
+TEST(PresetParse, ReadsTheDocumentedExample) {
+    const PresetLoadResult r = parse(R"({
+      "format": "motionlab-preset",
+      "version": 1,
+      "name": "two poses",
+      "motion": {
+        "keyposes": [ { "position": [0, 0, 0], "rotation": [0, 0, 0, 1] },
+                      { "position": [4, 1, 0],
+                        "rotation": [0, 0.7071067811865476, 0, 0.7071067811865476] } ],
+        "closed": false,
+        "interpolation": "screw"
+      }
+    })");
+    ASSERT_TRUE(r.ok()) << r.error->toString();
+    EXPECT_TRUE(r.warnings.empty());
+    const Preset& p = *r.preset;
+    EXPECT_EQ(p.name, "two poses");
+    EXPECT_FALSE(p.motion.closed);
+    EXPECT_EQ(p.motion.interpolation, Interpolation::Screw);
+    ASSERT_EQ(p.motion.keyPoses.size(), 2u);
+    EXPECT_EQ(p.motion.keyPoses[1].position, Vec3(4, 1, 0));
+    // glTF order [x, y, z, w] in the file; GLM's Quat(w, x, y, z) in memory.
+    const Quat& q = p.motion.keyPoses[1].rotation;
+    EXPECT_EQ(q.x, 0.0);
+    EXPECT_EQ(q.y, 0.7071067811865476);
+    EXPECT_EQ(q.z, 0.0);
+    EXPECT_EQ(q.w, 0.7071067811865476);
+}
+
+TEST(PresetParse, OptionalFieldsTakeTheirDefaults) {
+    const PresetLoadResult r = parse(R"({"format": "motionlab-preset", "version": 1,
+        "motion": {"keyposes": [{"position": [0, 0, 0], "rotation": [0, 0, 0, 1]},
+                                {"position": [1, 0, 0], "rotation": [0, 0, 0, 1]}]}})");
+    ASSERT_TRUE(r.ok()) << r.error->toString();
+    EXPECT_TRUE(r.warnings.empty());
+    EXPECT_EQ(r.preset->name, "");
+    EXPECT_FALSE(r.preset->motion.closed);
+    EXPECT_EQ(r.preset->motion.interpolation, Interpolation::Screw);
+}
+
+TEST(PresetParse, ReadsClosedAndDecoupled) {
+    const PresetLoadResult r = parse(withKeyPoses(
+        R"([{"position": [0, 0, 0], "rotation": [0, 0, 0, 1]},
+            {"position": [1, 0, 0], "rotation": [0, 0, 0, 1]}])",
+        R"(, "closed": true, "interpolation": "decoupled")"));
+    ASSERT_TRUE(r.ok()) << r.error->toString();
+    EXPECT_TRUE(r.preset->motion.closed);
+    EXPECT_EQ(r.preset->motion.interpolation, Interpolation::Decoupled);
+}
+
+TEST(PresetParse, NearlyUnitQuaternionIsKeptBitExactWithoutWarning) {
+    // Norm 1 + 5e-10: within the 1e-9 tolerance, so the numbers are kept as written.
+    const PresetLoadResult r = parse(withFirstKeyPose("[0, 0, 0]", "[0, 0, 0, 1.0000000005]"));
+    ASSERT_TRUE(r.ok()) << r.error->toString();
+    EXPECT_TRUE(r.warnings.empty());
+    EXPECT_EQ(r.preset->motion.keyPoses[0].rotation.w, 1.0000000005);
+}
+
+TEST(PresetParse, KeepsTheSignOfTheQuaternionAsWritten) {
+    const PresetLoadResult r = parse(withFirstKeyPose("[0, 0, 0]", "[0, -0.6, 0, -0.8]"));
+    ASSERT_TRUE(r.ok()) << r.error->toString();
+    EXPECT_EQ(r.preset->motion.keyPoses[0].rotation.y, -0.6);
+    EXPECT_EQ(r.preset->motion.keyPoses[0].rotation.w, -0.8);
+}
+
+TEST(PresetParse, DiagnosticToStringNamesFileFieldAndMessage) {
+    EXPECT_EQ((PresetDiagnostic{"a.json", "motion.closed", "expected a boolean"}).toString(),
+              "a.json: motion.closed: expected a boolean");
+    EXPECT_EQ((PresetDiagnostic{"a.json", "", "file not found"}).toString(),
+              "a.json: file not found");
+}
+
+// [SECTION] Bad input: JSON syntax
+
+TEST(PresetParse, SyntaxErrorReportsLineAndColumn) {
+    // The comma after "version": 1 is missing; the parser notices at the string "motion",
+    // which ends on line 4 at column 10.
+    const PresetLoadResult r = parse(
+        "{\n"
+        "  \"format\": \"motionlab-preset\",\n"
+        "  \"version\": 1\n"
+        "  \"motion\": {}\n"
+        "}\n");
+    expectError(r, "", {"malformed JSON", "line 4, column 10", "expected '}'"});
+    EXPECT_EQ(r.error->toString().rfind("test.json: malformed JSON at line 4, column 10: ", 0), 0u)
+        << r.error->toString();
+}
+
+TEST(PresetParse, ColumnCountsCharactersNotBytes) {
+    // "é" is two bytes in UTF-8 but one column; the stray x is the 12th character of line 2.
+    const PresetLoadResult r = parse("{\n\"name\": \"é\"x}");
+    expectError(r, "", {"line 2, column 12"});
+}
+
+TEST(PresetParse, TrailingTextAfterTheDocumentIsAnError) {
+    expectError(parse(withHeader(R"("format": "motionlab-preset", "version": 1)") + " {}"), "",
+                {"malformed JSON", "line 2", "expected end of input"});
+}
+
+TEST(PresetParse, CommentsAreNotJson) {
+    expectError(parse("{ // a comment\n}"), "", {"malformed JSON", "line 1, column 3"});
+}
+
+TEST(PresetParse, EmptyTextIsAnError) {
+    expectError(parse(""), "", {"the file is empty", "expected a motionlab preset"});
+    expectError(parse(" \n\t\r\n"), "", {"the file is empty"});
+}
+
+TEST(PresetParse, BinaryGarbageIsMalformedJsonWithValidUtf8Message) {
+    const PresetLoadResult r = parse(std::string("\x89PNG\r\n\x1a\n\0\0\xff", 11));
+    expectError(r, "", {"malformed JSON", "line 1, column 1"});
+    // The raw bytes nlohmann quotes are replaced by U+FFFD, so the message is valid text.
+    EXPECT_FALSE(contains(r.error->message, "\x89"));
+}
+
+TEST(PresetParse, NumberTooLargeForADoubleIsNotFinite) {
+    // nlohmann refuses 1e999 while parsing; the error still names the field and the place.
+    const PresetLoadResult r = parse(withFirstKeyPose("[0, 1e999, 0]", "[0, 0, 0, 1]"));
+    expectError(r, "motion.keyposes[0].position[1]",
+                {"must be a finite number", "1e999", "too large for a double", "line 1"});
+    expectError(parse(withFirstKeyPose("[0, 0, 0]", "[0, 0, 0, -1e400]")),
+                "motion.keyposes[0].rotation[3]", {"must be a finite number", "-1e400"});
+}
+
+TEST(PresetParse, EveryTruncationOfAValidPresetIsAnError) {
+    const std::string full = withFirstKeyPose("[0, 1.5, -2]", "[0, 0, 0, 1]");
+    ASSERT_TRUE(parse(full).ok());
+    for (std::size_t n = 0; n < full.size(); ++n) {
+        const PresetLoadResult r = parse(full.substr(0, n));
+        ASSERT_FALSE(r.ok()) << "prefix of " << n << " bytes";
+        EXPECT_EQ(r.error->file, kLabel);
+        EXPECT_TRUE(contains(r.error->message, n == 0 ? "empty" : "line 1, column"))
+            << "prefix of " << n << " bytes: " << r.error->message;
+    }
+}
+
+TEST(PresetParse, DeepNestingInAnUnknownFieldIsOnlyAWarning) {
+    const int depth = 100000;
+    const std::string deep = std::string(depth, '[') + std::string(depth, ']');
+    const PresetLoadResult r =
+        parse(withHeader(R"("format": "motionlab-preset", "version": 1, "deep": )" + deep));
+    ASSERT_TRUE(r.ok()) << r.error->toString();
+    ASSERT_EQ(r.warnings.size(), 1u);
+    EXPECT_EQ(r.warnings[0].path, "deep");
+}
+
+// [SECTION] Bad input: header
+
+TEST(PresetParse, TopLevelMustBeAnObject) {
+    expectError(parse("[1, 2]"), "", {"expected an object", "found an array of 2 elements"});
+    expectError(parse("\"motion\""), "", {"expected an object", "found the string \"motion\""});
+}
+
+TEST(PresetParse, MissingFormatIsAnError) {
+    expectError(parse(withHeader(R"("version": 1)")), "format",
+                {"missing field", "expected the string \"motionlab-preset\""});
+}
+
+TEST(PresetParse, WrongFormatIsAnError) {
+    expectError(parse(withHeader(R"("format": "gltf", "version": 1)")), "format",
+                {"expected \"motionlab-preset\"", "found \"gltf\"", "not a motionlab preset"});
+    expectError(parse(withHeader(R"("format": 1, "version": 1)")), "format",
+                {"expected a string", "found the number 1"});
+}
+
+TEST(PresetParse, MissingVersionIsAnError) {
+    expectError(parse(withHeader(R"("format": "motionlab-preset")")), "version",
+                {"missing field", "expected the format version, an integer"});
+}
+
+TEST(PresetParse, NewerVersionIsAnErrorThatSaysSo) {
+    expectError(parse(withHeader(R"("format": "motionlab-preset", "version": 2)")), "version",
+                {"format version 2", "written by a newer motionlab", "versions up to 1"});
+    expectError(
+        parse(withHeader(R"("format": "motionlab-preset", "version": 18446744073709551615)")),
+        "version", {"expected an integer no larger than 9223372036854775807"});
+}
+
+TEST(PresetParse, VersionBelowOneIsAnError) {
+    expectError(parse(withHeader(R"("format": "motionlab-preset", "version": 0)")), "version",
+                {"expected a format version of 1 or more", "found 0"});
+    expectError(parse(withHeader(R"("format": "motionlab-preset", "version": -3)")), "version",
+                {"found -3"});
+}
+
+TEST(PresetParse, VersionMustBeAnInteger) {
+    expectError(parse(withHeader(R"("format": "motionlab-preset", "version": 1.5)")), "version",
+                {"expected an integer", "found the number 1.5"});
+    expectError(parse(withHeader(R"("format": "motionlab-preset", "version": "1")")), "version",
+                {"expected an integer", "found the string \"1\""});
+}
+
+TEST(PresetParse, NameMustBeAString) {
+    expectError(parse(withHeader(R"("format": "motionlab-preset", "version": 1, "name": 7)")),
+                "name", {"expected a string", "found the number 7"});
+}
+
+// [SECTION] Bad input: motion section
+
+TEST(PresetParse, MissingMotionIsAnError) {
+    expectError(parse(R"({"format": "motionlab-preset", "version": 1})"), "motion",
+                {"missing field", "expected an object"});
+    expectError(parse(R"({"format": "motionlab-preset", "version": 1, "motion": []})"), "motion",
+                {"expected an object", "found an empty array"});
+}
+
+TEST(PresetParse, MissingKeyPosesIsAnError) {
+    expectError(parse(R"({"format": "motionlab-preset", "version": 1, "motion": {}})"),
+                "motion.keyposes", {"missing field", "expected an array of at least 2 key poses"});
+}
+
+TEST(PresetParse, FewerThanTwoKeyPosesIsAnError) {
+    expectError(parse(withKeyPoses("[]")), "motion.keyposes",
+                {"expected at least 2 key poses", "found 0"});
+    expectError(parse(withKeyPoses(R"([{"position": [0, 0, 0], "rotation": [0, 0, 0, 1]}])")),
+                "motion.keyposes", {"expected at least 2 key poses", "found 1"});
+}
+
+TEST(PresetParse, MissingPositionOrRotationIsAnError) {
+    expectError(parse(withKeyPoses(R"([{"position": [0, 0, 0], "rotation": [0, 0, 0, 1]},
+                                       {"rotation": [0, 0, 0, 1]}])")),
+                "motion.keyposes[1].position",
+                {"missing field", "expected an array of 3 numbers [x, y, z]"});
+    expectError(parse(withKeyPoses(R"([{"position": [0, 0, 0], "rotation": [0, 0, 0, 1]},
+                                       {"position": [0, 0, 0]}])")),
+                "motion.keyposes[1].rotation",
+                {"missing field", "expected a unit quaternion [x, y, z, w]"});
+}
+
+TEST(PresetParse, WronglyTypedFieldsNameExpectedAndFoundTypes) {
+    struct Case {
+        std::string text, path, expected, found;
+    };
+    const std::string twoPoses = R"([{"position": [0, 0, 0], "rotation": [0, 0, 0, 1]},
+                                     {"position": [1, 0, 0], "rotation": [0, 0, 0, 1]}])";
+    const Case cases[] = {
+        {withKeyPoses("{}"), "motion.keyposes", "expected an array", "found an object"},
+        {withKeyPoses(R"([{"position": [0, 0, 0], "rotation": [0, 0, 0, 1]}, 5])"),
+         "motion.keyposes[1]", "expected an object", "found the number 5"},
+        {withFirstKeyPose(R"("0 0 0")", "[0, 0, 0, 1]"), "motion.keyposes[0].position",
+         "expected an array of 3 numbers [x, y, z]", "found the string \"0 0 0\""},
+        {withFirstKeyPose("[0, null, 0]", "[0, 0, 0, 1]"), "motion.keyposes[0].position[1]",
+         "expected a number", "found null"},
+        {withFirstKeyPose("[0, 0, 0]", "[0, 0, true, 1]"), "motion.keyposes[0].rotation[2]",
+         "expected a number", "found the boolean true"},
+        {withFirstKeyPose("[0, 0, [0]]", "[0, 0, 0, 1]"), "motion.keyposes[0].position[2]",
+         "expected a number", "found an array of 1 element"},
+        {withKeyPoses(twoPoses, R"(, "closed": "yes")"), "motion.closed",
+         "expected a boolean (true or false)", "found the string \"yes\""},
+        {withKeyPoses(twoPoses, R"(, "interpolation": 1)"), "motion.interpolation",
+         "expected a string", "found the number 1"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.path);
+        expectError(parse(c.text), c.path, {c.expected, c.found});
+    }
+}
+
+TEST(PresetParse, WrongArrayLengthsAreErrors) {
+    expectError(parse(withFirstKeyPose("[0, 0]", "[0, 0, 0, 1]")), "motion.keyposes[0].position",
+                {"expected an array of 3 numbers [x, y, z]", "found an array of 2 elements"});
+    expectError(parse(withFirstKeyPose("[0, 0, 0]", "[0, 0, 1]")), "motion.keyposes[0].rotation",
+                {"expected an array of 4 numbers [x, y, z, w]", "found an array of 3 elements"});
+    expectError(parse(withFirstKeyPose("[0, 0, 0]", "[0, 0, 0, 1, 0]")),
+                "motion.keyposes[0].rotation", {"found an array of 5 elements"});
+}
+
+TEST(PresetParse, UnknownInterpolationIsAnError) {
+    const std::string twoPoses = R"([{"position": [0, 0, 0], "rotation": [0, 0, 0, 1]},
+                                     {"position": [1, 0, 0], "rotation": [0, 0, 0, 1]}])";
+    expectError(parse(withKeyPoses(twoPoses, R"(, "interpolation": "Screw")")),
+                "motion.interpolation", {"expected \"screw\" or \"decoupled\"", "found \"Screw\""});
+}
+
+TEST(PresetParse, ZeroQuaternionIsAnError) {
+    expectError(parse(withFirstKeyPose("[0, 0, 0]", "[0, 0, 0, 0]")), "motion.keyposes[0].rotation",
+                {"must not be the zero quaternion", "expected a unit quaternion"});
+    expectError(parse(withFirstKeyPose("[0, 0, 0]", "[-0.0, 0, 0, -0.0]")),
+                "motion.keyposes[0].rotation", {"zero quaternion"});
+}
+
+// [SECTION] Warnings
+
+TEST(PresetParse, NonUnitQuaternionIsNormalisedWithAWarning) {
+    const PresetLoadResult r = parse(withFirstKeyPose("[0, 0, 0]", "[0, 0, 3, 4]"));
+    ASSERT_TRUE(r.ok()) << r.error->toString();
+    ASSERT_EQ(r.warnings.size(), 1u);
+    const PresetDiagnostic& w = r.warnings[0];
+    EXPECT_EQ(w.file, kLabel);
+    EXPECT_EQ(w.path, "motion.keyposes[0].rotation");
+    EXPECT_EQ(w.message, "not a unit quaternion (norm 5); normalised to [0, 0, 0.6, 0.8]");
+    const Quat& q = r.preset->motion.keyPoses[0].rotation;
+    EXPECT_EQ(q.x, 0.0);
+    EXPECT_EQ(q.y, 0.0);
+    EXPECT_EQ(q.z, 0.6);
+    EXPECT_EQ(q.w, 0.8);
+}
+
+TEST(PresetParse, TinyAndHugeQuaternionsNormaliseWithoutUnderOrOverflow) {
+    const PresetLoadResult tiny = parse(withFirstKeyPose("[0, 0, 0]", "[0, 3e-200, 0, 4e-200]"));
+    ASSERT_TRUE(tiny.ok()) << tiny.error->toString();
+    EXPECT_NEAR(tiny.preset->motion.keyPoses[0].rotation.y, 0.6, 1e-15);
+    EXPECT_NEAR(tiny.preset->motion.keyPoses[0].rotation.w, 0.8, 1e-15);
+    EXPECT_TRUE(isUnit(tiny.preset->motion.keyPoses[0].rotation, 1e-15));
+
+    const PresetLoadResult huge = parse(withFirstKeyPose("[0, 0, 0]", "[1e300, 0, 0, 1e300]"));
+    ASSERT_TRUE(huge.ok()) << huge.error->toString();
+    EXPECT_NEAR(huge.preset->motion.keyPoses[0].rotation.x, std::sqrt(0.5), 1e-15);
+    EXPECT_TRUE(isUnit(huge.preset->motion.keyPoses[0].rotation, 1e-15));
+}
+
+TEST(PresetParse, UnknownFieldsAreWarningsWithTheirPaths) {
+    const PresetLoadResult r = parse(R"({"format": "motionlab-preset", "version": 1,
+        "extra": 1, "my key": {},
+        "motion": {"scheme": "four-point",
+                   "keyposes": [{"position": [0, 0, 0], "rotation": [0, 0, 0, 1]},
+                                {"position": [1, 0, 0], "rotation": [0, 0, 0, 1], "speed": 2}]}})");
+    ASSERT_TRUE(r.ok()) << r.error->toString();
+    ASSERT_EQ(r.warnings.size(), 4u);
+    EXPECT_EQ(r.warnings[0].path, "motion.keyposes[1].speed");
+    EXPECT_EQ(r.warnings[0].message,
+              "unknown field, ignored; the fields known here are position, rotation");
+    EXPECT_EQ(r.warnings[1].path, "motion.scheme");
+    EXPECT_TRUE(contains(r.warnings[1].message, "keyposes, closed, interpolation"));
+    EXPECT_EQ(r.warnings[2].path, "extra");
+    EXPECT_TRUE(contains(r.warnings[2].message, "format, version, name, motion"));
+    EXPECT_EQ(r.warnings[3].path, "[\"my key\"]");
+    for (const PresetDiagnostic& w : r.warnings)
+        EXPECT_EQ(w.file, kLabel);
+}
+
+TEST(PresetParse, DuplicateFieldIsAWarningAndTheLastOneIsUsed) {
+    const PresetLoadResult r = parse(
+        withHeader(R"("format": "motionlab-preset", "version": 1, "name": "a", "name": "b")"));
+    ASSERT_TRUE(r.ok()) << r.error->toString();
+    EXPECT_EQ(r.preset->name, "b");
+    ASSERT_EQ(r.warnings.size(), 1u);
+    EXPECT_EQ(r.warnings[0].path, "name");
+    EXPECT_EQ(r.warnings[0].message, "duplicate field; only the last one is used");
+}
+
+TEST(PresetParse, WarningsStopAfterAHundredWithACount) {
+    std::string extra;
+    for (int i = 0; i < 150; ++i)
+        extra += ", \"x" + std::to_string(i) + "\": 0";
+    const PresetLoadResult r =
+        parse(withHeader(R"("format": "motionlab-preset", "version": 1)" + extra));
+    ASSERT_TRUE(r.ok()) << r.error->toString();
+    ASSERT_EQ(r.warnings.size(), 101u);
+    EXPECT_EQ(r.warnings[99].path, "x99");
+    EXPECT_EQ(r.warnings[100].message, "50 more warnings not listed");
+}
+
+// [SECTION] Serialisation and round trips
+
+TEST(PresetSerialize, WritesFieldsInDocumentedOrderWithTwoSpaceIndent) {
+    Preset preset;
+    preset.name = "two poses";
+    preset.motion.keyPoses = {KeyPose{Vec3(0, 0, 0), Quat(1, 0, 0, 0)},
+                              KeyPose{Vec3(4, 1, 0.5), Quat(0.8, 0, 0.6, 0)}};
+    preset.motion.interpolation = Interpolation::Decoupled;
+    const std::string text = serializePreset(preset);
+    EXPECT_EQ(text.rfind("{\n  \"format\": \"motionlab-preset\",\n  \"version\": 1,\n"
+                         "  \"name\": \"two poses\",\n  \"motion\": {\n    \"keyposes\": [\n",
+                         0),
+              0u)
+        << text;
+    // glTF order [x, y, z, w] for Quat(w = 0.8, x = 0, y = 0.6, z = 0).
+    EXPECT_TRUE(contains(text,
+                         "\"rotation\": [\n          0.0,\n          0.6,\n          0.0,\n"
+                         "          0.8\n        ]"))
+        << text;
+    const std::size_t keyPoses = text.find("\"keyposes\"");
+    const std::size_t closed = text.find("\"closed\": false");
+    const std::size_t interpolation = text.find("\"interpolation\": \"decoupled\"");
+    EXPECT_LT(keyPoses, closed);
+    EXPECT_LT(closed, interpolation);
+    EXPECT_EQ(text.back(), '\n');
+}
+
+TEST(PresetSerialize, NameThatIsNotUtf8IsWrittenWithReplacementCharacters) {
+    Preset preset;
+    preset.name = "bad \xff name";
+    preset.motion.keyPoses = {KeyPose{}, KeyPose{Vec3(1, 0, 0), Quat(1, 0, 0, 0)}};
+    const PresetLoadResult r = parse(serializePreset(preset));
+    ASSERT_TRUE(r.ok()) << r.error->toString();
+    EXPECT_EQ(r.preset->name, "bad \xEF\xBF\xBD name");
+}
+
+TEST(PresetSerialize, RoundTripIsBitExactForRandomKeyPoses) {
+    std::mt19937_64 rng(20240607);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    std::uniform_int_distribution<int> exponent(-30, 30);
+    std::uniform_int_distribution<int> count(2, 12);
+    for (int round = 0; round < 50; ++round) {
+        Preset preset;
+        preset.name = "random " + std::to_string(round);
+        preset.motion.closed = round % 2 == 1;
+        preset.motion.interpolation =
+            round % 3 == 0 ? Interpolation::Decoupled : Interpolation::Screw;
+        const int n = count(rng);
+        for (int i = 0; i < n; ++i) {
+            KeyPose k;
+            for (int c = 0; c < 3; ++c)
+                k.position[c] = std::ldexp(unit(rng), exponent(rng));
+            const Quat q(unit(rng), unit(rng), unit(rng), unit(rng));
+            k.rotation = q / std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+            preset.motion.keyPoses.push_back(k);
+        }
+        const std::string text = serializePreset(preset);
+        const PresetLoadResult once = parse(text);
+        ASSERT_TRUE(once.ok()) << once.error->toString();
+        EXPECT_TRUE(once.warnings.empty());
+        expectBitExact(preset, *once.preset);
+        // load -> save -> load: the text and the values are unchanged.
+        const std::string again = serializePreset(*once.preset);
+        EXPECT_EQ(again, text);
+        const PresetLoadResult twice = parse(again);
+        ASSERT_TRUE(twice.ok()) << twice.error->toString();
+        expectBitExact(*once.preset, *twice.preset);
+    }
+}
+
+TEST(PresetSerialize, RoundTripKeepsExtremeDoublesBitExact) {
+    const double extremes[] = {-0.0,
+                               std::numeric_limits<double>::denorm_min(),
+                               -std::numeric_limits<double>::min(),
+                               std::numeric_limits<double>::max(),
+                               std::numeric_limits<double>::lowest(),
+                               0.1,
+                               1.0 / 3.0,
+                               9007199254740993.0,
+                               1e22,
+                               123456789.12345679};
+    Preset preset;
+    for (std::size_t i = 0; i + 2 < std::size(extremes); ++i)
+        preset.motion.keyPoses.push_back(
+            KeyPose{Vec3(extremes[i], extremes[i + 1], extremes[i + 2]), Quat(1, 0, 0, -0.0)});
+    const PresetLoadResult r = parse(serializePreset(preset));
+    ASSERT_TRUE(r.ok()) << r.error->toString();
+    expectBitExact(preset, *r.preset);
+}
