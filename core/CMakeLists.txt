@@ -2,6 +2,7 @@
 add_library(motion_core STATIC
   pose.cpp
   preset.cpp
+  preset_file.cpp
   preset_json.cpp
   quaternion.cpp
 )

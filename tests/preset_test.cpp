@@ -6,14 +6,23 @@
 // [SECTION] Bad input: motion section
 // [SECTION] Warnings
 // [SECTION] Serialisation and round trips
+// [SECTION] Files: loading
+// [SECTION] Files: atomic save
 #include <gtest/gtest.h>
 
+#include <unistd.h>  // getpid, geteuid
+
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <random>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "preset.h"
 #include "quaternion.h"
@@ -532,4 +541,231 @@ TEST(PresetSerialize, RoundTripKeepsExtremeDoublesBitExact) {
     const PresetLoadResult r = parse(serializePreset(preset));
     ASSERT_TRUE(r.ok()) << r.error->toString();
     expectBitExact(preset, *r.preset);
+}
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// A fresh empty folder for each test, removed afterwards.
+class PresetFile : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+        dir_ = fs::temp_directory_path() /
+               ("motionlab-preset-test-" + std::to_string(::getpid()) + "-" + test);
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override {
+        std::error_code ec;
+        fs::permissions(dir_, fs::perms::owner_all, fs::perm_options::add, ec);
+        fs::remove_all(dir_, ec);
+    }
+
+    fs::path dir_;
+};
+
+Preset twoPosePreset(const std::string& name) {
+    Preset preset;
+    preset.name = name;
+    preset.motion.keyPoses = {KeyPose{Vec3(0, 0, 0), Quat(1, 0, 0, 0)},
+                              KeyPose{Vec3(4, 1, 0), Quat(0.8, 0, 0.6, 0)}};
+    return preset;
+}
+
+std::string readText(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+void writeText(const fs::path& file, const std::string& text) {
+    std::ofstream(file, std::ios::binary) << text;
+}
+
+// The names in folder, sorted: shows any temporary file a save left behind.
+std::vector<std::string> entries(const fs::path& folder) {
+    std::vector<std::string> names;
+    for (const fs::directory_entry& e : fs::directory_iterator(folder))
+        names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+bool runningAsRoot() {
+    return ::geteuid() == 0;
+}
+
+void expectFileError(const std::optional<PresetDiagnostic>& error, const fs::path& file,
+                     std::initializer_list<std::string> parts) {
+    ASSERT_TRUE(error.has_value());
+    EXPECT_EQ(error->file, file.string());
+    EXPECT_EQ(error->path, "");
+    for (const std::string& part : parts)
+        EXPECT_TRUE(contains(error->message, part))
+            << "message: " << error->message << "\nexpected to contain: " << part;
+}
+
+}  // namespace
+
+// [SECTION] Files: loading
+
+TEST_F(PresetFile, LoadingAMissingFileIsAnError) {
+    const fs::path file = dir_ / "nowhere.json";
+    const PresetLoadResult r = loadPreset(file);
+    ASSERT_FALSE(r.ok());
+    expectFileError(r.error, file, {"file not found"});
+    EXPECT_EQ(r.error->toString(), file.string() + ": file not found");
+}
+
+TEST_F(PresetFile, LoadingAFolderIsAnError) {
+    const PresetLoadResult r = loadPreset(dir_);
+    ASSERT_FALSE(r.ok());
+    expectFileError(r.error, dir_, {"is a folder, not a preset file"});
+}
+
+TEST_F(PresetFile, LoadingADeviceIsAnError) {
+    const PresetLoadResult r = loadPreset("/dev/zero");
+    ASSERT_FALSE(r.ok());
+    expectFileError(r.error, "/dev/zero", {"is not a regular file"});
+}
+
+TEST_F(PresetFile, LoadingAnUnreadableFileIsAnError) {
+    if (runningAsRoot()) GTEST_SKIP() << "root reads files without read permission";
+    const fs::path file = dir_ / "secret.json";
+    writeText(file, serializePreset(twoPosePreset("secret")));
+    fs::permissions(file, fs::perms::none);
+    const PresetLoadResult r = loadPreset(file);
+    ASSERT_FALSE(r.ok());
+    expectFileError(r.error, file, {"cannot be read", "Permission denied"});
+}
+
+TEST_F(PresetFile, LoadingAnEmptyFileIsAnError) {
+    const fs::path file = dir_ / "empty.json";
+    writeText(file, "");
+    const PresetLoadResult r = loadPreset(file);
+    ASSERT_FALSE(r.ok());
+    expectFileError(r.error, file, {"the file is empty"});
+}
+
+TEST_F(PresetFile, LoadErrorsNameTheFileAndTheField) {
+    const fs::path file = dir_ / "bad.json";
+    writeText(file, withFirstKeyPose("[0, 0, \"z\"]", "[0, 0, 0, 1]"));
+    const PresetLoadResult r = loadPreset(file);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error->toString(), file.string() +
+                                       ": motion.keyposes[0].position[2]: expected a number, "
+                                       "found the string \"z\"");
+}
+
+// [SECTION] Files: atomic save
+
+TEST_F(PresetFile, SaveThenLoadGivesTheSamePresetBitExact) {
+    const fs::path file = dir_ / "motion.json";
+    Preset preset = twoPosePreset("saved");
+    preset.motion.keyPoses[1].position = Vec3(0.1, 1.0 / 3.0, -2.5e-300);
+    ASSERT_FALSE(savePreset(file, preset).has_value());
+    EXPECT_EQ(readText(file), serializePreset(preset));
+    const PresetLoadResult r = loadPreset(file);
+    ASSERT_TRUE(r.ok()) << r.error->toString();
+    EXPECT_TRUE(r.warnings.empty());
+    expectBitExact(preset, *r.preset);
+    EXPECT_EQ(entries(dir_), std::vector<std::string>{"motion.json"});
+}
+
+TEST_F(PresetFile, SaveReplacesAnExistingFile) {
+    const fs::path file = dir_ / "motion.json";
+    writeText(file, "old content");
+    ASSERT_FALSE(savePreset(file, twoPosePreset("new")).has_value());
+    EXPECT_EQ(readText(file), serializePreset(twoPosePreset("new")));
+    EXPECT_EQ(entries(dir_), std::vector<std::string>{"motion.json"});
+}
+
+TEST_F(PresetFile, SaveKeepsThePermissionsOfTheReplacedFile) {
+    const fs::path file = dir_ / "motion.json";
+    writeText(file, "old content");
+    const fs::perms mode = fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read;
+    fs::permissions(file, mode);
+    ASSERT_FALSE(savePreset(file, twoPosePreset("new")).has_value());
+    EXPECT_EQ(fs::status(file).permissions(), mode);
+}
+
+TEST_F(PresetFile, SavingIntoAMissingFolderFailsCleanly) {
+    const fs::path file = dir_ / "missing" / "motion.json";
+    const std::optional<PresetDiagnostic> error = savePreset(file, twoPosePreset("x"));
+    expectFileError(error, file, {"not saved", "the folder", "missing", "does not exist"});
+    EXPECT_FALSE(fs::exists(dir_ / "missing"));
+    EXPECT_TRUE(entries(dir_).empty());
+}
+
+TEST_F(PresetFile, FailedSaveLeavesTheTargetIntactAndNoTemporaryFile) {
+    // The target is a folder that holds a file: the rename fails even for root.
+    const fs::path file = dir_ / "motion.json";
+    fs::create_directory(file);
+    writeText(file / "keep.txt", "keep me");
+    const std::optional<PresetDiagnostic> error = savePreset(file, twoPosePreset("x"));
+    expectFileError(error, file, {"not saved", "cannot replace the file"});
+    EXPECT_EQ(readText(file / "keep.txt"), "keep me");
+    EXPECT_EQ(entries(dir_), std::vector<std::string>{"motion.json"});
+    EXPECT_EQ(entries(file), std::vector<std::string>{"keep.txt"});
+}
+
+TEST_F(PresetFile, SavingIntoAReadOnlyFolderFailsAndKeepsTheOldFile) {
+    if (runningAsRoot()) GTEST_SKIP() << "root writes into read-only folders";
+    const fs::path file = dir_ / "motion.json";
+    writeText(file, "old content");
+    fs::permissions(dir_, fs::perms::owner_read | fs::perms::owner_exec);
+    const std::optional<PresetDiagnostic> error = savePreset(file, twoPosePreset("x"));
+    fs::permissions(dir_, fs::perms::owner_all);
+    expectFileError(error, file, {"not saved", "cannot create a temporary file", "Permission"});
+    EXPECT_EQ(readText(file), "old content");
+    EXPECT_EQ(entries(dir_), std::vector<std::string>{"motion.json"});
+}
+
+TEST_F(PresetFile, SaveRefusesAPresetThatWouldNotLoad) {
+    const fs::path file = dir_ / "motion.json";
+    writeText(file, "old content");
+    Preset onePose = twoPosePreset("x");
+    onePose.motion.keyPoses.pop_back();
+    const std::optional<PresetDiagnostic> error = savePreset(file, onePose);
+    ASSERT_TRUE(error.has_value());
+    EXPECT_EQ(error->file, file.string());
+    EXPECT_EQ(error->path, "motion.keyposes");
+    EXPECT_EQ(error->message,
+              "not saved, because the preset would not load: expected at least 2 key poses, "
+              "found 1");
+
+    Preset notFinite = twoPosePreset("x");
+    notFinite.motion.keyPoses[0].position.y = std::numeric_limits<double>::quiet_NaN();
+    const std::optional<PresetDiagnostic> nan = savePreset(file, notFinite);
+    ASSERT_TRUE(nan.has_value());
+    EXPECT_EQ(nan->path, "motion.keyposes[0].position[1]");
+    EXPECT_TRUE(contains(nan->message, "not saved")) << nan->message;
+
+    EXPECT_EQ(readText(file), "old content");
+    EXPECT_EQ(entries(dir_), std::vector<std::string>{"motion.json"});
+}
+
+TEST_F(PresetFile, SavingToAFolderPathIsAnError) {
+    const fs::path file = dir_ / "";
+    expectFileError(savePreset(file, twoPosePreset("x")), file, {"not saved", "names a folder"});
+    EXPECT_TRUE(entries(dir_).empty());
+}
+
+TEST_F(PresetFile, SaveWithABareFileNameWritesIntoTheCurrentFolder) {
+    const fs::path previous = fs::current_path();
+    fs::current_path(dir_);
+    const std::optional<PresetDiagnostic> error = savePreset("bare.json", twoPosePreset("x"));
+    fs::current_path(previous);
+    EXPECT_FALSE(error.has_value()) << error->toString();
+    EXPECT_EQ(entries(dir_), std::vector<std::string>{"bare.json"});
+}
+
+TEST_F(PresetFile, SaveWorksForTheLongestFileName) {
+    // 255 bytes, the usual limit; the temporary name must not exceed it.
+    const std::string name = std::string(250, 'a') + ".json";
+    ASSERT_FALSE(savePreset(dir_ / name, twoPosePreset("x")).has_value());
+    EXPECT_EQ(entries(dir_), std::vector<std::string>{name});
 }
