@@ -7,6 +7,8 @@ add_executable(motion_core_tests
   preset_test.cpp
 )
 target_link_libraries(motion_core_tests PRIVATE motion_core motionlab_options GTest::gtest_main)
+# Lets tests find files of the source tree, such as the shipped presets/.
+target_compile_definitions(motion_core_tests PRIVATE MOTIONLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(motion_core_tests
   PROPERTIES LABELS core
   DISCOVERY_TIMEOUT 60)

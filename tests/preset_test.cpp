@@ -8,6 +8,7 @@
 // [SECTION] Serialisation and round trips
 // [SECTION] Files: loading
 // [SECTION] Files: atomic save
+// [SECTION] Shipped presets
 #include <gtest/gtest.h>
 
 #include <unistd.h>  // getpid, geteuid
@@ -768,4 +769,79 @@ TEST_F(PresetFile, SaveWorksForTheLongestFileName) {
     const std::string name = std::string(250, 'a') + ".json";
     ASSERT_FALSE(savePreset(dir_ / name, twoPosePreset("x")).has_value());
     EXPECT_EQ(entries(dir_), std::vector<std::string>{name});
+}
+
+// [SECTION] Shipped presets
+
+namespace {
+
+const fs::path kPresetFolder = fs::path(MOTIONLAB_SOURCE_DIR) / "presets";
+
+Preset loadShipped(const std::string& name) {
+    const PresetLoadResult r = loadPreset(kPresetFolder / name);
+    if (!r.ok()) ADD_FAILURE() << r.error->toString();
+    return r.preset.value_or(Preset{});
+}
+
+// The unit axis of the rotation that takes a to b (b a^-1), for a rotation of more than 1e-6.
+Vec3 relativeAxis(const Quat& a, const Quat& b) {
+    const Quat r = b * glm::conjugate(a);
+    return glm::normalize(Vec3(r.x, r.y, r.z));
+}
+
+}  // namespace
+
+TEST(ShippedPresets, AllLoadWithoutErrorsOrWarnings) {
+    std::vector<std::string> names;
+    for (const fs::directory_entry& e : fs::directory_iterator(kPresetFolder)) {
+        if (e.path().extension() != ".json") continue;
+        names.push_back(e.path().filename().string());
+        const PresetLoadResult r = loadPreset(e.path());
+        ASSERT_TRUE(r.ok()) << r.error->toString();
+        for (const PresetDiagnostic& w : r.warnings)
+            ADD_FAILURE() << w.toString();
+        for (const KeyPose& k : r.preset->motion.keyPoses)
+            EXPECT_TRUE(isUnit(k.rotation, 1e-12)) << e.path();
+    }
+    std::sort(names.begin(), names.end());
+    const std::vector<std::string> required = {"default.json", "flying-path.json",
+                                               "two-poses.json"};
+    EXPECT_TRUE(std::includes(names.begin(), names.end(), required.begin(), required.end()));
+}
+
+TEST(ShippedPresets, DefaultIsAnOpenScrewMotionOfFourOrFivePoses) {
+    const Preset p = loadShipped("default.json");
+    EXPECT_GE(p.motion.keyPoses.size(), 4u);
+    EXPECT_LE(p.motion.keyPoses.size(), 5u);
+    EXPECT_FALSE(p.motion.closed);
+    EXPECT_EQ(p.motion.interpolation, Interpolation::Screw);
+}
+
+TEST(ShippedPresets, TwoPosesTurnALongWayAboutATiltedAxisWhileMoving) {
+    const Preset p = loadShipped("two-poses.json");
+    ASSERT_EQ(p.motion.keyPoses.size(), 2u);
+    const KeyPose& s = p.motion.keyPoses[0];
+    const KeyPose& e = p.motion.keyPoses[1];
+    EXPECT_GT(rotationAngle(e.rotation * glm::conjugate(s.rotation)), kPi / 2);
+    const Vec3 axis = relativeAxis(s.rotation, e.rotation);
+    for (int c = 0; c < 3; ++c)
+        EXPECT_LT(std::abs(axis[c]), 0.95) << "axis along a world axis";
+    EXPECT_GT(glm::length(e.position - s.position), 1.0);
+}
+
+TEST(ShippedPresets, FlyingPathTurnsAboutDifferentAxes) {
+    const Preset p = loadShipped("flying-path.json");
+    ASSERT_GE(p.motion.keyPoses.size(), 6u);
+    // Collect the axes of the rotations between consecutive poses that differ by more than
+    // 20 degrees from every axis seen so far (in either direction).
+    std::vector<Vec3> distinct;
+    for (std::size_t i = 0; i + 1 < p.motion.keyPoses.size(); ++i) {
+        const Vec3 axis =
+            relativeAxis(p.motion.keyPoses[i].rotation, p.motion.keyPoses[i + 1].rotation);
+        const bool seen = std::any_of(distinct.begin(), distinct.end(), [&](const Vec3& d) {
+            return std::abs(glm::dot(d, axis)) > std::cos(20.0 * kPi / 180.0);
+        });
+        if (!seen) distinct.push_back(axis);
+    }
+    EXPECT_GE(distinct.size(), 4u);
 }

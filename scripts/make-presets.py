@@ -1,0 +1,180 @@
+#!/usr/bin/env python3
+"""Writes the shipped presets (presets/*.json) from the motions defined below.
+
+Run from anywhere: scripts/make-presets.py. The output is deterministic, so running it again
+reproduces the committed files byte for byte.
+
+Conventions (as in the editor): right-handed, +Y up, metres. A key pose is a position and a
+rotation, a unit quaternion in glTF order [x, y, z, w]. A pose's local K axis (+Z) is its
+forward direction and J (+Y) its up, as in the lecture's pose(T, U).
+
+Every quaternion is computed from axis-angle rotations and normalised in double precision, so
+its norm is 1 to about 1e-16, far inside the loader's 1e-9 tolerance: the presets load without
+warnings. Positions are rounded to millimetres to keep the files readable.
+"""
+
+import json
+import math
+import os
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def normalize(v):
+    n = math.sqrt(sum(c * c for c in v))
+    return [c / n for c in v]
+
+
+def axis_angle(axis, degrees):
+    """The unit quaternion [x, y, z, w] of a rotation by degrees about axis."""
+    x, y, z = normalize(axis)
+    half = math.radians(degrees) / 2.0
+    s = math.sin(half)
+    return normalize([x * s, y * s, z * s, math.cos(half)])
+
+
+def multiply(a, b):
+    """Hamilton product a * b of quaternions [x, y, z, w]: rotate by b, then by a."""
+    ax, ay, az, aw = a
+    bx, by, bz, bw = b
+    return [
+        aw * bx + ax * bw + ay * bz - az * by,
+        aw * by - ax * bz + ay * bw + az * bx,
+        aw * bz + ax * by - ay * bx + az * bw,
+        aw * bw - ax * bx - ay * by - az * bz,
+    ]
+
+
+def rotate(q, v):
+    """v rotated by the unit quaternion q."""
+    p = multiply(multiply(q, [v[0], v[1], v[2], 0.0]), [-q[0], -q[1], -q[2], q[3]])
+    return p[:3]
+
+
+def clean(values):
+    """Writes -0.0 as 0.0: the sign of a zero component carries no meaning here."""
+    return [0.0 if c == 0.0 else c for c in values]
+
+
+def key_pose(position, rotation):
+    rotation = normalize(rotation)
+    assert abs(math.sqrt(sum(c * c for c in rotation)) - 1.0) < 1e-12
+    return {"position": clean([round(c, 3) for c in position]), "rotation": clean(rotation)}
+
+
+def default_motion():
+    """Five poses moving along +X, each turned from the last by 80-110 degrees about a
+    differently tilted axis, so every segment is a clearly visible screw."""
+    turns = [
+        ([0.0, 1.0, 1.0], 80.0),
+        ([1.0, 1.0, 0.0], 110.0),
+        ([-1.0, 2.0, 1.0], 90.0),
+        ([1.0, 0.5, -1.0], 100.0),
+    ]
+    positions = [[-6.0, 0.0, 0.0], [-3.0, 1.5, 1.0], [0.0, 0.5, -1.0], [3.0, 2.0, 0.0],
+                 [6.0, 1.0, 1.0]]
+    rotation = [0.0, 0.0, 0.0, 1.0]
+    poses = [key_pose(positions[0], rotation)]
+    for (axis, degrees), position in zip(turns, positions[1:]):
+        rotation = multiply(axis_angle(axis, degrees), rotation)
+        poses.append(key_pose(position, rotation))
+    return poses
+
+
+def two_poses_motion():
+    """The lecture's two-control-pose example: one screw with a large rotation (135 degrees)
+    about a tilted axis together with a translation, part of it along the axis."""
+    return [
+        key_pose([-2.5, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0]),
+        key_pose([2.5, 1.5, -1.0], axis_angle([1.0, 2.0, 0.5], 135.0)),
+    ]
+
+
+def aircraft_rotation(heading, pitch, roll):
+    """Heading about world +Y (positive turns the nose from +Z towards +X, which is to the left
+    with +Y up), then pitch about the local X axis (positive is nose up), then roll about the
+    local forward axis (negative lowers the left wing, banking into a left turn)."""
+    yaw_q = axis_angle([0.0, 1.0, 0.0], heading)
+    pitch_q = axis_angle([1.0, 0.0, 0.0], -pitch)
+    roll_q = axis_angle([0.0, 0.0, 1.0], roll)
+    return multiply(multiply(yaw_q, pitch_q), roll_q)
+
+
+def flying_path_motion():
+    """A plane's flight: take-off run, climb, a banked climbing left turn, wings level, a
+    descending right turn and the approach. Consecutive poses differ by pitch, heading and roll together,
+    so the segments turn about many different axes. Each position follows the last along the
+    mean of the two forward directions, as a plane flies."""
+    attitudes = [  # (heading, pitch, roll) in degrees, distance flown to reach it
+        ((0.0, 0.0, 0.0), 0.0),
+        ((0.0, 20.0, 0.0), 8.0),
+        ((30.0, 10.0, -35.0), 8.0),
+        ((90.0, 0.0, -45.0), 9.0),
+        ((150.0, -5.0, -30.0), 9.0),
+        ((180.0, 0.0, 0.0), 7.0),
+        ((135.0, -10.0, 40.0), 8.0),
+        ((90.0, -5.0, 0.0), 8.0),
+    ]
+    poses = []
+    position = [0.0, 0.0, 0.0]
+    previous_forward = None
+    for (heading, pitch, roll), distance in attitudes:
+        rotation = aircraft_rotation(heading, pitch, roll)
+        forward = rotate(rotation, [0.0, 0.0, 1.0])
+        if previous_forward is not None:
+            step = normalize([a + b for a, b in zip(previous_forward, forward)])
+            position = [p + distance * s for p, s in zip(position, step)]
+        poses.append(key_pose(position, rotation))
+        previous_forward = forward
+    return poses
+
+
+def number(v):
+    return json.dumps(v)  # repr: the shortest text that reads back as exactly v
+
+
+def preset_text(name, poses, closed=False, interpolation="screw"):
+    lines = [
+        "{",
+        '  "format": "motionlab-preset",',
+        '  "version": 1,',
+        f'  "name": {json.dumps(name)},',
+        '  "motion": {',
+        '    "keyposes": [',
+    ]
+    for i, pose in enumerate(poses):
+        position = ", ".join(number(c) for c in pose["position"])
+        rotation = ", ".join(number(c) for c in pose["rotation"])
+        lines += [
+            "      {",
+            f'        "position": [{position}],',
+            f'        "rotation": [{rotation}]',
+            "      }" + ("," if i + 1 < len(poses) else ""),
+        ]
+    lines += [
+        "    ],",
+        f'    "closed": {json.dumps(closed)},',
+        f'    "interpolation": {json.dumps(interpolation)}',
+        "  }",
+        "}",
+    ]
+    return "\n".join(lines) + "\n"
+
+
+def main():
+    presets = {
+        "default.json": preset_text("screws", default_motion()),
+        "two-poses.json": preset_text("two poses", two_poses_motion()),
+        "flying-path.json": preset_text("flying path", flying_path_motion()),
+    }
+    folder = os.path.join(ROOT, "presets")
+    os.makedirs(folder, exist_ok=True)
+    for file_name, text in presets.items():
+        json.loads(text)  # well-formed
+        with open(os.path.join(folder, file_name), "w", encoding="utf-8", newline="\n") as f:
+            f.write(text)
+        print(os.path.join("presets", file_name))
+
+
+if __name__ == "__main__":
+    main()
