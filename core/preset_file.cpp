@@ -157,6 +157,18 @@ std::optional<PresetDiagnostic> checkLoadsBack(const fs::path& file, const std::
     return error;
 }
 
+// rename(2) replaces anything but a folder, so a device, FIFO or socket at the target would
+// silently become a regular file: only a regular file (or nothing) is replaced. A folder needs
+// no check here, since rename refuses to put a file in its place. When the target's status
+// cannot be read, the later steps report the failure.
+std::optional<PresetDiagnostic> checkReplaceable(const fs::path& file) {
+    std::error_code ec;
+    const fs::file_status status = fs::status(file, ec);
+    if (ec || !fs::exists(status) || fs::is_regular_file(status) || fs::is_directory(status))
+        return std::nullopt;
+    return fileError(file, "not saved: the file exists and is not a regular file");
+}
+
 std::optional<PresetDiagnostic> replaceAtomically(const fs::path& file, std::string_view text) {
     const fs::path folder = file.parent_path().empty() ? fs::path(".") : file.parent_path();
     std::error_code ec;
@@ -165,6 +177,7 @@ std::optional<PresetDiagnostic> replaceAtomically(const fs::path& file, std::str
         return fileError(file, "not saved: the folder " + folder.string() + " does not exist");
     if (!ec && !fs::is_directory(folderStatus))
         return fileError(file, "not saved: " + folder.string() + " is not a folder");
+    if (std::optional<PresetDiagnostic> error = checkReplaceable(file)) return error;
     std::string reason;
     const std::optional<fs::path> temporary = writeTemporaryFile(file, text, reason);
     if (!temporary) return fileError(file, "not saved: " + reason);

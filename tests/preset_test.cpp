@@ -11,7 +11,8 @@
 // [SECTION] Shipped presets
 #include <gtest/gtest.h>
 
-#include <unistd.h>  // getpid, geteuid
+#include <sys/stat.h>  // mkfifo
+#include <unistd.h>    // getpid, geteuid
 
 #include <algorithm>
 #include <bit>
@@ -711,6 +712,16 @@ TEST_F(PresetFile, FailedSaveLeavesTheTargetIntactAndNoTemporaryFile) {
     EXPECT_EQ(readText(file / "keep.txt"), "keep me");
     EXPECT_EQ(entries(dir_), std::vector<std::string>{"motion.json"});
     EXPECT_EQ(entries(file), std::vector<std::string>{"keep.txt"});
+}
+
+TEST_F(PresetFile, SaveDoesNotReplaceAFileThatIsNotRegular) {
+    // rename would replace a FIFO (or a device) with a regular file; the save refuses instead.
+    const fs::path file = dir_ / "pipe.json";
+    ASSERT_EQ(::mkfifo(file.c_str(), 0600), 0);
+    expectFileError(savePreset(file, twoPosePreset("x")), file,
+                    {"not saved", "exists and is not a regular file"});
+    EXPECT_TRUE(fs::is_fifo(fs::symlink_status(file)));
+    EXPECT_EQ(entries(dir_), std::vector<std::string>{"pipe.json"});
 }
 
 TEST_F(PresetFile, SavingIntoAReadOnlyFolderFailsAndKeepsTheOldFile) {
