@@ -7,7 +7,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <exception>
+#include <cstdint>
+#include <new>
+#include <string>
 #include <utility>
 
 #include "preset_json.h"
@@ -45,21 +47,31 @@ constexpr std::array<InterpolationName, 2> kInterpolationNames{{
     {Interpolation::Decoupled, "decoupled"},
 }};
 
-// q / |q|, with q first scaled by its largest component so that neither tiny nor huge
-// components under- or overflow. q must be finite and not zero.
+// q divided by its largest |component| (returned in scale): the same direction with a
+// squared norm in [1, 4], so that norms computed from it neither under- nor overflow.
+// q must not be zero.
+Quat scaledByLargest(const Quat& q, double& scale) {
+    scale = std::max({std::abs(q.w), std::abs(q.x), std::abs(q.y), std::abs(q.z)});
+    return Quat(q.w / scale, q.x / scale, q.y / scale, q.z / scale);
+}
+
+double length(const Quat& q) {
+    return std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+}
+
+// q / |q| for any finite, non-zero q, however tiny or huge its components.
 Quat normalized(const Quat& q) {
-    const double scale = std::max({std::abs(q.w), std::abs(q.x), std::abs(q.y), std::abs(q.z)});
-    const Quat s(q.w / scale, q.x / scale, q.y / scale, q.z / scale);
-    const double n = std::sqrt(s.w * s.w + s.x * s.x + s.y * s.y + s.z * s.z);
+    double scale = 0.0;
+    const Quat s = scaledByLargest(q, scale);
+    const double n = length(s);
     return Quat(s.w / n, s.x / n, s.y / n, s.z / n);
 }
 
-// |q| without overflow or underflow (it may still round to inf for components near DBL_MAX).
+// |q| for any finite, non-zero q (inf if it exceeds the largest double).
 double norm(const Quat& q) {
-    const double scale = std::max({std::abs(q.w), std::abs(q.x), std::abs(q.y), std::abs(q.z)});
-    if (scale == 0.0) return 0.0;
-    const Quat s(q.w / scale, q.x / scale, q.y / scale, q.z / scale);
-    return scale * std::sqrt(s.w * s.w + s.x * s.x + s.y * s.y + s.z * s.z);
+    double scale = 0.0;
+    const Quat s = scaledByLargest(q, scale);
+    return scale * length(s);
 }
 
 // "[x, y, z, w]". Built by appending: GCC 12 warns falsely (-Wrestrict) on "[" + string.
@@ -115,6 +127,8 @@ Interpolation parseInterpolation(const JsonValue& value) {
     value.fail("expected \"screw\" or \"decoupled\", found " + quoteForMessage(name));
 }
 
+// The name of interpolation; a value outside the enum (possible only through a cast) is
+// written as the default, "screw".
 const char* interpolationName(Interpolation interpolation) {
     for (const InterpolationName& entry : kInterpolationNames)
         if (interpolation == entry.interpolation) return entry.name;

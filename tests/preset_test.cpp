@@ -167,6 +167,13 @@ TEST(PresetParse, KeepsTheSignOfTheQuaternionAsWritten) {
     EXPECT_EQ(r.preset->motion.keyPoses[0].rotation.w, -0.8);
 }
 
+TEST(PresetParse, LeadingByteOrderMarkIsSkipped) {
+    const PresetLoadResult r =
+        parse("\xEF\xBB\xBF" + withHeader(R"("format": "motionlab-preset", "version": 1)"));
+    ASSERT_TRUE(r.ok()) << r.error->toString();
+    EXPECT_TRUE(r.warnings.empty());
+}
+
 TEST(PresetParse, DiagnosticToStringNamesFileFieldAndMessage) {
     EXPECT_EQ((PresetDiagnostic{"a.json", "motion.closed", "expected a boolean"}).toString(),
               "a.json: motion.closed: expected a boolean");
