@@ -1,6 +1,9 @@
 # motion_core: geometry, motion, presets. Depends on GLM and nlohmann-json only.
 add_library(motion_core STATIC
   pose.cpp
+  preset.cpp
+  preset_file.cpp
+  preset_json.cpp
   quaternion.cpp
   screw.cpp
   decoupled.cpp
