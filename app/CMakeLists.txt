@@ -1,1 +1,9 @@
 # The executables. Thin: all logic lives in core/ (and ui/ for the editor).
+
+# The command-line tool's commands, as a library so tests can also run them in-process.
+add_library(motion_cli STATIC cli/cli.cpp)
+target_include_directories(motion_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_link_libraries(motion_cli PUBLIC motion_core PRIVATE motionlab_options)
+
+add_executable(motionlab-cli cli/main.cpp)
+target_link_libraries(motionlab-cli PRIVATE motion_cli motionlab_options)

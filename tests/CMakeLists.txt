@@ -15,3 +15,15 @@ target_compile_definitions(motion_core_tests PRIVATE MOTIONLAB_SOURCE_DIR="${PRO
 gtest_discover_tests(motion_core_tests
   PROPERTIES LABELS core
   DISCOVERY_TIMEOUT 60)
+
+# End-to-end tests of the command-line tool: they run the built binary and parse its output.
+add_executable(cli_tests cli_test.cpp)
+target_link_libraries(cli_tests PRIVATE motion_core motionlab_options nlohmann_json::nlohmann_json
+  GTest::gtest_main)
+target_compile_definitions(cli_tests PRIVATE
+  MOTIONLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MOTIONLAB_CLI_PATH="$<TARGET_FILE:motionlab-cli>")
+add_dependencies(cli_tests motionlab-cli)
+gtest_discover_tests(cli_tests
+  PROPERTIES LABELS cli
+  DISCOVERY_TIMEOUT 60)
