@@ -6,14 +6,17 @@
 
 namespace motionlab::detail {
 
-// sin(x) / x.
-inline double sinc(double x) {
+// sin(x) / x, given sin(x) (so callers that have it pay no second sine).
+inline double sinc(double x, double sinX) {
     if (std::abs(x) < 1e-4) {
         const double x2 = x * x;
         return 1.0 - x2 / 6.0 + x2 * x2 / 120.0;
     }
-    return std::sin(x) / x;
+    return sinX / x;
 }
+
+// sin(x) / x.
+inline double sinc(double x) { return sinc(x, std::sin(x)); }
 
 // (x - sin x) / x^3, from the sine of x. Series below 0.25 (error < 1e-17 there).
 inline double xMinusSinOverX3(double x, double sinX) {

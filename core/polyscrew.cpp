@@ -1,6 +1,7 @@
 #include "polyscrew.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 
 namespace motionlab {
@@ -45,12 +46,16 @@ void Polyscrew::locate(double u, int& segment, double& t) const {
     if (segmentCount_ == 0 || std::isnan(u)) return;
     const double m = static_cast<double>(segmentCount_);
     if (closed_) {
+        if (!std::isfinite(u)) return;
         u -= std::floor(u);  // in [0, 1]; may round up to exactly 1
     } else {
         u = std::clamp(u, 0.0, 1.0);
     }
-    const double x = u * m;
-    const double k = std::min(std::floor(x), m - 1.0);
+    double x = u * m;  // in [0, m]: truncation is floor, without a libm call
+    // u = k/m rounds to within an ulp or two of k: land exactly on the key pose.
+    const double nearest = static_cast<double>(static_cast<long long>(x + 0.5));
+    if (std::abs(x - nearest) <= 4.0 * DBL_EPSILON * nearest) x = nearest;
+    const double k = std::min(static_cast<double>(static_cast<long long>(x)), m - 1.0);
     segment = static_cast<int>(k);
     t = x - k;
 }
@@ -66,6 +71,8 @@ Pose Polyscrew::evaluate(double u) const {
     int k = 0;
     double t = 0.0;
     locate(u, k, t);
+    // The end of a segment is its next key pose, exactly (t == 0 is exact by construction).
+    if (t == 1.0) return keyPoses_[static_cast<std::size_t>((k + 1) % keyPoseCount())];
     return evaluateSegment(k, t);
 }
 

@@ -39,9 +39,11 @@ class Polyscrew {
     std::span<const Screw> screws() const { return screws_; }
 
     // Segment index and local parameter t in [0, 1] for global u. Open motions clamp u to
-    // [0, 1]; closed motions wrap it, so u = 1.25 is u = 0.25.
+    // [0, 1]; closed motions wrap it, so u = 1.25 is u = 0.25. A u within a few ulps of k/m
+    // gives t == 0 on segment k (or t == 1 on the last segment of an open motion).
     void locate(double u, int& segment, double& t) const;
-    // The pose at global parameter u.
+    // The pose at global parameter u. At u = k/m (to within rounding of the division) it is
+    // key pose k, bit for bit.
     Pose evaluate(double u) const;
     // The pose at local parameter t (any real t, extrapolating) of segment k.
     Pose evaluateSegment(int segment, double t) const;

@@ -98,8 +98,8 @@ Pose Screw::displacement(double t) const {
     // exp(t xi): R = cos(phi) I + a [omega]x + b omega omega^T,
     //            tau = t v + b (omega x v) + c omega x (omega x v), with
     // a = t sin(phi)/phi, b = t^2 (1 - cos phi)/phi^2, c = t^3 (phi - sin phi)/phi^3.
-    const double halfSinc = detail::sinc(0.5 * phi);
-    const double a = t * detail::sinc(phi);
+    const double halfSinc = detail::sinc(0.5 * phi, sh);
+    const double a = t * detail::sinc(phi, sinPhi);
     const double b = 0.5 * t * t * halfSinc * halfSinc;
     const double c = t * t * t * detail::xMinusSinOverX3(phi, sinPhi);
 

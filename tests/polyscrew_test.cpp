@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "alloc_counter.h"
@@ -66,9 +67,13 @@ TEST(Polyscrew, OpenMotionsClampAndClosedMotionsWrap) {
     EXPECT_LT(poseDistance(loop.evaluate(0.999999999), keys.front(), 10.0), 1e-7);
     int segment = -1;
     double t = -1;
-    loop.locate(std::nan(""), segment, t);
-    EXPECT_EQ(segment, 0);
-    EXPECT_EQ(t, 0.0);
+    for (double bad : {std::nan(""), std::numeric_limits<double>::infinity(),
+                       -std::numeric_limits<double>::infinity()}) {
+        loop.locate(bad, segment, t);
+        EXPECT_EQ(segment, 0);
+        EXPECT_EQ(t, 0.0);
+    }
+    EXPECT_EQ(poseDistance(open.evaluate(std::numeric_limits<double>::infinity()), keys.back()), 0.0);
 }
 
 TEST(Polyscrew, FewerThanTwoKeyPosesGiveAConstantMotion) {
