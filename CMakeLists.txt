@@ -40,3 +40,9 @@ endif()
 if(MOTIONLAB_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+if(MOTIONLAB_BUILD_TESTS)
+  # Every C++ file follows the root .clang-format.
+  add_test(NAME format.check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format)
+  set_tests_properties(format.check PROPERTIES LABELS format)
+endif()

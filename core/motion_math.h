@@ -16,7 +16,9 @@ inline double sinc(double x, double sinX) {
 }
 
 // sin(x) / x.
-inline double sinc(double x) { return sinc(x, std::sin(x)); }
+inline double sinc(double x) {
+    return sinc(x, std::sin(x));
+}
 
 // (x - sin x) / x^3, from the sine of x. Series below 0.25 (error < 1e-17 there).
 inline double xMinusSinOverX3(double x, double sinX) {

@@ -270,7 +270,7 @@ std::string serializePreset(const Preset& preset) {
     for (const PresetSection& section : kSections)
         document[section.key] = section.write(preset);
     // replace: a name that is not valid UTF-8 is written with U+FFFD instead of throwing.
-    return document.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
+    return preset_json::dumpReadable(document) + "\n";
 }
 
 }  // namespace motionlab

@@ -67,6 +67,12 @@ std::string quoteForMessage(std::string_view s);
 // The shortest text that reads back as exactly v ("0.5", "1e+300", "inf", "nan").
 std::string formatNumber(double v);
 
+// value as readable JSON: objects one field per line, indented by 2 spaces a level; arrays of
+// scalars on one line ("[0.0, 0.6, 0.0, 0.8]"), other arrays one element per line. Doubles in
+// the shortest form that reads back exactly; invalid UTF-8 in strings becomes U+FFFD. Ends
+// without a newline.
+std::string dumpReadable(const Json& value);
+
 class JsonObject;
 
 // One value of the parsed document and its JSON path. The accessors check the type and fail

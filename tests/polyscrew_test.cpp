@@ -73,7 +73,8 @@ TEST(Polyscrew, OpenMotionsClampAndClosedMotionsWrap) {
         EXPECT_EQ(segment, 0);
         EXPECT_EQ(t, 0.0);
     }
-    EXPECT_EQ(poseDistance(open.evaluate(std::numeric_limits<double>::infinity()), keys.back()), 0.0);
+    EXPECT_EQ(poseDistance(open.evaluate(std::numeric_limits<double>::infinity()), keys.back()),
+              0.0);
 }
 
 TEST(Polyscrew, FewerThanTwoKeyPosesGiveAConstantMotion) {

@@ -12,7 +12,8 @@
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>  // mkfifo
-#include <unistd.h>    // getpid, geteuid
+#include <sys/wait.h>  // waitpid
+#include <unistd.h>    // getpid, geteuid, fork, setuid
 
 #include <algorithm>
 #include <bit>
@@ -20,6 +21,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <random>
 #include <sstream>
@@ -478,8 +480,8 @@ TEST(PresetSerialize, WritesFieldsInDocumentedOrderWithTwoSpaceIndent) {
         << text;
     // glTF order [x, y, z, w] for Quat(w = 0.8, x = 0, y = 0.6, z = 0).
     EXPECT_TRUE(contains(text,
-                         "\"rotation\": [\n          0.0,\n          0.6,\n          0.0,\n"
-                         "          0.8\n        ]"))
+                         "      {\n        \"position\": [4.0, 1.0, 0.5],\n"
+                         "        \"rotation\": [0.0, 0.6, 0.0, 0.8]\n      }\n    ],\n"))
         << text;
     const std::size_t keyPoses = text.find("\"keyposes\"");
     const std::size_t closed = text.find("\"closed\": false");
@@ -603,8 +605,49 @@ std::vector<std::string> entries(const fs::path& folder) {
     return names;
 }
 
-bool runningAsRoot() {
-    return ::geteuid() == 0;
+// The uid and gid of "nobody" on Debian.
+constexpr uid_t kNobody = 65534;
+
+// Runs job with permission checks in force and returns the text it returns. As root (CI runs
+// tests as root, and root bypasses file permissions), job runs in a forked child that has
+// switched to the user nobody, and its text comes back through a pipe; a child that cannot
+// drop its privileges returns "setuid failed".
+std::string runUnprivileged(const std::function<std::string()>& job) {
+    if (::geteuid() != 0) return job();
+    int fds[2];
+    if (::pipe(fds) != 0) return "pipe failed";
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        ::close(fds[0]);
+        std::string text =
+            (::setgid(kNobody) == 0 && ::setuid(kNobody) == 0) ? job() : "setuid failed";
+        const char* p = text.data();
+        std::size_t left = text.size();
+        while (left > 0) {
+            const ssize_t n = ::write(fds[1], p, left);
+            if (n <= 0) break;
+            p += n;
+            left -= static_cast<std::size_t>(n);
+        }
+        ::_exit(0);
+    }
+    ::close(fds[1]);
+    std::string text;
+    char buffer[4096];
+    for (ssize_t n; (n = ::read(fds[0], buffer, sizeof buffer)) > 0;)
+        text.append(buffer, static_cast<std::size_t>(n));
+    ::close(fds[0]);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    return text;
+}
+
+// Gives folder (and everything in it) to nobody, so that its mode bits bind nobody as owner.
+void giveToNobody(const fs::path& folder) {
+    if (::geteuid() != 0) return;
+    EXPECT_EQ(::chown(folder.c_str(), kNobody, kNobody), 0);
+    for (const fs::directory_entry& e : fs::directory_iterator(folder))
+        EXPECT_EQ(::chown(e.path().c_str(), kNobody, kNobody), 0);
 }
 
 void expectFileError(const std::optional<PresetDiagnostic>& error, const fs::path& file,
@@ -642,13 +685,15 @@ TEST_F(PresetFile, LoadingADeviceIsAnError) {
 }
 
 TEST_F(PresetFile, LoadingAnUnreadableFileIsAnError) {
-    if (runningAsRoot()) GTEST_SKIP() << "root reads files without read permission";
     const fs::path file = dir_ / "secret.json";
     writeText(file, serializePreset(twoPosePreset("secret")));
+    giveToNobody(dir_);
     fs::permissions(file, fs::perms::none);
-    const PresetLoadResult r = loadPreset(file);
-    ASSERT_FALSE(r.ok());
-    expectFileError(r.error, file, {"cannot be read", "Permission denied"});
+    const std::string message = runUnprivileged([&] {
+        const PresetLoadResult r = loadPreset(file);
+        return r.ok() ? std::string("loaded") : r.error->toString();
+    });
+    EXPECT_EQ(message, file.string() + ": cannot be read: Permission denied");
 }
 
 TEST_F(PresetFile, LoadingAnEmptyFileIsAnError) {
@@ -732,13 +777,18 @@ TEST_F(PresetFile, SaveDoesNotReplaceAFileThatIsNotRegular) {
 }
 
 TEST_F(PresetFile, SavingIntoAReadOnlyFolderFailsAndKeepsTheOldFile) {
-    if (runningAsRoot()) GTEST_SKIP() << "root writes into read-only folders";
     const fs::path file = dir_ / "motion.json";
     writeText(file, "old content");
+    giveToNobody(dir_);
     fs::permissions(dir_, fs::perms::owner_read | fs::perms::owner_exec);
-    const std::optional<PresetDiagnostic> error = savePreset(file, twoPosePreset("x"));
+    const std::string message = runUnprivileged([&] {
+        const std::optional<PresetDiagnostic> error = savePreset(file, twoPosePreset("x"));
+        return error ? error->toString() : std::string("saved");
+    });
     fs::permissions(dir_, fs::perms::owner_all);
-    expectFileError(error, file, {"not saved", "cannot create a temporary file", "Permission"});
+    EXPECT_EQ(message, file.string() +
+                           ": not saved: cannot create a temporary file in the folder: "
+                           "Permission denied");
     EXPECT_EQ(readText(file), "old content");
     EXPECT_EQ(entries(dir_), std::vector<std::string>{"motion.json"});
 }
