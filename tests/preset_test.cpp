@@ -870,6 +870,8 @@ TEST(ShippedPresets, AllLoadWithoutErrorsOrWarnings) {
             ADD_FAILURE() << w.toString();
         for (const KeyPose& k : r.preset->motion.keyPoses)
             EXPECT_TRUE(isUnit(k.rotation, 1e-12)) << e.path();
+        // Shipped files are written as motionlab writes them: an editor save changes no text.
+        EXPECT_EQ(serializePreset(*r.preset), readText(e.path())) << e.path();
     }
     std::sort(names.begin(), names.end());
     const std::vector<std::string> required = {"default.json", "flying-path.json",
