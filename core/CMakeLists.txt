@@ -9,6 +9,9 @@ add_library(motion_core STATIC
   decoupled.cpp
   polyscrew.cpp
   polytwist.cpp
+  subdivision.cpp
+  motion.cpp
+  analysis.cpp
 )
 target_include_directories(motion_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(motion_core

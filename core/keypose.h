@@ -14,6 +14,23 @@ enum class Interpolation {
     Decoupled,  // linear position + quaternion slerp, for comparison
 };
 
+// How the key poses are smoothed before they are joined (core/subdivision.h).
+enum class Scheme {
+    Polyscrew,  // no subdivision: one screw per pair of key poses
+    FourPoint,  // J_0, interpolating (Dyn-Levin-Gregory)
+    Jarek,      // J_1/2
+    BSpline,    // J_1, cubic B-spline
+    JSpline,    // J_s with a user-chosen s
+};
+
+struct SubdivisionSettings {
+    Scheme scheme = Scheme::Polyscrew;
+    int levels = 4;  // 0 .. kMaxLevels
+    double s = 0.5;  // for Scheme::JSpline: kMinJSplineS .. kMaxJSplineS
+
+    bool operator==(const SubdivisionSettings&) const = default;
+};
+
 // A key pose exactly as stored in a preset: a position and a unit quaternion. Kept apart from
 // the runtime Pose so that load -> save -> load is bit-exact (no frame <-> quaternion round trip).
 struct KeyPose {
@@ -29,6 +46,7 @@ struct MotionSpec {
     std::vector<KeyPose> keyPoses;  // at least two in a valid preset
     bool closed = false;            // closed: the last key pose is joined back to the first
     Interpolation interpolation = Interpolation::Screw;
+    SubdivisionSettings subdivision;
 };
 
 }  // namespace motionlab

@@ -50,6 +50,9 @@ struct Pose {
     void orthonormalize();
     // Finite, unit axes, mutually orthogonal and right-handed, all within tol.
     bool isValid(double tol = 1e-9) const;
+
+    // Bit-for-bit equality of origin and frame (NaN is unequal to itself).
+    bool operator==(const Pose&) const = default;
 };
 
 // Composition: (a * b).transformPoint(p) == a.transformPoint(b.transformPoint(p)).

@@ -53,6 +53,12 @@ Screw makeScrew(const Pose& start, const Pose& end);
 // >= 0. A polyscrew passes the previous screw's axis to keep neighbouring screws continuous.
 Screw makeScrew(const Pose& start, const Pose& end, const Vec3& preferredAxis);
 
+// S(a, t, b) = a exp(t log(a^-1 b)) = makeScrew(a, b).evaluate(t) to rounding, without building
+// the Screw: the two-pose average that subdivision chains. S(a, t, a) = a exactly. The
+// parameters 1/2, 1/4, 1/8, 9/8 and -1 are exact roots or the inverse of E S^-1, computed
+// without trigonometry; other t go through the twist. Any real t. Allocates nothing.
+Pose screwBlend(const Pose& a, double t, const Pose& b);
+
 // [SECTION] Helix
 
 // Samples the trajectory of world point p (at t = 0) under the screw at out.size() evenly spaced

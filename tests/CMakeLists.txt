@@ -6,6 +6,7 @@ add_executable(motion_core_tests
   pose_test.cpp
   screw_test.cpp
   polyscrew_test.cpp
+  subdivision_test.cpp
   preset_test.cpp
   alloc_counter.cpp
 )
