@@ -16,6 +16,9 @@ endif()
 # Everything comes from Debian packages; nothing is downloaded.
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+# OpenMP (GCC's libgomp) shares large subdivision levels between the cores; results do not
+# depend on the thread count.
+find_package(OpenMP REQUIRED)
 
 # Warnings and floating-point rules for all of motionlab's own targets.
 # -ffp-contract=off keeps a*b+c from being fused, so results do not depend on the optimiser.

@@ -9,6 +9,7 @@ add_library(motion_core STATIC
   decoupled.cpp
   polyscrew.cpp
   polytwist.cpp
+  rigid.cpp
   subdivision.cpp
   motion.cpp
   analysis.cpp
@@ -16,4 +17,4 @@ add_library(motion_core STATIC
 target_include_directories(motion_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(motion_core
   PUBLIC glm::glm
-  PRIVATE nlohmann_json::nlohmann_json motionlab_options)
+  PRIVATE nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX motionlab_options)

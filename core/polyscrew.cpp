@@ -6,6 +6,13 @@
 
 namespace motionlab {
 
+namespace {
+
+// Motions with fewer segments build on one thread.
+constexpr std::size_t kParallelSegments = 512;
+
+}  // namespace
+
 Polyscrew::Polyscrew(std::span<const Pose> keyPoses, bool closed, Interpolation interpolation) {
     assign(keyPoses, closed, interpolation);
 }
@@ -17,25 +24,27 @@ void Polyscrew::assign(std::span<const Pose> keyPoses, bool closed, Interpolatio
     const int n = keyPoseCount();
     segmentCount_ = n < 2 ? 0 : (closed ? n : n - 1);
 
-    screws_.clear();
-    decoupled_.clear();
-    screws_.reserve(static_cast<std::size_t>(segmentCount_));
-    for (int k = 0; k < segmentCount_; ++k) {
-        const Pose& a = keyPoses_[static_cast<std::size_t>(k)];
-        const Pose& b = keyPoses_[static_cast<std::size_t>((k + 1) % n)];
-        // At a half-turn, follow the previous screw's axis so the axes do not flip.
-        if (k > 0) {
-            screws_.push_back(makeScrew(a, b, screws_.back().axisDirection));
-        } else {
-            screws_.push_back(makeScrew(a, b));
+    const std::size_t m = static_cast<std::size_t>(segmentCount_);
+    const auto next = [n](std::size_t k) { return (k + 1) % static_cast<std::size_t>(n); };
+    screws_.resize(m);
+    // The screws are independent, so both cores may build them; only a half-turn, whose axis
+    // sign is a free choice, then follows the previous screw's axis (in order, so the result
+    // is the same on any number of threads).
+#pragma omp parallel for schedule(static) if (m >= kParallelSegments)
+    for (std::size_t k = 0; k < m; ++k)
+        screws_[k] = makeScrew(keyPoses_[k], keyPoses_[next(k)]);
+    for (std::size_t k = 1; k < m; ++k) {
+        const Vec3& previousAxis = screws_[k - 1].axisDirection;
+        if (screws_[k].angle > kPi - 1e-14 &&
+            glm::dot(screws_[k].axisDirection, previousAxis) < 0.0) {
+            screws_[k] = makeScrew(keyPoses_[k], keyPoses_[next(k)], previousAxis);
         }
     }
+    decoupled_.clear();
     if (interpolation == Interpolation::Decoupled) {
-        decoupled_.reserve(static_cast<std::size_t>(segmentCount_));
-        for (int k = 0; k < segmentCount_; ++k) {
-            decoupled_.push_back(
-                makeDecoupledSegment(keyPoses_[static_cast<std::size_t>(k)],
-                                     keyPoses_[static_cast<std::size_t>((k + 1) % n)]));
+        decoupled_.resize(m);
+        for (std::size_t k = 0; k < m; ++k) {
+            decoupled_[k] = makeDecoupledSegment(keyPoses_[k], keyPoses_[next(k)]);
         }
     }
 }

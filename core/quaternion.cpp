@@ -18,10 +18,8 @@ double norm(const Quat& q) {
 
 }  // namespace
 
-Quat canonical(const Quat& q) {
-    if (q.w > 0.0) return q;
-    if (q.w < 0.0) return Quat(-q.w, -q.x, -q.y, -q.z);
-    // Half-turn: q and -q are equally short. Make the largest vector component positive.
+Quat canonicalHalfTurn(const Quat& q) {
+    // q and -q are equally short. Make the largest vector component positive.
     const double ax = std::abs(q.x), ay = std::abs(q.y), az = std::abs(q.z);
     const double lead = (ax >= ay && ax >= az) ? q.x : (ay >= az ? q.y : q.z);
     if (lead < 0.0) return Quat(0.0, -q.x, -q.y, -q.z);
@@ -63,12 +61,6 @@ void frameFromQuat(const Quat& q, Vec3& I, Vec3& J, Vec3& K) {
     I = Vec3(1.0 - (yy + zz), xy + wz, xz - wy);
     J = Vec3(xy - wz, 1.0 - (xx + zz), yz + wx);
     K = Vec3(xz + wy, yz - wx, 1.0 - (xx + yy));
-}
-
-Vec3 rotate(const Quat& q, const Vec3& v) {
-    const Vec3 u(q.x, q.y, q.z);
-    const Vec3 uv = glm::cross(u, v);
-    return v + 2.0 * (q.w * uv + glm::cross(u, uv));
 }
 
 SlerpArc makeSlerpArc(const Quat& q0, const Quat& q1) {

@@ -14,11 +14,22 @@ Quat quatFromFrame(const Vec3& I, const Vec3& J, const Vec3& K);
 // The frame (columns I, J, K) of a unit quaternion. Costs about 20 multiplications.
 void frameFromQuat(const Quat& q, Vec3& I, Vec3& J, Vec3& K);
 
-// Rotates v by the unit quaternion q (q v q*).
-Vec3 rotate(const Quat& q, const Vec3& v);
+// Rotates v by the unit quaternion q (q v q*). About 30 flops; inline for the hot loops.
+inline Vec3 rotate(const Quat& q, const Vec3& v) {
+    const Vec3 u(q.x, q.y, q.z);
+    const Vec3 uv = glm::cross(u, v);
+    return v + 2.0 * (q.w * uv + glm::cross(u, uv));
+}
+
+// The half-turn case of canonical (w == 0).
+Quat canonicalHalfTurn(const Quat& q);
 
 // q or -q, whichever has w >= 0 (with the half-turn rule of quatFromFrame).
-Quat canonical(const Quat& q);
+inline Quat canonical(const Quat& q) {
+    if (q.w > 0.0) return q;
+    if (q.w < 0.0) return Quat(-q.w, -q.x, -q.y, -q.z);
+    return canonicalHalfTurn(q);
+}
 
 // The great-circle arc from q0 to q1 (or -q1, whichever is nearer: the short arc), prepared once
 // for evaluation at many parameters.

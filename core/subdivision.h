@@ -10,6 +10,7 @@
 
 #include "keypose.h"
 #include "pose.h"
+#include "rigid.h"
 
 namespace motionlab {
 
@@ -32,19 +33,20 @@ std::optional<Scheme> schemeFromName(std::string_view name);
 // meaningful for Scheme::Polyscrew, which does not subdivide.
 double tweakParameter(const SubdivisionSettings& settings);
 
-// One level of J_s subdivision of poses v (at least two), written to out (its capacity is
-// reused): a closed loop of n poses gives 2n, an open motion 2n - 1. The two-pose average is
-// the screw (screwBlend) or, for Interpolation::Decoupled, lerp of positions + slerp of
-// rotations. Open motions keep their first and last pose; the missing neighbours beyond them
-// are phantom poses extrapolated by the end screws, S(V_0, -1, V_1) and S(V_{n-1}, -1,
-// V_{n-2}). Fewer than two poses are copied unchanged. out must not alias v.
+// One level of J_s subdivision of poses v (at least two), written to out: a closed loop of n poses
+// gives 2n, an open motion 2n - 1. The two-pose average is the screw (screwBlend) or, for
+// Interpolation::Decoupled, lerp of positions + slerp of rotations. Open motions keep their first
+// and last pose; the missing neighbours beyond them are phantom poses extrapolated by the end
+// screws, S(V_0, -1, V_1) and S(V_{n-1}, -1, V_{n-2}). Fewer than two poses are copied unchanged.
+// out must not alias v. For tests and tools: it allocates its working buffers; subdivide() is the
+// allocation-free path.
 void subdivideOnce(std::span<const Pose> v, bool closed, double s, Interpolation interpolation,
                    std::vector<Pose>& out);
 
 // Buffers for subdivide(), kept between calls so that re-subdividing allocates nothing once
 // they have grown to size.
 struct SubdivisionWorkspace {
-    std::vector<Pose> scratch;
+    std::vector<Rigid> current, next;
 };
 
 // The refined poses of the settings' scheme after settings.levels levels, into out.

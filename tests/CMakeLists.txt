@@ -10,7 +10,8 @@ add_executable(motion_core_tests
   preset_test.cpp
   alloc_counter.cpp
 )
-target_link_libraries(motion_core_tests PRIVATE motion_core motionlab_options GTest::gtest_main)
+target_link_libraries(motion_core_tests PRIVATE motion_core motionlab_options OpenMP::OpenMP_CXX
+  GTest::gtest_main)
 # Lets tests find files of the source tree, such as the shipped presets/.
 target_compile_definitions(motion_core_tests PRIVATE MOTIONLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(motion_core_tests

@@ -2,6 +2,7 @@
 // through the key poses as each scheme should, do not depend on the frames, smooth the
 // motion as the levels rise, and stay finite in the degenerate cases.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
 #include <vector>
@@ -104,13 +105,62 @@ TEST(Subdivision, ScrewBlendMatchesTheScrewForEveryParameter) {
         const Pose a = rng.pose(), b = rng.pose();
         const Screw screw = makeScrew(a, b);
         // The dyadic parameters take square roots, the others the twist: both are the screw.
-        for (double t : {-1.0, 0.125, 0.25, 0.5, 1.125, 0.3, 0.75, 1.5, -0.4, 0.0, 1.0}) {
+        // Dyadic t (k/16) go through square roots, the others through the twist.
+        for (double t : {-1.0, 0.125, 0.25, 0.5, 1.125, 0.75, 1.5, -0.75, -1.5, 17.0 / 16,
+                         15.0 / 16, 3.0, 0.0625, 0.3, -0.4, 2.7, 0.0, 1.0}) {
             EXPECT_LT(poseDistance(screwBlend(a, t, b), screw.evaluate(t), 10.0), 1e-12) << t;
         }
     }
     const Pose a = rng.pose();
     EXPECT_EQ(screwBlend(a, 0.5, a), a);
     EXPECT_EQ(screwBlend(a, 0.37, a), a);
+}
+
+TEST(Subdivision, EdgePoseIsTheTwoStepRuleOfTheBrief) {
+    // E_ij = S(F_ij, s, M_ij) with F_ij = S(S(V_h, 1/2, V_k), 9/8, M_ij), computed here in two
+    // steps from the public screwBlend; the library takes one step (see subdivision.cpp).
+    Random rng(63);
+    std::vector<Pose> keys;
+    for (int i = 0; i < 6; ++i)
+        keys.push_back(rng.pose(3));
+    for (double s : {0.0, 0.5, 1.5, 2.5, -1.0, 0.3}) {
+        std::vector<Pose> refined;
+        subdivideOnce(keys, true, s, Interpolation::Screw, refined);
+        for (std::size_t e = 0; e < keys.size(); ++e) {
+            const Pose& h = keys[(e + 5) % 6];
+            const Pose& i = keys[e];
+            const Pose& j = keys[(e + 1) % 6];
+            const Pose& k = keys[(e + 2) % 6];
+            const Pose m = screwBlend(i, 0.5, j);
+            const Pose f = screwBlend(screwBlend(h, 0.5, k), 9.0 / 8.0, m);
+            const Pose expected = screwBlend(f, s, m);
+            EXPECT_LT(poseDistance(refined[2 * e + 1], expected, 10.0), 1e-12)
+                << "s " << s << " e " << e;
+            // And the vertex rule V_j' = S(V_j, s/2, S(M_ij, 1/2, M_jk)).
+            const Pose previousMid = screwBlend(h, 0.5, i);
+            const Pose vertex = screwBlend(i, s / 2, screwBlend(previousMid, 0.5, m));
+            EXPECT_LT(poseDistance(refined[2 * e], vertex, 10.0), 1e-12) << "s " << s << " e " << e;
+        }
+    }
+}
+
+TEST(Subdivision, RefinementIsTheSameOnOneAndTwoThreads) {
+    Random rng(64);
+    std::vector<Pose> keys;
+    for (int i = 0; i < 100; ++i)
+        keys.push_back(rng.pose(10));
+    const SubdivisionSettings settings{Scheme::Jarek, 4, 0.5};  // levels of 1,600 poses: parallel
+    Motion one, two;
+    omp_set_num_threads(1);
+    one.update(keys, true, Interpolation::Screw, settings);
+    omp_set_num_threads(2);
+    two.update(keys, true, Interpolation::Screw, settings);
+    ASSERT_EQ(one.refinedPoses().size(), two.refinedPoses().size());
+    EXPECT_TRUE(one.refinedPoses() == two.refinedPoses());
+    for (int k = 0; k < one.path().segmentCount(); ++k) {
+        ASSERT_EQ(one.path().screw(k).omega, two.path().screw(k).omega);
+        ASSERT_EQ(one.path().screw(k).axisPoint, two.path().screw(k).axisPoint);
+    }
 }
 
 TEST(Subdivision, SchemeNamesRoundTrip) {
