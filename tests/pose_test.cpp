@@ -12,15 +12,10 @@
 #include "test_support.h"
 
 using namespace motionlab;
+using motionlab::test::axisAngle;
 using motionlab::test::Random;
 
 namespace {
-
-Quat axisAngle(const Vec3& axis, double angle) {
-    const Vec3 k = glm::normalize(axis);
-    const double s = std::sin(angle / 2);
-    return Quat(std::cos(angle / 2), s * k.x, s * k.y, s * k.z);
-}
 
 // Rodrigues' formula, written independently of quaternions.
 Vec3 rodrigues(const Vec3& axis, double angle, const Vec3& v) {

@@ -43,6 +43,13 @@ class Random {
     std::mt19937_64 engine_;
 };
 
+// The unit quaternion of a rotation by angle about axis (any length but zero).
+inline Quat axisAngle(const Vec3& axis, double angle) {
+    const Vec3 k = glm::normalize(axis);
+    const double s = std::sin(angle / 2);
+    return Quat(std::cos(angle / 2), s * k.x, s * k.y, s * k.z);
+}
+
 // A 4x4 homogeneous matrix, row-major, for the independent reference computations.
 using Mat4 = std::array<std::array<double, 4>, 4>;
 
