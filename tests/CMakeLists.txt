@@ -8,6 +8,7 @@ add_executable(motion_core_tests
   polyscrew_test.cpp
   subdivision_test.cpp
   preset_test.cpp
+  preset_fuzz_test.cpp
   alloc_counter.cpp
 )
 target_link_libraries(motion_core_tests PRIVATE motion_core motionlab_options OpenMP::OpenMP_CXX

@@ -1,0 +1,110 @@
+// Randomised robustness of the preset reader: mutated presets (flipped, inserted, deleted and
+// replaced bytes, spliced fields, extreme numbers) never throw and never crash; each is either a
+// valid preset whose key poses are unit and finite, or an error that names the file.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "preset.h"
+#include "quaternion.h"
+
+using namespace motionlab;
+
+namespace {
+
+std::string readShipped(const std::string& name) {
+    std::ifstream in(std::filesystem::path(MOTIONLAB_SOURCE_DIR) / "presets" / name,
+                     std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// Fragments a hostile or careless editor might leave in a file.
+const std::vector<std::string> kFragments = {
+    "1e999",
+    "-1e999",
+    "NaN",
+    "Infinity",
+    "null",
+    "true",
+    "\"\"",
+    "[]",
+    "{}",
+    "0",
+    "-0",
+    "1e-400",
+    "\"keyposes\"",
+    "\"rotation\": [0, 0, 0, 0]",
+    "\"position\": [1, 2]",
+    ",",
+    ":",
+    "[",
+    "]",
+    "{",
+    "}",
+    "\"",
+    "\\u0000",
+    "\xff\xfe",
+    "9007199254740993",
+    "\"version\": 99",
+};
+
+}  // namespace
+
+TEST(PresetFuzz, MutatedPresetsLoadOrFailCleanly) {
+    const std::string original = readShipped("flying-path.json");
+    ASSERT_FALSE(original.empty());
+    std::mt19937_64 engine(2026);
+    const auto below = [&](std::size_t n) { return static_cast<std::size_t>(engine() % n); };
+    int loaded = 0, failed = 0;
+    for (int round = 0; round < 4000; ++round) {
+        std::string text = original;
+        const int edits = 1 + static_cast<int>(below(4));
+        for (int e = 0; e < edits && !text.empty(); ++e) {
+            const std::size_t at = below(text.size());
+            switch (below(5)) {
+                case 0:
+                    text[at] = static_cast<char>(engine() & 0xff);
+                    break;
+                case 1:
+                    text.erase(at, 1 + below(8));
+                    break;
+                case 2:
+                    text.insert(at, kFragments[below(kFragments.size())]);
+                    break;
+                case 3:
+                    text.replace(at, std::min<std::size_t>(1 + below(6), text.size() - at),
+                                 kFragments[below(kFragments.size())]);
+                    break;
+                default:
+                    text.resize(at);
+                    break;
+            }
+        }
+        PresetLoadResult r;
+        ASSERT_NO_THROW(r = parsePreset(text, "fuzz.json"));
+        if (r.ok()) {
+            ++loaded;
+            ASSERT_GE(r.preset->motion.keyPoses.size(), 2u);
+            for (const KeyPose& k : r.preset->motion.keyPoses) {
+                ASSERT_TRUE(std::isfinite(k.position.x) && std::isfinite(k.position.y) &&
+                            std::isfinite(k.position.z));
+                ASSERT_TRUE(isUnit(k.rotation, 1e-9));
+            }
+        } else {
+            ++failed;
+            ASSERT_EQ(r.error->file, "fuzz.json");
+            ASSERT_FALSE(r.error->message.empty());
+        }
+    }
+    // Both outcomes occur: the mutations are neither all harmless nor all fatal.
+    EXPECT_GT(loaded, 100);
+    EXPECT_GT(failed, 1000);
+}
