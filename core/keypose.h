@@ -1,6 +1,7 @@
 // Key poses as the user edits and stores them (the document form), and the motion settings.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "math_types.h"
@@ -22,6 +23,10 @@ enum class Scheme {
     BSpline,    // J_1, cubic B-spline
     JSpline,    // J_s with a user-chosen s
 };
+
+// Every scheme, in the order that lists of them (messages, help, menus) follow.
+inline constexpr std::array<Scheme, 5> kSchemes{Scheme::Polyscrew, Scheme::FourPoint, Scheme::Jarek,
+                                                Scheme::BSpline, Scheme::JSpline};
 
 struct SubdivisionSettings {
     Scheme scheme = Scheme::Polyscrew;

@@ -9,11 +9,13 @@
 #include <cmath>
 #include <cstdint>
 #include <new>
+#include <optional>
 #include <string>
 #include <utility>
 
 #include "preset_json.h"
 #include "quaternion.h"
+#include "subdivision.h"
 
 namespace motionlab {
 
@@ -135,6 +137,35 @@ const char* interpolationName(Interpolation interpolation) {
     return kInterpolationNames[0].name;
 }
 
+// "polyscrew", "fourpoint", ...: every scheme name quoted, for messages.
+std::string schemeList() {
+    std::string list;
+    for (const Scheme scheme : kSchemes) {
+        if (!list.empty()) list += ", ";
+        list += '"';
+        list += schemeName(scheme);
+        list += '"';
+    }
+    return list;
+}
+
+Scheme parseScheme(const JsonValue& value) {
+    const std::string name = value.string();
+    if (const std::optional<Scheme> scheme = schemeFromName(name)) return *scheme;
+    value.fail("expected one of " + schemeList() + ", found " + quoteForMessage(name));
+}
+
+// s is read with any scheme and kept, so that switching the scheme to "jspline" later uses
+// it; with another scheme it has no effect, which the warning says.
+double parseTweak(const JsonValue& value, Scheme scheme) {
+    const double s = value.numberInRange(kMinJSplineS, kMaxJSplineS);
+    if (scheme != Scheme::JSpline) {
+        value.warn("used only by the scheme \"jspline\"; \"" + std::string(schemeName(scheme)) +
+                   "\" ignores it (the value is kept)");
+    }
+    return s;
+}
+
 void parseMotion(const JsonValue& value, Preset& preset) {
     JsonObject object = value.object();
     MotionSpec motion;
@@ -143,6 +174,11 @@ void parseMotion(const JsonValue& value, Preset& preset) {
     if (const auto closed = object.optional("closed")) motion.closed = closed->boolean();
     if (const auto interpolation = object.optional("interpolation"))
         motion.interpolation = parseInterpolation(*interpolation);
+    SubdivisionSettings& subdivision = motion.subdivision;
+    if (const auto scheme = object.optional("scheme")) subdivision.scheme = parseScheme(*scheme);
+    if (const auto levels = object.optional("levels"))
+        subdivision.levels = static_cast<int>(levels->integerInRange(0, kMaxLevels));
+    if (const auto s = object.optional("s")) subdivision.s = parseTweak(*s, subdivision.scheme);
     object.warnUnknownFields();
     preset.motion = std::move(motion);
 }
@@ -164,6 +200,14 @@ Json writeMotion(const Preset& preset) {
     json["keyposes"] = std::move(keyPoses);
     json["closed"] = preset.motion.closed;
     json["interpolation"] = interpolationName(preset.motion.interpolation);
+    const SubdivisionSettings& subdivision = preset.motion.subdivision;
+    json["scheme"] = std::string(schemeName(subdivision.scheme));
+    json["levels"] = subdivision.levels;
+    // s is written where it means something (the scheme is "jspline") and wherever it differs
+    // from its default, so that a value kept with another scheme survives a save.
+    const double defaultS = SubdivisionSettings{}.s;
+    if (subdivision.scheme == Scheme::JSpline || subdivision.s != defaultS)
+        json["s"] = subdivision.s;
     return json;
 }
 

@@ -381,6 +381,31 @@ std::int64_t JsonValue::integer() const {
     return json_.get<std::int64_t>();
 }
 
+std::int64_t JsonValue::integerInRange(std::int64_t lo, std::int64_t hi) const {
+    const std::string expected =
+        "an integer from " + std::to_string(lo) + " to " + std::to_string(hi);
+    if (!json_.is_number_integer()) failType(expected);
+    std::int64_t v = 0;
+    if (json_.is_number_unsigned()) {
+        // Compared as unsigned: a value above the int64 range is out of range, not an overflow.
+        const auto u = json_.get<std::uint64_t>();
+        if (hi < 0 || u > static_cast<std::uint64_t>(hi)) failType(expected);
+        v = static_cast<std::int64_t>(u);
+    } else {
+        v = json_.get<std::int64_t>();
+    }
+    if (v < lo || v > hi) failType(expected);
+    return v;
+}
+
+double JsonValue::numberInRange(double lo, double hi) const {
+    const std::string expected = "a number from " + formatNumber(lo) + " to " + formatNumber(hi);
+    if (!json_.is_number()) failType(expected);
+    const double v = finiteNumber();
+    if (!(v >= lo && v <= hi)) failType(expected);
+    return v;
+}
+
 bool JsonValue::boolean() const {
     if (!json_.is_boolean()) failType("a boolean (true or false)");
     return json_.get<bool>();

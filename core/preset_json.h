@@ -90,6 +90,12 @@ class JsonValue {
     double finiteNumber() const;
     // An integer written without fraction or exponent, within the range of int64.
     std::int64_t integer() const;
+    // An integer (as integer()) from lo to hi inclusive. Anything else, of any type, fails with
+    // "expected an integer from lo to hi, found ...".
+    std::int64_t integerInRange(std::int64_t lo, std::int64_t hi) const;
+    // A finite number from lo to hi inclusive. Anything else fails with "expected a number from
+    // lo to hi, found ...".
+    double numberInRange(double lo, double hi) const;
     bool boolean() const;
     std::string string() const;
     // The elements of an array of any length, each with its path.

@@ -133,7 +133,15 @@ def number(v):
     return json.dumps(v)  # repr: the shortest text that reads back as exactly v
 
 
-def preset_text(name, poses, closed=False, interpolation="screw"):
+def preset_text(name, poses, closed=False, interpolation="screw", scheme="polyscrew", levels=4,
+                s=None):
+    """The preset as motionlab writes it (core/preset.cpp): the motion fields in the order
+    keyposes, closed, interpolation, scheme, levels, s. Like the writer, s is written for the
+    scheme "jspline" (default 0.5) and otherwise only when it differs from the default."""
+    if scheme == "jspline" and s is None:
+        s = 0.5
+    if scheme != "jspline" and s == 0.5:
+        s = None
     lines = [
         "{",
         '  "format": "motionlab-preset",',
@@ -154,7 +162,13 @@ def preset_text(name, poses, closed=False, interpolation="screw"):
     lines += [
         "    ],",
         f'    "closed": {json.dumps(closed)},',
-        f'    "interpolation": {json.dumps(interpolation)}',
+        f'    "interpolation": {json.dumps(interpolation)},',
+        f'    "scheme": {json.dumps(scheme)},',
+        f'    "levels": {json.dumps(levels)}' + ("," if s is not None else ""),
+    ]
+    if s is not None:
+        lines.append(f'    "s": {number(float(s))}')
+    lines += [
         "  }",
         "}",
     ]

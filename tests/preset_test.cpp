@@ -4,6 +4,7 @@
 // [SECTION] Bad input: JSON syntax
 // [SECTION] Bad input: header
 // [SECTION] Bad input: motion section
+// [SECTION] Subdivision settings
 // [SECTION] Warnings
 // [SECTION] Serialisation and round trips
 // [SECTION] Files: loading
@@ -19,6 +20,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -26,10 +28,12 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "preset.h"
 #include "quaternion.h"
+#include "subdivision.h"
 
 using namespace motionlab;
 
@@ -88,6 +92,10 @@ void expectBitExact(const Preset& a, const Preset& b) {
     EXPECT_EQ(a.name, b.name);
     EXPECT_EQ(a.motion.closed, b.motion.closed);
     EXPECT_EQ(a.motion.interpolation, b.motion.interpolation);
+    EXPECT_EQ(a.motion.subdivision.scheme, b.motion.subdivision.scheme);
+    EXPECT_EQ(a.motion.subdivision.levels, b.motion.subdivision.levels);
+    EXPECT_TRUE(sameBits(a.motion.subdivision.s, b.motion.subdivision.s))
+        << a.motion.subdivision.s << " vs " << b.motion.subdivision.s;
     ASSERT_EQ(a.motion.keyPoses.size(), b.motion.keyPoses.size());
     for (std::size_t i = 0; i < a.motion.keyPoses.size(); ++i) {
         const KeyPose& p = a.motion.keyPoses[i];
@@ -114,7 +122,9 @@ TEST(PresetParse, ReadsTheDocumentedExample) {
                       { "position": [4, 1, 0],
                         "rotation": [0, 0.7071067811865476, 0, 0.7071067811865476] } ],
         "closed": false,
-        "interpolation": "screw"
+        "interpolation": "screw",
+        "scheme": "jarek",
+        "levels": 4
       }
     })");
     ASSERT_TRUE(r.ok()) << r.error->toString();
@@ -123,6 +133,7 @@ TEST(PresetParse, ReadsTheDocumentedExample) {
     EXPECT_EQ(p.name, "two poses");
     EXPECT_FALSE(p.motion.closed);
     EXPECT_EQ(p.motion.interpolation, Interpolation::Screw);
+    EXPECT_EQ(p.motion.subdivision, (SubdivisionSettings{Scheme::Jarek, 4, 0.5}));
     ASSERT_EQ(p.motion.keyPoses.size(), 2u);
     EXPECT_EQ(p.motion.keyPoses[1].position, Vec3(4, 1, 0));
     // glTF order [x, y, z, w] in the file; GLM's Quat(w, x, y, z) in memory.
@@ -142,6 +153,9 @@ TEST(PresetParse, OptionalFieldsTakeTheirDefaults) {
     EXPECT_EQ(r.preset->name, "");
     EXPECT_FALSE(r.preset->motion.closed);
     EXPECT_EQ(r.preset->motion.interpolation, Interpolation::Screw);
+    EXPECT_EQ(r.preset->motion.subdivision.scheme, Scheme::Polyscrew);
+    EXPECT_EQ(r.preset->motion.subdivision.levels, 4);
+    EXPECT_EQ(r.preset->motion.subdivision.s, 0.5);
 }
 
 TEST(PresetParse, ReadsClosedAndDecoupled) {
@@ -392,6 +406,148 @@ TEST(PresetParse, ZeroQuaternionIsAnError) {
                 "motion.keyposes[0].rotation", {"zero quaternion"});
 }
 
+// [SECTION] Subdivision settings
+
+namespace {
+
+// A valid two-pose preset with the given extra fields of the motion section.
+std::string withMotionFields(const std::string& fields) {
+    return withKeyPoses(R"([{"position": [0, 0, 0], "rotation": [0, 0, 0, 1]},
+                            {"position": [1, 0, 0], "rotation": [0, 0, 0, 1]}])",
+                        ", " + fields);
+}
+
+}  // namespace
+
+TEST(PresetSubdivision, ReadsEverySchemeByItsName) {
+    const std::pair<const char*, Scheme> names[] = {{"polyscrew", Scheme::Polyscrew},
+                                                    {"fourpoint", Scheme::FourPoint},
+                                                    {"jarek", Scheme::Jarek},
+                                                    {"bspline", Scheme::BSpline},
+                                                    {"jspline", Scheme::JSpline}};
+    for (const auto& [name, scheme] : names) {
+        const PresetLoadResult r =
+            parse(withMotionFields(R"("scheme": ")" + std::string(name) + R"(", "levels": 3)"));
+        ASSERT_TRUE(r.ok()) << r.error->toString();
+        EXPECT_TRUE(r.warnings.empty()) << name;
+        EXPECT_EQ(r.preset->motion.subdivision.scheme, scheme) << name;
+        EXPECT_EQ(r.preset->motion.subdivision.levels, 3) << name;
+        EXPECT_EQ(r.preset->motion.subdivision.s, 0.5) << name;  // the default
+    }
+}
+
+TEST(PresetSubdivision, ReadsLevelsFromZeroToEight) {
+    for (int levels = 0; levels <= kMaxLevels; ++levels) {
+        const PresetLoadResult r =
+            parse(withMotionFields(R"("scheme": "bspline", "levels": )" + std::to_string(levels)));
+        ASSERT_TRUE(r.ok()) << r.error->toString();
+        EXPECT_TRUE(r.warnings.empty());
+        EXPECT_EQ(r.preset->motion.subdivision.levels, levels);
+    }
+}
+
+TEST(PresetSubdivision, ReadsSForJSplineAcrossItsRange) {
+    for (const char* text : {"-1.5", "-0.25", "0", "1.5", "4", "4.0", "3.9999999999999996"}) {
+        const PresetLoadResult r =
+            parse(withMotionFields(R"("scheme": "jspline", "s": )" + std::string(text)));
+        ASSERT_TRUE(r.ok()) << r.error->toString();
+        EXPECT_TRUE(r.warnings.empty()) << text;
+        EXPECT_EQ(r.preset->motion.subdivision.scheme, Scheme::JSpline);
+        EXPECT_EQ(r.preset->motion.subdivision.s, std::strtod(text, nullptr)) << text;
+    }
+}
+
+TEST(PresetSubdivision, UnknownSchemeIsAnErrorThatListsTheValidNames) {
+    const std::string names =
+        R"(expected one of "polyscrew", "fourpoint", "jarek", "bspline", "jspline")";
+    const PresetLoadResult r = parse(withMotionFields(R"("scheme": "four-point")"));
+    expectError(r, "motion.scheme", {names, R"(found "four-point")"});
+    EXPECT_EQ(r.error->toString(),
+              std::string("test.json: motion.scheme: ") + names + R"(, found "four-point")");
+    // Names are case-sensitive.
+    expectError(parse(withMotionFields(R"("scheme": "BSpline")")), "motion.scheme",
+                {names, R"(found "BSpline")"});
+    expectError(parse(withMotionFields(R"("scheme": 1)")), "motion.scheme",
+                {"expected a string", "found the number 1"});
+}
+
+TEST(PresetSubdivision, LevelsOutsideZeroToEightOrNotAWholeNumberIsAnError) {
+    const std::pair<const char*, const char*> cases[] = {
+        {"9", "found the number 9"},
+        {"-1", "found the number -1"},
+        {"2.5", "found the number 2.5"},
+        {"4.0", "found the number 4.0"},
+        {"\"4\"", "found the string \"4\""},
+        {"true", "found the boolean true"},
+        {"null", "found null"},
+        {"18446744073709551615", "found the number 18446744073709551615"},
+        {"-9223372036854775808", "found the number -9223372036854775808"},
+    };
+    for (const auto& [text, found] : cases) {
+        SCOPED_TRACE(text);
+        expectError(parse(withMotionFields(R"("scheme": "jarek", "levels": )" + std::string(text))),
+                    "motion.levels", {"expected an integer from 0 to 8", found});
+    }
+    EXPECT_EQ(parse(withMotionFields(R"("levels": 9)")).error->toString(),
+              "test.json: motion.levels: expected an integer from 0 to 8, found the number 9");
+}
+
+TEST(PresetSubdivision, SOutsideItsRangeIsAnErrorThatGivesTheRange) {
+    const std::pair<const char*, const char*> cases[] = {
+        {"4.5", "found the number 4.5"},
+        {"-1.6", "found the number -1.6"},
+        {"4.000000000000001", "found the number 4.000000000000001"},
+        {"1e300", "found the number 1e+300"},
+        {"\"0.5\"", "found the string \"0.5\""},
+        {"null", "found null"},
+        {"[1]", "found an array of 1 element"},
+    };
+    for (const auto& [text, found] : cases) {
+        SCOPED_TRACE(text);
+        expectError(parse(withMotionFields(R"("scheme": "jspline", "s": )" + std::string(text))),
+                    "motion.s", {"expected a number from -1.5 to 4", found});
+    }
+    EXPECT_EQ(parse(withMotionFields(R"("scheme": "jspline", "s": 5)")).error->toString(),
+              "test.json: motion.s: expected a number from -1.5 to 4, found the number 5");
+    // The range holds whatever the scheme: a kept value must be usable by "jspline".
+    expectError(parse(withMotionFields(R"("scheme": "bspline", "s": -2)")), "motion.s",
+                {"expected a number from -1.5 to 4", "found the number -2"});
+    // A number too large for a double fails while parsing, still naming the field.
+    expectError(parse(withMotionFields(R"("scheme": "jspline", "s": 1e999)")), "motion.s",
+                {"must be a finite number", "1e999"});
+}
+
+TEST(PresetSubdivision, SWithAnotherSchemeIsKeptWithAWarning) {
+    const PresetLoadResult r = parse(withMotionFields(R"("scheme": "bspline", "s": 1.5)"));
+    ASSERT_TRUE(r.ok()) << r.error->toString();
+    EXPECT_EQ(r.preset->motion.subdivision.scheme, Scheme::BSpline);
+    EXPECT_EQ(r.preset->motion.subdivision.s, 1.5);
+    ASSERT_EQ(r.warnings.size(), 1u);
+    EXPECT_EQ(r.warnings[0].file, kLabel);
+    EXPECT_EQ(r.warnings[0].path, "motion.s");
+    EXPECT_EQ(r.warnings[0].message,
+              R"(used only by the scheme "jspline"; "bspline" ignores it (the value is kept))");
+    // Without a scheme the default, "polyscrew", is named.
+    const PresetLoadResult noScheme = parse(withMotionFields(R"("s": 2)"));
+    ASSERT_TRUE(noScheme.ok()) << noScheme.error->toString();
+    ASSERT_EQ(noScheme.warnings.size(), 1u);
+    EXPECT_EQ(noScheme.warnings[0].message,
+              R"(used only by the scheme "jspline"; "polyscrew" ignores it (the value is kept))");
+    // The kept value is saved, so load -> save -> load gives it back (with the same warning).
+    const PresetLoadResult again = parse(serializePreset(*r.preset));
+    ASSERT_TRUE(again.ok()) << again.error->toString();
+    expectBitExact(*r.preset, *again.preset);
+    EXPECT_EQ(again.warnings.size(), 1u);
+}
+
+TEST(PresetSubdivision, SchemeAfterSIsStillKnownWhenSIsRead) {
+    // Fields are read by name, not in file order: s before scheme is judged by the scheme.
+    const PresetLoadResult r = parse(withMotionFields(R"("s": 1.5, "scheme": "jspline")"));
+    ASSERT_TRUE(r.ok()) << r.error->toString();
+    EXPECT_TRUE(r.warnings.empty());
+    EXPECT_EQ(r.preset->motion.subdivision.s, 1.5);
+}
+
 // [SECTION] Warnings
 
 TEST(PresetParse, NonUnitQuaternionIsNormalisedWithAWarning) {
@@ -425,7 +581,7 @@ TEST(PresetParse, TinyAndHugeQuaternionsNormaliseWithoutUnderOrOverflow) {
 TEST(PresetParse, UnknownFieldsAreWarningsWithTheirPaths) {
     const PresetLoadResult r = parse(R"({"format": "motionlab-preset", "version": 1,
         "extra": 1, "my key": {},
-        "motion": {"scheme": "four-point",
+        "motion": {"smoothing": "four-point",
                    "keyposes": [{"position": [0, 0, 0], "rotation": [0, 0, 0, 1]},
                                 {"position": [1, 0, 0], "rotation": [0, 0, 0, 1], "speed": 2}]}})");
     ASSERT_TRUE(r.ok()) << r.error->toString();
@@ -433,8 +589,10 @@ TEST(PresetParse, UnknownFieldsAreWarningsWithTheirPaths) {
     EXPECT_EQ(r.warnings[0].path, "motion.keyposes[1].speed");
     EXPECT_EQ(r.warnings[0].message,
               "unknown field, ignored; the fields known here are position, rotation");
-    EXPECT_EQ(r.warnings[1].path, "motion.scheme");
-    EXPECT_TRUE(contains(r.warnings[1].message, "keyposes, closed, interpolation"));
+    EXPECT_EQ(r.warnings[1].path, "motion.smoothing");
+    EXPECT_EQ(r.warnings[1].message,
+              "unknown field, ignored; the fields known here are keyposes, closed, "
+              "interpolation, scheme, levels, s");
     EXPECT_EQ(r.warnings[2].path, "extra");
     EXPECT_TRUE(contains(r.warnings[2].message, "format, version, name, motion"));
     EXPECT_EQ(r.warnings[3].path, "[\"my key\"]");
@@ -491,6 +649,30 @@ TEST(PresetSerialize, WritesFieldsInDocumentedOrderWithTwoSpaceIndent) {
     EXPECT_EQ(text.back(), '\n');
 }
 
+TEST(PresetSerialize, WritesSchemeAndLevelsAfterInterpolationAndSOnlyWhereItMatters) {
+    Preset preset;
+    preset.motion.keyPoses = {KeyPose{}, KeyPose{Vec3(1, 0, 0), Quat(1, 0, 0, 0)}};
+    // The defaults: scheme and levels are written, s (unused by "polyscrew") is not.
+    const std::string plain = serializePreset(preset);
+    EXPECT_TRUE(contains(plain,
+                         "    \"closed\": false,\n    \"interpolation\": \"screw\",\n"
+                         "    \"scheme\": \"polyscrew\",\n    \"levels\": 4\n  }\n}\n"))
+        << plain;
+    EXPECT_FALSE(contains(plain, "\"s\""));
+    // "jspline" always writes s, even at its default.
+    preset.motion.subdivision = {Scheme::JSpline, 2, 0.5};
+    EXPECT_TRUE(contains(serializePreset(preset),
+                         "    \"scheme\": \"jspline\",\n    \"levels\": 2,\n    \"s\": 0.5\n  }"))
+        << serializePreset(preset);
+    preset.motion.subdivision = {Scheme::JSpline, 8, -1.5};
+    EXPECT_TRUE(contains(serializePreset(preset), "\"levels\": 8,\n    \"s\": -1.5\n"));
+    // Another scheme writes s only when it is not the default, so a kept value is not lost.
+    preset.motion.subdivision = {Scheme::Jarek, 0, 0.5};
+    EXPECT_FALSE(contains(serializePreset(preset), "\"s\""));
+    preset.motion.subdivision = {Scheme::Jarek, 0, 3.0};
+    EXPECT_TRUE(contains(serializePreset(preset), "\"levels\": 0,\n    \"s\": 3.0\n"));
+}
+
 TEST(PresetSerialize, NameThatIsNotUtf8IsWrittenWithReplacementCharacters) {
     Preset preset;
     preset.name = "bad \xff name";
@@ -511,6 +693,12 @@ TEST(PresetSerialize, RoundTripIsBitExactForRandomKeyPoses) {
         preset.motion.closed = round % 2 == 1;
         preset.motion.interpolation =
             round % 3 == 0 ? Interpolation::Decoupled : Interpolation::Screw;
+        SubdivisionSettings& subdivision = preset.motion.subdivision;
+        subdivision.scheme = kSchemes[static_cast<std::size_t>(round) % kSchemes.size()];
+        subdivision.levels = round % (kMaxLevels + 1);
+        // Any s in range for "jspline" (the others leave it at its default: no warning).
+        if (subdivision.scheme == Scheme::JSpline)
+            subdivision.s = kMinJSplineS + (kMaxJSplineS - kMinJSplineS) * (unit(rng) + 1) / 2;
         const int n = count(rng);
         for (int i = 0; i < n; ++i) {
             KeyPose k;
@@ -805,6 +993,22 @@ TEST_F(PresetFile, SaveRefusesAPresetThatWouldNotLoad) {
     EXPECT_EQ(error->message,
               "not saved, because the preset would not load: expected at least 2 key poses, "
               "found 1");
+
+    Preset tooFine = twoPosePreset("x");
+    tooFine.motion.subdivision.levels = kMaxLevels + 1;
+    const std::optional<PresetDiagnostic> levels = savePreset(file, tooFine);
+    ASSERT_TRUE(levels.has_value());
+    EXPECT_EQ(levels->path, "motion.levels");
+    EXPECT_EQ(levels->message,
+              "not saved, because the preset would not load: expected an integer from 0 to 8, "
+              "found the number 9");
+
+    Preset badS = twoPosePreset("x");
+    badS.motion.subdivision = {Scheme::JSpline, 4, std::numeric_limits<double>::quiet_NaN()};
+    const std::optional<PresetDiagnostic> s = savePreset(file, badS);
+    ASSERT_TRUE(s.has_value());
+    EXPECT_EQ(s->path, "motion.s");
+    EXPECT_TRUE(contains(s->message, "expected a number from -1.5 to 4, found null")) << s->message;
 
     Preset notFinite = twoPosePreset("x");
     notFinite.motion.keyPoses[0].position.y = std::numeric_limits<double>::quiet_NaN();
