@@ -129,6 +129,52 @@ def flying_path_motion():
     return poses
 
 
+def flying_loop_motion():
+    """A closed circuit of eight poses: an oval flown clockwise seen from above (a right-hand
+    circuit), climbing on one long side and descending on the other, banked into the turn by
+    up to 30 degrees where it is tightest. Each pose's nose follows the tangent of the oval, so
+    consecutive poses differ by 35 to 70 degrees of heading, pitch and roll together."""
+    count, half_length, half_width = 8, 14.0, 9.0
+    poses = []
+    for k in range(count):
+        angle = 2.0 * math.pi * k / count
+        position = [half_length * math.sin(angle), 4.0 + 3.0 * math.sin(angle),
+                    -half_width * math.cos(angle)]
+        velocity = [half_length * math.cos(angle), 3.0 * math.cos(angle),
+                    half_width * math.sin(angle)]
+        along = [-half_length * math.sin(angle), half_width * math.cos(angle)]  # d(velocity) in x, z
+        ground_speed = math.hypot(velocity[0], velocity[2])
+        heading = math.degrees(math.atan2(velocity[0], velocity[2]))
+        pitch = math.degrees(math.atan2(velocity[1], ground_speed))
+        # The signed curvature of the ground track, scaled so the tightest turn banks 30 degrees.
+        curvature = (velocity[2] * along[0] - velocity[0] * along[1]) / ground_speed ** 3
+        roll = -30.0 * curvature / (half_length / half_width ** 2)
+        poses.append(key_pose(position, aircraft_rotation(heading, pitch, roll)))
+    return poses
+
+
+def screwbender_motion():
+    """Six control poses in the manner of the ScrewBender figure (Powell & Rossignac 2008): a
+    box moving left to right along a gentle S, each pose turned 60 to 75 degrees from the last
+    about a differently tilted axis, so the polyscrew visibly kinks at every pose and
+    subdivision has something to smooth."""
+    turns = [
+        ([1.0, 1.0, 0.0], 70.0),
+        ([0.0, 1.0, 1.0], -65.0),
+        ([1.0, -0.5, 1.0], 75.0),
+        ([-1.0, 1.0, 0.5], 60.0),
+        ([0.5, 1.0, -1.0], 70.0),
+    ]
+    positions = [[-7.5, 0.0, 0.0], [-4.5, 1.5, 1.0], [-1.5, 2.0, -0.5], [1.5, 0.5, -1.0],
+                 [4.5, 1.5, 0.5], [7.5, 0.5, 0.0]]
+    rotation = [0.0, 0.0, 0.0, 1.0]
+    poses = [key_pose(positions[0], rotation)]
+    for (axis, degrees), position in zip(turns, positions[1:]):
+        rotation = multiply(axis_angle(axis, degrees), rotation)
+        poses.append(key_pose(position, rotation))
+    return poses
+
+
 def number(v):
     return json.dumps(v)  # repr: the shortest text that reads back as exactly v
 
@@ -180,6 +226,15 @@ def main():
         "default.json": preset_text("screws", default_motion()),
         "two-poses.json": preset_text("two poses", two_poses_motion()),
         "flying-path.json": preset_text("flying path", flying_path_motion()),
+        "flying-loop.json": preset_text("flying loop", flying_loop_motion(), closed=True,
+                                        scheme="bspline", levels=4),
+        "screwbender.json": preset_text("screwbender", screwbender_motion(), scheme="jarek",
+                                        levels=4),
+        # The lecture's comparison: the same control poses with a 4-point trajectory and
+        # linear (slerp) rotation instead of screws.
+        "compare-decoupled.json": preset_text("4-point trajectory and linear rotation",
+                                              screwbender_motion(), interpolation="decoupled",
+                                              scheme="fourpoint", levels=4),
     }
     folder = os.path.join(ROOT, "presets")
     os.makedirs(folder, exist_ok=True)

@@ -1055,6 +1055,19 @@ Preset loadShipped(const std::string& name) {
     return r.preset.value_or(Preset{});
 }
 
+// The rotation angles between consecutive key poses (and from the last to the first of a
+// closed loop).
+std::vector<double> turnAngles(const MotionSpec& motion) {
+    std::vector<double> angles;
+    const std::size_t n = motion.keyPoses.size();
+    for (std::size_t i = 0; i < (motion.closed ? n : n - 1); ++i) {
+        const Quat& a = motion.keyPoses[i].rotation;
+        const Quat& b = motion.keyPoses[(i + 1) % n].rotation;
+        angles.push_back(rotationAngle(b * glm::conjugate(a)));
+    }
+    return angles;
+}
+
 // The unit axis of the rotation that takes a to b (b a^-1), for a rotation of more than 1e-6.
 Vec3 relativeAxis(const Quat& a, const Quat& b) {
     const Quat r = b * glm::conjugate(a);
@@ -1078,8 +1091,9 @@ TEST(ShippedPresets, AllLoadWithoutErrorsOrWarnings) {
         EXPECT_EQ(serializePreset(*r.preset), readText(e.path())) << e.path();
     }
     std::sort(names.begin(), names.end());
-    const std::vector<std::string> required = {"default.json", "flying-path.json",
-                                               "two-poses.json"};
+    const std::vector<std::string> required = {"compare-decoupled.json", "default.json",
+                                               "flying-loop.json",       "flying-path.json",
+                                               "screwbender.json",       "two-poses.json"};
     EXPECT_TRUE(std::includes(names.begin(), names.end(), required.begin(), required.end()));
 }
 
@@ -1118,4 +1132,46 @@ TEST(ShippedPresets, FlyingPathTurnsAboutDifferentAxes) {
         if (!seen) distinct.push_back(axis);
     }
     EXPECT_GE(distinct.size(), 4u);
+}
+
+TEST(ShippedPresets, FlyingLoopIsAClosedBSplineCircuitWithModerateTurns) {
+    const Preset p = loadShipped("flying-loop.json");
+    EXPECT_TRUE(p.motion.closed);
+    EXPECT_EQ(p.motion.interpolation, Interpolation::Screw);
+    EXPECT_EQ(p.motion.subdivision.scheme, Scheme::BSpline);
+    EXPECT_EQ(p.motion.subdivision.levels, 4);
+    ASSERT_GE(p.motion.keyPoses.size(), 6u);
+    // Every neighbour turns, and none nearly half a turn (where smoothing breaks down).
+    for (const double angle : turnAngles(p.motion)) {
+        EXPECT_GT(angle, 0.3);
+        EXPECT_LT(angle, 1.5);
+    }
+}
+
+TEST(ShippedPresets, ScrewBenderTurnsEveryControlPoseAndUsesJarek) {
+    const Preset p = loadShipped("screwbender.json");
+    EXPECT_FALSE(p.motion.closed);
+    EXPECT_EQ(p.motion.interpolation, Interpolation::Screw);
+    EXPECT_EQ(p.motion.subdivision.scheme, Scheme::Jarek);
+    EXPECT_EQ(p.motion.subdivision.levels, 4);
+    ASSERT_GE(p.motion.keyPoses.size(), 5u);
+    for (const double angle : turnAngles(p.motion)) {
+        EXPECT_GT(angle, 0.9);
+        EXPECT_LT(angle, 1.5);
+    }
+}
+
+TEST(ShippedPresets, CompareDecoupledHasTheScrewBenderPosesWithLerpAndSlerp) {
+    const Preset screws = loadShipped("screwbender.json");
+    const Preset decoupled = loadShipped("compare-decoupled.json");
+    EXPECT_EQ(decoupled.motion.interpolation, Interpolation::Decoupled);
+    EXPECT_EQ(decoupled.motion.subdivision.scheme, Scheme::FourPoint);
+    EXPECT_EQ(decoupled.motion.subdivision.levels, screws.motion.subdivision.levels);
+    EXPECT_EQ(decoupled.motion.closed, screws.motion.closed);
+    // The same control poses, bit for bit: only the averaging differs.
+    ASSERT_EQ(decoupled.motion.keyPoses.size(), screws.motion.keyPoses.size());
+    for (std::size_t i = 0; i < screws.motion.keyPoses.size(); ++i) {
+        EXPECT_EQ(decoupled.motion.keyPoses[i].position, screws.motion.keyPoses[i].position);
+        EXPECT_EQ(decoupled.motion.keyPoses[i].rotation, screws.motion.keyPoses[i].rotation);
+    }
 }
