@@ -7,12 +7,16 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "analysis.h"
+#include "motion.h"
 #include "polyscrew.h"
 #include "preset.h"
+#include "subdivision.h"
 
 using namespace motionlab;
 using nlohmann::json;
@@ -86,15 +90,43 @@ class CliTest : public ::testing::Test {
     fs::path dir_;
 };
 
-Polyscrew motionOf(const std::string& file) {
+MotionSpec specOf(const std::string& file) {
     const PresetLoadResult r = loadPreset(file);
     EXPECT_TRUE(r.ok()) << file;
-    const std::vector<Pose> poses = toPoses(r.preset->motion.keyPoses);
-    return Polyscrew(poses, r.preset->motion.closed, r.preset->motion.interpolation);
+    return r.ok() ? r.preset->motion : MotionSpec{};
+}
+
+// The baked motion of a preset, as the CLI builds it, with settings replacing the preset's
+// subdivision settings when given (the effect of --scheme, --levels and --s).
+Motion motionOf(const std::string& file, std::optional<SubdivisionSettings> settings = {}) {
+    MotionSpec spec = specOf(file);
+    if (settings) spec.subdivision = *settings;
+    Motion motion;
+    motion.update(spec);
+    return motion;
 }
 
 Vec3 vec3(const json& j) {
     return Vec3(j[0].get<double>(), j[1].get<double>(), j[2].get<double>());
+}
+
+// [x, y, z, w] as printed, to GLM's Quat(w, x, y, z).
+Quat quat(const json& j) {
+    return Quat(j[3].get<double>(), j[0].get<double>(), j[1].get<double>(), j[2].get<double>());
+}
+
+// q equals expected or -expected, bit for bit.
+bool sameRotation(const Quat& q, const Quat& expected) {
+    return q == expected || q == -expected;
+}
+
+// Asserts that the printed samples are the motion's poses at their u, bit for bit.
+void expectSamplesOf(const json& samples, const Motion& motion) {
+    for (const json& sample : samples) {
+        const Pose expected = motion.evaluate(sample.at("u").get<double>());
+        EXPECT_EQ(vec3(sample.at("position")), expected.O);
+        EXPECT_TRUE(sameRotation(quat(sample.at("rotation")), expected.rotation()));
+    }
 }
 
 }  // namespace
@@ -107,7 +139,7 @@ TEST_F(CliTest, EvalPrintsTheMotionExactly) {
     const json doc = json::parse(r.out);
     const json& samples = doc.at("samples");
     ASSERT_EQ(samples.size(), 101u);
-    const Polyscrew motion = motionOf(file);
+    const Motion motion = motionOf(file);
     for (std::size_t i = 0; i < samples.size(); ++i) {
         const double u = samples[i].at("u").get<double>();
         EXPECT_EQ(u, static_cast<double>(i) / 100.0);
@@ -180,7 +212,8 @@ TEST_F(CliTest, ScrewsListsOneScrewPerSegment) {
     const RunResult r = run({"screws", file});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const json segments = json::parse(r.out).at("segments");
-    const Polyscrew motion = motionOf(file);
+    const Motion baked = motionOf(file);
+    const Polyscrew& motion = baked.path();
     ASSERT_EQ(segments.size(), static_cast<std::size_t>(motion.segmentCount()));
     for (int k = 0; k < motion.segmentCount(); ++k) {
         const json& s = segments[static_cast<std::size_t>(k)];
@@ -256,6 +289,10 @@ TEST_F(CliTest, BadArgumentsExitWithTwoAndPrintNothingOnStdout) {
         {"eval", file, "--colour", "red"},
         {"screws", file, "--samples", "3"},
         {"validate", "-x"},
+        {"refine"},
+        {"refine", file, "--samples", "3"},
+        {"analyze", file, "--format", "csv"},
+        {"validate", file, "--scheme", "bspline"},
     };
     for (const auto& call : calls) {
         const RunResult r = run(call);
@@ -271,7 +308,7 @@ TEST_F(CliTest, BadArgumentsExitWithTwoAndPrintNothingOnStdout) {
 TEST_F(CliTest, HelpIsAvailableForTheToolAndEveryCommand) {
     const RunResult top = run({"--help"});
     EXPECT_EQ(top.exitCode, 0);
-    for (const char* name : {"eval", "screws", "validate"}) {
+    for (const char* name : {"eval", "screws", "refine", "analyze", "validate"}) {
         EXPECT_NE(top.out.find(name), std::string::npos);
         const RunResult r = run({name, "--help"});
         EXPECT_EQ(r.exitCode, 0) << name;
@@ -279,4 +316,363 @@ TEST_F(CliTest, HelpIsAvailableForTheToolAndEveryCommand) {
             << r.out;
     }
     EXPECT_NE(run({"eval", "--help"}).out.find("--samples"), std::string::npos);
+    for (const char* name : {"eval", "refine", "analyze"}) {
+        const std::string help = run({name, "--help"}).out;
+        for (const char* option : {"--scheme NAME", "--levels N", "--s X"})
+            EXPECT_NE(help.find(option), std::string::npos) << name << ": " << option;
+    }
+    EXPECT_NE(run({"screws", "--help"}).out.find("[--refined]"), std::string::npos);
+}
+
+// [SECTION] Subdivision: eval, screws, refine, analyze
+
+namespace {
+
+std::size_t count(const MotionSpec& spec) {
+    return refinedPoseCount(spec.keyPoses.size(), spec.closed, spec.subdivision);
+}
+
+}  // namespace
+
+TEST_F(CliTest, EvalSamplesTheSubdividedMotionOfThePreset) {
+    const std::string file = preset("flying-loop.json");  // bspline, 4 levels
+    const RunResult r = run({"eval", file, "--samples", "33"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    const json samples = json::parse(r.out).at("samples");
+    ASSERT_EQ(samples.size(), 33u);
+    const Motion smooth = motionOf(file);
+    ASSERT_EQ(smooth.settings().scheme, Scheme::BSpline);
+    expectSamplesOf(samples, smooth);
+    // Not the polyscrew of the key poses: the B-spline cuts the corners.
+    const Motion plain = motionOf(file, SubdivisionSettings{Scheme::Polyscrew, 4, 0.5});
+    double farthest = 0.0;
+    for (const json& sample : samples) {
+        const Vec3 p = plain.evaluate(sample["u"].get<double>()).O;
+        farthest = std::max(farthest, glm::length(vec3(sample["position"]) - p));
+    }
+    EXPECT_GT(farthest, 0.1);
+}
+
+TEST_F(CliTest, EvalOverridesSchemeLevelsAndS) {
+    const std::string file = preset("screwbender.json");  // jarek, 4 levels
+    const RunResult r =
+        run({"eval", file, "--samples", "21", "--scheme", "jspline", "--levels", "3", "--s=1.5"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    const json samples = json::parse(r.out).at("samples");
+    ASSERT_EQ(samples.size(), 21u);
+    expectSamplesOf(samples, motionOf(file, SubdivisionSettings{Scheme::JSpline, 3, 1.5}));
+
+    // --levels alone keeps the preset's scheme; --levels 0 is the polyscrew of the key poses.
+    const RunResult zero = run({"eval", file, "--samples", "11", "--levels", "0"});
+    ASSERT_EQ(zero.exitCode, 0) << zero.err;
+    const json plain = json::parse(zero.out).at("samples");
+    expectSamplesOf(plain, motionOf(file, SubdivisionSettings{Scheme::Polyscrew, 4, 0.5}));
+    expectSamplesOf(plain, motionOf(file, SubdivisionSettings{Scheme::Jarek, 0, 0.5}));
+
+    // A negative s is a value, not an option.
+    const RunResult negative =
+        run({"eval", file, "--samples", "5", "--scheme", "jspline", "--s", "-1.5"});
+    ASSERT_EQ(negative.exitCode, 0) << negative.err;
+    expectSamplesOf(json::parse(negative.out).at("samples"),
+                    motionOf(file, SubdivisionSettings{Scheme::JSpline, 4, -1.5}));
+}
+
+TEST_F(CliTest, SWithoutJSplineIsAWarningAndChangesNothing) {
+    const std::string file = preset("screwbender.json");
+    const RunResult with = run({"eval", file, "--samples", "9", "--s", "2"});
+    const RunResult without = run({"eval", file, "--samples", "9"});
+    ASSERT_EQ(with.exitCode, 0) << with.err;
+    EXPECT_EQ(with.err, "warning: --s is used only by the scheme jspline; jarek ignores it\n");
+    EXPECT_EQ(with.out, without.out);
+}
+
+TEST_F(CliTest, APresetsKeptSIsUsedWhenTheSchemeIsSwitchedToJSpline) {
+    const fs::path kept = writePreset("kept.json", R"({"format":"motionlab-preset","version":1,
+        "motion":{"keyposes":[{"position":[0,0,0],"rotation":[0,0,0,1]},
+                              {"position":[2,1,0],"rotation":[0,0.6,0,0.8]},
+                              {"position":[4,0,1],"rotation":[0.6,0,0,0.8]}],
+                  "scheme":"bspline","levels":2,"s":1.5}})");
+    const RunResult r = run({"analyze", kept.string(), "--scheme", "jspline", "--samples", "2"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    // The preset's warning, then the figures of J_1.5.
+    EXPECT_NE(r.err.find("motion.s: used only by the scheme \"jspline\""), std::string::npos)
+        << r.err;
+    const json doc = json::parse(r.out);
+    EXPECT_EQ(doc["scheme"], "jspline");
+    EXPECT_EQ(doc["s"].get<double>(), 1.5);
+    EXPECT_EQ(doc["levels"].get<int>(), 2);
+}
+
+TEST_F(CliTest, ScrewsPrintsTheKeyPoseScrewsUnlessAskedForTheRefinedOnes) {
+    const std::string file = preset("screwbender.json");  // jarek, 4 levels, 6 key poses
+    const RunResult keys = run({"screws", file});
+    ASSERT_EQ(keys.exitCode, 0) << keys.err;
+    const json keySegments = json::parse(keys.out).at("segments");
+    const MotionSpec spec = specOf(file);
+    ASSERT_EQ(keySegments.size(), spec.keyPoses.size() - 1);
+    const Polyscrew keyPolyscrew(toPoses(spec.keyPoses), spec.closed, spec.interpolation);
+    for (int k = 0; k < keyPolyscrew.segmentCount(); ++k) {
+        const json& s = keySegments[static_cast<std::size_t>(k)];
+        EXPECT_EQ(s["angle"].get<double>(), keyPolyscrew.screw(k).angle);
+        EXPECT_EQ(vec3(s["axis_point"]), keyPolyscrew.screw(k).axisPoint);
+    }
+
+    const RunResult refined = run({"screws", file, "--refined", "--levels", "2"});
+    ASSERT_EQ(refined.exitCode, 0) << refined.err;
+    const json segments = json::parse(refined.out).at("segments");
+    const Motion motion = motionOf(file, SubdivisionSettings{Scheme::Jarek, 2, 0.5});
+    ASSERT_EQ(segments.size(), static_cast<std::size_t>(motion.path().segmentCount()));
+    EXPECT_EQ(segments.size(), 5u * 4u);
+    for (int k = 0; k < motion.path().segmentCount(); ++k) {
+        const json& s = segments[static_cast<std::size_t>(k)];
+        const Screw& expected = motion.path().screw(k);
+        EXPECT_EQ(s["from"].get<int>(), k);
+        EXPECT_EQ(s["to"].get<int>(), k + 1);
+        EXPECT_EQ(s["angle"].get<double>(), expected.angle);
+        EXPECT_EQ(s["distance"].get<double>(), expected.distance);
+        EXPECT_EQ(vec3(s["axis_direction"]), expected.axisDirection);
+    }
+}
+
+TEST_F(CliTest, RefinePrintsTheRefinedPosesExactly) {
+    const std::string file = preset("screwbender.json");  // open, jarek, 4 levels
+    const RunResult r = run({"refine", file});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    const json poses = json::parse(r.out).at("poses");
+    const MotionSpec spec = specOf(file);
+    const Motion motion = motionOf(file);
+    const std::vector<Pose>& expected = motion.refinedPoses();
+    ASSERT_EQ(poses.size(), count(spec));
+    ASSERT_EQ(poses.size(), (spec.keyPoses.size() - 1) * 16 + 1);
+    ASSERT_EQ(poses.size(), expected.size());
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+        EXPECT_EQ(vec3(poses[i].at("position")), expected[i].O) << i;
+        EXPECT_TRUE(sameRotation(quat(poses[i].at("rotation")), expected[i].rotation())) << i;
+        if (i > 0) {
+            EXPECT_GT(glm::dot(quat(poses[i]["rotation"]), quat(poses[i - 1]["rotation"])), 0.0);
+        }
+    }
+    // An open motion starts and ends at its key poses.
+    const KeyPose& first = spec.keyPoses.front();
+    const KeyPose& last = spec.keyPoses.back();
+    EXPECT_EQ(vec3(poses.front()["position"]), first.position);
+    EXPECT_EQ(vec3(poses.back()["position"]), last.position);
+    EXPECT_LT(rotationAngle(quat(poses.front()["rotation"]) * glm::conjugate(first.rotation)),
+              1e-14);
+    EXPECT_LT(rotationAngle(quat(poses.back()["rotation"]) * glm::conjugate(last.rotation)), 1e-14);
+}
+
+TEST_F(CliTest, RefineWithFourPointKeepsTheKeyPosesAtEveryTwoToTheLevels) {
+    const std::string file = preset("screwbender.json");
+    const RunResult r = run({"refine", file, "--scheme", "fourpoint", "--levels", "3"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const json poses = json::parse(r.out).at("poses");
+    const MotionSpec spec = specOf(file);
+    ASSERT_EQ(poses.size(), (spec.keyPoses.size() - 1) * 8 + 1);
+    for (std::size_t j = 0; j < spec.keyPoses.size(); ++j) {
+        const json& pose = poses[j * 8];
+        const Pose key = spec.keyPoses[j].toPose();
+        EXPECT_EQ(vec3(pose["position"]), key.O) << j;
+        EXPECT_TRUE(sameRotation(quat(pose["rotation"]), key.rotation())) << j;
+    }
+    // The B-spline, approximating, moves the inner key poses.
+    const RunResult bspline = run({"refine", file, "--scheme", "bspline", "--levels", "3"});
+    ASSERT_EQ(bspline.exitCode, 0) << bspline.err;
+    const json moved = json::parse(bspline.out).at("poses");
+    ASSERT_EQ(moved.size(), poses.size());
+    EXPECT_GT(glm::length(vec3(moved[8]["position"]) - spec.keyPoses[1].position), 0.05);
+}
+
+TEST_F(CliTest, RefineOfAClosedLoopHasTwoToTheLevelsPosesPerKeyPose) {
+    const std::string file = preset("flying-loop.json");  // closed, bspline, 4 levels
+    const MotionSpec spec = specOf(file);
+    for (const char* levels : {"0", "1", "4", "8"}) {
+        const RunResult r = run({"refine", file, "--levels", levels});
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        const json poses = json::parse(r.out).at("poses");
+        const Motion motion =
+            motionOf(file, SubdivisionSettings{Scheme::BSpline, std::atoi(levels), 0.5});
+        EXPECT_EQ(poses.size(), spec.keyPoses.size() << std::atoi(levels)) << levels;
+        ASSERT_EQ(poses.size(), motion.refinedPoses().size());
+        const std::size_t last = poses.size() - 1;
+        EXPECT_EQ(vec3(poses[last]["position"]), motion.refinedPoses()[last].O);
+    }
+    // polyscrew: the key poses themselves.
+    const RunResult plain = run({"refine", file, "--scheme", "polyscrew"});
+    const json poses = json::parse(plain.out).at("poses");
+    ASSERT_EQ(poses.size(), spec.keyPoses.size());
+    for (std::size_t j = 0; j < poses.size(); ++j)
+        EXPECT_EQ(vec3(poses[j]["position"]), spec.keyPoses[j].position);
+}
+
+TEST_F(CliTest, AnalyzePrintsTheFiguresOfTheBakedMotion) {
+    const std::string file = preset("flying-loop.json");
+    const RunResult r = run({"analyze", file});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    const json doc = json::parse(r.out);
+    const Motion motion = motionOf(file);
+    const MotionAnalysis a = analyzeMotion(motion.path());
+    EXPECT_EQ(doc.at("scheme"), "bspline");
+    EXPECT_EQ(doc.at("levels").get<int>(), 4);
+    EXPECT_EQ(doc.at("s").get<double>(), 1.0);
+    EXPECT_EQ(doc.at("interpolation"), "screw");
+    EXPECT_EQ(doc.at("closed").get<bool>(), true);
+    EXPECT_EQ(doc.at("key_poses").get<std::size_t>(), motion.keyPoses().size());
+    EXPECT_EQ(doc.at("refined_poses").get<std::size_t>(), motion.refinedPoses().size());
+    EXPECT_EQ(doc.at("refined_poses").get<std::size_t>(), 8u * 16u);
+    EXPECT_EQ(doc.at("segments").get<int>(), a.segments);
+    const std::pair<const char*, double> figures[] = {
+        {"path_length", a.pathLength},
+        {"total_rotation", a.totalRotation},
+        {"max_speed", a.maxSpeed},
+        {"max_angular_speed", a.maxAngularSpeed},
+        {"max_linear_velocity_jump", a.maxLinearVelocityJump},
+        {"max_linear_velocity_jump_u", a.maxLinearVelocityJumpU},
+        {"max_angular_velocity_jump", a.maxAngularVelocityJump},
+        {"max_angular_velocity_jump_u", a.maxAngularVelocityJumpU},
+        {"max_linear_acceleration_jump", a.maxLinearAccelerationJump},
+        {"max_linear_acceleration_jump_u", a.maxLinearAccelerationJumpU},
+    };
+    for (const auto& [name, value] : figures)
+        EXPECT_EQ(doc.at(name).get<double>(), value) << name;  // bit for bit
+    EXPECT_GT(a.pathLength, 50.0);
+    EXPECT_EQ(doc.size(), 19u);  // the fields above, the counts and the speed profile: no others
+
+    const json& profile = doc.at("speed_profile");
+    ASSERT_EQ(profile.size(), 101u);
+    std::vector<double> linear(101), angular(101);
+    speedProfile(motion.path(), linear, angular);
+    for (std::size_t i = 0; i < profile.size(); ++i) {
+        EXPECT_EQ(profile[i].at("u").get<double>(), static_cast<double>(i) / 100.0);
+        EXPECT_EQ(profile[i].at("linear").get<double>(), linear[i]);
+        EXPECT_EQ(profile[i].at("angular").get<double>(), angular[i]);
+    }
+}
+
+TEST_F(CliTest, AnalyzeSpeedProfileHasTheRequestedLength) {
+    const std::string file = preset("screwbender.json");
+    for (const int n : {1, 2, 7, 1000}) {
+        const RunResult r = run({"analyze", file, "--samples", std::to_string(n)});
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        const json profile = json::parse(r.out).at("speed_profile");
+        ASSERT_EQ(profile.size(), static_cast<std::size_t>(n));
+        EXPECT_EQ(profile[0]["u"].get<double>(), 0.0);
+        EXPECT_EQ(profile[profile.size() - 1]["u"].get<double>(), n == 1 ? 0.0 : 1.0);
+    }
+}
+
+TEST_F(CliTest, AnalyzeShowsTheBSplineSmootherThanThePolyscrew) {
+    const std::string file = preset("flying-loop.json");
+    const RunResult smooth = run({"analyze", file, "--samples", "2"});
+    const RunResult plain = run({"analyze", file, "--samples", "2", "--scheme", "polyscrew"});
+    ASSERT_EQ(smooth.exitCode, 0) << smooth.err;
+    ASSERT_EQ(plain.exitCode, 0) << plain.err;
+    const json b = json::parse(smooth.out), p = json::parse(plain.out);
+    // What was applied: the polyscrew subdivides nothing.
+    EXPECT_EQ(p["scheme"], "polyscrew");
+    EXPECT_EQ(p["levels"].get<int>(), 0);
+    EXPECT_TRUE(p["s"].is_null());
+    EXPECT_EQ(p["refined_poses"], p["key_poses"]);
+    for (const char* jump : {"max_linear_velocity_jump", "max_angular_velocity_jump",
+                             "max_linear_acceleration_jump"}) {
+        EXPECT_LT(b[jump].get<double>(), 0.2 * p[jump].get<double>()) << jump;
+        EXPECT_GT(p[jump].get<double>(), 1.0) << jump;
+    }
+    const Motion polyscrew = motionOf(file, SubdivisionSettings{Scheme::Polyscrew, 4, 0.5});
+    EXPECT_EQ(p["max_linear_velocity_jump"].get<double>(),
+              analyzeMotion(polyscrew.path()).maxLinearVelocityJump);
+}
+
+TEST_F(CliTest, AnalyzeOfTheDecoupledComparisonHasNoAcceleration) {
+    const std::string file = preset("compare-decoupled.json");
+    const RunResult r = run({"analyze", file, "--samples", "3"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const json doc = json::parse(r.out);
+    EXPECT_EQ(doc["interpolation"], "decoupled");
+    EXPECT_EQ(doc["scheme"], "fourpoint");
+    EXPECT_EQ(doc["s"].get<double>(), 0.0);
+    // The origin moves on a straight line within each decoupled segment.
+    EXPECT_EQ(doc["max_linear_acceleration_jump"].get<double>(), 0.0);
+    const MotionAnalysis a = analyzeMotion(motionOf(file).path());
+    EXPECT_EQ(doc["max_linear_velocity_jump"].get<double>(), a.maxLinearVelocityJump);
+    EXPECT_GT(a.maxLinearVelocityJump, 0.0);
+}
+
+TEST_F(CliTest, ValidateNamesTheScheme) {
+    const RunResult loop = run({"validate", preset("flying-loop.json")});
+    ASSERT_EQ(loop.exitCode, 0) << loop.err;
+    EXPECT_EQ(loop.out, preset("flying-loop.json") +
+                            ": valid, 8 key poses, closed, screw, bspline, 4 levels\n");
+    const RunResult plain = run({"validate", preset("default.json")});
+    EXPECT_EQ(plain.out, preset("default.json") + ": valid, 5 key poses, open, screw, polyscrew\n");
+    const fs::path jspline =
+        writePreset("j.json", R"({"format":"motionlab-preset","version":1,"motion":{
+        "keyposes":[{"position":[0,0,0],"rotation":[0,0,0,1]},{"position":[1,0,0],"rotation":[0,0,0,1]}],
+        "interpolation":"decoupled","scheme":"jspline","levels":2,"s":1.5}})");
+    EXPECT_EQ(
+        run({"validate", jspline.string()}).out,
+        jspline.string() + ": valid, 2 key poses, open, decoupled, jspline (s 1.5), 2 levels\n");
+}
+
+TEST_F(CliTest, BadSubdivisionOptionsExitWithTwoAndSayWhatIsExpected) {
+    const std::string file = preset("screwbender.json");
+    const std::string schemes =
+        "--scheme must be one of polyscrew, fourpoint, jarek, bspline, "
+        "jspline, got ";
+    struct Case {
+        std::vector<std::string> args;
+        std::string message;
+    };
+    const std::vector<Case> cases = {
+        {{"eval", file, "--scheme", "four-point"}, schemes + "'four-point'"},
+        {{"refine", file, "--scheme", "BSpline"}, schemes + "'BSpline'"},
+        {{"analyze", file, "--scheme="}, schemes + "''"},
+        {{"eval", file, "--levels", "9"}, "--levels must be a whole number from 0 to 8, got '9'"},
+        {{"refine", file, "--levels", "-1"},
+         "--levels must be a whole number from 0 to 8, got '-1'"},
+        {{"analyze", file, "--levels", "2.5"},
+         "--levels must be a whole number from 0 to 8, got '2.5'"},
+        {{"eval", file, "--s", "4.5"}, "--s must be a number from -1.5 to 4, got '4.5'"},
+        {{"refine", file, "--s", "-1.6"}, "--s must be a number from -1.5 to 4, got '-1.6'"},
+        {{"analyze", file, "--s", "abc"}, "--s must be a number from -1.5 to 4, got 'abc'"},
+        {{"eval", file, "--s", "nan"}, "--s must be a number from -1.5 to 4, got 'nan'"},
+        {{"eval", file, "--s", "inf"}, "--s must be a number from -1.5 to 4, got 'inf'"},
+        {{"eval", file, "--s", "1.5x"}, "--s must be a number from -1.5 to 4, got '1.5x'"},
+        {{"eval", file, "--s"}, "option --s needs a value"},
+        {{"analyze", file, "--samples", "0"},
+         "--samples must be a whole number from 1 to 1000000, got '0'"},
+        {{"analyze", file, "--samples", "1000001"},
+         "--samples must be a whole number from 1 to 1000000, got '1000001'"},
+        {{"screws", file, "--scheme", "bspline"}, "apply only with --refined"},
+        {{"screws", file, "--refined=yes"}, "option --refined takes no value"},
+        {{"eval", file, "--refined"}, "unknown option --refined for 'eval'"},
+    };
+    for (const Case& c : cases) {
+        const RunResult r = run(c.args);
+        SCOPED_TRACE(c.message);
+        EXPECT_EQ(r.exitCode, 2);
+        EXPECT_EQ(r.out, "");
+        EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+        // The command's usage follows, so the valid options are in view.
+        EXPECT_NE(r.err.find("usage: motionlab-cli " + c.args[0]), std::string::npos) << r.err;
+    }
+}
+
+TEST_F(CliTest, RefineAndAnalyzeRefuseABrokenPreset) {
+    const fs::path bad =
+        writePreset("bad.json", R"({"format":"motionlab-preset","version":1,"motion":{
+        "keyposes":[{"position":[0,0,0],"rotation":[0,0,0,1]},{"position":[1,0,0],"rotation":[0,0,0,1]}],
+        "scheme":"jspline","s":7}})");
+    for (const char* command : {"refine", "analyze", "eval", "screws", "validate"}) {
+        const RunResult r = run({command, bad.string()});
+        EXPECT_EQ(r.exitCode, 2) << command;
+        EXPECT_EQ(r.out, "") << command;
+        EXPECT_NE(r.err.find(bad.string() + ": motion.s: expected a number from -1.5 to 4"),
+                  std::string::npos)
+            << r.err;
+    }
 }

@@ -1,3 +1,8 @@
+// [SECTION] Output
+// [SECTION] Arguments
+// [SECTION] Subdivision options
+// [SECTION] Commands
+// [SECTION] Help
 #include "cli.h"
 
 #include <charconv>
@@ -9,9 +14,12 @@
 #include <string_view>
 #include <vector>
 
+#include "analysis.h"
+#include "motion.h"
 #include "polyscrew.h"
 #include "preset.h"
 #include "quaternion.h"
+#include "subdivision.h"
 
 namespace motionlab::cli {
 
@@ -54,6 +62,45 @@ void appendQuat(std::string& s, const Quat& q) {
     s += ']';
 }
 
+void appendString(std::string& s, std::string_view text) {
+    s += '"';
+    s += text;  // only names from fixed tables: nothing to escape
+    s += '"';
+}
+
+// Rotations of consecutive poses, kept on one hemisphere: Pose::rotation() (w >= 0), negated
+// when it is on the other side of the previous one, so that consumers that interpolate the
+// quaternions linearly (glTF LINEAR) take the short way.
+class HemisphereKeeper {
+  public:
+    Quat next(const Pose& pose) {
+        Quat q = pose.rotation();
+        if (started_ && glm::dot(q, previous_) < 0.0) q = -q;
+        previous_ = q;
+        started_ = true;
+        return q;
+    }
+
+  private:
+    Quat previous_{1, 0, 0, 0};
+    bool started_ = false;
+};
+
+// Writes the whole output at once; false (with a message on err) when it could not be written.
+bool write(std::ostream& out, std::ostream& err, const std::string& text) {
+    out << text;
+    out.flush();
+    if (!out) {
+        err << "error: could not write the output\n";
+        return false;
+    }
+    return true;
+}
+
+const char* interpolationName(Interpolation interpolation) {
+    return interpolation == Interpolation::Screw ? "screw" : "decoupled";
+}
+
 // [SECTION] Arguments
 
 struct Command;
@@ -65,8 +112,8 @@ struct Arguments {
 };
 
 struct Option {
-    std::string_view name;  // without the leading "--"
-    std::string_view valueName;
+    std::string_view name;       // without the leading "--"
+    std::string_view valueName;  // empty for a flag, which takes no value
     std::string_view help;
 };
 
@@ -75,6 +122,7 @@ struct Command {
     std::string_view summary;
     std::vector<Option> options;
     int (*handler)(const Arguments&, std::ostream& out, std::ostream& err);
+    std::string_view details = {};  // printed by --help after the options: the output format
 };
 
 class UsageError : public std::exception {
@@ -102,12 +150,17 @@ Arguments parseArguments(const Command& command, std::span<const std::string> ar
                 value = name.substr(eq + 1);
                 name.resize(eq);
             }
-            bool known = false;
-            for (const Option& option : command.options)
-                known = known || option.name == name;
-            if (!known) {
+            const Option* option = nullptr;
+            for (const Option& candidate : command.options)
+                if (candidate.name == name) option = &candidate;
+            if (option == nullptr) {
                 throw UsageError("unknown option --" + name + " for '" + std::string(command.name) +
                                  "'");
+            }
+            if (option->valueName.empty()) {
+                if (value) throw UsageError("option --" + name + " takes no value");
+                parsed.options[name] = "";
+                continue;
             }
             if (!value) {
                 if (i + 1 >= args.size()) throw UsageError("option --" + name + " needs a value");
@@ -152,6 +205,31 @@ std::string choiceOption(const Arguments& args, std::string_view name, std::stri
                      "'");
 }
 
+bool hasOption(const Arguments& args, std::string_view name) {
+    return args.options.find(name) != args.options.end();
+}
+
+// A finite number in [lo, hi], in decimal or exponent form without a leading '+' ("1.5",
+// "-0.25", "2e-1"), or a usage error naming the option.
+std::optional<double> numberOption(const Arguments& args, std::string_view name, double lo,
+                                   double hi) {
+    const auto it = args.options.find(name);
+    if (it == args.options.end()) return std::nullopt;
+    const std::string& text = it->second;
+    double value = 0.0;
+    const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(value) ||
+        value < lo || value > hi) {
+        std::string range;
+        appendNumber(range, lo);
+        range += " to ";
+        appendNumber(range, hi);
+        throw UsageError("--" + std::string(name) + " must be a number from " + range + ", got '" +
+                         text + "'");
+    }
+    return value;
+}
+
 // Loads the preset, printing warnings; on failure prints the error and returns nothing.
 std::optional<Preset> load(const Arguments& args, std::ostream& err) {
     PresetLoadResult result = loadPreset(args.preset);
@@ -164,19 +242,68 @@ std::optional<Preset> load(const Arguments& args, std::ostream& err) {
     return std::move(*result.preset);
 }
 
-Polyscrew buildMotion(const MotionSpec& motion) {
-    const std::vector<Pose> poses = toPoses(motion.keyPoses);
-    return Polyscrew(poses, motion.closed, motion.interpolation);
+// [SECTION] Subdivision options
+
+// --scheme, --levels and --s: the preset's motion.scheme, motion.levels and motion.s for one
+// run, checked like the preset checks them.
+const std::vector<Option>& subdivisionOptions() {
+    static const std::vector<Option> options = {
+        {"scheme", "NAME",
+         "override motion.scheme: polyscrew, fourpoint, jarek, bspline or jspline"},
+        {"levels", "N", "override motion.levels: subdivision levels, 0 to 8"},
+        {"s", "X", "override motion.s: the J-spline parameter for jspline, -1.5 to 4"},
+    };
+    return options;
 }
 
-bool write(std::ostream& out, std::ostream& err, const std::string& text) {
-    out << text;
-    out.flush();
-    if (!out) {
-        err << "error: could not write the output\n";
-        return false;
+struct SubdivisionOverrides {
+    std::optional<Scheme> scheme;
+    std::optional<int> levels;
+    std::optional<double> s;
+    bool any() const { return scheme || levels || s; }
+};
+
+// The overrides given on the command line, validated (a usage error for a bad value), before
+// the preset is read.
+SubdivisionOverrides readOverrides(const Arguments& args) {
+    SubdivisionOverrides overrides;
+    if (const auto it = args.options.find("scheme"); it != args.options.end()) {
+        overrides.scheme = schemeFromName(it->second);
+        if (!overrides.scheme) {
+            std::string names;
+            for (const Scheme scheme : kSchemes)
+                names += (names.empty() ? "" : ", ") + std::string(schemeName(scheme));
+            throw UsageError("--scheme must be one of " + names + ", got '" + it->second + "'");
+        }
     }
-    return true;
+    if (hasOption(args, "levels"))
+        overrides.levels = static_cast<int>(integerOption(args, "levels", 0, 0, kMaxLevels));
+    overrides.s = numberOption(args, "s", kMinJSplineS, kMaxJSplineS);
+    return overrides;
+}
+
+// Applies the overrides to the motion. --s with a scheme that does not use it is a warning,
+// as motion.s is in a preset.
+void applyOverrides(const SubdivisionOverrides& overrides, MotionSpec& motion, std::ostream& err) {
+    SubdivisionSettings& settings = motion.subdivision;
+    if (overrides.scheme) settings.scheme = *overrides.scheme;
+    if (overrides.levels) settings.levels = *overrides.levels;
+    if (overrides.s) {
+        settings.s = *overrides.s;
+        if (settings.scheme != Scheme::JSpline) {
+            err << "warning: --s is used only by the scheme jspline; "
+                << schemeName(settings.scheme) << " ignores it\n";
+        }
+    }
+}
+
+// Loads the preset and applies the overrides: the motion to bake, or nothing (the error printed).
+std::optional<MotionSpec> loadMotion(const Arguments& args, const SubdivisionOverrides& overrides,
+                                     std::ostream& err) {
+    std::optional<Preset> preset = load(args, err);
+    if (!preset) return std::nullopt;
+    applyOverrides(overrides, preset->motion, err);
+    return std::move(preset->motion);
 }
 
 // [SECTION] Commands
@@ -184,23 +311,21 @@ bool write(std::ostream& out, std::ostream& err, const std::string& text) {
 int evalCommand(const Arguments& args, std::ostream& out, std::ostream& err) {
     const long long samples = integerOption(args, "samples", 101, 1, 100'000'000);
     const std::string format = choiceOption(args, "format", "json", {"json", "csv"});
-    const std::optional<Preset> preset = load(args, err);
-    if (!preset) return kExitUsage;
-    const Polyscrew motion = buildMotion(preset->motion);
+    const SubdivisionOverrides overrides = readOverrides(args);
+    const std::optional<MotionSpec> spec = loadMotion(args, overrides, err);
+    if (!spec) return kExitUsage;
+    Motion motion;
+    motion.update(*spec);
 
     std::string text;
     text.reserve(static_cast<std::size_t>(samples) * 160 + 64);
     text += format == "csv" ? "u,px,py,pz,qx,qy,qz,qw\n" : "{\"samples\":[";
-    Quat previous(1, 0, 0, 0);
+    HemisphereKeeper hemisphere;
     for (long long i = 0; i < samples; ++i) {
         const double u =
             samples == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(samples - 1);
         const Pose pose = motion.evaluate(u);
-        Quat q = pose.rotation();
-        // Keep consecutive quaternions on one hemisphere, so consumers that interpolate
-        // samples linearly (glTF LINEAR) take the short way.
-        if (i > 0 && glm::dot(q, previous) < 0.0) q = -q;
-        previous = q;
+        const Quat q = hemisphere.next(pose);
         if (format == "csv") {
             appendNumber(text, u);
             for (double x : {pose.O.x, pose.O.y, pose.O.z, q.x, q.y, q.z, q.w}) {
@@ -224,13 +349,25 @@ int evalCommand(const Arguments& args, std::ostream& out, std::ostream& err) {
 }
 
 int screwsCommand(const Arguments& args, std::ostream& out, std::ostream& err) {
-    const std::optional<Preset> preset = load(args, err);
-    if (!preset) return kExitUsage;
-    const Polyscrew motion = buildMotion(preset->motion);
+    const bool refined = hasOption(args, "refined");
+    const SubdivisionOverrides overrides = readOverrides(args);
+    if (overrides.any() && !refined) {
+        throw UsageError(
+            "--scheme, --levels and --s apply only with --refined; without it the screws "
+            "between the key poses are printed");
+    }
+    const std::optional<MotionSpec> spec = loadMotion(args, overrides, err);
+    if (!spec) return kExitUsage;
+    MotionSpec keyPoseSpec = *spec;
+    // Without --refined: the screws between the key poses, the polyscrew of the key poses.
+    if (!refined) keyPoseSpec.subdivision.scheme = Scheme::Polyscrew;
+    Motion motion;
+    motion.update(keyPoseSpec);
+    const Polyscrew& path = motion.path();
     std::string text = "{\"segments\":[";
-    const int n = motion.keyPoseCount();
-    for (int k = 0; k < motion.segmentCount(); ++k) {
-        const Screw& s = motion.screw(k);
+    const int n = path.keyPoseCount();
+    for (int k = 0; k < path.segmentCount(); ++k) {
+        const Screw& s = path.screw(k);
         text += k == 0 ? "\n" : ",\n";
         text += "{\"from\":" + std::to_string(k) + ",\"to\":" + std::to_string((k + 1) % n);
         text += ",\"axis_point\":";
@@ -247,25 +384,201 @@ int screwsCommand(const Arguments& args, std::ostream& out, std::ostream& err) {
     return write(out, err, text) ? kExitOk : kExitFailure;
 }
 
+int refineCommand(const Arguments& args, std::ostream& out, std::ostream& err) {
+    const SubdivisionOverrides overrides = readOverrides(args);
+    const std::optional<MotionSpec> spec = loadMotion(args, overrides, err);
+    if (!spec) return kExitUsage;
+    Motion motion;
+    motion.update(*spec);
+    const std::vector<Pose>& poses = motion.refinedPoses();
+    std::string text;
+    text.reserve(poses.size() * 140 + 32);
+    text += "{\"poses\":[";
+    HemisphereKeeper hemisphere;
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+        text += i == 0 ? "\n" : ",\n";
+        text += "{\"position\":";
+        appendVec3(text, poses[i].O);
+        text += ",\"rotation\":";
+        appendQuat(text, hemisphere.next(poses[i]));
+        text += '}';
+    }
+    text += "\n]}\n";
+    return write(out, err, text) ? kExitOk : kExitFailure;
+}
+
+// One line of analyze's output: "name":value,
+void appendField(std::string& text, std::string_view name, double value) {
+    text += '"';
+    text += name;
+    text += "\":";
+    appendNumber(text, value);
+    text += ",\n";
+}
+
+int analyzeCommand(const Arguments& args, std::ostream& out, std::ostream& err) {
+    const long long samples = integerOption(args, "samples", 101, 1, 1'000'000);
+    const SubdivisionOverrides overrides = readOverrides(args);
+    const std::optional<MotionSpec> spec = loadMotion(args, overrides, err);
+    if (!spec) return kExitUsage;
+    Motion motion;
+    motion.update(*spec);
+    const Polyscrew& path = motion.path();
+    const MotionAnalysis a = analyzeMotion(path);
+    std::vector<double> linear(static_cast<std::size_t>(samples));
+    std::vector<double> angular(linear.size());
+    speedProfile(path, linear, angular);
+
+    // What was applied: "polyscrew" subdivides nothing, so it has no levels and no s.
+    const SubdivisionSettings& settings = motion.settings();
+    const bool subdivides = settings.scheme != Scheme::Polyscrew;
+    std::string text;
+    text.reserve(linear.size() * 80 + 1024);
+    text += "{\"scheme\":";
+    appendString(text, schemeName(settings.scheme));
+    text += ",\n\"levels\":" + std::to_string(subdivides ? settings.levels : 0) + ",\n\"s\":";
+    if (subdivides) {
+        appendNumber(text, tweakParameter(settings));
+    } else {
+        text += "null";
+    }
+    text += ",\n\"interpolation\":";
+    appendString(text, interpolationName(motion.interpolation()));
+    text += ",\n\"closed\":";
+    text += motion.closed() ? "true" : "false";
+    text += ",\n\"key_poses\":" + std::to_string(motion.keyPoses().size());
+    text += ",\n\"refined_poses\":" + std::to_string(motion.refinedPoses().size());
+    text += ",\n\"segments\":" + std::to_string(a.segments) + ",\n";
+    appendField(text, "path_length", a.pathLength);
+    appendField(text, "total_rotation", a.totalRotation);
+    appendField(text, "max_speed", a.maxSpeed);
+    appendField(text, "max_angular_speed", a.maxAngularSpeed);
+    appendField(text, "max_linear_velocity_jump", a.maxLinearVelocityJump);
+    appendField(text, "max_linear_velocity_jump_u", a.maxLinearVelocityJumpU);
+    appendField(text, "max_angular_velocity_jump", a.maxAngularVelocityJump);
+    appendField(text, "max_angular_velocity_jump_u", a.maxAngularVelocityJumpU);
+    appendField(text, "max_linear_acceleration_jump", a.maxLinearAccelerationJump);
+    appendField(text, "max_linear_acceleration_jump_u", a.maxLinearAccelerationJumpU);
+    text += "\"speed_profile\":[";
+    for (std::size_t i = 0; i < linear.size(); ++i) {
+        // The u of speedProfile's sample i.
+        const double u = linear.size() == 1
+                             ? 0.0
+                             : static_cast<double>(i) / static_cast<double>(linear.size() - 1);
+        text += i == 0 ? "\n" : ",\n";
+        text += "{\"u\":";
+        appendNumber(text, u);
+        text += ",\"linear\":";
+        appendNumber(text, linear[i]);
+        text += ",\"angular\":";
+        appendNumber(text, angular[i]);
+        text += '}';
+    }
+    text += "\n]}\n";
+    return write(out, err, text) ? kExitOk : kExitFailure;
+}
+
 int validateCommand(const Arguments& args, std::ostream& out, std::ostream& err) {
     const std::optional<Preset> preset = load(args, err);
     if (!preset) return kExitUsage;
     const MotionSpec& m = preset->motion;
+    const SubdivisionSettings& settings = m.subdivision;
+    std::string scheme(schemeName(settings.scheme));
+    if (settings.scheme == Scheme::JSpline) {
+        scheme += " (s ";
+        appendNumber(scheme, settings.s);
+        scheme += ')';
+    }
+    if (settings.scheme != Scheme::Polyscrew)
+        scheme += ", " + std::to_string(settings.levels) + " levels";
     const std::string text = args.preset + ": valid, " + std::to_string(m.keyPoses.size()) +
                              " key poses, " + (m.closed ? "closed" : "open") + ", " +
-                             (m.interpolation == Interpolation::Screw ? "screw" : "decoupled") +
-                             "\n";
+                             interpolationName(m.interpolation) + ", " + scheme + "\n";
     return write(out, err, text) ? kExitOk : kExitFailure;
 }
 
+// The options of a command that bakes the motion: its own, then the subdivision overrides.
+std::vector<Option> withSubdivisionOptions(std::vector<Option> options) {
+    const std::vector<Option>& subdivision = subdivisionOptions();
+    options.insert(options.end(), subdivision.begin(), subdivision.end());
+    return options;
+}
+
+// [SECTION] Help
+
+constexpr std::string_view kEvalDetails =
+    "The motion is the preset's scheme (or --scheme) applied to its key poses: the polyscrew\n"
+    "through the refined poses (docs/subdivision.md).\n\n"
+    "output (json): {\"samples\":[{\"u\":u,\"position\":[x,y,z],\"rotation\":[x,y,z,w]}, ...]}\n"
+    "output (csv):  the header u,px,py,pz,qx,qy,qz,qw, then one line per sample.\n"
+    "Consecutive quaternions are kept on one hemisphere (q and -q are the same rotation).\n";
+
+constexpr std::string_view kScrewsDetails =
+    "Without --refined: the screws between consecutive key poses (the polyscrew of the key\n"
+    "poses, whatever the preset's scheme). With --refined: the screws between consecutive\n"
+    "refined poses of the scheme, the segments that eval samples.\n\n"
+    "output: {\"segments\":[{\"from\":i,\"to\":j,\"axis_point\":[x,y,z],"
+    "\"axis_direction\":[x,y,z],\n"
+    "         \"angle\":radians,\"distance\":d}, ...]}, one per segment; from and to index the\n"
+    "         key poses (or the refined poses), axis_point is the axis point nearest the world\n"
+    "         origin, distance the translation along the axis.\n";
+
+constexpr std::string_view kRefineDetails =
+    "output: {\"poses\":[{\"position\":[x,y,z],\"rotation\":[x,y,z,w]}, ...]}, the refined poses\n"
+    "in order: N = m * 2^levels for a closed loop of m key poses, (m - 1) * 2^levels + 1 for an\n"
+    "open motion, the key poses themselves for polyscrew or 0 levels. Refined pose i is reached\n"
+    "at u = i/N (closed) or i/(N - 1) (open). Consecutive quaternions are kept on one\n"
+    "hemisphere.\n";
+
+constexpr std::string_view kAnalyzeDetails =
+    "output: one JSON object. Rates are per unit of the motion parameter u in [0, 1] (units of\n"
+    "length per u, radians per u). Jumps are measured at each refined pose (every one of a\n"
+    "closed loop, the inner ones of an open motion) from the exact one-sided derivatives of the\n"
+    "segments on either side.\n"
+    "  scheme                 the scheme applied\n"
+    "  levels                 the levels applied (0 for polyscrew)\n"
+    "  s                      the J-spline parameter applied: 0 fourpoint, 0.5 jarek, 1 bspline,\n"
+    "                         the preset's s for jspline; null for polyscrew\n"
+    "  interpolation          \"screw\" or \"decoupled\"\n"
+    "  closed                 true for a closed loop\n"
+    "  key_poses              number of key poses\n"
+    "  refined_poses          number of poses after subdivision\n"
+    "  segments               number of segments joining the refined poses\n"
+    "  path_length            length of the path of the object's origin\n"
+    "  total_rotation         sum of the segments' rotation angles, radians\n"
+    "  max_speed              largest speed of the origin, |dO/du|\n"
+    "  max_angular_speed      largest angular speed, radians per u\n"
+    "  max_linear_velocity_jump        largest |right - left| of dO/du across a refined pose\n"
+    "  max_linear_velocity_jump_u      the u of that pose (0 when there is no inner pose)\n"
+    "  max_angular_velocity_jump       the same for the angular velocity\n"
+    "  max_angular_velocity_jump_u     its u\n"
+    "  max_linear_acceleration_jump    the same for d2O/du2 (always 0 for decoupled, whose\n"
+    "                                  origin moves on straight lines)\n"
+    "  max_linear_acceleration_jump_u  its u\n"
+    "  speed_profile          N samples {\"u\",\"linear\",\"angular\"} at u = i/(N-1): |dO/du| "
+    "and\n"
+    "                         the angular speed; at a refined pose, those of the segment that\n"
+    "                         starts there\n";
+
 const std::vector<Command>& commands() {
     static const std::vector<Command> table = {
-        {"eval",
-         "sample the motion at N evenly spaced parameters u = i/(N-1)",
-         {{"samples", "N", "number of samples, 1 to 100000000 (default 101)"},
-          {"format", "FORMAT", "json (default) or csv"}},
-         evalCommand},
-        {"screws", "print the screw (axis, angle, distance) of every segment", {}, screwsCommand},
+        {"eval", "sample the motion at N evenly spaced parameters u = i/(N-1)",
+         withSubdivisionOptions(
+             {{"samples", "N", "number of samples, 1 to 100000000 (default 101)"},
+              {"format", "FORMAT", "json (default) or csv"}}),
+         evalCommand, kEvalDetails},
+        {"screws",
+         "print the screw (axis, angle, distance) between consecutive key (or refined) poses",
+         withSubdivisionOptions(
+             {{"refined", "", "the screws between the refined poses instead of the key poses"}}),
+         screwsCommand, kScrewsDetails},
+        {"refine", "print the refined poses of the preset's subdivision scheme",
+         withSubdivisionOptions({}), refineCommand, kRefineDetails},
+        {"analyze",
+         "print path length, total rotation, velocity and acceleration jumps and a speed profile",
+         withSubdivisionOptions(
+             {{"samples", "N", "samples of the speed profile, 1 to 1000000 (default 101)"}}),
+         analyzeCommand, kAnalyzeDetails},
         {"validate",
          "check a preset; exit 0 when valid, 2 with the error otherwise",
          {},
@@ -276,7 +589,8 @@ const std::vector<Command>& commands() {
 
 void printToolHelp(std::ostream& s) {
     s << "usage: motionlab-cli COMMAND PRESET [OPTIONS]\n\n"
-         "Key-pose motions through screws (see README.md and docs/presets.md).\n\n"
+         "Key-pose motions through screws, smoothed by subdivision (see README.md,\n"
+         "docs/presets.md and docs/subdivision.md).\n\n"
          "commands:\n";
     for (const Command& c : commands()) {
         s << "  " << c.name << std::string(10 - c.name.size(), ' ') << c.summary << '\n';
@@ -287,19 +601,27 @@ void printToolHelp(std::ostream& s) {
          "preset.\n";
 }
 
+// "--name VALUE", or "--name" for a flag.
+std::string optionSynopsis(const Option& o) {
+    std::string text = "--" + std::string(o.name);
+    if (!o.valueName.empty()) text += " " + std::string(o.valueName);
+    return text;
+}
+
 void printCommandHelp(const Command& c, std::ostream& s) {
     s << "usage: motionlab-cli " << c.name << " PRESET";
     for (const Option& o : c.options)
-        s << " [--" << o.name << ' ' << o.valueName << ']';
+        s << " [" << optionSynopsis(o) << ']';
     s << "\n\n" << c.summary << ".\n";
     if (!c.options.empty()) {
         s << "\noptions:\n";
         for (const Option& o : c.options) {
-            const std::string flag = "--" + std::string(o.name) + " " + std::string(o.valueName);
+            const std::string flag = optionSynopsis(o);
             s << "  " << flag << std::string(flag.size() < 20 ? 20 - flag.size() : 1, ' ') << o.help
               << '\n';
         }
     }
+    if (!c.details.empty()) s << '\n' << c.details;
 }
 
 }  // namespace
