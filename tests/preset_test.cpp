@@ -1175,3 +1175,36 @@ TEST(ShippedPresets, CompareDecoupledHasTheScrewBenderPosesWithLerpAndSlerp) {
         EXPECT_EQ(decoupled.motion.keyPoses[i].rotation, screws.motion.keyPoses[i].rotation);
     }
 }
+
+TEST(ShippedPresets, SmoothedPresetsKeepEveryFourPointStencilWellUnderAHalfTurn) {
+    // The edge rule averages V_h and V_k, three segments apart (with the phantom poses beyond
+    // the ends of an open motion); near a half-turn that average could take the other way
+    // round (docs/subdivision.md, Limits).
+    int smoothed = 0;
+    for (const fs::directory_entry& e : fs::directory_iterator(kPresetFolder)) {
+        if (e.path().extension() != ".json") continue;
+        const Preset p = loadShipped(e.path().filename().string());
+        const MotionSpec& m = p.motion;
+        if (m.subdivision.scheme == Scheme::Polyscrew) continue;
+        ++smoothed;
+        std::vector<Quat> q;
+        for (const KeyPose& k : m.keyPoses)
+            q.push_back(k.rotation);
+        const std::size_t n = q.size();
+        std::vector<std::pair<Quat, Quat>> stencils;
+        if (m.closed) {
+            for (std::size_t i = 0; i < n; ++i)
+                stencils.emplace_back(q[(i + n - 1) % n], q[(i + 2) % n]);
+        } else {
+            // The rotations of the phantoms S(V_0, -1, V_1) and S(V_{n-1}, -1, V_{n-2}).
+            std::vector<Quat> extended = {q[0] * glm::conjugate(q[1]) * q[0]};
+            extended.insert(extended.end(), q.begin(), q.end());
+            extended.push_back(q[n - 1] * glm::conjugate(q[n - 2]) * q[n - 1]);
+            for (std::size_t i = 0; i + 1 < n; ++i)
+                stencils.emplace_back(extended[i], extended[i + 3]);
+        }
+        for (const auto& [h, k] : stencils)
+            EXPECT_LT(rotationAngle(k * glm::conjugate(h)), 2.6) << e.path();
+    }
+    EXPECT_EQ(smoothed, 3);
+}
