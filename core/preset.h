@@ -24,7 +24,7 @@ struct PresetDiagnostic {
     std::string toString() const;
 };
 
-// The whole document a preset file holds. Later sections (subdivision, bugs, contact) are
+// The whole document a preset file holds. Later sections (bugs, contact) are
 // added as further members, each parsed and written by its own section functions.
 struct Preset {
     std::string name;
