@@ -87,6 +87,39 @@ class HemisphereKeeper {
 };
 
 // Writes the whole output at once; false (with a message on err) when it could not be written.
+// Output built in a string and written in chunks, so that a million samples need a megabyte
+// of buffer, not a gigabyte. Commands print nothing before their input has been checked.
+class ChunkedOutput {
+  public:
+    explicit ChunkedOutput(std::ostream& out) : out_(out) { text.reserve(2 * kChunk); }
+
+    // Writes the buffer once it holds a chunk. False once the stream has failed.
+    bool pass() {
+        if (text.size() >= kChunk) {
+            out_ << text;
+            text.clear();
+        }
+        return static_cast<bool>(out_);
+    }
+    // Writes the rest; false (with a message on err) when any write failed.
+    bool finish(std::ostream& err) {
+        out_ << text;
+        out_.flush();
+        text.clear();
+        if (!out_) {
+            err << "error: could not write the output\n";
+            return false;
+        }
+        return true;
+    }
+
+    std::string text;
+
+  private:
+    static constexpr std::size_t kChunk = std::size_t{1} << 20;
+    std::ostream& out_;
+};
+
 bool write(std::ostream& out, std::ostream& err, const std::string& text) {
     out << text;
     out.flush();
@@ -317,11 +350,12 @@ int evalCommand(const Arguments& args, std::ostream& out, std::ostream& err) {
     Motion motion;
     motion.update(*spec);
 
-    std::string text;
-    text.reserve(static_cast<std::size_t>(samples) * 160 + 64);
+    ChunkedOutput output(out);
+    std::string& text = output.text;
     text += format == "csv" ? "u,px,py,pz,qx,qy,qz,qw\n" : "{\"samples\":[";
     HemisphereKeeper hemisphere;
     for (long long i = 0; i < samples; ++i) {
+        if (!output.pass()) break;
         const double u =
             samples == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(samples - 1);
         const Pose pose = motion.evaluate(u);
@@ -345,7 +379,7 @@ int evalCommand(const Arguments& args, std::ostream& out, std::ostream& err) {
         }
     }
     if (format == "json") text += "\n]}\n";
-    return write(out, err, text) ? kExitOk : kExitFailure;
+    return output.finish(err) ? kExitOk : kExitFailure;
 }
 
 int screwsCommand(const Arguments& args, std::ostream& out, std::ostream& err) {
