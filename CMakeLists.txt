@@ -19,11 +19,17 @@ find_package(nlohmann_json 3.10 REQUIRED)
 # OpenMP (GCC's libgomp) shares large subdivision levels between the cores; results do not
 # depend on the thread count.
 find_package(OpenMP REQUIRED)
+# Dear ImGui, GLFW and stb come as Debian packages with pkg-config files.
+find_package(PkgConfig REQUIRED)
 
 # Warnings and floating-point rules for all of motionlab's own targets.
 # -ffp-contract=off keeps a*b+c from being fused, so results do not depend on the optimiser.
 add_library(motionlab_options INTERFACE)
 target_compile_options(motionlab_options INTERFACE -Wall -Wextra -Wpedantic -ffp-contract=off)
+# GCC 12 reports -Wrestrict falsely on "text" + std::string at -O2 (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(motionlab_options INTERFACE -Wno-restrict)
+endif()
 if(MOTIONLAB_WERROR)
   target_compile_options(motionlab_options INTERFACE -Werror)
 endif()
@@ -34,6 +40,7 @@ if(MOTIONLAB_SANITIZE)
 endif()
 
 add_subdirectory(core)
+add_subdirectory(ui)
 add_subdirectory(app)
 
 if(MOTIONLAB_BUILD_TESTS)

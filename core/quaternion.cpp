@@ -89,6 +89,29 @@ Quat slerp(const Quat& q0, const Quat& q1, double u) {
     return makeSlerpArc(q0, q1).at(u);
 }
 
+Quat quatFromEuler(const Vec3& e) {
+    const Quat qx(std::cos(0.5 * e.x), std::sin(0.5 * e.x), 0.0, 0.0);
+    const Quat qy(std::cos(0.5 * e.y), 0.0, std::sin(0.5 * e.y), 0.0);
+    const Quat qz(std::cos(0.5 * e.z), 0.0, 0.0, std::sin(0.5 * e.z));
+    return qz * qy * qx;
+}
+
+Vec3 eulerFromQuat(const Quat& q) {
+    // R = Rz Ry Rx: R20 = -sin(y), R21 = cos(y) sin(x), R22 = cos(y) cos(x),
+    // R10 = cos(y) sin(z), R00 = cos(y) cos(z).
+    Vec3 I, J, K;
+    frameFromQuat(q, I, J, K);
+    const double r20 = I.z, r21 = J.z, r22 = K.z, r10 = I.y, r00 = I.x;
+    const double cy = std::sqrt(r21 * r21 + r22 * r22);
+    if (cy < 1e-12) {
+        // Gimbal lock: x and z turn about the same axis; give it all to z.
+        const double y = r20 < 0.0 ? 0.5 * kPi : -0.5 * kPi;
+        const double r01 = J.x, r11 = J.y;
+        return Vec3(0.0, y, std::atan2(-r01, r11));
+    }
+    return Vec3(std::atan2(r21, r22), std::atan2(-r20, cy), std::atan2(r10, r00));
+}
+
 double rotationAngle(const Quat& q) {
     return 2.0 * std::atan2(std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z), std::abs(q.w));
 }

@@ -48,6 +48,13 @@ SlerpArc makeSlerpArc(const Quat& q0, const Quat& q1);
 // Spherical linear interpolation (Shoemake) along the short arc: makeSlerpArc(q0, q1).at(u).
 Quat slerp(const Quat& q0, const Quat& q1, double u);
 
+// Euler angles (radians) for display and typing: the rotation about world X by e.x, then about
+// world Y by e.y, then about world Z by e.z (q = qz qy qx). eulerFromQuat returns e.y in
+// [-pi/2, pi/2] and e.x, e.z in (-pi, pi]; at e.y = +-pi/2 (gimbal lock) it puts the whole
+// turn about the vertical into e.z and returns e.x = 0.
+Quat quatFromEuler(const Vec3& e);
+Vec3 eulerFromQuat(const Quat& q);
+
 // Rotation angle in [0, pi] of a unit quaternion, 2 atan2(|v|, |w|).
 double rotationAngle(const Quat& q);
 

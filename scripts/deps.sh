@@ -7,6 +7,8 @@ MOTIONLAB_PACKAGES=(
   cmake g++ make pkg-config clang-format
   libglm-dev nlohmann-json3-dev
   googletest libgtest-dev libbenchmark-dev
+  libimgui-dev libglfw3-dev libstb-dev libgl-dev libgl1-mesa-dri
+  xvfb xauth
 )
 
 motionlab_install_deps() {

@@ -30,3 +30,11 @@ add_dependencies(cli_tests motionlab-cli)
 gtest_discover_tests(cli_tests
   PROPERTIES LABELS cli
   DISCOVERY_TIMEOUT 60)
+
+# The editor's logic, headless: Dear ImGui without a backend, the null renderer.
+add_executable(ui_tests editor_test.cpp document_test.cpp)
+target_link_libraries(ui_tests PRIVATE motion_ui motionlab_options GTest::gtest_main)
+target_compile_definitions(ui_tests PRIVATE MOTIONLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(ui_tests
+  PROPERTIES LABELS ui
+  DISCOVERY_TIMEOUT 60)

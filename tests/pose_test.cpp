@@ -254,3 +254,33 @@ TEST(Decoupled, DependsOnTheObjectFrameWhereTheScrewDoesNot) {
     const Screw s = makeScrew(a, b), sg = makeScrew(a * g, b * g);
     EXPECT_LT(poseDistance(sg.evaluate(0.5) * g.inverse(), s.evaluate(0.5), 10.0), 1e-13);
 }
+
+TEST(Euler, RoundTripsThroughTheQuaternion) {
+    Random rng(31);
+    for (int i = 0; i < 500; ++i) {
+        const Vec3 e(rng.uniform(-3.1, 3.1), rng.uniform(-1.5, 1.5), rng.uniform(-3.1, 3.1));
+        const Quat q = quatFromEuler(e);
+        EXPECT_NEAR(glm::length(eulerFromQuat(q) - e), 0.0, 1e-12);
+        // And the convention: about world X, then world Y, then world Z.
+        const Vec3 v = rng.vec(-1, 1);
+        const auto turn = [](const Vec3& axis, double a, const Vec3& p) {
+            return rotate(axisAngle(axis, a), p);
+        };
+        const Vec3 expected =
+            turn(Vec3(0, 0, 1), e.z, turn(Vec3(0, 1, 0), e.y, turn(Vec3(1, 0, 0), e.x, v)));
+        EXPECT_NEAR(glm::length(rotate(q, v) - expected), 0.0, 1e-14);
+    }
+    for (const Quat& q : {Random(32).quat(), Random(33).quat()}) {
+        EXPECT_LT(std::abs(std::abs(glm::dot(quatFromEuler(eulerFromQuat(q)), q)) - 1.0), 1e-14);
+    }
+}
+
+TEST(Euler, GimbalLockKeepsTheRotation) {
+    for (double y : {0.5 * kPi, -0.5 * kPi}) {
+        const Quat q = quatFromEuler(Vec3(0.4, y, -0.3));
+        const Vec3 e = eulerFromQuat(q);
+        EXPECT_EQ(e.x, 0.0);
+        EXPECT_NEAR(e.y, y, 1e-15);
+        EXPECT_LT(std::abs(std::abs(glm::dot(quatFromEuler(e), q)) - 1.0), 1e-12);
+    }
+}

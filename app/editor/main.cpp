@@ -1,0 +1,277 @@
+// motionlab: the key-pose motion editor. A thin platform layer: GLFW window and input,
+// Dear ImGui's GLFW and OpenGL 3 backends, the OpenGL viewport renderer, scripted input and
+// screenshots. Everything else is ui::Editor.
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/glcorearb.h>
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+#include <stb_image_write.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app_settings.h"
+#include "editor.h"
+#include "gl/gl_renderer.h"
+#include "keys.h"
+#include "replay.h"
+
+namespace fs = std::filesystem;
+using namespace motionlab;
+
+// ui/keys.h promises GLFW's codes.
+static_assert(ui::key::Space == GLFW_KEY_SPACE && ui::key::A == GLFW_KEY_A &&
+              ui::key::Z == GLFW_KEY_Z);
+static_assert(ui::key::Delete == GLFW_KEY_DELETE && ui::key::Home == GLFW_KEY_HOME &&
+              ui::key::F1 == GLFW_KEY_F1);
+static_assert(ui::key::Escape == GLFW_KEY_ESCAPE && ui::key::Keypad7 == GLFW_KEY_KP_7);
+static_assert(ui::key::LeftControl == GLFW_KEY_LEFT_CONTROL &&
+              ui::key::RightAlt == GLFW_KEY_RIGHT_ALT);
+static_assert(ui::key::Right == GLFW_KEY_RIGHT && ui::key::Up == GLFW_KEY_UP &&
+              ui::key::Num0 == GLFW_KEY_0);
+
+namespace {
+
+struct Arguments {
+    std::optional<fs::path> preset;
+    std::optional<fs::path> screenshot;
+    std::optional<fs::path> replay;
+    long frames = -1;
+    int width = 1280, height = 720;
+};
+
+const char* kUsage =
+    "usage: motionlab [PRESET] [--screenshot FILE.png] [--frames N] [--size WxH] [--replay "
+    "SCRIPT.json]\n"
+    "\n"
+    "The key-pose motion editor. With no PRESET it opens presets/default.json.\n"
+    "\n"
+    "  --screenshot FILE.png  run the frames, write the last one to FILE.png, and exit\n"
+    "  --frames N             run N frames, then exit (default with --screenshot: the replay's\n"
+    "                         length plus 2, or 3)\n"
+    "  --size WxH             window size in pixels (default 1280x720)\n"
+    "  --replay SCRIPT.json   feed scripted mouse and keyboard input frame by frame\n"
+    "                         (format: docs/editor.md)\n"
+    "  --help                 this text\n"
+    "\n"
+    "Scripted runs (--screenshot, --replay, --frames) use a fixed 1/60 s step and ignore\n"
+    "the saved window layout. Settings and recent files: $XDG_CONFIG_HOME/motionlab;\n"
+    "autosave: $XDG_STATE_HOME/motionlab. Press F1 in the editor for the shortcuts.\n";
+
+bool parseNumber(const std::string& text, long& out, long lo, long hi) {
+    const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
+    return ec == std::errc() && ptr == text.data() + text.size() && out >= lo && out <= hi;
+}
+
+// Exit code 2 with a message for bad arguments.
+std::optional<Arguments> parseArguments(int argc, char** argv) {
+    Arguments a;
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        const auto value = [&](const char* name) -> std::optional<std::string> {
+            if (i + 1 >= argc) {
+                std::cerr << "motionlab: " << name << " needs a value\n";
+                return std::nullopt;
+            }
+            return std::string(argv[++i]);
+        };
+        if (arg == "--help" || arg == "-h") {
+            std::cout << kUsage;
+            std::exit(0);
+        } else if (arg == "--screenshot") {
+            const auto v = value("--screenshot");
+            if (!v) return std::nullopt;
+            a.screenshot = *v;
+        } else if (arg == "--replay") {
+            const auto v = value("--replay");
+            if (!v) return std::nullopt;
+            a.replay = *v;
+        } else if (arg == "--frames") {
+            const auto v = value("--frames");
+            if (!v || !parseNumber(*v, a.frames, 1, 10'000'000)) {
+                std::cerr << "motionlab: --frames must be a whole number from 1 to 10000000\n";
+                return std::nullopt;
+            }
+        } else if (arg == "--size") {
+            const auto v = value("--size");
+            const std::size_t x = v ? v->find('x') : std::string::npos;
+            long w = 0, h = 0;
+            if (x == std::string::npos || !parseNumber(v->substr(0, x), w, 64, 16384) ||
+                !parseNumber(v->substr(x + 1), h, 64, 16384)) {
+                std::cerr
+                    << "motionlab: --size must be WxH with each from 64 to 16384, e.g. 1280x720\n";
+                return std::nullopt;
+            }
+            a.width = static_cast<int>(w);
+            a.height = static_cast<int>(h);
+        } else if (!arg.empty() && arg[0] == '-') {
+            std::cerr << "motionlab: unknown option " << arg << "\n\n" << kUsage;
+            return std::nullopt;
+        } else if (a.preset) {
+            std::cerr << "motionlab: only one PRESET, got " << a.preset->string() << " and " << arg
+                      << "\n";
+            return std::nullopt;
+        } else {
+            a.preset = arg;
+        }
+    }
+    return a;
+}
+
+// presets/ next to the working directory, else the source tree's.
+fs::path presetsFolder() {
+    std::error_code ec;
+    if (fs::is_directory("presets", ec)) return fs::absolute("presets", ec);
+    return fs::path(MOTIONLAB_SOURCE_DIR) / "presets";
+}
+
+bool writePng(const fs::path& file, int width, int height) {
+    const std::vector<std::uint8_t> pixels = ui::GlRenderer::readPixels(width, height);
+    return stbi_write_png(file.c_str(), width, height, 4, pixels.data(), width * 4) != 0;
+}
+
+void onGlfwError(int code, const char* message) {
+    std::cerr << "motionlab: GLFW error " << code << ": " << message << "\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const std::optional<Arguments> args = parseArguments(argc, argv);
+    if (!args) return 2;
+    const bool scripted = args->screenshot || args->replay || args->frames > 0;
+
+    std::optional<ui::ReplayScript> replay;
+    if (args->replay) {
+        std::string error;
+        replay = ui::loadReplay(*args->replay, error);
+        if (!replay) {
+            std::cerr << "motionlab: " << error << "\n";
+            return 2;
+        }
+    }
+    long frames = args->frames;
+    if (frames < 0 && args->screenshot)
+        frames = replay ? static_cast<long>(replay->frames.size()) + 2 : 3;
+
+    glfwSetErrorCallback(onGlfwError);
+    if (!glfwInit()) {
+        std::cerr << "motionlab: cannot open a window (no display?). Set DISPLAY, or run under "
+                     "xvfb-run.\n";
+        return 1;
+    }
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GL_TRUE);
+    if (scripted) glfwWindowHint(GLFW_RESIZABLE, GLFW_FALSE);
+    GLFWwindow* window = glfwCreateWindow(args->width, args->height, "motionlab", nullptr, nullptr);
+    if (!window) {
+        std::cerr << "motionlab: cannot create an OpenGL 3.3 core window\n";
+        glfwTerminate();
+        return 1;
+    }
+    glfwMakeContextCurrent(window);
+    glfwSwapInterval(scripted ? 0 : 1);
+
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    const fs::path config = ui::configFolder();
+    const std::string iniFile = (config / "imgui.ini").string();
+    if (scripted) {
+        io.IniFilename = nullptr;  // the same layout on every machine
+    } else {
+        std::error_code ec;
+        fs::create_directories(config, ec);
+        io.IniFilename = iniFile.c_str();
+    }
+    // High DPI: the font at the scaled size and every style size scaled with it.
+    float scaleX = 1.0f, scaleY = 1.0f;
+    glfwGetWindowContentScale(window, &scaleX, &scaleY);
+    const float scale = std::max(1.0f, std::max(scaleX, scaleY));
+    ImFontConfig font;
+    font.SizePixels = 13.0f * scale;
+    io.Fonts->AddFontDefault(&font);
+    ImGui::StyleColorsDark();
+    ImGui::GetStyle().ScaleAllSizes(scale);
+    ImGui::GetStyle().WindowRounding = 0.0f;
+    ImGui_ImplGlfw_InitForOpenGL(window, true);
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+
+    int status = 0;
+    {
+        ui::GlRenderer renderer;
+        if (!renderer.error().empty()) std::cerr << "motionlab: " << renderer.error() << "\n";
+        ui::EditorOptions options;
+        options.presetsFolder = presetsFolder();
+        options.settingsFile = config / "settings.json";
+        options.autosaveFolder = ui::stateFolder();
+        ui::Editor editor(options);
+        const fs::path preset =
+            args->preset ? *args->preset : options.presetsFolder / "default.json";
+        editor.open(preset);
+
+        std::string title;
+        double last = glfwGetTime();
+        for (long frame = 0; frames < 0 || frame < frames; ++frame) {
+            glfwPollEvents();
+            if (glfwWindowShouldClose(window)) {
+                glfwSetWindowShouldClose(window, GLFW_FALSE);
+                editor.requestQuit();
+            }
+            if (editor.shouldQuit()) break;
+            const double now = glfwGetTime();
+            const double dt = scripted ? 1.0 / 60.0 : std::clamp(now - last, 1e-4, 0.25);
+            last = now;
+
+            ImGui_ImplOpenGL3_NewFrame();
+            ImGui_ImplGlfw_NewFrame();
+            // Scripted input goes after the backend's NewFrame, which overwrites the mouse.
+            if (replay && frame < static_cast<long>(replay->frames.size())) {
+                ui::applyReplayFrame(replay->frames[static_cast<std::size_t>(frame)], io);
+            }
+            ImGui::NewFrame();
+            editor.frame(dt);
+            ImGui::Render();
+
+            if (editor.windowTitle() != title) {
+                title = editor.windowTitle();
+                glfwSetWindowTitle(window, title.c_str());
+            }
+            int width = 0, height = 0;
+            glfwGetFramebufferSize(window, &width, &height);
+            glViewport(0, 0, width, height);
+            glClearColor(0.11f, 0.11f, 0.12f, 1.0f);
+            glClear(GL_COLOR_BUFFER_BIT);
+            editor.render(renderer);
+            glViewport(0, 0, width, height);
+            ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+            if (args->screenshot && frame == frames - 1) {
+                if (writePng(*args->screenshot, width, height)) {
+                    std::cout << "motionlab: wrote " << args->screenshot->string() << "\n";
+                } else {
+                    std::cerr << "motionlab: cannot write " << args->screenshot->string() << "\n";
+                    status = 1;
+                }
+            }
+            glfwSwapBuffers(window);
+        }
+        editor.shutdown();
+    }
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    glfwDestroyWindow(window);
+    glfwTerminate();
+    return status;
+}

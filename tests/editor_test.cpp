@@ -1,0 +1,514 @@
+// The editor, driven headlessly through Dear ImGui with scripted mouse and keyboard input; each
+// test asserts on the document, the camera or the baked motion.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "quaternion.h"
+#include "screw.h"
+#include "test_support.h"
+#include "ui_harness.h"
+
+using namespace motionlab;
+using motionlab::test::HeadlessEditor;
+using ui::GizmoHandle;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kPresets = fs::path(MOTIONLAB_SOURCE_DIR) / "presets";
+
+class EditorTest : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() /
+               ("motionlab-editor-test-" + std::to_string(::getpid()) + "-" +
+                ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    // A copy of a shipped preset in the test folder, so saves do not touch the source tree.
+    fs::path copyOf(const std::string& name) {
+        const fs::path to = dir_ / name;
+        fs::copy_file(kPresets / name, to, fs::copy_options::overwrite_existing);
+        return to;
+    }
+
+    fs::path dir_;
+};
+
+glm::vec2 project(ui::Editor& e, const glm::dvec3& w) {
+    glm::vec2 p;
+    EXPECT_TRUE(e.camera().project(w, e.viewport(), p));
+    return p;
+}
+
+// The drag plane the gizmo documents for an axis handle: through the pivot, containing the
+// axis, facing the camera. Written here independently of ui/gizmo.cpp.
+glm::dvec3 axisDragPlaneNormal(const ui::OrbitCamera& camera, const glm::dvec3& pivot,
+                               const glm::dvec3& axis) {
+    glm::dvec3 w = glm::normalize(pivot - camera.eye());
+    w -= glm::dot(w, axis) * axis;
+    return glm::normalize(w);
+}
+
+glm::dvec3 hitPlane(const ui::Ray& ray, const glm::dvec3& point, const glm::dvec3& n) {
+    const double t = glm::dot(point - ray.origin, n) / glm::dot(ray.direction, n);
+    return ray.origin + t * ray.direction;
+}
+
+// The (whole) pixel part-way along the gizmo's axis i of the selected key pose. Whole pixels,
+// because ImGui rounds the mouse position down.
+glm::vec2 axisHandlePixel(ui::Editor& e, int axis, double fraction = 0.7) {
+    const KeyPose& k =
+        e.document().motion().keyPoses[static_cast<std::size_t>(e.document().selected())];
+    const double length = ui::Gizmo::handleLength(k, e.camera(), e.viewport(), e.gizmoSettings());
+    return glm::floor(project(
+        e, k.position + fraction * length * ui::Gizmo::axis(axis, k, e.gizmoSettings().space)));
+}
+
+// A pixel on the rotation ring about axis i, at angle a from the ring's start.
+glm::vec2 ringPixel(ui::Editor& e, int axis, double a) {
+    const KeyPose& k =
+        e.document().motion().keyPoses[static_cast<std::size_t>(e.document().selected())];
+    const double length = ui::Gizmo::handleLength(k, e.camera(), e.viewport(), e.gizmoSettings());
+    const glm::dvec3 n = ui::Gizmo::axis(axis, k, e.gizmoSettings().space);
+    const glm::dvec3 other = std::abs(n.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+    const glm::dvec3 u = glm::normalize(glm::cross(n, other)), v = glm::cross(n, u);
+    return glm::floor(project(e, k.position + length * (std::cos(a) * u + std::sin(a) * v)));
+}
+
+}  // namespace
+
+TEST_F(EditorTest, OpensThePresetAndShowsItsMotion) {
+    HeadlessEditor h;
+    ASSERT_TRUE(h.editor().open(kPresets / "screwbender.json"));
+    h.frame();
+    EXPECT_EQ(h.editor().document().motion().keyPoses.size(), 6u);
+    EXPECT_EQ(h.editor().motion().refinedPoses().size(), 81u);  // jarek, 4 levels, open
+    EXPECT_EQ(h.editor().windowTitle(), "motionlab - screwbender.json");
+    EXPECT_GT(h.renderer().lineVertices, 1000u);
+    EXPECT_GT(h.renderer().triangleVertices, 0u);
+    EXPECT_GT(h.editor().viewport().width, 500.0f);
+}
+
+TEST_F(EditorTest, DraggingTheXHandleMovesTheKeyPoseAlongXByTheRayDelta) {
+    HeadlessEditor h;
+    ASSERT_TRUE(h.editor().open(copyOf("two-poses.json")));
+    h.frame();
+    ui::Editor& e = h.editor();
+    e.document().select(0);
+    h.frame();
+    const KeyPose before = e.document().motion().keyPoses[0];
+    const glm::vec2 from = axisHandlePixel(e, 0);
+    h.hover(from);
+    EXPECT_EQ(e.gizmo().hovered(), GizmoHandle::AxisX);
+    const glm::vec2 to = from + glm::vec2(120.0f, 35.0f);
+    // What the mouse rays imply, computed before the drag from the same camera.
+    const glm::dvec3 n = axisDragPlaneNormal(e.camera(), before.position, glm::dvec3(1, 0, 0));
+    const glm::dvec3 a = hitPlane(e.camera().ray(from, e.viewport()), before.position, n);
+    const glm::dvec3 b = hitPlane(e.camera().ray(to, e.viewport()), before.position, n);
+    h.drag(from, to);
+    const KeyPose after = e.document().motion().keyPoses[0];
+    EXPECT_NEAR(after.position.x - before.position.x, b.x - a.x, 1e-9);
+    EXPECT_GT(after.position.x - before.position.x, 0.5);
+    EXPECT_EQ(after.position.y, before.position.y);
+    EXPECT_EQ(after.position.z, before.position.z);
+    EXPECT_EQ(after.rotation, before.rotation);
+    EXPECT_TRUE(e.document().dirty());
+    EXPECT_EQ(e.document().undoLabel(), "Move key pose");
+}
+
+TEST_F(EditorTest, RotateDragTurnsAboutTheChosenAxisByTheRayAngle) {
+    HeadlessEditor h;
+    ASSERT_TRUE(h.editor().open(copyOf("two-poses.json")));
+    ui::Editor& e = h.editor();
+    e.document().select(1);
+    h.press({ui::key::R});
+    EXPECT_EQ(e.gizmoSettings().mode, ui::GizmoMode::Rotate);
+    const KeyPose before = e.document().motion().keyPoses[1];
+    // Grab the Y ring where it is well in view and drag along it.
+    const glm::vec2 from = ringPixel(e, 1, 0.3), to = ringPixel(e, 1, 1.0);
+    h.hover(from);
+    ASSERT_EQ(e.gizmo().hovered(), GizmoHandle::RotateY);
+    const glm::dvec3 axis(0, 1, 0);
+    const glm::dvec3 a =
+        hitPlane(e.camera().ray(from, e.viewport()), before.position, axis) - before.position;
+    const glm::dvec3 b =
+        hitPlane(e.camera().ray(to, e.viewport()), before.position, axis) - before.position;
+    const double expected = std::atan2(glm::dot(axis, glm::cross(a, b)), glm::dot(a, b));
+    h.drag(from, to);
+    const KeyPose after = e.document().motion().keyPoses[1];
+    EXPECT_EQ(after.position, before.position);
+    // The change is a turn about world Y by the angle between the two rays' hits.
+    const Quat change = after.rotation * glm::conjugate(before.rotation);
+    const Quat expectedChange = test::axisAngle(axis, expected);
+    EXPECT_NEAR(std::abs(glm::dot(change, expectedChange)), 1.0, 1e-12);
+    EXPECT_GT(std::abs(expected), 0.3);
+    EXPECT_EQ(e.document().undoLabel(), "Rotate key pose");
+}
+
+TEST_F(EditorTest, CtrlSnapsMovesToTheGridAndTurnsToTheAngleStep) {
+    HeadlessEditor h;
+    ASSERT_TRUE(h.editor().open(copyOf("two-poses.json")));
+    ui::Editor& e = h.editor();
+    e.document().select(0);
+    e.gizmoSettings().gridStep = 0.25;
+    h.frame();
+    const KeyPose before = e.document().motion().keyPoses[0];
+    const glm::vec2 from = axisHandlePixel(e, 0);
+    h.drag(from, from + glm::vec2(97.0f, 11.0f), {ui::key::LeftControl});
+    const double moved = e.document().motion().keyPoses[0].position.x - before.position.x;
+    EXPECT_GT(std::abs(moved), 0.2);
+    EXPECT_NEAR(std::remainder(moved, 0.25), 0.0, 1e-12);
+
+    h.press({ui::key::R});
+    e.gizmoSettings().angleStepDegrees = 15.0;
+    h.frame();
+    const Quat q0 = e.document().motion().keyPoses[0].rotation;
+    h.drag(ringPixel(e, 1, 0.2), ringPixel(e, 1, 0.9), {ui::key::LeftControl});
+    const Quat change = e.document().motion().keyPoses[0].rotation * glm::conjugate(q0);
+    const double degrees = rotationAngle(change) * 180.0 / kPi;
+    EXPECT_GT(degrees, 10.0);
+    EXPECT_NEAR(std::remainder(degrees, 15.0), 0.0, 1e-9);
+}
+
+TEST_F(EditorTest, UndoRestoresExactlyAndRedoReappliesOneStepPerDrag) {
+    HeadlessEditor h;
+    ASSERT_TRUE(h.editor().open(copyOf("default.json")));
+    ui::Editor& e = h.editor();
+    e.document().select(2);
+    h.frame();
+    const Preset original = e.document().preset();
+    const glm::vec2 from = axisHandlePixel(e, 1);
+    h.drag(from, from + glm::vec2(0.0f, -80.0f), {}, 20);  // 20 frames of dragging
+    const Preset dragged = e.document().preset();
+    EXPECT_FALSE(ui::samePreset(original, dragged));
+    h.press({ui::key::LeftControl, ui::key::Z});
+    EXPECT_TRUE(ui::samePreset(e.document().preset(), original));  // bit-exact
+    EXPECT_FALSE(e.document().canUndo());                          // the whole drag was one step
+    EXPECT_FALSE(e.document().dirty());
+    h.press({ui::key::LeftControl, ui::key::LeftShift, ui::key::Z});
+    EXPECT_TRUE(ui::samePreset(e.document().preset(), dragged));
+    h.press({ui::key::LeftControl, ui::key::Z});
+    h.press({ui::key::LeftControl, ui::key::Y});
+    EXPECT_TRUE(ui::samePreset(e.document().preset(), dragged));
+}
+
+TEST_F(EditorTest, EscapeCancelsADragWithoutAnUndoStep) {
+    HeadlessEditor h;
+    ASSERT_TRUE(h.editor().open(copyOf("default.json")));
+    ui::Editor& e = h.editor();
+    e.document().select(1);
+    h.frame();
+    const Preset original = e.document().preset();
+    const glm::vec2 from = axisHandlePixel(e, 2);
+    h.frame(h.state(from));
+    h.frame(h.state(from, true));
+    h.frame(h.state(from + glm::vec2(60.0f, 0.0f), true));
+    EXPECT_FALSE(ui::samePreset(e.document().preset(), original));
+    h.frame(h.state(from + glm::vec2(60.0f, 0.0f), true, {ui::key::Escape}));
+    h.frame(h.state(from + glm::vec2(60.0f, 0.0f)));
+    EXPECT_TRUE(ui::samePreset(e.document().preset(), original));
+    EXPECT_FALSE(e.document().canUndo());
+}
+
+TEST_F(EditorTest, KeyPoseButtonsAddInsertDuplicateDeleteAndReorder) {
+    HeadlessEditor h;
+    ASSERT_TRUE(h.editor().open(copyOf("default.json")));
+    ui::Editor& e = h.editor();
+    const auto keys = [&] { return e.document().motion().keyPoses; };
+    const std::vector<KeyPose> start = keys();
+    ASSERT_TRUE(h.clickItem("key.list.1"));
+    EXPECT_EQ(e.document().selected(), 1);
+
+    ASSERT_TRUE(h.clickItem("key.add"));
+    ASSERT_EQ(keys().size(), start.size() + 1);
+    EXPECT_EQ(e.document().selected(), 2);
+    EXPECT_NEAR(glm::length(keys()[2].position -
+                            (start[1].position + rotate(start[1].rotation, Vec3(0, 0, 1)))),
+                0.0, 1e-12);
+    h.press({ui::key::LeftControl, ui::key::Z});
+    ASSERT_EQ(keys().size(), start.size());
+
+    e.document().select(1);
+    ASSERT_TRUE(h.clickItem("key.insert"));
+    ASSERT_EQ(keys().size(), start.size() + 1);
+    // The inserted pose is the screw midpoint of key poses 1 and 2.
+    const Pose mid = screwBlend(start[1].toPose(), 0.5, start[2].toPose());
+    EXPECT_LT(poseDistance(keys()[2].toPose(), mid, 10.0), 1e-12);
+
+    ASSERT_TRUE(h.clickItem("key.duplicate"));
+    ASSERT_EQ(keys().size(), start.size() + 2);
+    EXPECT_EQ(keys()[3].position, keys()[2].position);
+
+    ASSERT_TRUE(h.clickItem("key.delete"));
+    ASSERT_EQ(keys().size(), start.size() + 1);
+
+    e.document().select(0);
+    h.frame();
+    ASSERT_TRUE(h.clickItem("key.down"));
+    EXPECT_EQ(keys()[1].position, start[0].position);
+    EXPECT_EQ(keys()[0].position, start[1].position);
+    EXPECT_EQ(e.document().selected(), 1);
+    ASSERT_TRUE(h.clickItem("key.up"));
+    EXPECT_EQ(keys()[0].position, start[0].position);
+
+    // The keyboard does the same: Ctrl+D and Delete.
+    const std::size_t n = keys().size();
+    h.press({ui::key::LeftControl, ui::key::D});
+    EXPECT_EQ(keys().size(), n + 1);
+    h.press({ui::key::Delete});
+    EXPECT_EQ(keys().size(), n);
+    // Every one of those was an undo step of its own.
+    int steps = 0;
+    while (e.document().undo())
+        ++steps;
+    EXPECT_EQ(steps, 7);
+    EXPECT_TRUE(
+        ui::samePreset(e.document().preset(), *loadPreset(kPresets / "default.json").preset));
+}
+
+TEST_F(EditorTest, ChangingTheSchemeChangesTheSampledMotion) {
+    HeadlessEditor h;
+    ASSERT_TRUE(h.editor().open(copyOf("default.json")));
+    ui::Editor& e = h.editor();
+    const Pose before = e.motion().evaluate(0.3);
+    ASSERT_TRUE(h.clickItem("motion.scheme"));
+    ASSERT_TRUE(h.clickItem("motion.scheme.bspline"));
+    h.frame();
+    EXPECT_EQ(e.document().motion().subdivision.scheme, Scheme::BSpline);
+    EXPECT_EQ(e.motion().refinedPoses().size(), (5u - 1) * 16 + 1);
+    EXPECT_GT(poseDistance(e.motion().evaluate(0.3), before), 1e-3);
+    ASSERT_TRUE(h.clickItem("motion.decoupled"));
+    EXPECT_EQ(e.document().motion().interpolation, Interpolation::Decoupled);
+    h.press({ui::key::LeftControl, ui::key::Z});
+    h.press({ui::key::LeftControl, ui::key::Z});
+    h.frame();
+    EXPECT_EQ(e.document().motion().subdivision.scheme, Scheme::Polyscrew);
+    EXPECT_LT(poseDistance(e.motion().evaluate(0.3), before), 1e-15);
+}
+
+TEST_F(EditorTest, TypingANumberEditsThePositionAsOneUndoStep) {
+    HeadlessEditor h;
+    ASSERT_TRUE(h.editor().open(copyOf("default.json")));
+    ui::Editor& e = h.editor();
+    e.document().select(1);
+    h.frame();
+    const std::optional<ui::Rect> field = e.itemRect("key.y");
+    ASSERT_TRUE(field);
+    // Ctrl+click turns a drag field into a text field; type, then Enter.
+    const glm::vec2 p = field->center();
+    h.frame(h.state(p, false, {ui::key::LeftControl}));
+    h.frame(h.state(p, true, {ui::key::LeftControl}));
+    h.frame(h.state(p, false, {ui::key::LeftControl}));
+    h.press({ui::key::LeftControl, ui::key::A});
+    ui::ReplayFrame typing = h.state(p);
+    typing.text = "2.75";
+    h.frame(typing);
+    h.press({ui::key::Enter});
+    h.frame();
+    EXPECT_EQ(e.document().motion().keyPoses[1].position.y, 2.75);
+    EXPECT_EQ(e.document().undoLabel(), "Edit position");
+    e.document().undo();
+    EXPECT_EQ(e.document().motion().keyPoses[1].position.y, 1.5);
+}
+
+TEST_F(EditorTest, SaveThenLoadGivesTheSameDocument) {
+    const fs::path file = copyOf("flying-loop.json");
+    HeadlessEditor h;
+    ASSERT_TRUE(h.editor().open(file));
+    ui::Editor& e = h.editor();
+    e.document().select(3);
+    h.frame();
+    const glm::vec2 from = axisHandlePixel(e, 2);
+    h.drag(from, from + glm::vec2(-50.0f, 20.0f));
+    EXPECT_TRUE(e.document().dirty());
+    EXPECT_EQ(e.windowTitle(), "motionlab - flying-loop.json *");
+    h.press({ui::key::LeftControl, ui::key::S});
+    EXPECT_FALSE(e.document().dirty());
+    EXPECT_EQ(e.windowTitle(), "motionlab - flying-loop.json");
+    HeadlessEditor other;
+    ASSERT_TRUE(other.editor().open(file));
+    EXPECT_TRUE(ui::samePreset(other.editor().document().preset(), e.document().preset()));
+}
+
+TEST_F(EditorTest, ABrokenPresetShowsTheErrorAndLeavesTheDocumentAlone) {
+    const fs::path good = copyOf("default.json");
+    const fs::path broken = dir_ / "broken.json";
+    std::ofstream(broken) << R"({"format":"motionlab-preset","version":1,"motion":{"keyposes":[
+        {"position":[0,0,0],"rotation":[0,0,0,1]},{"position":[1,0],"rotation":[0,0,0,1]}]}})";
+    HeadlessEditor h;
+    ASSERT_TRUE(h.editor().open(good));
+    ui::Editor& e = h.editor();
+    const Preset before = e.document().preset();
+    EXPECT_FALSE(e.open(broken));
+    h.frame();
+    ASSERT_TRUE(e.errorMessage());
+    EXPECT_NE(e.errorMessage()->find(broken.string()), std::string::npos);
+    EXPECT_NE(e.errorMessage()->find("motion.keyposes[1].position"), std::string::npos);
+    EXPECT_TRUE(ui::samePreset(e.document().preset(), before));
+    EXPECT_EQ(e.document().path(), good);
+    EXPECT_FALSE(e.document().dirty());
+    ASSERT_TRUE(h.clickItem("modal.ok"));
+    EXPECT_FALSE(e.errorMessage());
+}
+
+TEST_F(EditorTest, AFailedSaveKeepsTheFileAndSaysSo) {
+    HeadlessEditor h;
+    ASSERT_TRUE(h.editor().open(copyOf("default.json")));
+    ui::Editor& e = h.editor();
+    EXPECT_FALSE(e.saveTo(dir_ / "no-such-folder" / "x.json"));
+    h.frame();
+    ASSERT_TRUE(e.errorMessage());
+    EXPECT_NE(e.errorMessage()->find("no-such-folder"), std::string::npos);
+    EXPECT_EQ(e.document().path(), dir_ / "default.json");
+}
+
+TEST_F(EditorTest, UnsavedChangesAskBeforeNewAndQuit) {
+    HeadlessEditor h;
+    ASSERT_TRUE(h.editor().open(copyOf("default.json")));
+    ui::Editor& e = h.editor();
+    e.document().select(1);
+    h.press({ui::key::Delete});
+    ASSERT_TRUE(e.document().dirty());
+    h.press({ui::key::LeftControl, ui::key::N});
+    EXPECT_TRUE(e.confirmationPending());
+    h.frame();
+    ASSERT_TRUE(h.clickItem("modal.cancel"));
+    EXPECT_FALSE(e.confirmationPending());
+    EXPECT_EQ(e.document().motion().keyPoses.size(), 4u);  // still the edited document
+    e.requestQuit();
+    h.frame();
+    EXPECT_FALSE(e.shouldQuit());
+    ASSERT_TRUE(h.clickItem("modal.discard"));
+    EXPECT_TRUE(e.shouldQuit());
+}
+
+TEST_F(EditorTest, AutosaveIsOfferedForRecoveryAfterACrash) {
+    const fs::path file = copyOf("default.json");
+    ui::EditorOptions options;
+    options.autosaveFolder = dir_ / "state";
+    options.autosaveSeconds = 1.0;
+    Preset edited;
+    {
+        HeadlessEditor h(options);
+        ASSERT_TRUE(h.editor().open(file));
+        h.editor().document().select(0);
+        h.press({ui::key::Delete});
+        edited = h.editor().document().preset();
+        for (int i = 0; i < 90; ++i)
+            h.frame();  // 1.5 s
+        EXPECT_TRUE(fs::exists(options.autosaveFolder / "autosave.json"));
+        // No shutdown(): the process "crashes" here.
+    }
+    HeadlessEditor again(options);
+    ui::Editor& e = again.editor();
+    EXPECT_TRUE(e.recoveryPending());
+    again.frame();
+    ASSERT_TRUE(again.clickItem("modal.recover"));
+    EXPECT_FALSE(e.recoveryPending());
+    EXPECT_TRUE(ui::samePreset(e.document().preset(), edited));
+    EXPECT_EQ(e.document().path(), file);
+    EXPECT_TRUE(e.document().dirty());
+    // A clean exit removes the autosave.
+    e.shutdown();
+    EXPECT_FALSE(fs::exists(options.autosaveFolder / "autosave.json"));
+}
+
+TEST_F(EditorTest, CameraOrbitsPansZoomsAndFrames) {
+    HeadlessEditor h;
+    ASSERT_TRUE(h.editor().open(kPresets / "default.json"));
+    ui::Editor& e = h.editor();
+    const glm::vec2 c = e.viewport().center() + glm::vec2(200.0f, 100.0f);  // away from the gizmo
+    const double yaw = e.camera().yaw, distance = e.camera().distance;
+    const glm::dvec3 target = e.camera().target;
+    // Middle drag orbits.
+    ui::ReplayFrame f = h.state(c);
+    h.frame(f);
+    f.buttons[2] = true;
+    h.frame(f);
+    f.mouse += glm::vec2(50.0f, 0.0f);
+    h.frame(f);
+    f.buttons[2] = false;
+    h.frame(f);
+    EXPECT_NEAR(e.camera().yaw, yaw - 50 * 0.3 * kPi / 180.0, 1e-9);
+    // Shift + middle drag pans.
+    f.keys = {ui::key::LeftShift};
+    h.frame(f);
+    f.buttons[2] = true;
+    h.frame(f);
+    f.mouse += glm::vec2(0.0f, 40.0f);
+    h.frame(f);
+    f.buttons[2] = false;
+    h.frame(f);
+    EXPECT_GT(glm::length(e.camera().target - target), 0.1);
+    // The wheel zooms.
+    f.keys.clear();
+    f.wheel = 2.0f;
+    h.frame(f);
+    EXPECT_NEAR(e.camera().distance, distance * 0.85 * 0.85, 1e-9);
+    // Home frames everything, F the selection, 7 looks from the top.
+    h.press({ui::key::Home});
+    EXPECT_NEAR(glm::length(e.camera().target - target), 0.0, 1e-9);
+    e.document().select(4);
+    h.press({ui::key::F});
+    EXPECT_NEAR(glm::length(e.camera().target - e.document().motion().keyPoses[4].position), 0.0,
+                1e-12);
+    h.press({ui::key::Keypad7});
+    EXPECT_GT(e.camera().pitch, 1.5);
+    h.press({ui::key::Keypad5});
+    EXPECT_TRUE(e.camera().orthographic);
+}
+
+TEST_F(EditorTest, ClickingAKeyPoseSelectsIt) {
+    HeadlessEditor h;
+    ASSERT_TRUE(h.editor().open(kPresets / "default.json"));
+    ui::Editor& e = h.editor();
+    e.document().select(0);
+    h.frame();
+    h.click(project(e, e.document().motion().keyPoses[3].position));
+    EXPECT_EQ(e.document().selected(), 3);
+    h.press({ui::key::Right});
+    EXPECT_EQ(e.document().selected(), 4);
+}
+
+TEST_F(EditorTest, SpacePlaysAndTheTimelineScrubs) {
+    HeadlessEditor h;
+    ASSERT_TRUE(h.editor().open(kPresets / "default.json"));
+    ui::Editor& e = h.editor();
+    h.press({ui::key::Space});
+    EXPECT_TRUE(e.playback().playing);
+    for (int i = 0; i < 60; ++i)
+        h.frame();  // one second of a 4 s motion
+    EXPECT_NEAR(e.playback().u, 62.0 / 60.0 / 4.0, 1e-9);
+    h.press({ui::key::Space});
+    EXPECT_FALSE(e.playback().playing);
+    const std::optional<ui::Rect> timeline = e.itemRect("timeline");
+    ASSERT_TRUE(timeline);
+    h.click(glm::vec2(timeline->x + 0.75f * timeline->width, timeline->center().y));
+    EXPECT_NEAR(e.playback().u, 0.75, 2.0 / timeline->width);
+}
+
+TEST_F(EditorTest, ViewportGeometryFollowsTheViewOptions) {
+    HeadlessEditor h;
+    ASSERT_TRUE(h.editor().open(kPresets / "screwbender.json"));
+    ui::Editor& e = h.editor();
+    h.frame();
+    const std::size_t triangles = h.renderer().triangleVertices;
+    e.view().ghosts += 4;
+    h.frame();
+    // Each ghost is one more dart.
+    EXPECT_EQ(h.renderer().triangleVertices,
+              triangles + 4 * (triangles / (e.view().ghosts - 4 + 1)));
+    const std::size_t lines = h.renderer().lineVertices;
+    e.view().smoothHelices = true;
+    h.frame();
+    EXPECT_EQ(h.renderer().lineVertices,
+              lines + e.view().helixPoints.size() * 2 *
+                          (static_cast<std::size_t>(e.view().smoothSamples) - 1));
+}

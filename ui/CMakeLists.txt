@@ -1,0 +1,25 @@
+# motion_ui: the editor's logic (document, camera, gizmo, panels, scene building). Dear ImGui and
+# the core; no GLFW and no OpenGL, so headless tests run it with a null renderer.
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+
+add_library(motion_ui STATIC
+  app_settings.cpp
+  camera.cpp
+  document.cpp
+  editor.cpp
+  editor_files.cpp
+  editor_panels.cpp
+  file_browser.cpp
+  gizmo.cpp
+  replay.cpp
+  scene.cpp
+)
+target_include_directories(motion_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(motion_ui
+  PUBLIC motion_core PkgConfig::IMGUI
+  PRIVATE nlohmann_json::nlohmann_json motionlab_options)
+
+# The OpenGL 3.3 renderer: the only code of ours that calls OpenGL.
+find_package(OpenGL REQUIRED)
+add_library(motion_gl STATIC gl/gl_renderer.cpp)
+target_link_libraries(motion_gl PUBLIC motion_ui OpenGL::GL PRIVATE motionlab_options)

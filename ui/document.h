@@ -1,0 +1,111 @@
+// The document being edited: a preset with its file, selection, dirty state and undo history.
+// Plain logic, no ImGui: panels call these functions, tests assert on the results.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "preset.h"
+
+namespace motionlab::ui {
+
+// What an undo step restores: the preset and the selection at that time.
+struct DocumentState {
+    Preset preset;
+    int selected = -1;  // selected key pose, or -1
+};
+
+// Undo history of whole-document snapshots (documents are small: key poses and settings).
+// Each committed edit is one step; revision() numbers the states so that a document knows
+// whether it is back at its saved state after undo.
+class Document {
+  public:
+    Document();
+
+    const Preset& preset() const { return state_.preset; }
+    const MotionSpec& motion() const { return state_.preset.motion; }
+    int selected() const { return state_.selected; }
+    // Selecting is not an edit: it changes no revision and is not undone on its own.
+    void select(int keyPose);
+
+    const std::filesystem::path& path() const { return path_; }
+    bool hasPath() const { return !path_.empty(); }
+    bool dirty() const { return revision_ != savedRevision_; }
+    // Numbers the document's states: changes with every edit, undo and load.
+    long revision() const { return revision_; }
+    // "name.json" or "untitled", with " *" when there are unsaved changes: the window title.
+    std::string title() const;
+
+    // [SECTION] Edits. An edit is made by beginEdit(), any number of changes through
+    // mutablePreset(), then commitEdit(): one undo step if anything changed, none otherwise.
+    // apply() does all three for a single change.
+    void beginEdit();
+    Preset& mutablePreset() { return state_.preset; }
+    void setSelectedDuringEdit(int keyPose) { state_.selected = keyPose; }
+    // Returns whether the edit changed the document.
+    bool commitEdit(std::string label);
+    // Drops the open edit, restoring the state of beginEdit().
+    void cancelEdit();
+    bool editing() const { return editStart_.has_value(); }
+
+    template <typename F>
+    bool apply(std::string label, F&& change) {
+        beginEdit();
+        change(state_.preset);
+        return commitEdit(std::move(label));
+    }
+
+    bool canUndo() const { return !undo_.empty(); }
+    bool canRedo() const { return !redo_.empty(); }
+    // The label of the step undo()/redo() would take ("" when none).
+    std::string undoLabel() const;
+    std::string redoLabel() const;
+    bool undo();
+    bool redo();
+
+    // [SECTION] Key-pose operations, each one undo step. Indices are checked; invalid ones
+    // change nothing and return false.
+    bool addAfter(int index);       // a copy of key pose index, one unit further along its K axis
+    bool insertBetween(int index);  // at the screw midpoint of index and the next key pose
+    bool duplicate(int index);
+    bool remove(int index);  // refused below two key poses
+    bool move(int index, int offset);
+
+    // [SECTION] Files. The document and the file are never damaged: a load replaces the
+    // document only on success; a save writes atomically (savePreset).
+    // Replaces the document with the file's preset, or returns the error and leaves it as is.
+    std::optional<PresetDiagnostic> load(const std::filesystem::path& file,
+                                         std::vector<PresetDiagnostic>* warnings = nullptr);
+    // Saves to file (becoming the document's path) or returns the error.
+    std::optional<PresetDiagnostic> saveAs(const std::filesystem::path& file);
+    std::optional<PresetDiagnostic> save() { return saveAs(path_); }
+    // A new untitled document with the given preset (no history, not dirty).
+    void reset(Preset preset, std::filesystem::path path = {});
+    // Marks the current state as unsaved without a file (a recovered autosave).
+    void markRecovered();
+
+  private:
+    struct Step {
+        DocumentState state;
+        long revision;
+        std::string label;
+    };
+
+    DocumentState state_;
+    std::optional<Step> editStart_;
+    std::vector<Step> undo_, redo_;
+    std::filesystem::path path_;
+    long revision_ = 0;
+    long nextRevision_ = 1;
+    long savedRevision_ = 0;
+};
+
+// A small default document: two key poses a screw apart, as File > New makes.
+Preset newPreset();
+
+// Whether two presets are equal, field by field (bit-exact numbers).
+bool samePreset(const Preset& a, const Preset& b);
+
+}  // namespace motionlab::ui

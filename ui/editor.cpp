@@ -1,0 +1,432 @@
+#include "editor.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "keys.h"
+#include "quaternion.h"
+
+namespace motionlab::ui {
+
+namespace {
+
+constexpr double kPi = 3.141592653589793;
+
+bool keyPressed(int key) {
+    return ImGui::IsKeyPressed(key, false);
+}
+
+glm::vec2 toGlm(const ImVec2& v) {
+    return glm::vec2(v.x, v.y);
+}
+
+}  // namespace
+
+Editor::Editor(EditorOptions options) : options_(std::move(options)) {
+    if (!options_.settingsFile.empty()) settings_ = AppSettings::load(options_.settingsFile);
+    autosave_.folder = options_.autosaveFolder;
+    if (!options_.autosaveFolder.empty() && autosave_.exists()) recoveryPrompt_ = true;
+    rebuildMotion();
+}
+
+bool Editor::open(const std::filesystem::path& file) {
+    std::vector<PresetDiagnostic> warnings;
+    if (std::optional<PresetDiagnostic> error = document_.load(file, &warnings)) {
+        showError("Could not open the preset.\n\n" + error->toString());
+        settings_.forgetRecent(file);
+        return false;
+    }
+    settings_.noteRecent(file);
+    playback_.u = 0.0;
+    rebuildMotion();
+    // Frame the new motion now when the viewport is known, else on the first frame.
+    framedOnce_ = viewport_.width > 1.0f;
+    if (framedOnce_) frameAll();
+    if (!warnings.empty()) {
+        std::string text = "The preset was opened with warnings:\n";
+        for (const PresetDiagnostic& w : warnings)
+            text += "\n" + w.toString();
+        showError(text);
+    }
+    rebuildMotion();
+    return true;
+}
+
+std::string Editor::windowTitle() const {
+    return "motionlab - " + document_.title();
+}
+
+void Editor::showError(std::string message) {
+    error_ = std::move(message);
+}
+
+void Editor::noteItem(std::string id) {
+    const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+    items_.push_back({std::move(id), Rect{lo.x, lo.y, hi.x - lo.x, hi.y - lo.y}});
+}
+
+std::optional<Rect> Editor::itemRect(std::string_view id) const {
+    for (const ItemProbe& item : items_)
+        if (item.id == id) return item.rect;
+    return std::nullopt;
+}
+
+void Editor::rebuildMotion() {
+    const MotionSpec& spec = document_.motion();
+    if (motion_.update(spec)) {
+        analysis_ = analyzeMotion(motion_.path());
+        speedsDirty_ = true;
+    }
+    const std::vector<Pose> keys = toPoses(spec.keyPoses);
+    raw_.update(keys, spec.closed, spec.interpolation,
+                SubdivisionSettings{Scheme::Polyscrew, 0, 0.5});
+}
+
+void Editor::undo() {
+    if (gizmo_.dragging()) return;
+    document_.undo();
+}
+
+void Editor::redo() {
+    if (gizmo_.dragging()) return;
+    document_.redo();
+}
+
+void Editor::frameAll() {
+    const auto& keys = document_.motion().keyPoses;
+    if (keys.empty()) return;
+    glm::dvec3 lo(1e300), hi(-1e300);
+    for (const KeyPose& k : keys) {
+        lo = glm::min(lo, k.position);
+        hi = glm::max(hi, k.position);
+    }
+    for (const Pose& p : motion_.refinedPoses()) {
+        lo = glm::min(lo, p.O);
+        hi = glm::max(hi, p.O);
+    }
+    camera_.frame(lo - glm::dvec3(0.8), hi + glm::dvec3(0.8),
+                  viewport_.width / std::max(viewport_.height, 1.0f));
+}
+
+void Editor::frameSelection() {
+    const int s = document_.selected();
+    if (s < 0) {
+        frameAll();
+        return;
+    }
+    const glm::dvec3 p = document_.motion().keyPoses[static_cast<std::size_t>(s)].position;
+    camera_.frame(p - glm::dvec3(2.0), p + glm::dvec3(2.0),
+                  viewport_.width / std::max(viewport_.height, 1.0f));
+}
+
+void Editor::frame(double dt) {
+    ImGuiIO& io = ImGui::GetIO();
+    displaySize_ = toGlm(io.DisplaySize);
+    framebufferScale_ = toGlm(io.DisplayFramebufferScale);
+    const float scale = ImGui::GetFontSize() / 13.0f;
+    items_.clear();
+
+    drawMenuBar();
+    const float top = ImGui::GetFrameHeight();
+    const float sideWidth = std::min(340.0f * scale, 0.4f * displaySize_.x);
+    const float bottomHeight = std::min(230.0f * scale, 0.4f * (displaySize_.y - top));
+    viewport_ = Rect{sideWidth, top, std::max(displaySize_.x - sideWidth, 1.0f),
+                     std::max(displaySize_.y - top - bottomHeight, 1.0f)};
+    drawSidePanel(Rect{0.0f, top, sideWidth, displaySize_.y - top});
+    drawBottomPanel(Rect{sideWidth, top + viewport_.height, viewport_.width, bottomHeight});
+    drawViewportToolbar();
+    handleShortcuts();
+    if (!framedOnce_ && viewport_.width > 1.0f) {
+        rebuildMotion();
+        frameAll();
+        framedOnce_ = true;
+    }
+    handleViewport();
+
+    // Playback.
+    if (playback_.playing) {
+        playback_.u += dt * playback_.speed / std::max(playback_.duration, 1e-3);
+        if (playback_.u > 1.0) {
+            if (playback_.loop) {
+                playback_.u -= std::floor(playback_.u);
+            } else {
+                playback_.u = 1.0;
+                playback_.playing = false;
+            }
+        }
+    }
+    rebuildMotion();
+    buildScene();
+    drawOverlay(ImGui::GetBackgroundDrawList());
+    drawModals();
+    drawHelp();
+    maybeAutosave(dt);
+}
+
+void Editor::render(Renderer& renderer) const {
+    RenderView view;
+    const double aspect = viewport_.width / std::max(viewport_.height, 1.0f);
+    view.viewProjection = glm::mat4(camera_.projection(aspect) * camera_.view());
+    view.eye = glm::vec3(camera_.eye());
+    view.viewport = viewport_;
+    view.framebufferScale = framebufferScale_;
+    view.displaySize = displaySize_;
+    renderer.render(scene_, view);
+}
+
+void Editor::handleShortcuts() {
+    const ImGuiIO& io = ImGui::GetIO();
+    const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
+    // File and history shortcuts work even while a text field has the keyboard, except that
+    // Ctrl+Z inside a text field is the field's own undo.
+    if (ctrl && keyPressed(key::S)) {
+        if (shift) {
+            saveAsWithBrowser();
+        } else {
+            save();
+        }
+    }
+    if (ctrl && keyPressed(key::O)) openWithBrowser();
+    if (ctrl && keyPressed(key::N)) newDocument();
+    if (io.WantTextInput) return;
+    if (ctrl && keyPressed(key::Z)) {
+        if (shift) {
+            redo();
+        } else {
+            undo();
+        }
+    }
+    if (ctrl && keyPressed(key::Y)) redo();
+    if (keyPressed(key::F1)) help_ = !help_;
+    // Single keys belong to a widget that is being used, and to an open dialog.
+    if (ImGui::IsAnyItemActive() || ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId)) return;
+    if (!ctrl) {
+        if (keyPressed(key::G)) gizmoSettings_.mode = GizmoMode::Translate;
+        if (keyPressed(key::R)) gizmoSettings_.mode = GizmoMode::Rotate;
+        if (keyPressed(key::L)) {
+            gizmoSettings_.space =
+                gizmoSettings_.space == GizmoSpace::World ? GizmoSpace::Local : GizmoSpace::World;
+        }
+        if (keyPressed(key::Space)) playback_.playing = !playback_.playing;
+        if (keyPressed(key::F)) frameSelection();
+        if (keyPressed(key::Home)) frameAll();
+        if (keyPressed(key::Delete) && !gizmo_.dragging()) document_.remove(document_.selected());
+        if (keyPressed(key::Keypad1) || keyPressed(key::Num0 + 1))
+            camera_.setView(OrbitCamera::View::Front);
+        if (keyPressed(key::Keypad3) || keyPressed(key::Num0 + 3))
+            camera_.setView(OrbitCamera::View::Side);
+        if (keyPressed(key::Keypad7) || keyPressed(key::Num0 + 7))
+            camera_.setView(OrbitCamera::View::Top);
+        if (keyPressed(key::Keypad5) || keyPressed(key::Num0 + 5))
+            camera_.orthographic = !camera_.orthographic;
+        const int n = static_cast<int>(document_.motion().keyPoses.size());
+        if (n > 0 && keyPressed(key::Right)) document_.select((document_.selected() + 1) % n);
+        if (n > 0 && keyPressed(key::Left)) document_.select((document_.selected() + n - 1) % n);
+    } else if (keyPressed(key::D) && !gizmo_.dragging()) {
+        document_.duplicate(document_.selected());
+    }
+}
+
+void Editor::handleViewport() {
+    const ImGuiIO& io = ImGui::GetIO();
+    const glm::vec2 mouse = toGlm(io.MousePos);
+    const bool overViewport = viewport_.contains(mouse) && !io.WantCaptureMouse;
+    const glm::vec2 delta = toGlm(io.MouseDelta);
+
+    // Camera: middle button (Shift: pan), wheel, and Alt + left/middle/right for laptops.
+    const bool alt = io.KeyAlt;
+    bool& navigating = navigating_;
+    if (!io.MouseDown[mouse::Left] && !io.MouseDown[mouse::Middle] && !io.MouseDown[mouse::Right])
+        navigating = false;
+    if (overViewport && !gizmo_.dragging() &&
+        (ImGui::IsMouseClicked(mouse::Middle) ||
+         (alt && (ImGui::IsMouseClicked(mouse::Left) || ImGui::IsMouseClicked(mouse::Right)))))
+        navigating = true;
+    if (navigating && (delta.x != 0.0f || delta.y != 0.0f)) {
+        if (io.MouseDown[mouse::Middle] && io.KeyShift) {
+            camera_.pan(delta, viewport_);
+        } else if (io.MouseDown[mouse::Middle] && alt) {
+            camera_.pan(delta, viewport_);
+        } else if (io.MouseDown[mouse::Middle] || (alt && io.MouseDown[mouse::Left])) {
+            camera_.orbit(delta);
+        } else if (alt && io.MouseDown[mouse::Right]) {
+            camera_.zoom(-delta.y * 0.02);
+        }
+    }
+    if (overViewport && io.MouseWheel != 0.0f) camera_.zoom(io.MouseWheel);
+
+    // The gizmo on the selected key pose.
+    const int selected = document_.selected();
+    GizmoInput input;
+    input.mouse = mouse;
+    input.pressed = ImGui::IsMouseClicked(mouse::Left) && !alt && !navigating;
+    input.down = io.MouseDown[mouse::Left];
+    input.snap = io.KeyCtrl || gizmoSettings_.snap;
+    input.hoverable = overViewport && !navigating;
+    input.cancel = ImGui::IsKeyPressed(key::Escape) || ImGui::IsMouseClicked(mouse::Right);
+    bool gizmoTookPress = false;
+    if (selected >= 0) {
+        KeyPose& keyPose =
+            document_.mutablePreset().motion.keyPoses[static_cast<std::size_t>(selected)];
+        const GizmoResult r = gizmo_.update(input, keyPose, camera_, viewport_, gizmoSettings_);
+        if (r.started) {
+            document_.beginEdit();
+            gizmoTookPress = true;
+        }
+        if (r.dragging || r.finished) keyPose = r.pose;
+        if (r.finished) {
+            document_.commitEdit(gizmoSettings_.mode == GizmoMode::Rotate ? "Rotate key pose"
+                                                                          : "Move key pose");
+        }
+        if (r.cancelled) document_.cancelEdit();
+    }
+
+    // Click to select a key pose: a press and release within a few pixels, not on the gizmo.
+    if (input.pressed && overViewport && !gizmoTookPress && gizmo_.hovered() == GizmoHandle::None) {
+        leftPressedInViewport_ = true;
+        pressPosition_ = mouse;
+    }
+    if (leftPressedInViewport_ && ImGui::IsMouseReleased(mouse::Left)) {
+        leftPressedInViewport_ = false;
+        if (glm::length(mouse - pressPosition_) < 4.0f) {
+            int best = -1;
+            float bestDistance = 14.0f;
+            const auto& keys = document_.motion().keyPoses;
+            for (std::size_t i = 0; i < keys.size(); ++i) {
+                glm::vec2 p;
+                if (!camera_.project(keys[i].position, viewport_, p)) continue;
+                const float d = glm::length(p - mouse);
+                if (d < bestDistance) {
+                    bestDistance = d;
+                    best = static_cast<int>(i);
+                }
+            }
+            if (best >= 0) document_.select(best);
+        }
+    }
+}
+
+void Editor::buildScene() {
+    scene_.clear();
+    if (view_.grid) {
+        addGrid(scene_, 20.0, 1.0);
+        addWorldAxes(scene_, 1.5);
+    }
+    const std::vector<Pose>& keys = raw_.keyPoses();
+    if (view_.frames) {
+        for (std::size_t i = 0; i < keys.size(); ++i) {
+            addFrame(scene_, keys[i], 0.7, static_cast<int>(i) == document_.selected());
+        }
+    }
+    // Paths of the origin.
+    const auto sampleMotion = [&](const Motion& m, int count) {
+        samples_.resize(static_cast<std::size_t>(std::max(count, 2)));
+        for (std::size_t i = 0; i < samples_.size(); ++i) {
+            samples_[i] =
+                m.evaluate(static_cast<double>(i) / static_cast<double>(samples_.size() - 1)).O;
+        }
+    };
+    const int smoothCount = std::clamp(view_.smoothSamples, 16, 8192);
+    if (view_.smoothPath) {
+        sampleMotion(motion_, smoothCount);
+        addPolyline(scene_, samples_, rgba(255, 170, 60));
+    }
+    if (view_.rawPath) {
+        sampleMotion(raw_, std::max(raw_.path().segmentCount(), 1) * view_.helixSamplesPerSegment);
+        addPolyline(scene_, samples_, rgba(150, 150, 150));
+    }
+    // Screw axes of the key-pose screws.
+    const Polyscrew& rawPath = raw_.path();
+    for (int k = 0; k < rawPath.segmentCount(); ++k) {
+        const bool show = view_.screwAxes == ScrewAxes::All ||
+                          (view_.screwAxes == ScrewAxes::Selected && k == document_.selected());
+        if (!show) continue;
+        const Screw& s = rawPath.screw(k);
+        const Pose& a = keys[static_cast<std::size_t>(k)];
+        const Pose& b = keys[static_cast<std::size_t>((k + 1) % keys.size())];
+        const Vec3 center = 0.5 * (a.O + b.O);
+        addScrewAxis(scene_, s, center, std::max(2.0, glm::length(b.O - a.O)), rgba(240, 220, 90));
+    }
+    // Helices: every chosen point of the object, along each key-pose screw and along the
+    // smoothed motion.
+    if (view_.rawHelices) {
+        const int perSegment = std::clamp(view_.helixSamplesPerSegment, 2, 256);
+        for (int k = 0; k < rawPath.segmentCount(); ++k) {
+            const bool show = view_.screwAxes != ScrewAxes::Selected || k == document_.selected() ||
+                              document_.selected() < 0;
+            if (!show) continue;
+            const Screw& s = rawPath.screw(k);
+            samples_.resize(static_cast<std::size_t>(perSegment));
+            for (const Vec3& local : view_.helixPoints) {
+                sampleHelix(s, s.start.transformPoint(local), 0.0, 1.0, samples_);
+                addPolyline(scene_, samples_, rgba(120, 200, 255, 200));
+            }
+        }
+    }
+    if (view_.smoothHelices) {
+        samples_.resize(static_cast<std::size_t>(smoothCount));
+        for (const Vec3& local : view_.helixPoints) {
+            for (std::size_t i = 0; i < samples_.size(); ++i) {
+                const double u = static_cast<double>(i) / static_cast<double>(samples_.size() - 1);
+                samples_[i] = motion_.evaluate(u).transformPoint(local);
+            }
+            addPolyline(scene_, samples_, rgba(230, 120, 255, 200));
+        }
+    }
+    // Ghosts and the object at the playhead.
+    const int ghosts = std::clamp(view_.ghosts, 0, 256);
+    for (int g = 0; g < ghosts; ++g) {
+        const double u = ghosts == 1 ? 0.0 : static_cast<double>(g) / (ghosts - 1);
+        ObjectModel::append(scene_, motion_.evaluate(u), 60);
+    }
+    if (view_.object) ObjectModel::append(scene_, motion_.evaluate(playback_.u));
+}
+
+void Editor::drawOverlay(ImDrawList* list) {
+    list->PushClipRect(ImVec2(viewport_.x, viewport_.y),
+                       ImVec2(viewport_.x + viewport_.width, viewport_.y + viewport_.height), true);
+    const std::vector<Pose>& keys = raw_.keyPoses();
+    if (view_.labels) {
+        for (std::size_t i = 0; i < keys.size(); ++i) {
+            glm::vec2 p;
+            if (!camera_.project(keys[i].O, viewport_, p)) continue;
+            char text[24];
+            std::snprintf(text, sizeof text, "%zu", i);
+            const bool sel = static_cast<int>(i) == document_.selected();
+            list->AddText(ImVec2(p.x + 6, p.y + 4),
+                          sel ? IM_COL32(255, 230, 120, 255) : IM_COL32(220, 220, 220, 200), text);
+        }
+        const Polyscrew& rawPath = raw_.path();
+        for (int k = 0; k < rawPath.segmentCount(); ++k) {
+            const bool show = view_.screwAxes == ScrewAxes::All ||
+                              (view_.screwAxes == ScrewAxes::Selected && k == document_.selected());
+            if (!show) continue;
+            const Screw& s = rawPath.screw(k);
+            const Pose& a = keys[static_cast<std::size_t>(k)];
+            const Pose& b = keys[static_cast<std::size_t>((k + 1) % keys.size())];
+            const Vec3 tip = closestAxisPoint(s, 0.5 * (a.O + b.O)) +
+                             std::max(2.0, glm::length(b.O - a.O)) * s.axisDirection;
+            glm::vec2 p;
+            if (!camera_.project(tip, viewport_, p)) continue;
+            char text[96];
+            if (s.angle > 0.0) {
+                std::snprintf(text, sizeof text, "%d: %.1f deg  d %.3f  pitch %.3f", k,
+                              s.angle * 180.0 / kPi, s.distance, s.pitch());
+            } else {
+                std::snprintf(text, sizeof text, "%d: translation  d %.3f", k, s.distance);
+            }
+            list->AddText(ImVec2(p.x + 6, p.y - 16), IM_COL32(240, 220, 90, 255), text);
+        }
+    }
+    const int selected = document_.selected();
+    if (selected >= 0) {
+        gizmo_.draw(list, document_.motion().keyPoses[static_cast<std::size_t>(selected)], camera_,
+                    viewport_, gizmoSettings_);
+    }
+    list->PopClipRect();
+}
+
+}  // namespace motionlab::ui

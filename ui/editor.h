@@ -1,0 +1,193 @@
+// The motion editor: document, panels, viewport, gizmo, timeline and plots, as one object that
+// draws a frame of Dear ImGui and builds the viewport's geometry. It knows nothing of GLFW or
+// OpenGL: the app feeds ImGui's io and hands it a Renderer; headless tests do the same with
+// a null renderer and assert on the document.
+//
+// [SECTION] Options and state     what the editor shows and how playback runs
+// [SECTION] Editor                frame(), render(), files, quitting
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "analysis.h"
+#include "app_settings.h"
+#include "camera.h"
+#include "document.h"
+#include "file_browser.h"
+#include "gizmo.h"
+#include "motion.h"
+#include "renderer.h"
+#include "scene.h"
+
+struct ImDrawList;
+
+namespace motionlab::ui {
+
+// [SECTION] Options and state
+
+enum class ScrewAxes { None, Selected, All };
+
+// Display options of the viewport (not part of the document, not undone).
+struct ViewOptions {
+    bool grid = true;
+    bool frames = true;
+    bool object = true;
+    bool labels = true;
+    bool smoothPath = true;
+    bool rawPath = false;
+    int ghosts = 8;  // copies of the object along the motion, 0 to 64
+    ScrewAxes screwAxes = ScrewAxes::Selected;
+    bool rawHelices = true;                                  // helices of the key poses' polyscrew
+    bool smoothHelices = false;                              // helices of the smoothed motion
+    std::vector<Vec3> helixPoints = ObjectModel::corners();  // object-local points traced
+    int helixSamplesPerSegment = 24;                         // raw polyscrew helices
+    int smoothSamples = 1024;  // samples of the smoothed motion (paths, helices)
+};
+
+struct Playback {
+    double u = 0.0;  // the playhead, in [0, 1]
+    bool playing = false;
+    bool loop = true;
+    double speed = 1.0;     // 0.1 to 4
+    double duration = 4.0;  // seconds for the whole motion at speed 1
+};
+
+struct EditorOptions {
+    std::filesystem::path presetsFolder = "presets";  // where Open starts
+    std::filesystem::path settingsFile;               // empty: no settings are read or written
+    std::filesystem::path autosaveFolder;             // empty: no autosave, no recovery prompt
+    double autosaveSeconds = 30.0;
+};
+
+// [SECTION] Editor
+
+class Editor {
+  public:
+    explicit Editor(EditorOptions options = {});
+
+    // Opens a preset (at start-up or from a test). On failure the error modal shows the
+    // loader's message and the current document stays.
+    bool open(const std::filesystem::path& file);
+
+    // One frame of UI, between ImGui::NewFrame() and ImGui::Render(); dt in seconds.
+    void frame(double dt);
+    // Draws the viewport's scene with renderer: after frame(), before ImGui's draw data.
+    void render(Renderer& renderer) const;
+
+    // The window title: "motionlab - name.json *".
+    std::string windowTitle() const;
+    // The window's close button: asks first when there are unsaved changes.
+    void requestQuit();
+    // True once quitting is confirmed (or nothing was unsaved); the app then closes.
+    bool shouldQuit() const { return quit_; }
+    // A clean exit: removes the autosave and saves the settings. Call once, when closing.
+    void shutdown();
+
+    // [SECTION] State, for the app and for tests
+    Document& document() { return document_; }
+    const Document& document() const { return document_; }
+    const Motion& motion() const { return motion_; }
+    const Motion& rawMotion() const { return raw_; }
+    OrbitCamera& camera() { return camera_; }
+    Gizmo& gizmo() { return gizmo_; }
+    GizmoSettings& gizmoSettings() { return gizmoSettings_; }
+    ViewOptions& view() { return view_; }
+    Playback& playback() { return playback_; }
+    const SceneGeometry& scene() const { return scene_; }
+    const Rect& viewport() const { return viewport_; }
+    FileBrowser& fileBrowser() { return browser_; }
+    AppSettings& settings() { return settings_; }
+    // The message of the error modal, when it is up.
+    const std::optional<std::string>& errorMessage() const { return error_; }
+    bool confirmationPending() const { return pending_ != Pending::None; }
+    bool recoveryPending() const { return recoveryPrompt_; }
+    bool helpVisible() const { return help_; }
+    // Where a widget was drawn in the last frame, by its probe id ("key.add", "motion.scheme",
+    // "key.list.2", "modal.ok", ...; docs/editor.md lists them), so that tests and replay
+    // scripts can click it. Nothing when it was not drawn.
+    std::optional<Rect> itemRect(std::string_view id) const;
+
+    // The commands of the menus and shortcuts.
+    void newDocument();      // asks first when there are unsaved changes
+    void openWithBrowser();  // the file browser, then (asking first) the file
+    void save();             // Save As when the document has no file yet
+    void saveAsWithBrowser();
+    bool saveTo(const std::filesystem::path& file);
+    void undo();
+    void redo();
+    void frameSelection();
+    void frameAll();
+
+  private:
+    enum class Pending { None, New, Open, Quit };
+
+    void rebuildMotion();
+    void handleShortcuts();
+    void drawMenuBar();
+    void drawSidePanel(const Rect& area);
+    void drawKeyPosePanel();
+    void drawMotionPanel();
+    void drawViewPanel();
+    void drawBottomPanel(const Rect& area);
+    void drawTimeline(float height);
+    void drawPlots();
+    void drawViewportToolbar();
+    void handleViewport();
+    void buildScene();
+    void drawOverlay(ImDrawList* list);
+    void drawModals();
+    void drawHelp();
+    void maybeAutosave(double dt);
+    void showError(std::string message);
+    void noteItem(std::string id);
+    void openNow(const std::filesystem::path& file);
+    void afterDiscardConfirmed(Pending what);
+    std::filesystem::path browserFolder() const;
+
+    EditorOptions options_;
+    Document document_;
+    Motion motion_, raw_;
+    MotionAnalysis analysis_;
+    std::vector<double> linearSpeed_, angularSpeed_;
+    bool speedsDirty_ = true;
+    OrbitCamera camera_;
+    Gizmo gizmo_;
+    GizmoSettings gizmoSettings_;
+    ViewOptions view_;
+    Playback playback_;
+    SceneGeometry scene_;
+    std::vector<Vec3> samples_;  // reused for paths and helices
+    Rect viewport_;
+    glm::vec2 displaySize_{0.0f};
+    glm::vec2 framebufferScale_{1.0f};
+    FileBrowser browser_;
+    AppSettings settings_;
+    Autosave autosave_;
+    double autosaveClock_ = 0.0;
+    long autosavedRevisionMarker_ = -1;
+    std::optional<std::string> error_;
+    Pending pending_ = Pending::None;
+    Pending afterSave_ = Pending::None;  // run once a "save first" has saved
+    std::optional<std::filesystem::path> pendingOpen_;
+    bool recoveryPrompt_ = false;
+    bool help_ = false;
+    bool quit_ = false;
+    bool framedOnce_ = false;
+    // Euler angles shown while a rotation field is being dragged, so they do not jump.
+    std::optional<Vec3> editingEuler_;
+    // Viewport mouse state.
+    glm::vec2 pressPosition_{0.0f};
+    bool leftPressedInViewport_ = false;
+    bool navigating_ = false;
+    struct ItemProbe {
+        std::string id;
+        Rect rect;
+    };
+    std::vector<ItemProbe> items_;
+};
+
+}  // namespace motionlab::ui

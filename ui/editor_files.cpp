@@ -1,0 +1,327 @@
+// The editor's menus, file commands, dialogs (errors, unsaved changes, recovery), the help
+// window and the autosave.
+#include <imgui.h>
+
+#include <system_error>
+
+#include "editor.h"
+
+namespace motionlab::ui {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Shortcut {
+    const char* keys;
+    const char* action;
+};
+
+constexpr Shortcut kShortcuts[] = {
+    {"G / R", "move / rotate gizmo"},
+    {"L", "gizmo in the key pose's local frame / the world frame"},
+    {"Ctrl (while dragging)", "snap to the grid step / angle step"},
+    {"Esc or right click", "cancel a gizmo drag"},
+    {"Left click", "select a key pose (on its origin) or grab a gizmo handle"},
+    {"Left / Right arrow", "select the previous / next key pose"},
+    {"Delete", "delete the selected key pose"},
+    {"Ctrl+D", "duplicate the selected key pose"},
+    {"Space", "play / pause"},
+    {"F", "frame the selected key pose"},
+    {"Home", "frame everything"},
+    {"Middle drag, Alt+left drag", "orbit"},
+    {"Shift+middle drag, Alt+middle drag", "pan"},
+    {"Wheel, Alt+right drag", "zoom"},
+    {"Keypad 1 / 3 / 7 (or 1 / 3 / 7)", "front / side / top view"},
+    {"Keypad 5 (or 5)", "perspective / orthographic"},
+    {"Ctrl+Z", "undo"},
+    {"Ctrl+Shift+Z, Ctrl+Y", "redo"},
+    {"Ctrl+N / Ctrl+O", "new / open"},
+    {"Ctrl+S / Ctrl+Shift+S", "save / save as"},
+    {"F1", "this help"},
+};
+
+}  // namespace
+
+fs::path Editor::browserFolder() const {
+    if (document_.hasPath()) return document_.path().parent_path();
+    return options_.presetsFolder;
+}
+
+void Editor::newDocument() {
+    if (document_.dirty()) {
+        pending_ = Pending::New;
+        return;
+    }
+    document_.reset(newPreset());
+    playback_.u = 0.0;
+    framedOnce_ = false;
+}
+
+void Editor::openWithBrowser() {
+    browser_.show(FileBrowser::Mode::Open, browserFolder());
+}
+
+void Editor::saveAsWithBrowser() {
+    const std::string name =
+        document_.hasPath() ? document_.path().filename().string() : "untitled.json";
+    browser_.show(FileBrowser::Mode::Save, browserFolder(), name);
+}
+
+void Editor::save() {
+    if (!document_.hasPath()) {
+        saveAsWithBrowser();
+        return;
+    }
+    saveTo(document_.path());
+}
+
+bool Editor::saveTo(const fs::path& file) {
+    if (std::optional<PresetDiagnostic> error = document_.saveAs(file)) {
+        showError("Could not save the preset; the file on disk is unchanged.\n\n" +
+                  error->toString());
+        return false;
+    }
+    settings_.noteRecent(file);
+    if (!options_.autosaveFolder.empty()) autosave_.remove();
+    // A "save first" that needed a file name finishes what it was asked before.
+    const Pending after = afterSave_;
+    afterSave_ = Pending::None;
+    afterDiscardConfirmed(after);
+    return true;
+}
+
+void Editor::openNow(const fs::path& file) {
+    open(file);
+}
+
+void Editor::requestQuit() {
+    if (document_.dirty()) {
+        pending_ = Pending::Quit;
+    } else {
+        quit_ = true;
+    }
+}
+
+void Editor::afterDiscardConfirmed(Pending what) {
+    switch (what) {
+        case Pending::New:
+            document_.reset(newPreset());
+            playback_.u = 0.0;
+            framedOnce_ = false;
+            break;
+        case Pending::Open:
+            if (pendingOpen_) openNow(*pendingOpen_);
+            pendingOpen_.reset();
+            break;
+        case Pending::Quit:
+            quit_ = true;
+            break;
+        case Pending::None:
+            break;
+    }
+}
+
+void Editor::shutdown() {
+    if (!options_.autosaveFolder.empty()) autosave_.remove();
+    if (!options_.settingsFile.empty()) settings_.save(options_.settingsFile);
+}
+
+void Editor::drawMenuBar() {
+    if (!ImGui::BeginMainMenuBar()) return;
+    if (ImGui::BeginMenu("File")) {
+        if (ImGui::MenuItem("New", "Ctrl+N")) newDocument();
+        if (ImGui::MenuItem("Open...", "Ctrl+O")) openWithBrowser();
+        if (ImGui::BeginMenu("Open recent", !settings_.recentFiles.empty())) {
+            std::optional<fs::path> chosen;
+            for (const fs::path& p : settings_.recentFiles) {
+                if (ImGui::MenuItem(p.string().c_str())) chosen = p;
+            }
+            ImGui::EndMenu();
+            if (chosen) {
+                if (document_.dirty()) {
+                    pendingOpen_ = chosen;
+                    pending_ = Pending::Open;
+                } else {
+                    openNow(*chosen);
+                }
+            }
+        }
+        ImGui::Separator();
+        if (ImGui::MenuItem("Save", "Ctrl+S")) save();
+        if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) saveAsWithBrowser();
+        ImGui::Separator();
+        if (ImGui::MenuItem("Quit")) requestQuit();
+        ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("Edit")) {
+        const std::string undoText = document_.canUndo() ? "Undo " + document_.undoLabel() : "Undo";
+        const std::string redoText = document_.canRedo() ? "Redo " + document_.redoLabel() : "Redo";
+        if (ImGui::MenuItem(undoText.c_str(), "Ctrl+Z", false, document_.canUndo())) undo();
+        if (ImGui::MenuItem(redoText.c_str(), "Ctrl+Shift+Z", false, document_.canRedo())) redo();
+        ImGui::Separator();
+        const int s = document_.selected();
+        if (ImGui::MenuItem("Duplicate key pose", "Ctrl+D", false, s >= 0)) document_.duplicate(s);
+        if (ImGui::MenuItem("Delete key pose", "Delete", false,
+                            s >= 0 && document_.motion().keyPoses.size() > 2))
+            document_.remove(s);
+        ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("View")) {
+        if (ImGui::MenuItem("Frame selection", "F")) frameSelection();
+        if (ImGui::MenuItem("Frame all", "Home")) frameAll();
+        if (ImGui::MenuItem("Front", "1")) camera_.setView(OrbitCamera::View::Front);
+        if (ImGui::MenuItem("Side", "3")) camera_.setView(OrbitCamera::View::Side);
+        if (ImGui::MenuItem("Top", "7")) camera_.setView(OrbitCamera::View::Top);
+        ImGui::MenuItem("Orthographic", "5", &camera_.orthographic);
+        ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("Help")) {
+        ImGui::MenuItem("Shortcuts", "F1", &help_);
+        ImGui::EndMenu();
+    }
+    const std::string title = document_.title();
+    ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(title.c_str()).x - 16.0f);
+    ImGui::TextDisabled("%s", title.c_str());
+    ImGui::EndMainMenuBar();
+}
+
+void Editor::drawModals() {
+    // The file browser, then what it chose.
+    if (std::optional<fs::path> chosen = browser_.draw()) {
+        if (browser_.mode() == FileBrowser::Mode::Open) {
+            if (document_.dirty()) {
+                pendingOpen_ = *chosen;
+                pending_ = Pending::Open;
+            } else {
+                openNow(*chosen);
+            }
+        } else {
+            saveTo(*chosen);
+        }
+    }
+
+    if (pending_ != Pending::None && !ImGui::IsPopupOpen("Unsaved changes"))
+        ImGui::OpenPopup("Unsaved changes");
+    if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        ImGui::Text("%s has unsaved changes.", document_.hasPath()
+                                                   ? document_.path().filename().string().c_str()
+                                                   : "The untitled document");
+        ImGui::TextUnformatted("Save them first?");
+        const Pending what = pending_;
+        const bool saveClicked = ImGui::Button("Save", ImVec2(100, 0));
+        noteItem("modal.save");
+        if (saveClicked) {
+            pending_ = Pending::None;
+            ImGui::CloseCurrentPopup();
+            afterSave_ = what;
+            if (document_.hasPath()) {
+                if (!saveTo(document_.path())) afterSave_ = Pending::None;
+            } else {
+                saveAsWithBrowser();
+            }
+        }
+        ImGui::SameLine();
+        const bool discardClicked = ImGui::Button("Discard", ImVec2(100, 0));
+        noteItem("modal.discard");
+        if (discardClicked) {
+            pending_ = Pending::None;
+            ImGui::CloseCurrentPopup();
+            afterDiscardConfirmed(what);
+        }
+        ImGui::SameLine();
+        const bool cancelClicked = ImGui::Button("Cancel", ImVec2(100, 0));
+        noteItem("modal.cancel");
+        if (cancelClicked || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+            pending_ = Pending::None;
+            pendingOpen_.reset();
+            ImGui::CloseCurrentPopup();
+        }
+        ImGui::EndPopup();
+    }
+
+    if (recoveryPrompt_ && !ImGui::IsPopupOpen("Recover unsaved changes?"))
+        ImGui::OpenPopup("Recover unsaved changes?");
+    if (ImGui::BeginPopupModal("Recover unsaved changes?", nullptr,
+                               ImGuiWindowFlags_AlwaysAutoResize)) {
+        const fs::path original = autosave_.originalFile();
+        ImGui::TextUnformatted("motionlab did not exit cleanly last time.");
+        ImGui::Text("Unsaved changes to %s were kept (autosaved %s).",
+                    original.empty() ? "an untitled document" : original.string().c_str(),
+                    autosave_.writtenAt().c_str());
+        const bool recoverClicked = ImGui::Button("Recover", ImVec2(110, 0));
+        noteItem("modal.recover");
+        if (recoverClicked) {
+            PresetLoadResult r = loadPreset(autosave_.presetFile());
+            if (r.ok()) {
+                document_.reset(std::move(*r.preset), original);
+                document_.markRecovered();
+                framedOnce_ = false;
+            } else {
+                showError("The autosave could not be read.\n\n" + r.error->toString());
+            }
+            recoveryPrompt_ = false;
+            ImGui::CloseCurrentPopup();
+        }
+        ImGui::SameLine();
+        const bool dropClicked = ImGui::Button("Discard", ImVec2(110, 0));
+        noteItem("modal.discard-autosave");
+        if (dropClicked) {
+            autosave_.remove();
+            recoveryPrompt_ = false;
+            ImGui::CloseCurrentPopup();
+        }
+        ImGui::EndPopup();
+    }
+
+    if (error_ && !ImGui::IsPopupOpen("Error")) ImGui::OpenPopup("Error");
+    if (ImGui::BeginPopupModal("Error", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        ImGui::PushTextWrapPos(ImGui::GetFontSize() * 40.0f);
+        ImGui::TextUnformatted(error_ ? error_->c_str() : "");
+        ImGui::PopTextWrapPos();
+        const bool okClicked = ImGui::Button("OK", ImVec2(100, 0));
+        noteItem("modal.ok");
+        if (okClicked || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter)) ||
+            ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+            error_.reset();
+            ImGui::CloseCurrentPopup();
+        }
+        ImGui::EndPopup();
+    }
+}
+
+void Editor::drawHelp() {
+    if (!help_) return;
+    ImGui::SetNextWindowSize(ImVec2(520, 0), ImGuiCond_Appearing);
+    ImGui::SetNextWindowPos(ImVec2(viewport_.x + viewport_.width * 0.5f, viewport_.y + 60.0f),
+                            ImGuiCond_Appearing, ImVec2(0.5f, 0.0f));
+    if (ImGui::Begin("Shortcuts", &help_)) {
+        if (ImGui::BeginTable("##shortcuts", 2,
+                              ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
+            for (const Shortcut& s : kShortcuts) {
+                ImGui::TableNextRow();
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(s.keys);
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(s.action);
+            }
+            ImGui::EndTable();
+        }
+    }
+    ImGui::End();
+}
+
+void Editor::maybeAutosave(double dt) {
+    if (options_.autosaveFolder.empty() || recoveryPrompt_) return;
+    if (!document_.dirty()) return;
+    autosaveClock_ += dt;
+    if (autosaveClock_ < options_.autosaveSeconds ||
+        document_.revision() == autosavedRevisionMarker_)
+        return;
+    autosaveClock_ = 0.0;
+    if (!autosave_.write(serializePreset(document_.preset()), document_.path())) {
+        autosavedRevisionMarker_ = document_.revision();
+    }
+}
+
+}  // namespace motionlab::ui

@@ -1,0 +1,162 @@
+#include "file_browser.h"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <system_error>
+
+namespace motionlab::ui {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* title(FileBrowser::Mode mode) {
+    return mode == FileBrowser::Mode::Open ? "Open preset###file-browser"
+                                           : "Save preset as###file-browser";
+}
+
+}  // namespace
+
+void FileBrowser::show(Mode mode, const fs::path& folder, const std::string& fileName) {
+    mode_ = mode;
+    std::error_code ec;
+    fs::path f =
+        fs::absolute(folder.empty() ? fs::current_path(ec) : folder, ec).lexically_normal();
+    while (!f.empty() && !fs::is_directory(f, ec) && f != f.parent_path())
+        f = f.parent_path();
+    folder_ = f;
+    fileName_ = fileName;
+    error_.clear();
+    confirmReplace_ = false;
+    requested_ = true;
+    refresh();
+}
+
+void FileBrowser::refresh() {
+    entries_.clear();
+    error_.clear();
+    std::error_code ec;
+    fs::directory_iterator it(folder_, fs::directory_options::skip_permission_denied, ec);
+    if (ec) {
+        error_ = "cannot list " + folder_.string() + ": " + ec.message();
+        return;
+    }
+    for (const fs::directory_entry& e : it) {
+        const std::string name = e.path().filename().string();
+        if (name.empty() || name[0] == '.') continue;
+        std::error_code typeError;
+        if (e.is_directory(typeError)) {
+            entries_.push_back({name, true});
+        } else if (e.path().extension() == ".json") {
+            entries_.push_back({name, false});
+        }
+    }
+    std::sort(entries_.begin(), entries_.end(), [](const Entry& a, const Entry& b) {
+        return a.folder != b.folder ? a.folder : a.name < b.name;
+    });
+}
+
+void FileBrowser::enter(const std::string& folderName) {
+    folder_ = (folder_ / folderName).lexically_normal();
+    confirmReplace_ = false;
+    refresh();
+}
+
+void FileBrowser::up() {
+    if (folder_.has_parent_path() && folder_ != folder_.parent_path())
+        folder_ = folder_.parent_path();
+    confirmReplace_ = false;
+    refresh();
+}
+
+void FileBrowser::setFileName(const std::string& name) {
+    fileName_ = name;
+    confirmReplace_ = false;
+}
+
+std::optional<fs::path> FileBrowser::chosenPath() const {
+    if (fileName_.empty()) return std::nullopt;
+    fs::path p = fs::path(fileName_).is_absolute() ? fs::path(fileName_) : folder_ / fileName_;
+    if (mode_ == Mode::Save && !p.has_extension()) p += ".json";
+    return p.lexically_normal();
+}
+
+std::optional<fs::path> FileBrowser::draw() {
+    if (requested_) {
+        ImGui::OpenPopup(title(mode_));
+        requested_ = false;
+        visible_ = true;
+    }
+    std::optional<fs::path> chosen;
+    ImGui::SetNextWindowSize(ImVec2(620, 440), ImGuiCond_Appearing);
+    bool open = true;
+    if (!ImGui::BeginPopupModal(title(mode_), &open)) {
+        visible_ = false;
+        return chosen;
+    }
+    if (ImGui::Button("Up")) up();
+    ImGui::SameLine();
+    ImGui::TextUnformatted(folder_.string().c_str());
+    const float footer = ImGui::GetFrameHeightWithSpacing() * 2.2f;
+    ImGui::BeginChild("##entries", ImVec2(0, -footer), true);
+    std::optional<std::string> enterFolder;
+    bool confirm = false;
+    for (const Entry& e : entries_) {
+        const std::string label = e.folder ? "[" + e.name + "]" : e.name;
+        const bool selected = !e.folder && e.name == fileName_;
+        if (ImGui::Selectable(label.c_str(), selected, ImGuiSelectableFlags_AllowDoubleClick)) {
+            if (e.folder) {
+                if (ImGui::IsMouseDoubleClicked(0)) enterFolder = e.name;
+            } else {
+                setFileName(e.name);
+                if (ImGui::IsMouseDoubleClicked(0)) confirm = true;
+            }
+        }
+    }
+    if (entries_.empty())
+        ImGui::TextDisabled(error_.empty() ? "(no folders or .json files here)" : error_.c_str());
+    ImGui::EndChild();
+    if (enterFolder) enter(*enterFolder);
+
+    ImGui::SetNextItemWidth(-200);
+    if (ImGui::InputText("##name", &fileName_, ImGuiInputTextFlags_EnterReturnsTrue))
+        confirm = true;
+    if (ImGui::IsItemEdited()) confirmReplace_ = false;
+    ImGui::SameLine();
+    const char* action = mode_ == Mode::Open ? "Open" : (confirmReplace_ ? "Replace" : "Save");
+    if (ImGui::Button(action, ImVec2(90, 0))) confirm = true;
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel", ImVec2(90, 0)) ||
+        ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+        open = false;
+    }
+    if (confirmReplace_)
+        ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1),
+                           "The file exists: press Replace to overwrite it.");
+
+    if (confirm) {
+        if (const std::optional<fs::path> p = chosenPath()) {
+            std::error_code ec;
+            if (fs::is_directory(*p, ec)) {
+                folder_ = *p;
+                fileName_.clear();
+                refresh();
+            } else if (mode_ == Mode::Save && fs::exists(*p, ec) && !confirmReplace_) {
+                confirmReplace_ = true;
+            } else {
+                chosen = p;
+                open = false;
+            }
+        }
+    }
+    if (!open) {
+        ImGui::CloseCurrentPopup();
+        visible_ = false;
+    }
+    ImGui::EndPopup();
+    return chosen;
+}
+
+}  // namespace motionlab::ui

@@ -1,0 +1,54 @@
+// The in-app file browser (Debian packages no ImGui file dialog): a modal that lists folders
+// and preset files under std::filesystem, for Open and Save As.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace motionlab::ui {
+
+class FileBrowser {
+  public:
+    enum class Mode { Open, Save };
+
+    // Shows the browser from the next draw(), in folder (created folders are not needed: a
+    // missing folder falls back to its nearest existing parent), with fileName pre-filled.
+    void show(Mode mode, const std::filesystem::path& folder, const std::string& fileName = "");
+    bool visible() const { return visible_ || requested_; }
+    Mode mode() const { return mode_; }
+    const std::filesystem::path& folder() const { return folder_; }
+
+    // Draws the modal; returns the chosen file once, on the frame the user confirms. In Save
+    // mode ".json" is added to a name without an extension, and replacing an existing file
+    // asks first.
+    std::optional<std::filesystem::path> draw();
+
+    // For tests and keyboard users: what the browser lists now (folders first, then .json
+    // files, each sorted by name).
+    struct Entry {
+        std::string name;
+        bool folder = false;
+    };
+    const std::vector<Entry>& entries() const { return entries_; }
+    void enter(const std::string& folderName);
+    void up();
+    void setFileName(const std::string& name);
+    // The file the current name stands for, or nothing when the name is empty.
+    std::optional<std::filesystem::path> chosenPath() const;
+
+  private:
+    void refresh();
+
+    Mode mode_ = Mode::Open;
+    std::filesystem::path folder_;
+    std::vector<Entry> entries_;
+    std::string fileName_;
+    std::string error_;
+    bool requested_ = false;
+    bool visible_ = false;
+    bool confirmReplace_ = false;
+};
+
+}  // namespace motionlab::ui

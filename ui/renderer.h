@@ -1,0 +1,45 @@
+// The renderer interface: the only thing that would touch a GPU. The editor builds a
+// SceneGeometry each frame and hands it over with the camera matrices; the OpenGL renderer
+// (ui/gl/) draws it, the null renderer (tests, benchmarks) only counts it.
+#pragma once
+
+#include <glm/mat4x4.hpp>
+
+#include "camera.h"
+#include "scene.h"
+
+namespace motionlab::ui {
+
+struct RenderView {
+    glm::mat4 viewProjection{1.0f};
+    glm::vec3 eye{0.0f};
+    Rect viewport;                           // in window pixels, y down
+    glm::vec2 framebufferScale{1.0f, 1.0f};  // framebuffer pixels per window pixel
+    glm::vec2 displaySize{0.0f, 0.0f};       // the window, in window pixels
+};
+
+class Renderer {
+  public:
+    virtual ~Renderer() = default;
+    // Draws the scene into view.viewport (depth-tested; lines, then opaque and transparent
+    // triangles). Called once per frame, before the UI is drawn over it.
+    virtual void render(const SceneGeometry& scene, const RenderView& view) = 0;
+};
+
+// Draws nothing; remembers what it was given, for tests.
+class NullRenderer final : public Renderer {
+  public:
+    void render(const SceneGeometry& scene, const RenderView& view) override {
+        lineVertices = scene.lines.size();
+        triangleVertices = scene.triangles.size() + scene.transparent.size();
+        lastView = view;
+        ++frames;
+    }
+
+    std::size_t lineVertices = 0;
+    std::size_t triangleVertices = 0;
+    RenderView lastView;
+    long frames = 0;
+};
+
+}  // namespace motionlab::ui
