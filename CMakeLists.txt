@@ -21,6 +21,10 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(OpenMP REQUIRED)
 # Dear ImGui, GLFW and stb come as Debian packages with pkg-config files.
 find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET GLOBAL imgui)
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET GLOBAL glfw3)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)
+find_package(OpenGL REQUIRED)
 
 # Warnings and floating-point rules for all of motionlab's own targets.
 # -ffp-contract=off keeps a*b+c from being fused, so results do not depend on the optimiser.

@@ -9,8 +9,6 @@ add_executable(motionlab-cli cli/main.cpp)
 target_link_libraries(motionlab-cli PRIVATE motion_cli motionlab_options)
 
 # The editor: GLFW window, ImGui backends (in Debian's libimgui), the OpenGL renderer.
-pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
-pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 add_executable(motionlab editor/main.cpp)
 target_link_libraries(motionlab PRIVATE motion_gl PkgConfig::GLFW PkgConfig::STB ${CMAKE_DL_LIBS}
   motionlab_options)

@@ -4,7 +4,7 @@ find_package(benchmark REQUIRED)
 # The figures come from full runs (scripts/bench), never from the test suite.
 function(motionlab_benchmark name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE motion_core motionlab_options benchmark::benchmark)
+  target_link_libraries(${name} PRIVATE motion_core motionlab_options benchmark::benchmark ${ARGN})
   if(MOTIONLAB_BUILD_TESTS)
     add_test(NAME bench.${name}_smoke COMMAND ${name} --benchmark_min_time=0.001)
     set_tests_properties(bench.${name}_smoke PROPERTIES LABELS bench)
@@ -13,3 +13,4 @@ endfunction()
 
 motionlab_benchmark(motion_bench)
 motionlab_benchmark(subdivision_bench)
+motionlab_benchmark(editor_bench motion_ui)

@@ -19,6 +19,9 @@ class Motion {
   public:
     // Rebuilds when anything differs from the last build. Returns whether it rebuilt.
     bool update(const MotionSpec& spec);
+    // The spec's key poses and closure with other subdivision settings (the editor shows the
+    // key poses' own polyscrew beside the smoothed motion).
+    bool update(const MotionSpec& spec, const SubdivisionSettings& settings);
     bool update(std::span<const Pose> keyPoses, bool closed, Interpolation interpolation,
                 const SubdivisionSettings& settings);
 

@@ -38,3 +38,15 @@ target_compile_definitions(ui_tests PRIVATE MOTIONLAB_SOURCE_DIR="${PROJECT_SOUR
 gtest_discover_tests(ui_tests
   PROPERTIES LABELS ui
   DISCOVERY_TIMEOUT 60)
+
+# End to end: the real editor under xvfb-run (the test starts it), driven by a replay script.
+add_executable(editor_e2e_tests editor_e2e_test.cpp)
+target_link_libraries(editor_e2e_tests PRIVATE motion_ui motionlab_options PkgConfig::STB
+  nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(editor_e2e_tests PRIVATE
+  MOTIONLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MOTIONLAB_EDITOR_PATH="$<TARGET_FILE:motionlab>")
+add_dependencies(editor_e2e_tests motionlab)
+gtest_discover_tests(editor_e2e_tests
+  PROPERTIES LABELS e2e
+  DISCOVERY_TIMEOUT 60)

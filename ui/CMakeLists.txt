@@ -1,6 +1,5 @@
 # motion_ui: the editor's logic (document, camera, gizmo, panels, scene building). Dear ImGui and
 # the core; no GLFW and no OpenGL, so headless tests run it with a null renderer.
-pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 add_library(motion_ui STATIC
   app_settings.cpp
@@ -20,6 +19,5 @@ target_link_libraries(motion_ui
   PRIVATE nlohmann_json::nlohmann_json motionlab_options)
 
 # The OpenGL 3.3 renderer: the only code of ours that calls OpenGL.
-find_package(OpenGL REQUIRED)
 add_library(motion_gl STATIC gl/gl_renderer.cpp)
 target_link_libraries(motion_gl PUBLIC motion_ui OpenGL::GL PRIVATE motionlab_options)

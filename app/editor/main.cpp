@@ -63,9 +63,11 @@ const char* kUsage =
     "                         (format: docs/editor.md)\n"
     "  --help                 this text\n"
     "\n"
-    "Scripted runs (--screenshot, --replay, --frames) use a fixed 1/60 s step and ignore\n"
-    "the saved window layout. Settings and recent files: $XDG_CONFIG_HOME/motionlab;\n"
-    "autosave: $XDG_STATE_HOME/motionlab. Press F1 in the editor for the shortcuts.\n";
+    "Scripted runs (--screenshot, --replay, --frames) use a fixed 1/60 s step and leave the\n"
+    "window layout, settings and autosave alone. Otherwise: layout, settings and recent files\n"
+    "in $XDG_CONFIG_HOME/motionlab (~/.config/motionlab), the autosave in\n"
+    "$XDG_STATE_HOME/motionlab (~/.local/state/motionlab). Press F1 in the editor for the\n"
+    "shortcuts.\n";
 
 bool parseNumber(const std::string& text, long& out, long lo, long hi) {
     const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
@@ -214,8 +216,12 @@ int main(int argc, char** argv) {
         if (!renderer.error().empty()) std::cerr << "motionlab: " << renderer.error() << "\n";
         ui::EditorOptions options;
         options.presetsFolder = presetsFolder();
-        options.settingsFile = config / "settings.json";
-        options.autosaveFolder = ui::stateFolder();
+        // Scripted runs leave the user's settings and autosave alone: they neither read nor
+        // write them (a screenshot must not discard a crashed session's autosave).
+        if (!scripted) {
+            options.settingsFile = config / "settings.json";
+            options.autosaveFolder = ui::stateFolder();
+        }
         ui::Editor editor(options);
         const fs::path preset =
             args->preset ? *args->preset : options.presetsFolder / "default.json";

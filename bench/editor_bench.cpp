@@ -1,0 +1,101 @@
+// One editor frame's CPU time: ImGui UI, draw lists and the viewport's vertex building, with
+// the null renderer, for 64 key poses refined by 5 levels, helices of 8 points and 32 ghosts.
+#include <benchmark/benchmark.h>
+#include <imgui.h>
+
+#include <cmath>
+#include <random>
+
+#include "editor.h"
+#include "quaternion.h"
+#include "renderer.h"
+#include "replay.h"
+
+using namespace motionlab;
+
+namespace {
+
+Preset flight(int n) {
+    std::mt19937_64 engine(11);
+    const auto uniform = [&](double lo, double hi) {
+        return lo + (hi - lo) * (static_cast<double>(engine() >> 11) * 0x1.0p-53);
+    };
+    Preset p;
+    p.name = "benchmark";
+    Quat q(1, 0, 0, 0);
+    for (int i = 0; i < n; ++i) {
+        const double a = 2.0 * 3.141592653589793 * i / n;
+        q = quatFromEuler(Vec3(uniform(-0.4, 0.4), uniform(-0.4, 0.4), uniform(-0.4, 0.4))) * q;
+        p.motion.keyPoses.push_back(
+            KeyPose{Vec3(20 * std::cos(a), uniform(0, 4), 20 * std::sin(a)), q});
+    }
+    p.motion.closed = true;
+    p.motion.subdivision = SubdivisionSettings{Scheme::Jarek, 5, 0.5};
+    return p;
+}
+
+class Headless {
+  public:
+    Headless() {
+        context_ = ImGui::CreateContext();
+        ImGuiIO& io = ImGui::GetIO();
+        io.IniFilename = nullptr;
+        io.DisplaySize = ImVec2(1280, 720);
+        unsigned char* pixels = nullptr;
+        int w = 0, h = 0;
+        io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
+        ui::installKeyMap(io);
+        editor_.document().reset(flight(64));
+        ui::ViewOptions& v = editor_.view();
+        v.ghosts = 32;
+        v.helixPoints = ui::ObjectModel::corners();  // 8 points
+        v.rawHelices = true;
+        v.smoothHelices = true;
+        v.rawPath = true;
+        v.screwAxes = ui::ScrewAxes::All;
+        editor_.document().select(10);
+        frame();
+        frame();
+    }
+    ~Headless() { ImGui::DestroyContext(context_); }
+
+    void frame() {
+        ImGuiIO& io = ImGui::GetIO();
+        io.DeltaTime = 1.0f / 60.0f;
+        io.MousePos = ImVec2(900, 300);
+        ImGui::NewFrame();
+        editor_.frame(1.0 / 60.0);
+        ImGui::Render();
+        editor_.render(renderer_);
+    }
+
+    ui::Editor editor_;
+    ui::NullRenderer renderer_;
+
+  private:
+    ImGuiContext* context_;
+};
+
+void BM_EditorFrame(benchmark::State& state) {
+    Headless h;
+    const bool editing = state.range(0) == 1;
+    double step = 1e-3;
+    for (auto _ : state) {
+        if (editing) {
+            // A drag edits a key pose every frame: the motion is re-subdivided.
+            h.editor_.document().mutablePreset().motion.keyPoses[10].position.x += step;
+            step = -step;
+        }
+        h.frame();
+        benchmark::DoNotOptimize(h.renderer_.lineVertices);
+    }
+    state.counters["line_vertices"] = static_cast<double>(h.renderer_.lineVertices);
+    state.counters["triangle_vertices"] = static_cast<double>(h.renderer_.triangleVertices);
+    state.counters["refined_poses"] = static_cast<double>(h.editor_.motion().refinedPoses().size());
+    state.SetLabel(editing ? "editing (re-subdivide each frame)" : "steady");
+}
+BENCHMARK(BM_EditorFrame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

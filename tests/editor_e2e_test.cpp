@@ -1,0 +1,236 @@
+// End to end: the real editor (GLFW, OpenGL through Mesa) under xvfb-run, driven by a replay
+// script that drags a key pose and saves. The test computes where the gizmo handle is and what
+// the drag implies with the same editor logic run headlessly, then checks the saved preset and
+// image statistics of the screenshots.
+#include <gtest/gtest.h>
+#include <stb_image.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "ui_harness.h"
+
+using namespace motionlab;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kSource = MOTIONLAB_SOURCE_DIR;
+const std::string kEditor = MOTIONLAB_EDITOR_PATH;
+constexpr int kWidth = 1280, kHeight = 720;
+
+std::string quote(const std::string& s) {
+    std::string q(1, '\'');
+    for (char c : s) {
+        if (c == '\'') {
+            q.append("'\\''");
+        } else {
+            q.push_back(c);
+        }
+    }
+    q.push_back('\'');
+    return q;
+}
+
+struct Image {
+    int width = 0, height = 0;
+    std::vector<unsigned char> rgba;
+
+    const unsigned char* at(int x, int y) const {
+        return &rgba[(static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                      static_cast<std::size_t>(x)) *
+                     4];
+    }
+};
+
+Image readPng(const fs::path& file) {
+    Image image;
+    int channels = 0;
+    unsigned char* data = stbi_load(file.c_str(), &image.width, &image.height, &channels, 4);
+    if (data) {
+        image.rgba.assign(data, data + static_cast<std::size_t>(image.width) *
+                                           static_cast<std::size_t>(image.height) * 4);
+        stbi_image_free(data);
+    }
+    return image;
+}
+
+double luminance(const unsigned char* p) {
+    return 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+}
+
+// Standard deviation of the luminance in a rectangle.
+double contrast(const Image& image, const ui::Rect& r) {
+    double sum = 0, sum2 = 0;
+    long n = 0;
+    for (int y = static_cast<int>(r.y); y < static_cast<int>(r.y + r.height); ++y) {
+        for (int x = static_cast<int>(r.x); x < static_cast<int>(r.x + r.width); ++x) {
+            const double l = luminance(image.at(x, y));
+            sum += l;
+            sum2 += l * l;
+            ++n;
+        }
+    }
+    const double mean = sum / n;
+    return std::sqrt(std::max(0.0, sum2 / n - mean * mean));
+}
+
+// Pixels whose colour differs by more than 24 (of 255) in some channel, within a square.
+long changedPixels(const Image& a, const Image& b, glm::vec2 center, int radius) {
+    long count = 0;
+    for (int y = std::max(0, static_cast<int>(center.y) - radius);
+         y < std::min(a.height, static_cast<int>(center.y) + radius); ++y) {
+        for (int x = std::max(0, static_cast<int>(center.x) - radius);
+             x < std::min(a.width, static_cast<int>(center.x) + radius); ++x) {
+            const unsigned char* p = a.at(x, y);
+            const unsigned char* q = b.at(x, y);
+            if (std::abs(p[0] - q[0]) > 24 || std::abs(p[1] - q[1]) > 24 ||
+                std::abs(p[2] - q[2]) > 24)
+                ++count;
+        }
+    }
+    return count;
+}
+
+class EditorEndToEnd : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() /
+               ("motionlab-e2e-" + std::to_string(::getpid()) + "-" +
+                ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    // Runs the editor under its own X server; returns the exit status and captures the output.
+    int runEditor(const std::vector<std::string>& args, std::string* output = nullptr) {
+        std::string command = "env XDG_CONFIG_HOME=" + quote((dir_ / "config").string()) +
+                              " XDG_STATE_HOME=" + quote((dir_ / "state").string()) +
+                              " xvfb-run -a -s '-screen 0 1280x720x24' " + quote(kEditor);
+        for (const std::string& a : args)
+            command.append(" ").append(quote(a));
+        command.append(" >").append(quote((dir_ / "out.txt").string())).append(" 2>&1");
+        const int status = std::system(command.c_str());
+        std::ifstream in(dir_ / "out.txt");
+        std::stringstream s;
+        s << in.rdbuf();
+        if (output) *output = s.str();
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    }
+
+    fs::path dir_;
+};
+
+}  // namespace
+
+TEST_F(EditorEndToEnd, ReplayDragsAKeyPoseSavesItAndTheScreenshotShowsIt) {
+    ASSERT_EQ(std::system("command -v xvfb-run >/dev/null 2>&1"), 0)
+        << "xvfb-run is missing: scripts/deps.sh installs it";
+    const fs::path preset = dir_ / "motion.json";
+    fs::copy_file(kSource / "presets" / "two-poses.json", preset);
+
+    // Where the X handle of key pose 1 is, and what dragging it implies: the same editor logic,
+    // headless, at the same window size.
+    test::HeadlessEditor h({}, glm::vec2(kWidth, kHeight));
+    ui::Editor& e = h.editor();
+    ASSERT_TRUE(e.open(preset));
+    e.document().select(1);
+    h.frame();
+    const KeyPose before = e.document().motion().keyPoses[1];
+    const double length =
+        ui::Gizmo::handleLength(before, e.camera(), e.viewport(), e.gizmoSettings());
+    glm::vec2 from;
+    ASSERT_TRUE(e.camera().project(before.position + 0.7 * length * glm::dvec3(1, 0, 0),
+                                   e.viewport(), from));
+    from = glm::floor(from);
+    const glm::vec2 to = from + glm::vec2(150.0f, 0.0f);
+    h.drag(from, to);
+    const KeyPose expected = e.document().motion().keyPoses[1];
+    ASSERT_GT(expected.position.x - before.position.x, 0.5);
+    glm::vec2 oldPixel, newPixel;
+    e.camera().project(before.position, e.viewport(), oldPixel);
+    e.camera().project(expected.position, e.viewport(), newPixel);
+
+    // The script: select key pose 1 with the right arrow, drag the handle, save with Ctrl+S.
+    nlohmann::json frames = nlohmann::json::array();
+    frames.push_back({{"repeat", 2}, {"mouse", {from.x, from.y}}});
+    frames.push_back({{"keys", {"right"}}});
+    frames.push_back({{"repeat", 2}});
+    frames.push_back({{"buttons", {"left"}}});
+    frames.push_back(
+        {{"repeat", 8}, {"mouse", {to.x, to.y}}, {"glide", true}, {"buttons", {"left"}}});
+    frames.push_back({{"repeat", 2}});
+    frames.push_back({{"keys", {"ctrl", "s"}}});
+    frames.push_back({{"repeat", 2}});
+    const nlohmann::json script = {
+        {"format", "motionlab-replay"}, {"version", 1}, {"frames", frames}};
+    std::ofstream(dir_ / "drag.json") << script.dump(2);
+
+    std::string output;
+    ASSERT_EQ(runEditor({preset.string(), "--replay", (dir_ / "drag.json").string(), "--screenshot",
+                         (dir_ / "after.png").string()},
+                        &output),
+              0)
+        << output;
+    ASSERT_EQ(runEditor({(kSource / "presets" / "two-poses.json").string(), "--screenshot",
+                         (dir_ / "before.png").string(), "--replay", (dir_ / "drag.json").string(),
+                         "--frames", "4"},
+                        &output),
+              0)
+        << output;
+
+    // The saved preset moved key pose 1 along X by what the rays imply, and nothing else.
+    const PresetLoadResult saved = loadPreset(preset);
+    ASSERT_TRUE(saved.ok()) << saved.error->toString();
+    const KeyPose got = saved.preset->motion.keyPoses[1];
+    EXPECT_NEAR(got.position.x, expected.position.x, 1e-9);
+    EXPECT_EQ(got.position.y, before.position.y);
+    EXPECT_EQ(got.position.z, before.position.z);
+    EXPECT_EQ(got.rotation, before.rotation);
+    EXPECT_EQ(saved.preset->motion.keyPoses[0].position,
+              e.document().motion().keyPoses[0].position);
+
+    // The screenshots: a full window; the viewport is not blank; it changed around the old and
+    // the new place of the key pose; the side panel around the key pose list stayed put.
+    const Image after = readPng(dir_ / "after.png"), still = readPng(dir_ / "before.png");
+    ASSERT_EQ(after.width, kWidth);
+    ASSERT_EQ(after.height, kHeight);
+    ASSERT_EQ(still.width, kWidth);
+    EXPECT_GT(contrast(after, e.viewport()), 8.0);
+    EXPECT_GT(changedPixels(after, still, newPixel, 20), 40);
+    EXPECT_GT(changedPixels(after, still, oldPixel, 20), 40);
+    const ui::Rect corner{e.viewport().x + e.viewport().width - 60.0f,
+                          e.viewport().y + e.viewport().height - 60.0f, 50, 50};
+    EXPECT_EQ(changedPixels(after, still, corner.center(), 20), 0);
+}
+
+TEST_F(EditorEndToEnd, HelpAndBadArguments) {
+    std::string output;
+    EXPECT_EQ(runEditor({"--help"}, &output), 0);
+    EXPECT_NE(output.find("--screenshot FILE.png"), std::string::npos);
+    EXPECT_EQ(runEditor({"--frames", "zero"}, &output), 2);
+    EXPECT_NE(output.find("--frames"), std::string::npos);
+    std::ofstream(dir_ / "bad.json")
+        << R"({"format":"motionlab-replay","version":1,"frames":[{"keys":["nope"]}]})";
+    EXPECT_EQ(runEditor({"--replay", (dir_ / "bad.json").string()}, &output), 2);
+    EXPECT_NE(output.find("frames[0].keys"), std::string::npos);
+}
+
+TEST_F(EditorEndToEnd, ABrokenPresetStillOpensTheEditorWithTheError) {
+    std::ofstream(dir_ / "broken.json") << "{ \"format\": \"motionlab-preset\", ";
+    std::string output;
+    EXPECT_EQ(
+        runEditor({(dir_ / "broken.json").string(), "--screenshot", (dir_ / "shot.png").string()},
+                  &output),
+        0)
+        << output;
+    const Image shot = readPng(dir_ / "shot.png");
+    EXPECT_EQ(shot.width, kWidth);
+}
