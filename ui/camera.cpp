@@ -96,17 +96,30 @@ void OrbitCamera::zoom(double steps) {
 }
 
 void OrbitCamera::frame(const glm::dvec3& lo, const glm::dvec3& hi, double aspect) {
+    glm::dvec3 corners[8];
+    for (int i = 0; i < 8; ++i)
+        corners[i] = glm::dvec3((i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z);
+    frame(std::span<const glm::dvec3>(corners, 8), 0.0, aspect);
+}
+
+void OrbitCamera::frame(std::span<const glm::dvec3> points, double margin, double aspect) {
+    if (points.empty()) return;
+    glm::dvec3 lo(points[0]), hi(points[0]);
+    for (const glm::dvec3& p : points) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
     target = 0.5 * (lo + hi);
     aspect = std::max(aspect, 1e-3);
-    // The nearest distance at which every corner of the box is inside 90 % of the view.
+    // The nearest distance at which every point, grown by margin, is inside 90 % of the view.
     const double tanY = 0.9 * std::tan(0.5 * fovY), tanX = tanY * aspect;
     const glm::dvec3 r = right(), u = up(), f = forward();
     double needed = 1e-3, extent = 1e-3;
-    for (int i = 0; i < 8; ++i) {
-        const glm::dvec3 c((i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z);
-        const glm::dvec3 d = c - target;
-        const double x = std::abs(glm::dot(d, r)), y = std::abs(glm::dot(d, u)), z = glm::dot(d, f);
-        // A corner at depth z in front of the target is seen from distance - z.
+    for (const glm::dvec3& p : points) {
+        const glm::dvec3 d = p - target;
+        const double x = std::abs(glm::dot(d, r)) + margin, y = std::abs(glm::dot(d, u)) + margin;
+        const double z = glm::dot(d, f) - margin;
+        // A point at depth z beyond the target is seen from distance + z.
         needed = std::max({needed, x / tanX - z, y / tanY - z});
         extent = std::max({extent, x / aspect, y});
     }

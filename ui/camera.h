@@ -1,6 +1,8 @@
 // The viewport camera: an orbit camera around a target point, Blender-style (+Y up).
 #pragma once
 
+#include <span>
+
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -60,6 +62,8 @@ class OrbitCamera {
 
     // Centres the box [lo, hi] and moves in or out until its corners fill 90 % of the view.
     void frame(const glm::dvec3& lo, const glm::dvec3& hi, double aspect);
+    // The same for points, each grown by margin: centres their box and fits them all.
+    void frame(std::span<const glm::dvec3> points, double margin, double aspect);
 
     // Numeric views, looking at the target: front (along -Z), side (along -X), top (down -Y).
     enum class View { Front, Side, Top };

@@ -42,6 +42,7 @@ bool Editor::open(const std::filesystem::path& file) {
     settings_.noteRecent(file);
     playback_.u = 0.0;
     rebuildMotion();
+    view_.objectScale = suggestedObjectScale();
     // Frame the new motion now when the viewport is known, else on the first frame.
     framedOnce_ = viewport_.width > 1.0f;
     if (framedOnce_) frameAll();
@@ -95,20 +96,28 @@ void Editor::redo() {
     document_.redo();
 }
 
-void Editor::frameAll() {
-    const auto& keys = document_.motion().keyPoses;
-    if (keys.empty()) return;
+double Editor::suggestedObjectScale() const {
+    // The object about a sixteenth of the motion's extent, on a 1-2-5 step.
     glm::dvec3 lo(1e300), hi(-1e300);
-    for (const KeyPose& k : keys) {
-        lo = glm::min(lo, k.position);
-        hi = glm::max(hi, k.position);
-    }
     for (const Pose& p : motion_.refinedPoses()) {
         lo = glm::min(lo, p.O);
         hi = glm::max(hi, p.O);
     }
-    camera_.frame(lo - glm::dvec3(0.8), hi + glm::dvec3(0.8),
-                  viewport_.width / std::max(viewport_.height, 1.0f));
+    if (!(hi.x >= lo.x)) return 1.0;
+    const double wanted = glm::length(hi - lo) / 16.0 / 1.6;  // the dart is 1.6 long at scale 1
+    double best = 1.0;
+    for (double step : {0.25, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0})
+        if (std::abs(std::log(step / wanted)) < std::abs(std::log(best / wanted))) best = step;
+    return wanted > 0.0 ? best : 1.0;
+}
+
+void Editor::frameAll() {
+    const auto& keys = document_.motion().keyPoses;
+    if (keys.empty()) return;
+    samples_.clear();
+    for (const KeyPose& k : keys) samples_.push_back(k.position);
+    for (const Pose& p : motion_.refinedPoses()) samples_.push_back(p.O);
+    camera_.frame(samples_, 1.0 * view_.objectScale, viewport_.width / std::max(viewport_.height, 1.0f));
 }
 
 void Editor::frameSelection() {
@@ -312,13 +321,13 @@ void Editor::handleViewport() {
 void Editor::buildScene() {
     scene_.clear();
     if (view_.grid) {
-        addGrid(scene_, 20.0, 1.0);
-        addWorldAxes(scene_, 1.5);
+        addGrid(scene_, 20.0 * view_.objectScale, view_.objectScale);
+        addWorldAxes(scene_, 1.5 * view_.objectScale);
     }
     const std::vector<Pose>& keys = raw_.keyPoses();
     if (view_.frames) {
         for (std::size_t i = 0; i < keys.size(); ++i) {
-            addFrame(scene_, keys[i], 0.7, static_cast<int>(i) == document_.selected());
+            addFrame(scene_, keys[i], 0.7 * view_.objectScale, static_cast<int>(i) == document_.selected());
         }
     }
     // Paths of the origin.
@@ -361,7 +370,7 @@ void Editor::buildScene() {
             const Screw& s = rawPath.screw(k);
             samples_.resize(static_cast<std::size_t>(perSegment));
             for (const Vec3& local : view_.helixPoints) {
-                sampleHelix(s, s.start.transformPoint(local), 0.0, 1.0, samples_);
+                sampleHelix(s, s.start.transformPoint(view_.objectScale * local), 0.0, 1.0, samples_);
                 addPolyline(scene_, samples_, rgba(120, 200, 255, 200));
             }
         }
@@ -371,7 +380,7 @@ void Editor::buildScene() {
         for (const Vec3& local : view_.helixPoints) {
             for (std::size_t i = 0; i < samples_.size(); ++i) {
                 const double u = static_cast<double>(i) / static_cast<double>(samples_.size() - 1);
-                samples_[i] = motion_.evaluate(u).transformPoint(local);
+                samples_[i] = motion_.evaluate(u).transformPoint(view_.objectScale * local);
             }
             addPolyline(scene_, samples_, rgba(230, 120, 255, 200));
         }
@@ -380,9 +389,9 @@ void Editor::buildScene() {
     const int ghosts = std::clamp(view_.ghosts, 0, 256);
     for (int g = 0; g < ghosts; ++g) {
         const double u = ghosts == 1 ? 0.0 : static_cast<double>(g) / (ghosts - 1);
-        ObjectModel::append(scene_, motion_.evaluate(u), 60);
+        ObjectModel::append(scene_, motion_.evaluate(u), view_.objectScale, 60);
     }
-    if (view_.object) ObjectModel::append(scene_, motion_.evaluate(playback_.u));
+    if (view_.object) ObjectModel::append(scene_, motion_.evaluate(playback_.u), view_.objectScale);
 }
 
 void Editor::drawOverlay(ImDrawList* list) {

@@ -40,6 +40,9 @@ struct ViewOptions {
     bool smoothPath = true;
     bool rawPath = false;
     int ghosts = 8;  // copies of the object along the motion, 0 to 64
+    // Display size of the object, its traced points and the key pose frames; chosen on open to
+    // suit the motion's extent.
+    double objectScale = 1.0;
     ScrewAxes screwAxes = ScrewAxes::Selected;
     bool rawHelices = true;                                  // helices of the key poses' polyscrew
     bool smoothHelices = false;                              // helices of the smoothed motion
@@ -126,6 +129,7 @@ class Editor {
     enum class Pending { None, New, Open, Quit };
 
     void rebuildMotion();
+    double suggestedObjectScale() const;
     void handleShortcuts();
     void drawMenuBar();
     void drawSidePanel(const Rect& area);

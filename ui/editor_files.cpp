@@ -292,7 +292,7 @@ void Editor::drawModals() {
 
 void Editor::drawHelp() {
     if (!help_) return;
-    ImGui::SetNextWindowSize(ImVec2(520, 0), ImGuiCond_Appearing);
+    ImGui::SetNextWindowSize(ImVec2(ImGui::GetFontSize() * 48.0f, 0), ImGuiCond_Appearing);
     ImGui::SetNextWindowPos(ImVec2(viewport_.x + viewport_.width * 0.5f, viewport_.y + 60.0f),
                             ImGuiCond_Appearing, ImVec2(0.5f, 0.0f));
     if (ImGui::Begin("Shortcuts", &help_)) {

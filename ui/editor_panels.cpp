@@ -42,9 +42,15 @@ void Editor::drawSidePanel(const Rect& area) {
                                    ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar |
                                    ImGuiWindowFlags_NoBringToFrontOnFocus;
     ImGui::Begin("##side", nullptr, flags);
-    if (ImGui::CollapsingHeader("Key poses", ImGuiTreeNodeFlags_DefaultOpen)) drawKeyPosePanel();
-    if (ImGui::CollapsingHeader("Motion", ImGuiTreeNodeFlags_DefaultOpen)) drawMotionPanel();
-    if (ImGui::CollapsingHeader("View")) drawViewPanel();
+    const bool keysOpen = ImGui::CollapsingHeader("Key poses", ImGuiTreeNodeFlags_DefaultOpen);
+    noteItem("panel.keyposes");
+    if (keysOpen) drawKeyPosePanel();
+    const bool motionOpen = ImGui::CollapsingHeader("Motion", ImGuiTreeNodeFlags_DefaultOpen);
+    noteItem("panel.motion");
+    if (motionOpen) drawMotionPanel();
+    const bool viewOpen = ImGui::CollapsingHeader("View");
+    noteItem("panel.view");
+    if (viewOpen) drawViewPanel();
     ImGui::End();
 }
 
@@ -227,23 +233,28 @@ void Editor::drawMotionPanel() {
 }
 
 void Editor::drawViewPanel() {
-    ImGui::Checkbox("Grid", &view_.grid);
-    ImGui::SameLine();
-    ImGui::Checkbox("Frames", &view_.frames);
-    ImGui::SameLine();
-    ImGui::Checkbox("Labels", &view_.labels);
-    ImGui::Checkbox("Object", &view_.object);
-    ImGui::SameLine();
-    ImGui::Checkbox("Smoothed path", &view_.smoothPath);
-    ImGui::SameLine();
-    ImGui::Checkbox("Raw path", &view_.rawPath);
+    const auto check = [&](const char* label, bool& value, const char* id, bool sameLine) {
+        if (sameLine) ImGui::SameLine();
+        ImGui::Checkbox(label, &value);
+        noteItem(id);
+    };
+    check("Grid", view_.grid, "view.grid", false);
+    check("Frames", view_.frames, "view.frames", true);
+    check("Labels", view_.labels, "view.labels", true);
+    check("Object", view_.object, "view.object", false);
+    check("Smoothed path", view_.smoothPath, "view.smoothPath", true);
+    check("Raw path", view_.rawPath, "view.rawPath", true);
     ImGui::SliderInt("Ghosts", &view_.ghosts, 0, 64);
+    noteItem("view.ghosts");
+    const double minScale = 0.05, maxScale = 50.0;
+    ImGui::SliderScalar("Object size", ImGuiDataType_Double, &view_.objectScale, &minScale, &maxScale, "%.2f",
+                        ImGuiSliderFlags_Logarithmic);
     int axes = static_cast<int>(view_.screwAxes);
     ImGui::Combo("Screw axes", &axes, "None\0Selected segment\0All segments\0");
+    noteItem("view.screwAxes");
     view_.screwAxes = static_cast<ScrewAxes>(axes);
-    ImGui::Checkbox("Helices (polyscrew)", &view_.rawHelices);
-    ImGui::SameLine();
-    ImGui::Checkbox("Helices (smoothed)", &view_.smoothHelices);
+    check("Helices (polyscrew)", view_.rawHelices, "view.rawHelices", false);
+    check("Helices (smoothed)", view_.smoothHelices, "view.smoothHelices", true);
     ImGui::TextUnformatted("Traced points (object coordinates)");
     int remove = -1;
     for (std::size_t i = 0; i < view_.helixPoints.size(); ++i) {
@@ -273,16 +284,20 @@ void Editor::drawViewportToolbar() {
     ImGui::Begin("##toolbar", nullptr, flags);
     int mode = gizmoSettings_.mode == GizmoMode::Translate ? 0 : 1;
     ImGui::RadioButton("Move (G)", &mode, 0);
+    noteItem("tool.move");
     ImGui::SameLine();
     ImGui::RadioButton("Rotate (R)", &mode, 1);
+    noteItem("tool.rotate");
     if (!gizmo_.dragging())
         gizmoSettings_.mode = mode == 0 ? GizmoMode::Translate : GizmoMode::Rotate;
     ImGui::SameLine();
     bool local = gizmoSettings_.space == GizmoSpace::Local;
     if (ImGui::Checkbox("Local (L)", &local) && !gizmo_.dragging())
         gizmoSettings_.space = local ? GizmoSpace::Local : GizmoSpace::World;
+    noteItem("tool.local");
     ImGui::SameLine();
     ImGui::Checkbox("Snap", &gizmoSettings_.snap);
+    noteItem("tool.snap");
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("Snap moves to the grid step and turns to the angle step (or hold Ctrl)");
     ImGui::SameLine();

@@ -76,11 +76,12 @@ std::optional<ReplayScript> parseReplay(const std::string& text, const std::stri
             const json& f = frames[i];
             if (!f.is_object()) fail(path, "expected an object");
             for (const auto& [key, value] : f.items()) {
-                if (key != "repeat" && key != "mouse" && key != "glide" && key != "buttons" &&
-                    key != "keys" && key != "wheel" && key != "text")
+                static constexpr const char* kFields[] = {"repeat", "mouse", "glide", "buttons",
+                                                          "keys",   "wheel", "text",  "item"};
+                if (std::find(std::begin(kFields), std::end(kFields), key) == std::end(kFields))
                     fail(path + "." + key,
                          "unknown field (expected repeat, mouse, glide, buttons, keys, wheel, "
-                         "text)");
+                         "text, item)");
             }
             int repeat = 1;
             if (f.contains("repeat")) {
@@ -94,6 +95,10 @@ std::optional<ReplayScript> parseReplay(const std::string& text, const std::stri
                 f.contains("mouse") ? readMouse(f["mouse"], path + ".mouse") : mouse;
             const bool glide = f.value("glide", false);
             ReplayFrame frame;
+            if (f.contains("item")) {
+                if (!f["item"].is_string()) fail(path + ".item", "expected a widget id such as \"key.add\"");
+                frame.item = f["item"].get<std::string>();
+            }
             if (f.contains("buttons")) {
                 if (!f["buttons"].is_array())
                     fail(path + ".buttons", "expected an array of \"left\", \"right\", \"middle\"");
@@ -171,9 +176,9 @@ void installKeyMap(ImGuiIO& io) {
     io.KeyMap[ImGuiKey_Z] = key::Z;
 }
 
-void applyReplayFrame(const ReplayFrame& frame, ImGuiIO& io) {
-    io.MousePos =
-        frame.mouse.x < 0.0f ? ImVec2(-FLT_MAX, -FLT_MAX) : ImVec2(frame.mouse.x, frame.mouse.y);
+void applyReplayFrame(const ReplayFrame& frame, ImGuiIO& io, std::optional<glm::vec2> itemCenter) {
+    const glm::vec2 mouse = itemCenter.value_or(frame.mouse);
+    io.MousePos = mouse.x < 0.0f ? ImVec2(-FLT_MAX, -FLT_MAX) : ImVec2(mouse.x, mouse.y);
     for (int b = 0; b < 3; ++b)
         io.MouseDown[b] = frame.buttons[b];
     io.MouseWheel = frame.wheel;

@@ -20,6 +20,7 @@ struct ReplayFrame {
     std::vector<int> keys;                    // held keys (ui/keys.h codes)
     float wheel = 0.0f;
     std::string text;  // characters typed this frame
+    std::string item;  // move the mouse onto this widget (an Editor::itemRect id)
 };
 
 struct ReplayScript {
@@ -33,7 +34,9 @@ std::optional<ReplayScript> parseReplay(const std::string& text, const std::stri
 
 // Writes the frame's input into io (after the platform backend's NewFrame, before
 // ImGui::NewFrame): mouse, buttons, wheel, every KeysDown entry, the modifiers, the text.
-void applyReplayFrame(const ReplayFrame& frame, ImGuiIO& io);
+// A frame with an item puts the mouse at itemCenter when given (the caller looks it up);
+// without one the frame's own mouse position is used.
+void applyReplayFrame(const ReplayFrame& frame, ImGuiIO& io, std::optional<glm::vec2> itemCenter = std::nullopt);
 
 // Maps ImGui's named keys (io.KeyMap) to the ui/keys.h codes, as the GLFW backend does: for
 // headless runs, which have no backend.

@@ -75,12 +75,12 @@ std::vector<Vec3> ObjectModel::corners() {
     return c;
 }
 
-void ObjectModel::append(SceneGeometry& scene, const Pose& pose, std::uint8_t alpha) {
+void ObjectModel::append(SceneGeometry& scene, const Pose& pose, double scale, std::uint8_t alpha) {
     std::vector<MeshVertex>& out = alpha < 255 ? scene.transparent : scene.triangles;
     for (const LocalTriangle& t : dart()) {
         const std::uint32_t color = alpha < 255 ? withAlpha(t.color, alpha) : t.color;
-        triangle(out, pose.transformPoint(t.a), pose.transformPoint(t.b), pose.transformPoint(t.c),
-                 color);
+        triangle(out, pose.transformPoint(scale * t.a), pose.transformPoint(scale * t.b),
+                 pose.transformPoint(scale * t.c), color);
     }
 }
 

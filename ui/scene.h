@@ -48,8 +48,9 @@ struct SceneGeometry {
 struct ObjectModel {
     // Corners of its bounding box: the default points whose helices are traced.
     static std::vector<Vec3> corners();
-    // Appends the object at pose, with every colour's alpha replaced when alpha < 255.
-    static void append(SceneGeometry& scene, const Pose& pose, std::uint8_t alpha = 255);
+    // Appends the object at pose, scaled by scale, with every colour's alpha replaced when
+    // alpha < 255.
+    static void append(SceneGeometry& scene, const Pose& pose, double scale = 1.0, std::uint8_t alpha = 255);
 };
 
 // [SECTION] Builders: each appends to scene.

@@ -244,7 +244,17 @@ int main(int argc, char** argv) {
             ImGui_ImplGlfw_NewFrame();
             // Scripted input goes after the backend's NewFrame, which overwrites the mouse.
             if (replay && frame < static_cast<long>(replay->frames.size())) {
-                ui::applyReplayFrame(replay->frames[static_cast<std::size_t>(frame)], io);
+                const ui::ReplayFrame& input = replay->frames[static_cast<std::size_t>(frame)];
+                std::optional<glm::vec2> itemCenter;
+                if (!input.item.empty()) {
+                    if (const std::optional<ui::Rect> r = editor.itemRect(input.item)) {
+                        itemCenter = r->center();
+                    } else {
+                        std::cerr << "motionlab: replay frame " << frame << ": no widget " << input.item
+                                  << " on screen\n";
+                    }
+                }
+                ui::applyReplayFrame(input, io, itemCenter);
             }
             ImGui::NewFrame();
             editor.frame(dt);
