@@ -98,7 +98,8 @@ void OrbitCamera::zoom(double steps) {
 void OrbitCamera::frame(const glm::dvec3& lo, const glm::dvec3& hi, double aspect) {
     glm::dvec3 corners[8];
     for (int i = 0; i < 8; ++i)
-        corners[i] = glm::dvec3((i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z);
+        corners[i] =
+            glm::dvec3((i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z);
     frame(std::span<const glm::dvec3>(corners, 8), 0.0, aspect);
 }
 

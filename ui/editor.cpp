@@ -115,9 +115,12 @@ void Editor::frameAll() {
     const auto& keys = document_.motion().keyPoses;
     if (keys.empty()) return;
     samples_.clear();
-    for (const KeyPose& k : keys) samples_.push_back(k.position);
-    for (const Pose& p : motion_.refinedPoses()) samples_.push_back(p.O);
-    camera_.frame(samples_, 1.0 * view_.objectScale, viewport_.width / std::max(viewport_.height, 1.0f));
+    for (const KeyPose& k : keys)
+        samples_.push_back(k.position);
+    for (const Pose& p : motion_.refinedPoses())
+        samples_.push_back(p.O);
+    camera_.frame(samples_, 1.0 * view_.objectScale,
+                  viewport_.width / std::max(viewport_.height, 1.0f));
 }
 
 void Editor::frameSelection() {
@@ -327,7 +330,8 @@ void Editor::buildScene() {
     const std::vector<Pose>& keys = raw_.keyPoses();
     if (view_.frames) {
         for (std::size_t i = 0; i < keys.size(); ++i) {
-            addFrame(scene_, keys[i], 0.7 * view_.objectScale, static_cast<int>(i) == document_.selected());
+            addFrame(scene_, keys[i], 0.7 * view_.objectScale,
+                     static_cast<int>(i) == document_.selected());
         }
     }
     // Paths of the origin.
@@ -370,7 +374,8 @@ void Editor::buildScene() {
             const Screw& s = rawPath.screw(k);
             samples_.resize(static_cast<std::size_t>(perSegment));
             for (const Vec3& local : view_.helixPoints) {
-                sampleHelix(s, s.start.transformPoint(view_.objectScale * local), 0.0, 1.0, samples_);
+                sampleHelix(s, s.start.transformPoint(view_.objectScale * local), 0.0, 1.0,
+                            samples_);
                 addPolyline(scene_, samples_, rgba(120, 200, 255, 200));
             }
         }

@@ -247,8 +247,8 @@ void Editor::drawViewPanel() {
     ImGui::SliderInt("Ghosts", &view_.ghosts, 0, 64);
     noteItem("view.ghosts");
     const double minScale = 0.05, maxScale = 50.0;
-    ImGui::SliderScalar("Object size", ImGuiDataType_Double, &view_.objectScale, &minScale, &maxScale, "%.2f",
-                        ImGuiSliderFlags_Logarithmic);
+    ImGui::SliderScalar("Object size", ImGuiDataType_Double, &view_.objectScale, &minScale,
+                        &maxScale, "%.2f", ImGuiSliderFlags_Logarithmic);
     int axes = static_cast<int>(view_.screwAxes);
     ImGui::Combo("Screw axes", &axes, "None\0Selected segment\0All segments\0");
     noteItem("view.screwAxes");

@@ -96,7 +96,8 @@ std::optional<ReplayScript> parseReplay(const std::string& text, const std::stri
             const bool glide = f.value("glide", false);
             ReplayFrame frame;
             if (f.contains("item")) {
-                if (!f["item"].is_string()) fail(path + ".item", "expected a widget id such as \"key.add\"");
+                if (!f["item"].is_string())
+                    fail(path + ".item", "expected a widget id such as \"key.add\"");
                 frame.item = f["item"].get<std::string>();
             }
             if (f.contains("buttons")) {

@@ -36,7 +36,8 @@ std::optional<ReplayScript> parseReplay(const std::string& text, const std::stri
 // ImGui::NewFrame): mouse, buttons, wheel, every KeysDown entry, the modifiers, the text.
 // A frame with an item puts the mouse at itemCenter when given (the caller looks it up);
 // without one the frame's own mouse position is used.
-void applyReplayFrame(const ReplayFrame& frame, ImGuiIO& io, std::optional<glm::vec2> itemCenter = std::nullopt);
+void applyReplayFrame(const ReplayFrame& frame, ImGuiIO& io,
+                      std::optional<glm::vec2> itemCenter = std::nullopt);
 
 // Maps ImGui's named keys (io.KeyMap) to the ui/keys.h codes, as the GLFW backend does: for
 // headless runs, which have no backend.

@@ -50,7 +50,8 @@ struct ObjectModel {
     static std::vector<Vec3> corners();
     // Appends the object at pose, scaled by scale, with every colour's alpha replaced when
     // alpha < 255.
-    static void append(SceneGeometry& scene, const Pose& pose, double scale = 1.0, std::uint8_t alpha = 255);
+    static void append(SceneGeometry& scene, const Pose& pose, double scale = 1.0,
+                       std::uint8_t alpha = 255);
 };
 
 // [SECTION] Builders: each appends to scene.

@@ -250,8 +250,8 @@ int main(int argc, char** argv) {
                     if (const std::optional<ui::Rect> r = editor.itemRect(input.item)) {
                         itemCenter = r->center();
                     } else {
-                        std::cerr << "motionlab: replay frame " << frame << ": no widget " << input.item
-                                  << " on screen\n";
+                        std::cerr << "motionlab: replay frame " << frame << ": no widget "
+                                  << input.item << " on screen\n";
                     }
                 }
                 ui::applyReplayFrame(input, io, itemCenter);
