@@ -16,6 +16,7 @@
 #include "motion.h"
 #include "polyscrew.h"
 #include "preset.h"
+#include "shell.h"
 #include "subdivision.h"
 
 using namespace motionlab;
@@ -39,20 +40,6 @@ std::string readFile(const fs::path& p) {
     return s.str();
 }
 
-// Single-quotes s for the shell.
-std::string quote(const std::string& s) {
-    std::string q(1, '\'');
-    for (char c : s) {
-        if (c == '\'') {
-            q.append("'\\''");
-        } else {
-            q.push_back(c);
-        }
-    }
-    q.push_back('\'');
-    return q;
-}
-
 class CliTest : public ::testing::Test {
   protected:
     void SetUp() override {
@@ -64,11 +51,14 @@ class CliTest : public ::testing::Test {
     void TearDown() override { fs::remove_all(dir_); }
 
     RunResult run(const std::vector<std::string>& args) {
-        std::string command = quote(kCli);
+        std::string command = test::shellQuote(kCli);
         for (const std::string& a : args)
-            command.append(" ").append(quote(a));
+            command.append(" ").append(test::shellQuote(a));
         const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
-        command.append(" >").append(quote(out.string())).append(" 2>").append(quote(err.string()));
+        command.append(" >")
+            .append(test::shellQuote(out.string()))
+            .append(" 2>")
+            .append(test::shellQuote(err.string()));
         const int status = std::system(command.c_str());
         RunResult r;
         r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

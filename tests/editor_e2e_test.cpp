@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "shell.h"
 #include "ui_harness.h"
 
 using namespace motionlab;
@@ -24,19 +25,6 @@ namespace {
 const fs::path kSource = MOTIONLAB_SOURCE_DIR;
 const std::string kEditor = MOTIONLAB_EDITOR_PATH;
 constexpr int kWidth = 1280, kHeight = 720;
-
-std::string quote(const std::string& s) {
-    std::string q(1, '\'');
-    for (char c : s) {
-        if (c == '\'') {
-            q.append("'\\''");
-        } else {
-            q.push_back(c);
-        }
-    }
-    q.push_back('\'');
-    return q;
-}
 
 struct Image {
     int width = 0, height = 0;
@@ -111,12 +99,13 @@ class EditorEndToEnd : public ::testing::Test {
 
     // Runs the editor under its own X server; returns the exit status and captures the output.
     int runEditor(const std::vector<std::string>& args, std::string* output = nullptr) {
-        std::string command = "env XDG_CONFIG_HOME=" + quote((dir_ / "config").string()) +
-                              " XDG_STATE_HOME=" + quote((dir_ / "state").string()) +
-                              " xvfb-run -a -s '-screen 0 1280x720x24' " + quote(kEditor);
+        std::string command =
+            "env XDG_CONFIG_HOME=" + test::shellQuote((dir_ / "config").string()) +
+            " XDG_STATE_HOME=" + test::shellQuote((dir_ / "state").string()) +
+            " xvfb-run -a -s '-screen 0 1280x720x24' " + test::shellQuote(kEditor);
         for (const std::string& a : args)
-            command.append(" ").append(quote(a));
-        command.append(" >").append(quote((dir_ / "out.txt").string())).append(" 2>&1");
+            command.append(" ").append(test::shellQuote(a));
+        command.append(" >").append(test::shellQuote((dir_ / "out.txt").string())).append(" 2>&1");
         const int status = std::system(command.c_str());
         std::ifstream in(dir_ / "out.txt");
         std::stringstream s;
