@@ -512,3 +512,50 @@ TEST_F(EditorTest, ViewportGeometryFollowsTheViewOptions) {
               lines + e.view().helixPoints.size() * 2 *
                           (static_cast<std::size_t>(e.view().smoothSamples) - 1));
 }
+
+TEST_F(EditorTest, PlaneScreenAndLocalHandlesMoveInTheirFrames) {
+    HeadlessEditor h;
+    ASSERT_TRUE(h.editor().open(copyOf("default.json")));
+    ui::Editor& e = h.editor();
+    e.document().select(2);
+    h.frame();
+    const auto keyPose = [&] { return e.document().motion().keyPoses[2]; };
+    const auto gizmoPoint = [&](double a, double b, int i, int j) {
+        const KeyPose k = keyPose();
+        const double length =
+            ui::Gizmo::handleLength(k, e.camera(), e.viewport(), e.gizmoSettings());
+        const glm::dvec3 p =
+            k.position + length * (a * ui::Gizmo::axis(i, k, e.gizmoSettings().space) +
+                                   b * ui::Gizmo::axis(j, k, e.gizmoSettings().space));
+        return glm::floor(project(e, p));
+    };
+    // The ZX square (normal Y): the pose moves in X and Z, never in Y.
+    KeyPose before = keyPose();
+    glm::vec2 from = gizmoPoint(0.32, 0.32, 2, 0);
+    h.hover(from);
+    ASSERT_EQ(e.gizmo().hovered(), GizmoHandle::PlaneZX);
+    h.drag(from, from + glm::vec2(40.0f, 25.0f));
+    EXPECT_EQ(keyPose().position.y, before.position.y);
+    EXPECT_GT(glm::length(keyPose().position - before.position), 0.1);
+    // The centre: the move stays in the plane facing the camera.
+    before = keyPose();
+    from = glm::floor(project(e, before.position));
+    h.hover(from);
+    ASSERT_EQ(e.gizmo().hovered(), GizmoHandle::Screen);
+    h.drag(from, from + glm::vec2(-30.0f, 20.0f));
+    const glm::dvec3 moved = keyPose().position - before.position;
+    EXPECT_GT(glm::length(moved), 0.1);
+    EXPECT_NEAR(glm::dot(moved, e.camera().forward()), 0.0, 1e-9);
+    // Local frame: the X arrow follows the key pose's own I axis.
+    h.press({ui::key::L});
+    EXPECT_EQ(e.gizmoSettings().space, ui::GizmoSpace::Local);
+    before = keyPose();
+    const glm::dvec3 localX = rotate(before.rotation, Vec3(1, 0, 0));
+    from = gizmoPoint(0.7, 0.0, 0, 1);
+    h.hover(from);
+    ASSERT_EQ(e.gizmo().hovered(), GizmoHandle::AxisX);
+    h.drag(from, from + glm::vec2(30.0f, -30.0f));
+    const glm::dvec3 along = keyPose().position - before.position;
+    EXPECT_GT(glm::length(along), 0.05);
+    EXPECT_NEAR(glm::length(glm::cross(along, localX)), 0.0, 1e-9 * glm::length(along) + 1e-12);
+}
