@@ -199,3 +199,14 @@ TEST(AppSettings, XdgFoldersFollowTheEnvironment) {
     ::setenv("HOME", "/home/someone", 1);
     EXPECT_EQ(ui::configFolder(), fs::path("/home/someone/.config/motionlab"));
 }
+
+TEST(Document, AddStartsAMotionWhenThereAreNoKeyPoses) {
+    ui::Document doc;
+    Preset empty;
+    empty.name = "bugs only";
+    doc.reset(empty);
+    EXPECT_TRUE(doc.addAfter(-1));
+    EXPECT_EQ(doc.motion().keyPoses.size(), 2u);
+    EXPECT_EQ(doc.selected(), 0);
+    EXPECT_EQ(doc.undoLabel(), "Add a motion");
+}

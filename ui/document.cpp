@@ -97,6 +97,14 @@ bool Document::redo() {
 }
 
 bool Document::addAfter(int index) {
+    if (state_.preset.motion.keyPoses.empty()) {
+        // A preset without a motion gets the two key poses of a new document (a motion has at
+        // least two).
+        return apply("Add a motion", [&](Preset& p) {
+            p.motion.keyPoses = newPreset().motion.keyPoses;
+            state_.selected = 0;
+        });
+    }
     if (!validIndex(state_.preset, index)) return false;
     return apply("Add key pose", [&](Preset& p) {
         KeyPose k = p.motion.keyPoses[static_cast<std::size_t>(index)];

@@ -46,8 +46,15 @@ bool Editor::open(const std::filesystem::path& file) {
     // Frame the new motion now when the viewport is known, else on the first frame.
     framedOnce_ = viewport_.width > 1.0f;
     if (framedOnce_) frameAll();
+    if (document_.motion().keyPoses.empty()) {
+        showError(
+            "This preset has no motion section, so there are no key poses to edit (it may hold "
+            "only a walking-bug world, which the motion editor does not show). Saving keeps "
+            "everything it holds; Add in the Key poses panel starts a motion.");
+    }
     if (!warnings.empty()) {
-        std::string text = "The preset was opened with warnings:\n";
+        std::string text = error_ ? *error_ + "\n\n" : std::string();
+        text += "The preset was opened with warnings:\n";
         for (const PresetDiagnostic& w : warnings)
             text += "\n" + w.toString();
         showError(text);

@@ -72,7 +72,12 @@ void Editor::drawKeyPosePanel() {
     ImGui::EndChild();
 
     const bool has = selected >= 0;
-    ImGui::BeginDisabled(!has);
+    if (n == 0) {
+        ImGui::PushTextWrapPos(0.0f);
+        ImGui::TextDisabled("This preset has no motion. Add starts one with two key poses.");
+        ImGui::PopTextWrapPos();
+    }
+    ImGui::BeginDisabled(!has && n > 0);
     if (ImGui::Button("Add")) doc.addAfter(selected);
     noteItem("key.add");
     if (ImGui::IsItemHovered())
