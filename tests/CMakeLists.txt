@@ -9,6 +9,10 @@ add_executable(motion_core_tests
   subdivision_test.cpp
   preset_test.cpp
   preset_fuzz_test.cpp
+  bug_physics_test.cpp
+  bug_gait_test.cpp
+  bug_grid_test.cpp
+  bug_world_test.cpp
   alloc_counter.cpp
 )
 target_link_libraries(motion_core_tests PRIVATE motion_core motionlab_options OpenMP::OpenMP_CXX

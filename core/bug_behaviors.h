@@ -1,0 +1,71 @@
+// Behaviours: which point attracts a bug, and the force and torque that the attraction puts on
+// its head (docs/bugs.md, "Behaviours" and "Guides"). Used by stepWorld for one bug at a time;
+// nothing here touches another bug's data.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <span>
+
+#include "bug_world.h"
+
+namespace motionlab {
+
+// The nearest of the candidates a search is offered, in any order: the smallest squared
+// distance, ties to the lowest id, so the choice does not depend on the order of the offers.
+struct NearestBug {
+    static constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+    std::uint32_t id = kNone;
+    std::uint32_t slot = 0;  // where the caller keeps the candidate's data
+    double distance2 = std::numeric_limits<double>::infinity();
+
+    bool found() const { return id != kNone; }
+    void offer(std::uint32_t candidate, std::uint32_t candidateSlot, double candidateDistance2) {
+        if (candidateDistance2 < distance2 || (candidateDistance2 == distance2 && candidate < id)) {
+            id = candidate;
+            slot = candidateSlot;
+            distance2 = candidateDistance2;
+        }
+    }
+};
+
+// Whether a bug looks for the nearest other bug at all (aggressive, submissive, sumo).
+inline bool searchesForNearest(Behavior behavior) {
+    return behavior == Behavior::Aggressive || behavior == Behavior::Submissive ||
+           behavior == Behavior::Sumo;
+}
+
+// Whether another bug, offset (ox, oy) = its centre - this bug's centre, may be chosen by a bug
+// of this behaviour with heading (cosA, sinA): a submissive bug follows only a bug ahead of it
+// (ahead of its lateral axis), a sumo bug fights only bugs still in the ring.
+inline bool mayChoose(Behavior behavior, double ox, double oy, double cosA, double sinA,
+                      bool otherIsOut) {
+    if (behavior == Behavior::Submissive) return ox * cosA + oy * sinA > 0.0;
+    if (behavior == Behavior::Sumo) return !otherIsOut;
+    return true;
+}
+
+// The point a searching bug goes for on the bug it chose, given that bug's centre and heading:
+// the head (aggressive), the tail (submissive) or the centre (sumo).
+Vec2 goalOnBug(Behavior behavior, double x, double y, double cosA, double sinA);
+
+// What an attractor does to a bug: the force on its head and the torque about its centre.
+struct Attraction {
+    double fx = 0.0, fy = 0.0;
+    double torque = 0.0;
+};
+
+// Updates the bug's steering for this step and returns its attraction, from the start-of-step
+// body with heading (cosA, sinA):
+// - controlled: moves on to the next waypoint once the head is within reach of the target,
+//   then walks the guide towards the target; the spring A_d(guide - head) pulls the head.
+// - aggressive, submissive: the same with goal (the point found on the chosen bug).
+// - sumo: a pull of mass x sumoPull towards goal, the chosen bug's centre; none once out.
+// - idle, or no goal: no attraction, and the guide waits at the head.
+// Force and torque at the head: F, and F . j with j = (-sinA, cosA) the lateral axis.
+Attraction steer(const BugBody& body, double cosA, double sinA, bool isOut,
+                 std::optional<Vec2> goal, BugSteering& steering, std::span<const Vec2> waypoints,
+                 const BugPhysics& physics, double dt);
+
+}  // namespace motionlab

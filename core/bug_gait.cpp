@@ -1,0 +1,174 @@
+#include "bug_gait.h"
+
+#include <cmath>
+
+namespace motionlab {
+
+namespace {
+
+using bug_limits::kMaxLegs;
+
+// The offset b - g of toe-down foot i from its rest point, in the hip's frame.
+struct ZoneOffset {
+    double u, v;  // b - g
+    double distance2;
+};
+
+// Lifts foot i: its target is the point of the zone farthest from it through the centre g,
+// g - zoneRadius (b - g)/|b - g|, and the swing starts where the foot is. A foot exactly at g
+// has no far side and stays down (false).
+bool lift(int i, const ZoneOffset& offset, Foot& foot, Swing& swing, const LegLayout& layout,
+          const GaitParams& gait) {
+    if (offset.distance2 == 0.0) return false;
+    const double distance = std::sqrt(offset.distance2);
+    const double gx = layout.restX[static_cast<std::size_t>(i)];
+    const double gy = layout.restY[static_cast<std::size_t>(i)];
+    swing.startX = gx + offset.u;
+    swing.startY = gy + offset.v;
+    const double scale = gait.zoneRadius / distance;
+    swing.targetX = gx - scale * offset.u;
+    swing.targetY = gy - scale * offset.v;
+    const double sx = swing.targetX - swing.startX, sy = swing.targetY - swing.startY;
+    swing.duration = swingDuration(gait, std::sqrt(sx * sx + sy * sy));
+    swing.elapsed = 0.0;
+    foot.state = FootState::ToeUp;
+    return true;
+}
+
+bool isDown(const Foot& foot) {
+    return foot.state == FootState::ToeDown;
+}
+
+}  // namespace
+
+LegLayout legLayout(const GaitParams& gait) {
+    LegLayout layout;
+    layout.legs = gait.legs < 0 ? 0 : (gait.legs > kMaxLegs ? kMaxLegs : gait.legs);
+    const double reach = gait.restRadius - gait.hipRadius;
+    for (int i = 0; i < layout.legs; ++i) {
+        const double angle = 2.0 * kPi * (i + 0.5) / layout.legs;
+        const double c = std::cos(angle), s = std::sin(angle);
+        const auto k = static_cast<std::size_t>(i);
+        layout.hipX[k] = gait.hipRadius * c;
+        layout.hipY[k] = gait.hipRadius * s;
+        layout.restX[k] = reach * c;
+        layout.restY[k] = reach * s;
+    }
+    return layout;
+}
+
+double mapSwingPhase(SwingMapping mapping, double s) {
+    switch (mapping) {
+        case SwingMapping::Smoothstep:
+            return s * s * (3.0 - 2.0 * s);
+        case SwingMapping::Sine:
+            return 0.5 * (1.0 - std::cos(kPi * s));
+        case SwingMapping::Linear:
+            break;
+    }
+    return s;
+}
+
+double longestSwing(const GaitParams& gait) {
+    return std::sqrt(8.0 * gait.stepHeight / gait.gravity);
+}
+
+double swingDuration(const GaitParams& gait, double distance) {
+    const double atSwingSpeed = distance / gait.swingSpeed;
+    const double longest = longestSwing(gait);
+    return atSwingSpeed < longest ? atSwingSpeed : longest;
+}
+
+double swingHeight(const GaitParams& gait, double duration, double sigma) {
+    const double tau = sigma * duration;
+    return 0.5 * gait.gravity * tau * (duration - tau);
+}
+
+void updateFeet(BugBody& body, double cosA, double sinA, std::span<Foot> feet,
+                std::span<Swing> swings, const LegLayout& layout, const GaitParams& gait,
+                double dt) {
+    const int n = layout.legs;
+    const double x = body.x, y = body.y;
+    const double zone2 = gait.zoneRadius * gait.zoneRadius;
+    const SwingMapping mapping = gait.mapping;
+    // One pass: a toe-up foot advances (and may land), a toe-down one is measured against its
+    // zone at the body's new pose. A foot that lands this step is toe-down for the lifting rules
+    // below but does not lift again before the next step: it stands on its zone's edge, where
+    // rounding alone could put it outside and lift it straight back.
+    std::array<ZoneOffset, kMaxLegs> offsets;
+    std::array<bool, kMaxLegs> landed;
+    bool anyOut = false;
+    for (int i = 0; i < n; ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        Foot& foot = feet[k];
+        const double hipX = layout.hipX[k], hipY = layout.hipY[k];
+        landed[k] = false;
+        offsets[k] = ZoneOffset{0.0, 0.0, 0.0};
+        if (isDown(foot)) {
+            const Vec2 b = worldToHip(x, y, cosA, sinA, hipX, hipY, foot.x, foot.y);
+            ZoneOffset& o = offsets[k];
+            o.u = b.x - layout.restX[k];
+            o.v = b.y - layout.restY[k];
+            o.distance2 = o.u * o.u + o.v * o.v;
+            anyOut = anyOut || o.distance2 > zone2;
+            continue;
+        }
+        Swing& swing = swings[k];
+        swing.elapsed += dt;
+        double u = swing.targetX, v = swing.targetY, z = 0.0;
+        if (swing.elapsed >= swing.duration) {
+            foot.state = FootState::ToeDown;
+            landed[k] = true;
+        } else {
+            const double sigma = mapSwingPhase(mapping, swing.elapsed / swing.duration);
+            u = swing.startX + sigma * (swing.targetX - swing.startX);
+            v = swing.startY + sigma * (swing.targetY - swing.startY);
+            z = swingHeight(gait, swing.duration, sigma);
+        }
+        const Vec2 world = hipToWorld(x, y, cosA, sinA, hipX, hipY, u, v);
+        foot.x = world.x;
+        foot.y = world.y;
+        foot.z = z;
+    }
+    if (!anyOut) return;
+
+    const auto out = [&](int i) {
+        const auto k = static_cast<std::size_t>(i);
+        return isDown(feet[k]) && !landed[k] && offsets[k].distance2 > zone2;
+    };
+    const auto liftFoot = [&](int i) {
+        const auto k = static_cast<std::size_t>(i);
+        return !landed[k] && lift(i, offsets[k], feet[k], swings[k], layout, gait);
+    };
+    switch (gait.coordination) {
+        case LegCoordination::Independent:
+            for (int i = 0; i < n; ++i)
+                if (out(i)) liftFoot(i);
+            break;
+        case LegCoordination::NoNeighbourLift:
+            // In leg order, against the states as they change: a foot lifted here blocks its
+            // neighbours for the rest of the step.
+            for (int i = 0; i < n; ++i) {
+                const auto left = static_cast<std::size_t>((i + n - 1) % n);
+                const auto right = static_cast<std::size_t>((i + 1) % n);
+                if (out(i) && isDown(feet[left]) && isDown(feet[right])) liftFoot(i);
+            }
+            break;
+        case LegCoordination::Tripod: {
+            for (int i = 0; i < n; ++i)
+                if (!isDown(feet[static_cast<std::size_t>(i)])) return;  // a group is still up
+            // The group whose turn it is lifts, every foot of it that can; if none can, the other.
+            for (int attempt = 0; attempt < 2; ++attempt) {
+                const int group = body.nextTripodGroup;
+                bool lifted = false;
+                for (int i = group; i < n; i += 2)
+                    lifted = liftFoot(i) || lifted;
+                body.nextTripodGroup = static_cast<std::uint8_t>(1 - group);
+                if (lifted) break;
+            }
+            break;
+        }
+    }
+}
+
+}  // namespace motionlab

@@ -1,0 +1,404 @@
+// [SECTION] Buffers
+// [SECTION] Snapshot: the start-of-step poses, gathered in grid order
+// [SECTION] One bug's step
+// [SECTION] stepWorld
+#include "bug_step.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+
+#include "bug_behaviors.h"
+#include "bug_forces.h"
+#include "bug_gait.h"
+#include "bug_grid.h"
+#include "bug_ring.h"
+#include "parallel.h"
+
+namespace motionlab {
+
+// [SECTION] Buffers
+
+namespace {
+
+// A repeller within range: who it is, and the vector from it to the bug's centre.
+struct Repeller {
+    std::uint32_t id;
+    double dx, dy;
+};
+
+// What a bug's neighbours do to it this step, found in pass A: the sum of R_d over bugs and
+// trees (before the gain), and the point its behaviour goes for on the bug it chose.
+struct NeighbourEffect {
+    double repulsionX = 0.0, repulsionY = 0.0;
+    double goalX = 0.0, goalY = 0.0;
+    bool hasGoal = false;
+};
+
+// Each thread's lists of the repellers of the bug it is stepping.
+struct ThreadScratch {
+    std::vector<Repeller> bugs, trees;
+};
+
+// A heading no bug has (a NaN), marking cache entries that hold nothing yet.
+constexpr std::uint64_t kNoHeading = 0x7FF8DEADBEEF0000ULL;
+
+}  // namespace
+
+struct BugStepBuffers {
+    // By bug id. cosHeading[i] and sinHeading[i] belong to the heading whose bits are
+    // trigHeading[i]: a bug that has not turned needs no new cosine and sine.
+    std::vector<Vec2> positions;
+    std::vector<std::uint64_t> trigHeading;
+    std::vector<double> cosHeading, sinHeading;
+    // By slot of the grid (bugs sorted by cell): the start-of-step snapshot that neighbours read,
+    // contiguous for each row of cells.
+    UniformGrid grid;
+    std::vector<Vec2> slotPosition;
+    std::vector<double> slotCos, slotSin;
+    std::vector<std::uint32_t> slotId;
+    std::vector<Behavior> slotBehavior;
+    std::vector<std::uint8_t> slotOut;
+    // Pass A's results, by bug id: what its neighbours do to each bug.
+    std::vector<NeighbourEffect> effect;
+    // Trees, in a grid of their own.
+    std::vector<Vec2> treePositions;
+    UniformGrid treeGrid;
+    std::vector<ThreadScratch> threads;
+};
+
+BugScratch::BugScratch() = default;
+BugScratch::~BugScratch() = default;
+BugScratch::BugScratch(const BugScratch&) {}
+BugScratch& BugScratch::operator=(const BugScratch&) {
+    return *this;  // scratch is not state: keep this world's buffers
+}
+BugScratch::BugScratch(BugScratch&&) noexcept = default;
+BugScratch& BugScratch::operator=(BugScratch&&) noexcept = default;
+BugStepBuffers& BugScratch::get() {
+    if (!buffers_) buffers_ = std::make_unique<BugStepBuffers>();
+    return *buffers_;
+}
+
+namespace {
+
+// Below this many bugs a step runs on one thread: waking the others costs more than it saves.
+constexpr std::size_t kParallelBugs = 256;
+// The most threads a step uses.
+constexpr int kMaxTeam = 64;
+// Repellers a thread's lists hold before they grow.
+constexpr std::size_t kRepellerRoom = 128;
+
+// Sorts a short list by id (insertion sort: lists hold a handful of entries, and it allocates
+// nothing), so that forces are summed in the same order whatever found the repellers.
+void sortById(std::vector<Repeller>& list) {
+    for (std::size_t i = 1; i < list.size(); ++i) {
+        const Repeller r = list[i];
+        std::size_t j = i;
+        for (; j > 0 && list[j - 1].id > r.id; --j)
+            list[j] = list[j - 1];
+        list[j] = r;
+    }
+}
+
+// heading in [-pi, pi]: remainder(heading, 2 pi), which is exact. For pi < |h| < 8 (the usual
+// case, just past +-pi) that is h -+ 2 pi, also exact (Sterbenz: pi <= |h| <= 4 pi), so the same
+// number without the call.
+double wrapHeading(double heading) {
+    constexpr double kTwoPi = 2.0 * kPi;
+    if (heading >= -kPi && heading <= kPi) return heading;
+    if (heading > kPi && heading < 8.0) return heading - kTwoPi;
+    if (heading < -kPi && heading > -8.0) return heading + kTwoPi;
+    return std::remainder(heading, kTwoPi);
+}
+
+// [SECTION] Snapshot: the start-of-step poses, gathered in grid order
+
+// Fills positions and the cosine and sine of every heading; true if some bug searches for
+// its nearest neighbour (then the grid's cells must cover the vicinity too).
+bool snapshotBodies(const BugWorld& world, BugStepBuffers& b, int team) {
+    const std::size_t n = world.bodies.size();
+    b.positions.resize(n);
+    b.trigHeading.resize(n, kNoHeading);
+    b.cosHeading.resize(n);
+    b.sinHeading.resize(n);
+    std::array<bool, kMaxTeam> searching{};  // per chunk; or-ed below
+    const auto chunks = static_cast<std::size_t>(team);
+    parallelFor(chunks, team, [&](std::size_t c) {
+        for (std::size_t i = chunkBegin(n, chunks, c); i < chunkBegin(n, chunks, c + 1); ++i) {
+            const BugBody& body = world.bodies[i];
+            b.positions[i] = Vec2(body.x, body.y);
+            const auto bits = std::bit_cast<std::uint64_t>(body.heading);
+            if (b.trigHeading[i] != bits) {
+                b.cosHeading[i] = std::cos(body.heading);
+                b.sinHeading[i] = std::sin(body.heading);
+                b.trigHeading[i] = bits;
+            }
+            searching[c] = searching[c] || searchesForNearest(body.behavior);
+        }
+    });
+    for (std::size_t c = 0; c < chunks; ++c)
+        if (searching[c]) return true;
+    return false;
+}
+
+// Writes each bug's snapshot into its slot: read in id order, written where the grid put it.
+void scatterSlots(const BugWorld& world, BugStepBuffers& b, int team) {
+    const std::size_t n = world.bodies.size();
+    b.slotPosition.resize(n);
+    b.slotCos.resize(n);
+    b.slotSin.resize(n);
+    b.slotId.resize(n);
+    b.slotBehavior.resize(n);
+    b.slotOut.resize(n);
+    b.effect.resize(n);
+    parallelFor(n, team, [&](std::size_t i) {
+        const std::uint32_t slot = b.grid.slotOf[i];
+        b.slotPosition[slot] = b.positions[i];
+        b.slotCos[slot] = b.cosHeading[i];
+        b.slotSin[slot] = b.sinHeading[i];
+        b.slotId[slot] = static_cast<std::uint32_t>(i);
+        b.slotBehavior[slot] = world.bodies[i].behavior;
+        b.slotOut[slot] = world.outStep[i] >= 0 ? 1 : 0;
+    });
+}
+
+// The grid of trees, with cells that cover the reach of the largest tree; its largest radius.
+double buildTreeGrid(const BugWorld& world, BugStepBuffers& b, double repulsionRadius,
+                     bool bruteForce) {
+    double largest = 0.0;
+    b.treePositions.resize(world.trees.size());
+    for (std::size_t t = 0; t < world.trees.size(); ++t) {
+        b.treePositions[t] = world.trees[t].position;
+        largest = std::max(largest, world.trees[t].radius);
+    }
+    buildGrid(b.treeGrid, b.treePositions, repulsionRadius + largest, 1, bruteForce);
+    return largest;
+}
+
+// [SECTION] One bug's step
+
+struct StepContext {
+    BugWorld& world;
+    BugStepBuffers& b;
+    const BugParams& params;
+    const StepOptions& options;
+    LegLayout layout;
+    double largestTree = 0.0;
+    std::int64_t stepAfter = 0;  // the step this one completes
+};
+
+// gain_R x (sum of R_d over the bugs in range, in increasing id): coincident centres, which
+// have no direction, push the higher id along +x and the lower along -x.
+Vec2 bugRepulsion(std::uint32_t self, std::vector<Repeller>& list, double radius) {
+    sortById(list);
+    double rx = 0.0, ry = 0.0;
+    for (const Repeller& r : list) {
+        if (r.dx == 0.0 && r.dy == 0.0) {
+            rx += self > r.id ? radius : -radius;
+            continue;
+        }
+        const Vec2 push = repulsionProfile(Vec2(r.dx, r.dy), radius);
+        rx += push.x;
+        ry += push.y;
+    }
+    return Vec2(rx, ry);
+}
+
+// The sum of R_{d + radius} over the trees in range, in increasing index: a tree pushes a bug
+// whose centre is within d of its bark. A centre on a tree's centre is pushed along +x.
+Vec2 treeRepulsion(const StepContext& ctx, double x, double y, std::vector<Repeller>& list) {
+    const std::vector<Tree>& trees = ctx.world.trees;
+    const double radius = ctx.params.physics.repulsionRadius;
+    list.clear();
+    forEachCandidate(ctx.b.treeGrid, x, y, radius + ctx.largestTree, [&](std::uint32_t slot) {
+        const std::uint32_t t = ctx.b.treeGrid.items[slot];
+        const double dx = x - trees[t].position.x, dy = y - trees[t].position.y;
+        const double reach = radius + trees[t].radius;
+        if (dx * dx + dy * dy < reach * reach) list.push_back({t, dx, dy});
+    });
+    sortById(list);
+    double rx = 0.0, ry = 0.0;
+    for (const Repeller& r : list) {
+        const double reach = radius + trees[r.id].radius;
+        if (r.dx == 0.0 && r.dy == 0.0) {
+            rx += reach;
+            continue;
+        }
+        const Vec2 push = repulsionProfile(Vec2(r.dx, r.dy), reach);
+        rx += push.x;
+        ry += push.y;
+    }
+    return Vec2(rx, ry);
+}
+
+// Pass A, for the bug in one slot, reading only the snapshot: its repellers within R, summed
+// in increasing id, and the nearest bug its behaviour may choose within the vicinity. Slots
+// follow the grid's cells, so neighbouring slots scan the same, cached, cells.
+void findNeighbourEffect(const StepContext& ctx, std::size_t slot, ThreadScratch& scratch) {
+    BugStepBuffers& b = ctx.b;
+    const BugPhysics& physics = ctx.params.physics;
+    const std::uint32_t self = b.slotId[slot];
+    const double x = b.slotPosition[slot].x, y = b.slotPosition[slot].y;
+    const double cosA = b.slotCos[slot], sinA = b.slotSin[slot];
+    const Behavior behavior = b.slotBehavior[slot];
+    const bool searching =
+        searchesForNearest(behavior) && !(behavior == Behavior::Sumo && b.slotOut[slot] != 0);
+    const double radius = physics.repulsionRadius, radius2 = radius * radius;
+    const double vicinity2 = physics.vicinity * physics.vicinity;
+    scratch.bugs.clear();
+    NearestBug nearest;
+    const auto me = static_cast<std::uint32_t>(slot);
+    // Within R: the repellers, and the nearest choosable bug if it is that close.
+    forEachCandidate(b.grid, x, y, radius, [&](std::uint32_t other) {
+        const double dx = x - b.slotPosition[other].x, dy = y - b.slotPosition[other].y;
+        const double d2 = dx * dx + dy * dy;
+        if (!(d2 < radius2) || other == me) return;
+        scratch.bugs.push_back({b.slotId[other], dx, dy});
+        if (searching && d2 < vicinity2 &&
+            mayChoose(behavior, -dx, -dy, cosA, sinA, b.slotOut[other] != 0))
+            nearest.offer(b.slotId[other], other, d2);
+    });
+    // Only when none was, the rest of the vicinity. Every bug nearer than one found within R is
+    // within R, so this gives the nearest of the whole vicinity, with less scanning.
+    if (searching && !nearest.found() && physics.vicinity > radius) {
+        forEachCandidate(b.grid, x, y, physics.vicinity, [&](std::uint32_t other) {
+            const double dx = x - b.slotPosition[other].x, dy = y - b.slotPosition[other].y;
+            const double d2 = dx * dx + dy * dy;
+            if (d2 < vicinity2 && other != me &&
+                mayChoose(behavior, -dx, -dy, cosA, sinA, b.slotOut[other] != 0))
+                nearest.offer(b.slotId[other], other, d2);
+        });
+    }
+    NeighbourEffect& effect = b.effect[self];
+    Vec2 repulsion = bugRepulsion(self, scratch.bugs, radius);
+    if (!ctx.world.trees.empty()) {
+        const Vec2 trees = treeRepulsion(ctx, x, y, scratch.trees);
+        repulsion.x += trees.x;
+        repulsion.y += trees.y;
+    }
+    effect.repulsionX = repulsion.x;
+    effect.repulsionY = repulsion.y;
+    effect.hasGoal = nearest.found();
+    if (effect.hasGoal) {
+        const std::uint32_t k = nearest.slot;
+        const Vec2 goal = goalOnBug(behavior, b.slotPosition[k].x, b.slotPosition[k].y,
+                                    b.slotCos[k], b.slotSin[k]);
+        effect.goalX = goal.x;
+        effect.goalY = goal.y;
+    }
+}
+
+// Pass B, for bug i, in id order: steering and attraction, forces, friction, position, feet and
+// ring, touching only bug i's own data.
+void moveBug(const StepContext& ctx, std::size_t i) {
+    BugWorld& world = ctx.world;
+    BugStepBuffers& b = ctx.b;
+    const BugPhysics& physics = ctx.params.physics;
+    const double dt = ctx.params.dt;
+    BugBody& body = world.bodies[i];
+    const double cosA = b.cosHeading[i], sinA = b.sinHeading[i];
+    const bool isOut = world.outStep[i] >= 0;
+    const NeighbourEffect& effect = b.effect[i];
+
+    // 1 and 2. The attractor, then the forces: repulsion and attraction, over the mass.
+    std::optional<Vec2> goal;
+    if (effect.hasGoal) goal = Vec2(effect.goalX, effect.goalY);
+    const Attraction attraction =
+        steer(body, cosA, sinA, isOut, goal, world.steering[i], world.waypoints, physics, dt);
+    const double ax = (physics.repulsionGain * effect.repulsionX + attraction.fx) / body.mass;
+    const double ay = (physics.repulsionGain * effect.repulsionY + attraction.fy) / body.mass;
+    const double alpha = attraction.torque / body.mass;
+
+    // 3 and 4. Velocity, friction, then position: semi-implicit Euler (or, to show why not,
+    // explicit Euler, which moves with the velocity from before the forces).
+    const double previousHeading = body.heading;
+    const bool positionFirst = ctx.options.order == UpdateOrder::PositionThenVelocity;
+    if (positionFirst) {
+        body.x += dt * body.vx;
+        body.y += dt * body.vy;
+        body.heading += dt * body.omega;
+    }
+    body.vx += dt * ax;
+    body.vy += dt * ay;
+    body.omega += dt * alpha;
+    applyLinearFriction(body.vx, body.vy, physics.linearFriction * dt);
+    applyAngularFriction(body.omega, physics.angularFriction * dt);
+    if (!positionFirst) {
+        body.x += dt * body.vx;
+        body.y += dt * body.vy;
+        body.heading += dt * body.omega;
+    }
+    body.heading = wrapHeading(body.heading);
+
+    // 5. Feet, at the new pose. Its cosine and sine are kept for the next step.
+    double cosNew = cosA, sinNew = sinA;
+    if (std::bit_cast<std::uint64_t>(body.heading) !=
+        std::bit_cast<std::uint64_t>(previousHeading)) {
+        cosNew = std::cos(body.heading);
+        sinNew = std::sin(body.heading);
+    }
+    b.cosHeading[i] = cosNew;
+    b.sinHeading[i] = sinNew;
+    b.trigHeading[i] = std::bit_cast<std::uint64_t>(body.heading);
+    const auto legs = static_cast<std::size_t>(world.legsPerBug);
+    updateFeet(body, cosNew, sinNew, std::span<Foot>(world.feet.data() + i * legs, legs),
+               std::span<Swing>(world.swings.data() + i * legs, legs), ctx.layout, ctx.params.gait,
+               dt);
+
+    // 6. The ring.
+    if (world.ring && !isOut && outsideRing(*world.ring, body.x, body.y))
+        world.outStep[i] = ctx.stepAfter;
+}
+
+}  // namespace
+
+// [SECTION] stepWorld
+
+std::optional<BugError> stepWorld(BugWorld& world, const BugParams& params,
+                                  const StepOptions& options) {
+    if (auto e = validate(params)) return e;
+    if (auto e = validateShape(world, params)) return e;
+    BugStepBuffers& b = world.scratch.get();
+    const std::size_t n = world.bodies.size();
+    const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+    const int team = n >= kParallelBugs ? std::clamp(threads, 1, kMaxTeam) : 1;
+    const bool bruteForce = options.neighbours == NeighbourSearch::BruteForce;
+
+    const bool searching = snapshotBodies(world, b, team);
+    const BugPhysics& physics = params.physics;
+    const double cell =
+        searching ? std::max(physics.repulsionRadius, physics.vicinity) : physics.repulsionRadius;
+    buildGrid(b.grid, b.positions, cell, team, bruteForce);
+    scatterSlots(world, b, team);
+    if (b.threads.size() < static_cast<std::size_t>(team)) {
+        b.threads.resize(static_cast<std::size_t>(team));
+        // Room for a crowd, so that the lists rarely grow after the first steps.
+        for (ThreadScratch& t : b.threads) {
+            t.bugs.reserve(kRepellerRoom);
+            t.trees.reserve(kRepellerRoom);
+        }
+    }
+
+    StepContext ctx{world, b, params, options, legLayout(params.gait)};
+    ctx.largestTree = buildTreeGrid(world, b, physics.repulsionRadius, bruteForce);
+    ctx.stepAfter = world.step + 1;
+    // Pass A by slot, then (every bug's effect known) pass B by id. Each chunk has its own
+    // scratch lists.
+    const auto chunks = static_cast<std::size_t>(team);
+    parallelFor(chunks, team, [&](std::size_t c) {
+        for (std::size_t slot = chunkBegin(n, chunks, c); slot < chunkBegin(n, chunks, c + 1);
+             ++slot)
+            findNeighbourEffect(ctx, slot, b.threads[c]);
+    });
+    parallelFor(n, team, [&](std::size_t i) { moveBug(ctx, i); });
+
+    world.step = ctx.stepAfter;
+    updateMatch(world);
+    return std::nullopt;
+}
+
+}  // namespace motionlab

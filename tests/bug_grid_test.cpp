@@ -1,0 +1,113 @@
+// The uniform grid finds exactly the neighbours brute force finds, and a step through it gives
+// bit-identical worlds.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "bug_grid.h"
+#include "bug_test_support.h"
+#include "test_support.h"
+
+using namespace motionlab;
+using namespace motionlab::test;
+
+namespace {
+
+// Points in a few shapes: uniform, clustered, on a lattice (exactly on cell edges), repeated.
+std::vector<Vec2> testPoints(Random& rng, int shape, std::size_t n) {
+    std::vector<Vec2> points;
+    for (std::size_t i = 0; i < n; ++i) {
+        switch (shape) {
+            case 0:
+                points.emplace_back(rng.uniform(-50, 50), rng.uniform(-30, 30));
+                break;
+            case 1:
+                points.emplace_back(rng.uniform(-2, 2) + 20 * (i % 3), rng.uniform(-2, 2));
+                break;
+            case 2:
+                points.emplace_back(5.0 * static_cast<double>(i % 20),
+                                    5.0 * static_cast<double>(i / 20));
+                break;
+            default:
+                points.emplace_back(i % 2 ? 1.0 : -7.5, 3.25);
+                break;
+        }
+    }
+    return points;
+}
+
+}  // namespace
+
+TEST(BugGrid, FindsTheSameNeighboursAsBruteForce) {
+    Random rng(17);
+    std::vector<std::uint32_t> fromGrid, fromAll;
+    UniformGrid grid;  // reused: rebuilds must not keep stale cells
+    for (int shape = 0; shape < 4; ++shape) {
+        for (const std::size_t n : {1u, 7u, 400u, 5000u}) {
+            const std::vector<Vec2> points = testPoints(rng, shape, n);
+            for (const double cell : {5.0, 10.0}) {
+                for (const int threads : {1, 2}) {
+                    buildGrid(grid, points, cell, threads);
+                    for (int q = 0; q < 200; ++q) {
+                        // Queries at points (on cell edges for the lattice) and anywhere.
+                        const Vec2 p = q % 2 ? points[static_cast<std::size_t>(q) % n]
+                                             : Vec2(rng.uniform(-60, 60), rng.uniform(-40, 40));
+                        for (const double radius : {cell, cell / 2, 5.0 * (1 - 1e-16)}) {
+                            if (radius > cell) continue;
+                            gridNeighbours(grid, points, p, radius, fromGrid);
+                            bruteForceNeighbours(points, p, radius, fromAll);
+                            ASSERT_EQ(fromGrid, fromAll) << "shape " << shape << " n " << n;
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+TEST(BugGrid, CellsGrowWhenPointsSpreadFarAndTheSearchStaysExact) {
+    Random rng(3);
+    std::vector<Vec2> points = testPoints(rng, 0, 300);
+    points.emplace_back(1e6, -1e6);  // one far away: 5-unit cells would number ~10^10
+    UniformGrid grid;
+    buildGrid(grid, points, 5.0, 1);
+    EXPECT_LE(grid.layout.cellCount(), 1300u);
+    EXPECT_GE(grid.layout.cellSize, 5.0);
+    std::vector<std::uint32_t> a, b;
+    for (const Vec2& p : points) {
+        gridNeighbours(grid, points, p, 5.0, a);
+        bruteForceNeighbours(points, p, 5.0, b);
+        ASSERT_EQ(a, b);
+    }
+}
+
+TEST(BugGrid, KeepsThePointsOfACellInIncreasingOrderAndTheInverseMapping) {
+    Random rng(4);
+    const std::vector<Vec2> points = testPoints(rng, 1, 5000);
+    UniformGrid one, two;
+    buildGrid(one, points, 5.0, 1);
+    buildGrid(two, points, 5.0, 2);
+    EXPECT_EQ(one.items, two.items);  // the stable order, whatever the threads
+    EXPECT_EQ(one.cellStart, two.cellStart);
+    for (std::size_t c = 0; c + 1 < one.cellStart.size(); ++c)
+        for (std::uint32_t s = one.cellStart[c] + 1; s < one.cellStart[c + 1]; ++s)
+            ASSERT_LT(one.items[s - 1], one.items[s]);
+    for (std::size_t i = 0; i < points.size(); ++i)
+        ASSERT_EQ(one.items[one.slotOf[i]], i);
+}
+
+TEST(BugGrid, SteppingThroughTheGridOrByBruteForceGivesBitIdenticalWorlds) {
+    BugWorldSpec base;
+    base.ring = Ring{Vec2(0, 0), 30};
+    base.trees = {Tree{Vec2(5, 5), 2}, Tree{Vec2(-20, 10), 0.5}, Tree{Vec2(0, -25), 4}};
+    const BugWorldSpec spec = randomWorldSpec(base, 300, 8);
+    BugWorld grid = worldOf(spec), brute = worldOf(spec);
+    StepOptions bruteForce;
+    bruteForce.neighbours = NeighbourSearch::BruteForce;
+    for (int chunk = 0; chunk < 4; ++chunk) {
+        run(grid, spec.params(), 50);
+        run(brute, spec.params(), 50, bruteForce);
+        ASSERT_EQ(stateHash(grid), stateHash(brute)) << "after step " << grid.step;
+    }
+}

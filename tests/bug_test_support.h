@@ -1,0 +1,88 @@
+// Shared helpers for the bug-world tests: small worlds, stepping, and geometry written out here
+// independently of core/ (heads, tails, hip frames).
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "bug_step.h"
+#include "bug_world.h"
+
+namespace motionlab::test {
+
+inline BugSpec bugAt(Behavior behavior, double x, double y, double heading = 0.0,
+                     double mass = kDefaultMass) {
+    BugSpec bug;
+    bug.behavior = behavior;
+    bug.position = Vec2(x, y);
+    bug.heading = heading;
+    bug.mass = mass;
+    return bug;
+}
+
+// A world of the given bugs with default parameters, checked by validate().
+inline BugWorld worldOf(const BugWorldSpec& spec) {
+    const std::optional<BugError> error = validate(spec);
+    EXPECT_FALSE(error.has_value()) << error->toString();
+    return makeWorld(spec);
+}
+
+// Steps world count times, failing the test on an error.
+inline void run(BugWorld& world, const BugParams& params, int count,
+                const StepOptions& options = {}) {
+    for (int i = 0; i < count; ++i) {
+        const std::optional<BugError> error = stepWorld(world, params, options);
+        ASSERT_FALSE(error.has_value()) << error->toString();
+    }
+}
+
+inline Vec2 centreOf(const BugBody& b) {
+    return Vec2(b.x, b.y);
+}
+inline Vec2 headOf(const BugBody& b) {
+    return Vec2(b.x + std::cos(b.heading), b.y + std::sin(b.heading));
+}
+inline Vec2 tailOf(const BugBody& b) {
+    return Vec2(b.x - std::cos(b.heading), b.y - std::sin(b.heading));
+}
+inline double distance(Vec2 a, Vec2 b) {
+    return std::hypot(a.x - b.x, a.y - b.y);
+}
+
+// A world point in the frame of leg k's hip (origin at the hip's point on the floor, axes of
+// the body), for hips at hipRadius (cos t, sin t), t = 2 pi (k + 1/2) / legs.
+inline Vec2 inHipFrame(const BugBody& b, const GaitParams& gait, int k, Vec2 world) {
+    const double t = 2.0 * kPi * (k + 0.5) / gait.legs;
+    const double c = std::cos(b.heading), s = std::sin(b.heading);
+    const double dx = world.x - b.x, dy = world.y - b.y;
+    return Vec2(c * dx + s * dy - gait.hipRadius * std::cos(t),
+                -s * dx + c * dy - gait.hipRadius * std::sin(t));
+}
+
+// Leg k's rest point in its hip's frame.
+inline Vec2 restPoint(const GaitParams& gait, int k) {
+    const double t = 2.0 * kPi * (k + 0.5) / gait.legs;
+    return Vec2((gait.restRadius - gait.hipRadius) * std::cos(t),
+                (gait.restRadius - gait.hipRadius) * std::sin(t));
+}
+
+inline bool allFinite(const BugWorld& w) {
+    for (const BugBody& b : w.bodies)
+        for (double v : {b.x, b.y, b.heading, b.vx, b.vy, b.omega})
+            if (!std::isfinite(v)) return false;
+    for (const BugSteering& s : w.steering)
+        for (double v : {s.guideX, s.guideY, s.targetX, s.targetY})
+            if (!std::isfinite(v)) return false;
+    for (const Foot& f : w.feet)
+        for (double v : {f.x, f.y, f.z})
+            if (!std::isfinite(v)) return false;
+    for (const Swing& s : w.swings)
+        for (double v : {s.startX, s.startY, s.targetX, s.targetY, s.duration, s.elapsed})
+            if (!std::isfinite(v)) return false;
+    return true;
+}
+
+}  // namespace motionlab::test
