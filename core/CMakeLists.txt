@@ -4,6 +4,7 @@ add_library(motion_core STATIC
   preset.cpp
   preset_file.cpp
   preset_json.cpp
+  preset_bugs.cpp
   quaternion.cpp
   screw.cpp
   decoupled.cpp

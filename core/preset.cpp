@@ -13,6 +13,7 @@
 #include <string>
 #include <utility>
 
+#include "preset_bugs.h"
 #include "preset_json.h"
 #include "quaternion.h"
 #include "subdivision.h"
@@ -215,17 +216,27 @@ Json writeMotion(const Preset& preset) {
 
 constexpr const char* kFormatName = "motionlab-preset";
 
-// A top-level section of the document: its key, and how it is read into and written from a
-// Preset. To add a section, write its two functions and add a row here; the header and the
-// other sections do not change. Sections are written in the order of this table.
+bool hasMotion(const Preset& preset) {
+    return preset.hasMotion();
+}
+
+bool hasBugs(const Preset& preset) {
+    return preset.bugs.has_value();
+}
+
+// A top-level section of the document: its key, how it is read into and written from a Preset,
+// and whether a Preset has it (a section it does not have is not written). To add a section,
+// write its functions and add a row here; the header and the other sections do not change.
+// Sections are written in the order of this table. A document needs at least one of them.
 struct PresetSection {
     const char* key;
-    bool required;
     void (*parse)(const JsonValue& value, Preset& preset);
     Json (*write)(const Preset& preset);
+    bool (*present)(const Preset& preset);
 };
-constexpr std::array<PresetSection, 1> kSections{{
-    {"motion", true, parseMotion, writeMotion},
+constexpr std::array<PresetSection, 2> kSections{{
+    {"motion", parseMotion, writeMotion, hasMotion},
+    {"bugs", preset_bugs::parseBugs, preset_bugs::writeBugs, hasBugs},
 }};
 
 void checkFormat(const JsonValue& value) {
@@ -254,13 +265,17 @@ Preset parseDocument(const JsonValue& root) {
     checkVersion(document.required("version", "the format version, an integer"));
     Preset preset;
     if (const auto name = document.optional("name")) preset.name = name->string();
+    bool anySection = false;
     for (const PresetSection& section : kSections) {
-        if (section.required) {
-            section.parse(document.required(section.key, "an object"), preset);
-        } else if (const auto value = document.optional(section.key)) {
+        if (const auto value = document.optional(section.key)) {
             section.parse(*value, preset);
+            anySection = true;
         }
     }
+    if (!anySection)
+        document.required("motion",
+                          "an object (a preset holds a \"motion\" section, a \"bugs\" section, "
+                          "or both)");
     document.warnUnknownFields();
     return preset;
 }
@@ -312,7 +327,7 @@ std::string serializePreset(const Preset& preset) {
     document["version"] = kPresetVersion;
     document["name"] = preset.name;
     for (const PresetSection& section : kSections)
-        document[section.key] = section.write(preset);
+        if (section.present(preset)) document[section.key] = section.write(preset);
     // replace: a name that is not valid UTF-8 is written with U+FFFD instead of throwing.
     return preset_json::dumpReadable(document) + "\n";
 }

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "bug_world.h"
 #include "keypose.h"
 
 namespace motionlab {
@@ -24,11 +25,17 @@ struct PresetDiagnostic {
     std::string toString() const;
 };
 
-// The whole document a preset file holds. Later sections (bugs, contact) are
-// added as further members, each parsed and written by its own section functions.
+// The whole document a preset file holds: a motion, a bug world, or both. Each section is
+// parsed and written by its own section functions; later ones (contact) are added the same way.
 struct Preset {
     std::string name;
+    // The "motion" section. A preset without one has no key poses here (a motion section always
+    // has at least two), which hasMotion() tells; it is then not written.
     MotionSpec motion;
+    // The "bugs" section: the walking-bug world (docs/bugs.md), if the preset has one.
+    std::optional<BugWorldSpec> bugs;
+
+    bool hasMotion() const { return !motion.keyPoses.empty(); }
 };
 
 struct PresetLoadResult {

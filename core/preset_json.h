@@ -110,6 +110,14 @@ class JsonValue {
     JsonObject object() const;
 
     [[noreturn]] void fail(std::string message) const { context_.fail(path_, std::move(message)); }
+    // Fails at a path below this value: relative is ".field", "[2].field" or "field".
+    [[noreturn]] void failAt(std::string_view relative, std::string message) const {
+        std::string path = path_;
+        if (!relative.empty() && relative[0] != '.' && relative[0] != '[' && !path.empty())
+            path += '.';
+        path += relative;
+        context_.fail(std::move(path), std::move(message));
+    }
     void warn(std::string message) const { context_.warn(path_, std::move(message)); }
 
   private:

@@ -9,6 +9,7 @@ add_executable(motion_core_tests
   subdivision_test.cpp
   preset_test.cpp
   preset_fuzz_test.cpp
+  preset_bugs_test.cpp
   bug_physics_test.cpp
   bug_gait_test.cpp
   bug_grid_test.cpp
