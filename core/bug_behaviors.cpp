@@ -1,5 +1,6 @@
 #include "bug_behaviors.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "bug_forces.h"
@@ -9,10 +10,11 @@ namespace motionlab {
 namespace {
 
 // The guide walks at most speed x dt towards goal, then is kept within lead of the head.
-void walkGuide(BugSteering& s, Vec2 head, Vec2 goal, const BugPhysics& physics, double dt) {
+void walkGuide(BugSteering& s, Vec2 head, Vec2 goal, double speed, const BugPhysics& physics,
+               double dt) {
     const double dx = goal.x - s.guideX, dy = goal.y - s.guideY;
     const double distance = std::sqrt(dx * dx + dy * dy);
-    const double stride = physics.guideSpeed * dt;
+    const double stride = speed * dt;
     if (distance <= stride) {
         s.guideX = goal.x;
         s.guideY = goal.y;
@@ -51,12 +53,22 @@ Attraction atHead(double fx, double fy, double cosA, double sinA) {
 
 }  // namespace
 
-Vec2 goalOnBug(Behavior behavior, double x, double y, double cosA, double sinA) {
+Vec2 goalOnBug(Behavior behavior, double x, double y, double cosA, double sinA, Vec2 seekerHead,
+               double followGap) {
     switch (behavior) {
         case Behavior::Aggressive:
             return Vec2(x + cosA, y + sinA);
-        case Behavior::Submissive:
-            return Vec2(x - cosA, y - sinA);
+        case Behavior::Submissive: {
+            // The gap runs from the tail towards the follower's head, not along the leader's
+            // heading: along the heading, every wobble of the leader would swing the goal on a
+            // lever of 1 + gap, and down a chain of followers the wobble would grow.
+            const Vec2 tail(x - cosA, y - sinA);
+            const double dx = seekerHead.x - tail.x, dy = seekerHead.y - tail.y;
+            const double d = std::sqrt(dx * dx + dy * dy);
+            if (followGap == 0.0 || d == 0.0) return tail;
+            const double t = std::min(followGap, d) / d;
+            return Vec2(tail.x + t * dx, tail.y + t * dy);
+        }
         default:
             return Vec2(x, y);
     }
@@ -84,7 +96,9 @@ Attraction steer(const BugBody& body, double cosA, double sinA, bool isOut,
         const double pull = body.mass * physics.sumoPull / distance;
         return atHead(pull * dx, pull * dy, cosA, sinA);
     }
-    walkGuide(steering, head, *goal, physics, dt);
+    const double speed =
+        body.behavior == Behavior::Controlled ? physics.guideSpeed : physics.chaseSpeed;
+    walkGuide(steering, head, *goal, speed, physics, dt);
     const Vec2 spring = attractionProfile(Vec2(steering.guideX - head.x, steering.guideY - head.y),
                                           physics.attractionRadius);
     return atHead(physics.attractionGain * spring.x, physics.attractionGain * spring.y, cosA, sinA);

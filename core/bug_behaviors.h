@@ -36,19 +36,34 @@ inline bool searchesForNearest(Behavior behavior) {
            behavior == Behavior::Sumo;
 }
 
-// Whether another bug, offset (ox, oy) = its centre - this bug's centre, may be chosen by a bug
-// of this behaviour with heading (cosA, sinA): a submissive bug follows only a bug ahead of it
-// (ahead of its lateral axis), a sumo bug fights only bugs still in the ring.
+// A submissive bug follows only a bug whose centre is within this angle of its heading.
+inline constexpr double kFollowHalfAngleCos = 0.5;  // cos 60 degrees
+
+// Whether another bug, offset (ox, oy) = its centre - this bug's centre, with heading
+// (otherCos, otherSin), may be chosen by a bug of this behaviour with heading (cosA, sinA):
+// - a submissive bug falls in line: it follows only a bug in front of it (within 60 degrees of
+//   its heading) that heads its way (headings less than 90 degrees apart). Two followers that
+//   chose each other would chase each other's tails round in a circle, faster and faster.
+// - a sumo bug fights only bugs still in the ring.
+// - an aggressive bug goes for any bug.
 inline bool mayChoose(Behavior behavior, double ox, double oy, double cosA, double sinA,
-                      bool otherIsOut) {
-    if (behavior == Behavior::Submissive) return ox * cosA + oy * sinA > 0.0;
+                      double otherCos, double otherSin, bool otherIsOut) {
+    if (behavior == Behavior::Submissive) {
+        const double along = ox * cosA + oy * sinA;
+        return along > 0.0 &&
+               along * along > kFollowHalfAngleCos * kFollowHalfAngleCos * (ox * ox + oy * oy) &&
+               cosA * otherCos + sinA * otherSin > 0.0;
+    }
     if (behavior == Behavior::Sumo) return !otherIsOut;
     return true;
 }
 
-// The point a searching bug goes for on the bug it chose, given that bug's centre and heading:
-// the head (aggressive), the tail (submissive) or the centre (sumo).
-Vec2 goalOnBug(Behavior behavior, double x, double y, double cosA, double sinA);
+// The point a searching bug goes for on the bug it chose, given that bug's centre and heading
+// and the searching bug's head: the head (aggressive), the centre (sumo), or for a submissive
+// bug the tail, or with followGap > 0 the point that far from the tail towards the follower's
+// head (no farther than the head itself). followGap 0 is the lecture's rule.
+Vec2 goalOnBug(Behavior behavior, double x, double y, double cosA, double sinA, Vec2 seekerHead,
+               double followGap);
 
 // What an attractor does to a bug: the force on its head and the torque about its centre.
 struct Attraction {
@@ -59,8 +74,10 @@ struct Attraction {
 // Updates the bug's steering for this step and returns its attraction, from the start-of-step
 // body with heading (cosA, sinA):
 // - controlled: moves on to the next waypoint once the head is within reach of the target,
-//   then walks the guide towards the target; the spring A_d(guide - head) pulls the head.
-// - aggressive, submissive: the same with goal (the point found on the chosen bug).
+//   then walks the guide towards the target at guideSpeed; the spring A_d(guide - head) pulls
+//   the head.
+// - aggressive, submissive: the same with goal (the point found on the chosen bug), at
+//   chaseSpeed.
 // - sumo: a pull of mass x sumoPull towards goal, the chosen bug's centre; none once out.
 // - idle, or no goal: no attraction, and the guide waits at the head.
 // Force and torque at the head: F, and F . j with j = (-sinA, cosA) the lateral axis.

@@ -259,7 +259,8 @@ void findNeighbourEffect(const StepContext& ctx, std::size_t slot, ThreadScratch
         if (!(d2 < radius2) || other == me) return;
         scratch.bugs.push_back({b.slotId[other], dx, dy});
         if (searching && d2 < vicinity2 &&
-            mayChoose(behavior, -dx, -dy, cosA, sinA, b.slotOut[other] != 0))
+            mayChoose(behavior, -dx, -dy, cosA, sinA, b.slotCos[other], b.slotSin[other],
+                      b.slotOut[other] != 0))
             nearest.offer(b.slotId[other], other, d2);
     });
     // Only when none was, the rest of the vicinity. Every bug nearer than one found within R is
@@ -269,7 +270,8 @@ void findNeighbourEffect(const StepContext& ctx, std::size_t slot, ThreadScratch
             const double dx = x - b.slotPosition[other].x, dy = y - b.slotPosition[other].y;
             const double d2 = dx * dx + dy * dy;
             if (d2 < vicinity2 && other != me &&
-                mayChoose(behavior, -dx, -dy, cosA, sinA, b.slotOut[other] != 0))
+                mayChoose(behavior, -dx, -dy, cosA, sinA, b.slotCos[other], b.slotSin[other],
+                          b.slotOut[other] != 0))
                 nearest.offer(b.slotId[other], other, d2);
         });
     }
@@ -285,8 +287,9 @@ void findNeighbourEffect(const StepContext& ctx, std::size_t slot, ThreadScratch
     effect.hasGoal = nearest.found();
     if (effect.hasGoal) {
         const std::uint32_t k = nearest.slot;
-        const Vec2 goal = goalOnBug(behavior, b.slotPosition[k].x, b.slotPosition[k].y,
-                                    b.slotCos[k], b.slotSin[k]);
+        const Vec2 goal =
+            goalOnBug(behavior, b.slotPosition[k].x, b.slotPosition[k].y, b.slotCos[k],
+                      b.slotSin[k], Vec2(x + cosA, y + sinA), physics.followGap);
         effect.goalX = goal.x;
         effect.goalY = goal.y;
     }

@@ -38,6 +38,7 @@ inline constexpr ValueRange kInteractionRadius{0.01, 1000.0};  // repulsion, att
 inline constexpr ValueRange kGain{0.0, 100.0};
 inline constexpr ValueRange kFriction{0.0, 100.0};
 inline constexpr ValueRange kVicinity{0.0, 1000.0};
+inline constexpr ValueRange kFollowGap{0.0, 1000.0};
 inline constexpr ValueRange kSumoPull{0.0, 100.0};
 inline constexpr ValueRange kGuideSpeed{0.001, 1000.0};
 inline constexpr ValueRange kGuideLead{0.01, 1000.0};
@@ -74,7 +75,7 @@ enum class Behavior : std::uint8_t {
     Idle,        // no attractor: only repulsion and friction act
     Controlled,  // its target: a point, waypoints visited in turn, or the editor's mouse
     Aggressive,  // the head of the nearest bug within the vicinity
-    Submissive,  // the tail of the nearest bug within the vicinity that is ahead of it
+    Submissive,  // the tail of the nearest bug in the vicinity in front of it, heading its way
     Sumo,        // a constant pull towards the centre of the nearest bug still in the ring
 };
 inline constexpr Behavior kBehaviors[] = {Behavior::Idle, Behavior::Controlled,
@@ -120,10 +121,12 @@ struct BugPhysics {
     double linearFriction = 0.1;    // v: speed lost per frame (length / frame^2)
     double angularFriction = 0.05;  // a0: angular speed lost per frame (radians / frame^2)
     double vicinity = 10.0;         // how far aggressive, submissive and sumo bugs look
+    double followGap = 0.0;         // a submissive bug's head aims this far short of the tail
     double sumoPull = 0.3;          // a sumo bug pulls with force mass x sumoPull
-    double guideSpeed = 0.2;        // how fast a guide walks towards its goal (length / frame)
-    double guideLead = 2.0;         // how far a guide may run ahead of the head
-    double waypointReach = 1.0;     // a head this close to a waypoint has reached it
+    double guideSpeed = 0.2;        // how fast a controlled bug's guide walks (length / frame)
+    double chaseSpeed = 0.3;     // the same for aggressive and submissive bugs: faster, to catch up
+    double guideLead = 2.0;      // how far a guide may run ahead of the head
+    double waypointReach = 1.0;  // a head this close to a waypoint has reached it
 
     bool operator==(const BugPhysics&) const = default;
 };
@@ -170,8 +173,10 @@ inline constexpr NumberField<BugPhysics> kPhysicsFields[] = {
     {"linear_friction", &BugPhysics::linearFriction, bug_limits::kFriction},
     {"angular_friction", &BugPhysics::angularFriction, bug_limits::kFriction},
     {"vicinity", &BugPhysics::vicinity, bug_limits::kVicinity},
+    {"follow_gap", &BugPhysics::followGap, bug_limits::kFollowGap},
     {"sumo_pull", &BugPhysics::sumoPull, bug_limits::kSumoPull},
     {"guide_speed", &BugPhysics::guideSpeed, bug_limits::kGuideSpeed},
+    {"chase_speed", &BugPhysics::chaseSpeed, bug_limits::kGuideSpeed},
     {"guide_lead", &BugPhysics::guideLead, bug_limits::kGuideLead},
     {"waypoint_reach", &BugPhysics::waypointReach, bug_limits::kWaypointReach},
 };
@@ -243,8 +248,8 @@ struct BugBody {
 };
 
 // Where a bug is heading for. The guide is the attractor p of controlled, aggressive and
-// submissive bugs: it walks towards the goal at guideSpeed and stays within guideLead of the
-// head (docs/bugs.md, "Guides").
+// submissive bugs: it walks towards the goal at guideSpeed (chaseSpeed for aggressive and
+// submissive bugs) and stays within guideLead of the head (docs/bugs.md, "Guides").
 struct BugSteering {
     double guideX = 0.0, guideY = 0.0;
     double targetX = 0.0, targetY = 0.0;  // a controlled bug's current goal, if hasTarget

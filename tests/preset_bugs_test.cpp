@@ -286,8 +286,10 @@ TEST(PresetBugs, WritesEveryFieldInTheDocumentedOrder) {
       "linear_friction": 0.1,
       "angular_friction": 0.05,
       "vicinity": 10.0,
+      "follow_gap": 0.0,
       "sumo_pull": 0.3,
       "guide_speed": 0.2,
+      "chase_speed": 0.3,
       "guide_lead": 2.0,
       "waypoint_reach": 1.0
     },
