@@ -221,6 +221,152 @@ def preset_text(name, poses, closed=False, interpolation="screw", scheme="polysc
     return "\n".join(lines) + "\n"
 
 
+def readable(value, depth=0):
+    """value as core/preset_json.cpp's dumpReadable writes it: objects one field per line,
+    indented by 2 spaces a level, arrays of scalars on one line, other arrays one element per
+    line, floats in the shortest form that reads back exactly."""
+    pad = "  " * (depth + 1)
+    if isinstance(value, dict):
+        if not value:
+            return "{}"
+        fields = [f"{pad}{json.dumps(k)}: {readable(v, depth + 1)}" for k, v in value.items()]
+        return "{\n" + ",\n".join(fields) + "\n" + "  " * depth + "}"
+    if isinstance(value, list):
+        if all(not isinstance(e, (dict, list)) for e in value):
+            return "[" + ", ".join(readable(e, depth + 1) for e in value) + "]"
+        return ("[\n" + ",\n".join(pad + readable(e, depth + 1) for e in value) + "\n" +
+                "  " * depth + "]")
+    return json.dumps(value)
+
+
+# The bug world's defaults (core/bug_world.h), which every bug preset writes out in full, as a
+# save does.
+BUG_PHYSICS = {
+    "repulsion_radius": 5.0, "repulsion_gain": 1.0, "attraction_radius": 3.0,
+    "attraction_gain": 1.0, "linear_friction": 0.1, "angular_friction": 0.05, "vicinity": 10.0,
+    "follow_gap": 0.0, "sumo_pull": 0.3, "guide_speed": 0.2, "chase_speed": 0.3, "guide_lead": 2.0,
+    "waypoint_reach": 1.0,
+}
+BUG_GAIT = {
+    "legs": 6, "hip_radius": 0.8, "rest_radius": 1.8, "zone_radius": 0.5, "step_height": 0.3,
+    "gravity": 0.1, "swing_speed": 0.25, "mapping": "linear", "coordination": "independent",
+}
+SUMO_MASS = 2.0  # the default mass of a sumo bug
+
+
+def bug(behavior, position, heading_degrees=0.0, mass=None, target=None, waypoints=None):
+    """One bug as a save writes it: behavior, mass, position, heading (radians), then a target
+    or waypoints."""
+    entry = {
+        "behavior": behavior,
+        "mass": float(mass if mass is not None else (SUMO_MASS if behavior == "sumo" else 1.0)),
+        "position": [float(c) for c in position],
+        "heading": math.radians(heading_degrees) if heading_degrees else 0.0,
+    }
+    if target is not None:
+        entry["target"] = [float(c) for c in target]
+    if waypoints is not None:
+        entry["waypoints"] = [[float(c) for c in w] for w in waypoints]
+    return entry
+
+
+def bug_preset_text(name, bugs, ring=None, trees=(), physics=None, gait=None, seed=1, dt=1.0):
+    """A preset with only a bugs section, in the order core/preset_bugs.cpp writes it."""
+    world = {}
+    if ring is not None:
+        centre, radius = ring
+        world["ring"] = {"centre": [float(c) for c in centre], "radius": float(radius)}
+    world["trees"] = [{"position": [float(c) for c in p], "radius": float(r)} for p, r in trees]
+    section = {
+        "world": world,
+        "physics": dict(BUG_PHYSICS, **(physics or {})),
+        "gait": dict(BUG_GAIT, **(gait or {})),
+        "bugs": bugs,
+        "seed": seed,
+        "dt": float(dt),
+    }
+    document = {"format": "motionlab-preset", "version": 1, "name": name, "bugs": section}
+    return readable(document) + "\n"
+
+
+def circle(centre, radius, count, start_degrees=0.0):
+    """count waypoints evenly around a circle, anticlockwise."""
+    return [[round(centre[0] + radius * math.cos(math.radians(start_degrees + 360.0 * k / count)), 3),
+             round(centre[1] + radius * math.sin(math.radians(start_degrees + 360.0 * k / count)), 3)]
+            for k in range(count)]
+
+
+def sumo_ring():
+    """The lecture's sumo: your bug (controlled) holding the centre against one sumo bug of four
+    times its mass, which keeps pulling towards it. Left alone, your bug is charged and pushed
+    out within a few dozen steps; in the editor, dodge. The vicinity covers the whole ring."""
+    return bug_preset_text(
+        "sumo ring",
+        [bug("controlled", [0.0, 0.0], 0.0, target=[0.0, 0.0]),
+         bug("sumo", [10.0, 0.0], 180.0, mass=4.0)],
+        ring=([0.0, 0.0], 15.0), physics={"vicinity": 30.0, "sumo_pull": 0.5})
+
+
+def sumo_brawl():
+    """Several sumo bugs of different masses at once, and your bug holding the centre: each sumo
+    goes for the nearest bug still in the ring, so they also push one another out."""
+    sumos = [bug("sumo", [10.0 * math.cos(math.radians(a)), 10.0 * math.sin(math.radians(a))],
+                 a + 180.0, mass=m)
+             for a, m in [(0.0, 2.0), (90.0, 3.0), (180.0, 2.5), (270.0, 1.5)]]
+    return bug_preset_text(
+        "sumo brawl",
+        [bug("controlled", [0.0, 0.0], 45.0, target=[0.0, 0.0])] + sumos,
+        ring=([0.0, 0.0], 16.0), physics={"vicinity": 32.0, "sumo_pull": 0.5},
+        gait={"mapping": "sine"}, seed=7)
+
+
+def aggressive():
+    """Aggressive bugs going for the heads of the nearest bugs (within 20): two that walk loops,
+    two idle ones, and one another."""
+    walkers = [bug("controlled", [-10.0, 0.0], 90.0, waypoints=circle([-10.0, 6.0], 6.0, 6, 270.0)),
+               bug("controlled", [12.0, 4.0], -90.0, waypoints=circle([12.0, -2.0], 6.0, 6, 90.0))]
+    hunters = [bug("aggressive", p, h) for p, h in
+               [([-2.0, 12.0], -90.0), ([2.0, -10.0], 90.0), ([-18.0, -8.0], 30.0),
+                ([20.0, 10.0], 200.0)]]
+    idle = [bug("idle", [0.0, 0.0], 0.0), bug("idle", [4.0, 18.0], 135.0)]
+    return bug_preset_text("aggressive", walkers + hunters + idle, physics={"vicinity": 20.0},
+                           gait={"coordination": "tripod"}, seed=3)
+
+
+def submissive_conga():
+    """A conga line: a controlled leader walking a wide loop and six submissive followers, each
+    falling in behind the nearest bug in front of it that heads its way. A follow gap of 3 keeps
+    each follower's centre 5 behind the one it follows, out of its repulsion (with the lecture's
+    gap of 0 every follower would push the one in front), and more friction than the lecture's
+    damps the sway that would otherwise grow down the line."""
+    leader = bug("controlled", [0.0, 0.0], 0.0, waypoints=circle([0.0, 14.0], 14.0, 12, 300.0))
+    followers = [bug("submissive", [-5.0 * k, 0.0], 0.0) for k in range(1, 7)]
+    return bug_preset_text("submissive conga", [leader] + followers,
+                           physics={"follow_gap": 3.0, "linear_friction": 0.25,
+                                    "angular_friction": 0.15},
+                           gait={"mapping": "smoothstep", "coordination": "tripod"}, seed=5)
+
+
+def forest():
+    """Bugs walking loops along the corridors of a grove of nine trees, each tree pushing them off
+    its bark, and two followers falling in behind two of them (with the gap and the friction of
+    the conga)."""
+    radii = [1.5, 2.0, 1.0, 2.5, 2.0, 1.5, 1.0, 2.0, 1.5]
+    trees = [([12.0 * (k % 3 - 1), 12.0 * (k // 3 - 1)], r) for k, r in enumerate(radii)]
+    walkers = [
+        bug("controlled", [-6.0, -6.0], 0.0, waypoints=[[6.0, -6.0], [6.0, 6.0], [-6.0, 6.0], [-6.0, -6.0]]),
+        bug("controlled", [6.0, 18.0], 0.0, waypoints=[[18.0, 18.0], [18.0, 6.0], [6.0, 6.0], [6.0, 18.0]]),
+        bug("controlled", [-18.0, -6.0], 0.0,
+            waypoints=[[-6.0, -6.0], [-6.0, -18.0], [-18.0, -18.0], [-18.0, -6.0]]),
+    ]
+    followers = [bug("submissive", [-11.0, -6.0], 0.0), bug("submissive", [1.0, 18.0], 0.0)]
+    return bug_preset_text("forest", walkers + followers, trees=trees,
+                           physics={"follow_gap": 3.0, "linear_friction": 0.25,
+                                    "angular_friction": 0.15},
+                           gait={"mapping": "smoothstep", "coordination": "no-neighbour-lift"},
+                           seed=11)
+
+
 def main():
     presets = {
         "default.json": preset_text("screws", default_motion()),
@@ -235,6 +381,12 @@ def main():
         "compare-decoupled.json": preset_text("4-point trajectory and linear rotation",
                                               screwbender_motion(), interpolation="decoupled",
                                               scheme="fourpoint", levels=4),
+        # Walking bugs (docs/bugs.md): only a bugs section each.
+        "sumo-ring.json": sumo_ring(),
+        "sumo-brawl.json": sumo_brawl(),
+        "aggressive.json": aggressive(),
+        "submissive-conga.json": submissive_conga(),
+        "forest.json": forest(),
     }
     folder = os.path.join(ROOT, "presets")
     os.makedirs(folder, exist_ok=True)

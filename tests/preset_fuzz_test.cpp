@@ -1,8 +1,10 @@
 // Randomised robustness of the preset reader: mutated presets (flipped, inserted, deleted and
 // replaced bytes, spliced fields, extreme numbers) never throw and never crash; each is either a
-// valid preset whose key poses are unit and finite, or an error that names the file.
+// valid preset whose key poses are unit and finite (or whose bug world passes validate()), or an
+// error that names the file.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "bug_world.h"
 #include "preset.h"
 #include "quaternion.h"
 
@@ -107,4 +110,42 @@ TEST(PresetFuzz, MutatedPresetsLoadOrFailCleanly) {
     // Both outcomes occur: the mutations are neither all harmless nor all fatal.
     EXPECT_GT(loaded, 100);
     EXPECT_GT(failed, 1000);
+}
+
+TEST(PresetFuzz, MutatedBugPresetsLoadAsValidWorldsOrFailCleanly) {
+    const std::string original = readShipped("sumo-brawl.json");
+    ASSERT_FALSE(original.empty());
+    std::mt19937_64 engine(2027);
+    const auto below = [&](std::size_t n) { return static_cast<std::size_t>(engine() % n); };
+    int loaded = 0, failed = 0;
+    for (int round = 0; round < 2000; ++round) {
+        std::string text = original;
+        const int edits = 1 + static_cast<int>(below(3));
+        for (int e = 0; e < edits && !text.empty(); ++e) {
+            const std::size_t at = below(text.size());
+            if (below(2) == 0) {
+                text.replace(at, std::min<std::size_t>(1 + below(6), text.size() - at),
+                             kFragments[below(kFragments.size())]);
+            } else {
+                text[at] = static_cast<char>(engine() & 0xff);
+            }
+        }
+        PresetLoadResult r;
+        ASSERT_NO_THROW(r = parsePreset(text, "fuzz.json"));
+        if (r.ok()) {
+            ++loaded;
+            // Whatever loads is a world the simulation accepts.
+            if (r.preset->bugs) {
+                ASSERT_FALSE(validate(*r.preset->bugs).has_value());
+            } else {
+                ASSERT_TRUE(r.preset->hasMotion());
+            }
+        } else {
+            ++failed;
+            ASSERT_EQ(r.error->file, "fuzz.json");
+            ASSERT_FALSE(r.error->message.empty());
+        }
+    }
+    EXPECT_GT(loaded, 50);
+    EXPECT_GT(failed, 500);
 }
