@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "bug_trig.h"
+
 namespace motionlab {
 
 namespace {
@@ -47,7 +49,8 @@ LegLayout legLayout(const GaitParams& gait) {
     const double reach = gait.restRadius - gait.hipRadius;
     for (int i = 0; i < layout.legs; ++i) {
         const double angle = 2.0 * kPi * (i + 0.5) / layout.legs;
-        const double c = std::cos(angle), s = std::sin(angle);
+        const SinCos trig = sinCos(angle);
+        const double c = trig.cos, s = trig.sin;
         const auto k = static_cast<std::size_t>(i);
         layout.hipX[k] = gait.hipRadius * c;
         layout.hipY[k] = gait.hipRadius * s;
@@ -62,7 +65,7 @@ double mapSwingPhase(SwingMapping mapping, double s) {
         case SwingMapping::Smoothstep:
             return s * s * (3.0 - 2.0 * s);
         case SwingMapping::Sine:
-            return 0.5 * (1.0 - std::cos(kPi * s));
+            return 0.5 * (1.0 - sinCos(kPi * s).cos);
         case SwingMapping::Linear:
             break;
     }

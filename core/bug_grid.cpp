@@ -1,8 +1,7 @@
 #include "bug_grid.h"
 
 #include <algorithm>
-#include <array>
-#include <limits>
+#include <bit>
 
 #include "parallel.h"
 
@@ -10,128 +9,63 @@ namespace motionlab {
 
 namespace {
 
-// Below this many points one thread builds the grid: waking the others costs more.
-constexpr std::size_t kParallelPoints = 4096;
-constexpr std::size_t kMinMaxCells = 1024;
+constexpr std::size_t kMinBuckets = 1024;
 // The most chunks the points are split into (one per thread).
 constexpr int kMaxChunks = 64;
 
-struct Bounds {
-    double minX, minY, maxX, maxY;
-};
-
-// min and max are exact, so the bounds do not depend on how the points are shared out.
-Bounds boundsOf(std::span<const Vec2> points, int chunks) {
-    const double inf = std::numeric_limits<double>::infinity();
-    std::array<Bounds, kMaxChunks> partial;
-    partial.fill(Bounds{inf, inf, -inf, -inf});
-    const std::size_t n = points.size();
-    const auto count = static_cast<std::size_t>(chunks);
-    parallelFor(count, chunks, [&](std::size_t c) {
-        Bounds& b = partial[c];
-        for (std::size_t i = chunkBegin(n, count, c); i < chunkBegin(n, count, c + 1); ++i) {
-            b.minX = std::min(b.minX, points[i].x);
-            b.maxX = std::max(b.maxX, points[i].x);
-            b.minY = std::min(b.minY, points[i].y);
-            b.maxY = std::max(b.maxY, points[i].y);
-        }
-    });
-    Bounds all = partial[0];
-    for (std::size_t c = 1; c < count; ++c) {
-        all.minX = std::min(all.minX, partial[c].minX);
-        all.maxX = std::max(all.maxX, partial[c].maxX);
-        all.minY = std::min(all.minY, partial[c].minY);
-        all.maxY = std::max(all.maxY, partial[c].maxY);
-    }
-    return all;
-}
-
-// Cells of at least minCellSize, doubled until there are at most maxCells of them.
-GridLayout layoutFor(const Bounds& b, double minCellSize, std::size_t maxCells) {
-    GridLayout layout;
-    layout.originX = b.minX;
-    layout.originY = b.minY;
-    const double width = b.maxX - b.minX, height = b.maxY - b.minY;
-    double cell = minCellSize;
-    for (;;) {
-        // Counted as index() counts, so that the farthest point falls in the last cell.
-        const double columns = std::floor(width * (1.0 / cell)) + 1.0;
-        const double rows = std::floor(height * (1.0 / cell)) + 1.0;
-        if (columns * rows <= static_cast<double>(maxCells)) {
-            layout.cellSize = cell;
-            layout.inverseCellSize = 1.0 / cell;
-            layout.columns = static_cast<std::uint32_t>(columns);
-            layout.rows = static_cast<std::uint32_t>(rows);
-            return layout;
-        }
-        cell *= 2.0;
-    }
-}
-
 }  // namespace
 
-void buildGrid(UniformGrid& grid, std::span<const Vec2> points, double minCellSize, int threads,
-               bool singleCell) {
+void buildGrid(UniformGrid& grid, std::span<const Vec2> points, double cellSize, int threads,
+               bool singleCell, std::size_t parallelFrom) {
     const std::size_t n = points.size();
-    const int chunks = n >= kParallelPoints ? std::clamp(threads, 1, kMaxChunks) : 1;
-    if (n == 0 || singleCell) {
-        grid.layout = GridLayout{};
-        if (n > 0) {
-            const Bounds b = boundsOf(points, chunks);
-            grid.layout.originX = b.minX;
-            grid.layout.originY = b.minY;
-            // One cell that covers everything, whatever radius is asked for.
-            grid.layout.cellSize = std::numeric_limits<double>::infinity();
-            grid.layout.inverseCellSize = 0.0;
-        }
-        grid.cellStart.assign({0, static_cast<std::uint32_t>(n)});
-        grid.items.resize(n);
-        grid.slotOf.resize(n);
-        for (std::size_t i = 0; i < n; ++i)
-            grid.items[i] = grid.slotOf[i] = static_cast<std::uint32_t>(i);
-        return;
+    const int chunks = n >= parallelFrom ? std::clamp(threads, 1, kMaxChunks) : 1;
+    GridLayout& layout = grid.layout;
+    layout.cellSize = cellSize;
+    layout.inverseCellSize = 1.0 / cellSize;
+    if (singleCell) {
+        layout.columnMask = layout.rowMask = 0;
+        layout.columnBits = 0;
+    } else {
+        const std::size_t buckets = std::bit_ceil(std::max(kMinBuckets, n));
+        const int bits = std::countr_zero(buckets);
+        layout.columnBits = (bits + 1) / 2;  // W = H, or W = 2H
+        layout.columnMask = (std::uint64_t{1} << layout.columnBits) - 1;
+        layout.rowMask = (std::uint64_t{1} << (bits - layout.columnBits)) - 1;
     }
-    const std::size_t maxCells = std::max(kMinMaxCells, 4 * n);
-    grid.layout = layoutFor(boundsOf(points, chunks), minCellSize, maxCells);
-    const GridLayout& layout = grid.layout;
-    const std::size_t cells = layout.cellCount();
-    // Room for the most cells this many points can have, so that a world spreading out (its
-    // bounding box growing) does not make a rebuild allocate.
-    grid.cellStart.reserve(maxCells + 1);
-    grid.chunkOffsets.reserve(maxCells * static_cast<std::size_t>(chunks));
+    const std::size_t buckets = layout.bucketCount();
 
-    // Counting sort, stable: the points of a cell keep their order. Chunk c of the points counts
-    // into its own row of chunkOffsets; the prefix sum runs over (cell, chunk), so chunk c's
-    // points of a cell land after chunk c - 1's. Every chunking gives the same stable order.
-    grid.cellOfPoint.resize(n);
-    grid.chunkOffsets.assign(cells * static_cast<std::size_t>(chunks), 0);
+    // Counting sort, stable: the points of a bucket keep their order. Chunk c of the points
+    // counts into its own row of chunkOffsets; the prefix sum runs over (bucket, chunk), so chunk
+    // c's points of a bucket land after chunk c - 1's. Every chunking gives the same order.
+    grid.bucketOfPoint.resize(n);
+    grid.chunkOffsets.assign(buckets * static_cast<std::size_t>(chunks), 0);
     grid.items.resize(n);
     grid.slotOf.resize(n);
-    grid.cellStart.resize(cells + 1);
+    grid.bucketStart.resize(buckets + 1);
     const auto count = static_cast<std::size_t>(chunks);
     parallelFor(count, chunks, [&](std::size_t c) {
-        std::uint32_t* counts = grid.chunkOffsets.data() + c * cells;
+        std::uint32_t* counts = grid.chunkOffsets.data() + c * buckets;
         for (std::size_t i = chunkBegin(n, count, c); i < chunkBegin(n, count, c + 1); ++i) {
-            const std::uint32_t cell = layout.cellOf(points[i].x, points[i].y);
-            grid.cellOfPoint[i] = cell;
-            ++counts[cell];
+            const std::uint32_t bucket = layout.bucketOf(points[i].x, points[i].y);
+            grid.bucketOfPoint[i] = bucket;
+            ++counts[bucket];
         }
     });
     std::uint32_t running = 0;
-    for (std::size_t cell = 0; cell < cells; ++cell) {
-        grid.cellStart[cell] = running;
+    for (std::size_t bucket = 0; bucket < buckets; ++bucket) {
+        grid.bucketStart[bucket] = running;
         for (std::size_t c = 0; c < count; ++c) {
-            std::uint32_t& slot = grid.chunkOffsets[c * cells + cell];
-            const std::uint32_t inCell = slot;
+            std::uint32_t& slot = grid.chunkOffsets[c * buckets + bucket];
+            const std::uint32_t inBucket = slot;
             slot = running;
-            running += inCell;
+            running += inBucket;
         }
     }
-    grid.cellStart[cells] = running;
+    grid.bucketStart[buckets] = running;
     parallelFor(count, chunks, [&](std::size_t c) {
-        std::uint32_t* offsets = grid.chunkOffsets.data() + c * cells;
+        std::uint32_t* offsets = grid.chunkOffsets.data() + c * buckets;
         for (std::size_t i = chunkBegin(n, count, c); i < chunkBegin(n, count, c + 1); ++i) {
-            const std::uint32_t slot = offsets[grid.cellOfPoint[i]]++;
+            const std::uint32_t slot = offsets[grid.bucketOfPoint[i]]++;
             grid.items[slot] = static_cast<std::uint32_t>(i);
             grid.slotOf[i] = slot;
         }

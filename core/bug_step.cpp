@@ -16,6 +16,7 @@
 #include "bug_gait.h"
 #include "bug_grid.h"
 #include "bug_ring.h"
+#include "bug_trig.h"
 #include "parallel.h"
 
 namespace motionlab {
@@ -27,6 +28,7 @@ namespace {
 // A repeller within range: who it is, and the vector from it to the bug's centre.
 struct Repeller {
     std::uint32_t id;
+    std::uint32_t slot;  // where its snapshot is (bugs only)
     double dx, dy;
 };
 
@@ -39,7 +41,10 @@ struct NeighbourEffect {
 };
 
 // Each thread's lists of the repellers of the bug it is stepping.
+// Each thread's lists for the bug it is working on. candidates is a buffer, not a list: its size
+// is its capacity, and the gather counts what it holds.
 struct ThreadScratch {
+    std::vector<std::uint32_t> candidates;  // slots within R
     std::vector<Repeller> bugs, trees;
 };
 
@@ -62,7 +67,8 @@ struct BugStepBuffers {
     std::vector<std::uint32_t> slotId;
     std::vector<Behavior> slotBehavior;
     std::vector<std::uint8_t> slotOut;
-    // Pass A's results, by bug id: what its neighbours do to each bug.
+    // Pass A's results, by bug id: what its neighbours do to each bug. (Written by slot and read
+    // through the grid's slotOf, measured slower.)
     std::vector<NeighbourEffect> effect;
     // Trees, in a grid of their own.
     std::vector<Vec2> treePositions;
@@ -89,13 +95,20 @@ namespace {
 constexpr std::size_t kParallelBugs = 256;
 // The most threads a step uses.
 constexpr int kMaxTeam = 64;
-// Repellers a thread's lists hold before they grow.
-constexpr std::size_t kRepellerRoom = 128;
+// Candidates a thread's buffer holds before it grows (doubling): a crowd of a thousand bugs
+// within one query's cells.
+constexpr std::size_t kCandidateRoom = 1024;
+// Repellers within R of one bug before its list grows (doubling).
+constexpr std::size_t kRepellerRoom = 256;
+// Slots handed out at a time in pass A.
+constexpr std::size_t kPassAGrain = 512;
+// Trees in range of one bug before the list grows.
+constexpr std::size_t kTreeRoom = 64;
 
 // Sorts a short list by id (insertion sort: lists hold a handful of entries, and it allocates
 // nothing), so that forces are summed in the same order whatever found the repellers.
-void sortById(std::vector<Repeller>& list) {
-    for (std::size_t i = 1; i < list.size(); ++i) {
+void sortById(Repeller* list, std::size_t count) {
+    for (std::size_t i = 1; i < count; ++i) {
         const Repeller r = list[i];
         std::size_t j = i;
         for (; j > 0 && list[j - 1].id > r.id; --j)
@@ -133,8 +146,9 @@ bool snapshotBodies(const BugWorld& world, BugStepBuffers& b, int team) {
             b.positions[i] = Vec2(body.x, body.y);
             const auto bits = std::bit_cast<std::uint64_t>(body.heading);
             if (b.trigHeading[i] != bits) {
-                b.cosHeading[i] = std::cos(body.heading);
-                b.sinHeading[i] = std::sin(body.heading);
+                const SinCos sc = sinCos(body.heading);
+                b.cosHeading[i] = sc.cos;
+                b.sinHeading[i] = sc.sin;
                 b.trigHeading[i] = bits;
             }
             searching[c] = searching[c] || searchesForNearest(body.behavior);
@@ -146,6 +160,8 @@ bool snapshotBodies(const BugWorld& world, BugStepBuffers& b, int team) {
 }
 
 // Writes each bug's snapshot into its slot: read in id order, written where the grid put it.
+// (Gathering in slot order instead, so that threads write lines of their own, measured slower:
+// the reads then jump about.)
 void scatterSlots(const BugWorld& world, BugStepBuffers& b, int team) {
     const std::size_t n = world.bodies.size();
     b.slotPosition.resize(n);
@@ -193,10 +209,11 @@ struct StepContext {
 
 // gain_R x (sum of R_d over the bugs in range, in increasing id): coincident centres, which
 // have no direction, push the higher id along +x and the lower along -x.
-Vec2 bugRepulsion(std::uint32_t self, std::vector<Repeller>& list, double radius) {
-    sortById(list);
+Vec2 bugRepulsion(std::uint32_t self, Repeller* list, std::size_t count, double radius) {
+    sortById(list, count);
     double rx = 0.0, ry = 0.0;
-    for (const Repeller& r : list) {
+    for (std::size_t k = 0; k < count; ++k) {
+        const Repeller& r = list[k];
         if (r.dx == 0.0 && r.dy == 0.0) {
             rx += self > r.id ? radius : -radius;
             continue;
@@ -218,9 +235,9 @@ Vec2 treeRepulsion(const StepContext& ctx, double x, double y, std::vector<Repel
         const std::uint32_t t = ctx.b.treeGrid.items[slot];
         const double dx = x - trees[t].position.x, dy = y - trees[t].position.y;
         const double reach = radius + trees[t].radius;
-        if (dx * dx + dy * dy < reach * reach) list.push_back({t, dx, dy});
+        if (dx * dx + dy * dy < reach * reach) list.push_back({t, 0, dx, dy});
     });
-    sortById(list);
+    sortById(list.data(), list.size());
     double rx = 0.0, ry = 0.0;
     for (const Repeller& r : list) {
         const double reach = radius + trees[r.id].radius;
@@ -249,20 +266,42 @@ void findNeighbourEffect(const StepContext& ctx, std::size_t slot, ThreadScratch
         searchesForNearest(behavior) && !(behavior == Behavior::Sumo && b.slotOut[slot] != 0);
     const double radius = physics.repulsionRadius, radius2 = radius * radius;
     const double vicinity2 = physics.vicinity * physics.vicinity;
-    scratch.bugs.clear();
     NearestBug nearest;
     const auto me = static_cast<std::uint32_t>(slot);
-    // Within R: the repellers, and the nearest choosable bug if it is that close.
-    forEachCandidate(b.grid, x, y, radius, [&](std::uint32_t other) {
-        const double dx = x - b.slotPosition[other].x, dy = y - b.slotPosition[other].y;
-        const double d2 = dx * dx + dy * dy;
-        if (!(d2 < radius2) || other == me) return;
-        scratch.bugs.push_back({b.slotId[other], dx, dy});
-        if (searching && d2 < vicinity2 &&
-            mayChoose(behavior, -dx, -dy, cosA, sinA, b.slotCos[other], b.slotSin[other],
-                      b.slotOut[other] != 0))
-            nearest.offer(b.slotId[other], other, d2);
+    // Within R: the repellers. Every candidate's slot is written and the count advances only for
+    // one in range, without a branch: which candidates are in range is as good as random, and a
+    // branch on it would be mispredicted often.
+    std::size_t inRange = 0;
+    forEachCandidateSpan(b.grid, x, y, radius, [&](std::uint32_t begin, std::uint32_t end) {
+        if (scratch.candidates.size() < inRange + (end - begin))
+            scratch.candidates.resize(
+                std::max(2 * scratch.candidates.size(), inRange + (end - begin)));
+        std::uint32_t* out = scratch.candidates.data();
+        for (std::uint32_t other = begin; other < end; ++other) {
+            const double dx = x - b.slotPosition[other].x, dy = y - b.slotPosition[other].y;
+            out[inRange] = other;
+            inRange += static_cast<std::size_t>((dx * dx + dy * dy < radius2) & (other != me));
+        }
     });
+    if (scratch.bugs.size() < inRange)
+        scratch.bugs.resize(std::max(2 * scratch.bugs.size(), inRange));
+    Repeller* repellers = scratch.bugs.data();
+    const std::size_t count = inRange;
+    for (std::size_t k = 0; k < count; ++k) {
+        const std::uint32_t other = scratch.candidates[k];
+        repellers[k] = Repeller{b.slotId[other], other, x - b.slotPosition[other].x,
+                                y - b.slotPosition[other].y};
+    }
+    // The nearest choosable bug, if it is that close.
+    if (searching) {
+        for (std::size_t k = 0; k < count; ++k) {
+            const Repeller& r = repellers[k];
+            const double d2 = r.dx * r.dx + r.dy * r.dy;
+            if (d2 < vicinity2 && mayChoose(behavior, -r.dx, -r.dy, cosA, sinA, b.slotCos[r.slot],
+                                            b.slotSin[r.slot], b.slotOut[r.slot] != 0))
+                nearest.offer(r.id, r.slot, d2);
+        }
+    }
     // Only when none was, the rest of the vicinity. Every bug nearer than one found within R is
     // within R, so this gives the nearest of the whole vicinity, with less scanning.
     if (searching && !nearest.found() && physics.vicinity > radius) {
@@ -276,7 +315,7 @@ void findNeighbourEffect(const StepContext& ctx, std::size_t slot, ThreadScratch
         });
     }
     NeighbourEffect& effect = b.effect[self];
-    Vec2 repulsion = bugRepulsion(self, scratch.bugs, radius);
+    Vec2 repulsion = bugRepulsion(self, repellers, count, radius);
     if (!ctx.world.trees.empty()) {
         const Vec2 trees = treeRepulsion(ctx, x, y, scratch.trees);
         repulsion.x += trees.x;
@@ -341,8 +380,9 @@ void moveBug(const StepContext& ctx, std::size_t i) {
     double cosNew = cosA, sinNew = sinA;
     if (std::bit_cast<std::uint64_t>(body.heading) !=
         std::bit_cast<std::uint64_t>(previousHeading)) {
-        cosNew = std::cos(body.heading);
-        sinNew = std::sin(body.heading);
+        const SinCos sc = sinCos(body.heading);
+        cosNew = sc.cos;
+        sinNew = sc.sin;
     }
     b.cosHeading[i] = cosNew;
     b.sinHeading[i] = sinNew;
@@ -381,21 +421,20 @@ std::optional<BugError> stepWorld(BugWorld& world, const BugParams& params,
         b.threads.resize(static_cast<std::size_t>(team));
         // Room for a crowd, so that the lists rarely grow after the first steps.
         for (ThreadScratch& t : b.threads) {
-            t.bugs.reserve(kRepellerRoom);
-            t.trees.reserve(kRepellerRoom);
+            if (t.candidates.size() < kCandidateRoom) t.candidates.resize(kCandidateRoom);
+            if (t.bugs.size() < kRepellerRoom) t.bugs.resize(kRepellerRoom);
+            t.trees.reserve(kTreeRoom);
         }
     }
 
     StepContext ctx{world, b, params, options, legLayout(params.gait)};
     ctx.largestTree = buildTreeGrid(world, b, physics.repulsionRadius, bruteForce);
     ctx.stepAfter = world.step + 1;
-    // Pass A by slot, then (every bug's effect known) pass B by id. Each chunk has its own
-    // scratch lists.
-    const auto chunks = static_cast<std::size_t>(team);
-    parallelFor(chunks, team, [&](std::size_t c) {
-        for (std::size_t slot = chunkBegin(n, chunks, c); slot < chunkBegin(n, chunks, c + 1);
-             ++slot)
-            findNeighbourEffect(ctx, slot, b.threads[c]);
+    // Pass A by slot, then (every bug's effect known) pass B by id. Pass A's cost follows the
+    // crowding, which varies along the slots, so its runs go to whichever thread is free; each
+    // thread has its own scratch lists.
+    parallelForDynamic(n, team, kPassAGrain, [&](std::size_t slot, int thread) {
+        findNeighbourEffect(ctx, slot, b.threads[static_cast<std::size_t>(thread)]);
     });
     parallelFor(n, team, [&](std::size_t i) { moveBug(ctx, i); });
 

@@ -10,6 +10,7 @@
 
 #include "bug_gait.h"
 #include "bug_ring.h"
+#include "bug_trig.h"
 
 namespace motionlab {
 
@@ -312,13 +313,15 @@ void placeFeet(BugWorld& world, const GaitParams& gait, std::uint64_t seed) {
     std::mt19937_64 engine(seed ^ 0x9E3779B97F4A7C15ULL);
     for (std::size_t i = 0; i < n; ++i) {
         const BugBody& body = world.bodies[i];
-        const double c = std::cos(body.heading), s = std::sin(body.heading);
+        const SinCos trig = sinCos(body.heading);
+        const double c = trig.cos, s = trig.sin;
         for (std::size_t k = 0; k < legs; ++k) {
             // Uniform in the zone's disc.
             const double r = gait.zoneRadius * std::sqrt(unitInterval(engine()));
             const double angle = 2.0 * kPi * unitInterval(engine());
-            const double u = layout.restX[k] + r * std::cos(angle);
-            const double v = layout.restY[k] + r * std::sin(angle);
+            const SinCos around = sinCos(angle);
+            const double u = layout.restX[k] + r * around.cos;
+            const double v = layout.restY[k] + r * around.sin;
             const Vec2 p = hipToWorld(body.x, body.y, c, s, layout.hipX[k], layout.hipY[k], u, v);
             Swing& swing = world.swings[i * legs + k];
             swing.startX = swing.targetX = u;
@@ -345,8 +348,9 @@ BugWorld makeWorld(const BugWorldSpec& spec) {
         body.mass = bug.mass;
         body.behavior = bug.behavior;
         BugSteering& s = world.steering[i];
-        s.guideX = bug.position.x + std::cos(bug.heading);
-        s.guideY = bug.position.y + std::sin(bug.heading);
+        const SinCos trig = sinCos(bug.heading);
+        s.guideX = bug.position.x + trig.cos;  // at the head
+        s.guideY = bug.position.y + trig.sin;
         s.waypointBegin = static_cast<std::uint32_t>(world.waypoints.size());
         if (bug.target) {
             world.waypoints.push_back(*bug.target);

@@ -3,6 +3,8 @@
 // would feel. Private to core/.
 #pragma once
 
+#include <omp.h>
+
 #include <cstddef>
 
 namespace motionlab {
@@ -20,6 +22,27 @@ void parallelFor(std::size_t count, int threads, Body&& body) {
 #pragma omp parallel for schedule(static) num_threads(threads)
     for (std::ptrdiff_t i = 0; i < n; ++i)
         body(static_cast<std::size_t>(i));
+}
+
+// Calls body(i, thread) for every i in [0, count), on up to threads threads, handing out runs
+// of grain indices to whichever thread is free: for loops whose items cost unequal amounts.
+// thread (below threads) names the caller's scratch; each i must touch its own data only.
+template <class Body>
+void parallelForDynamic(std::size_t count, int threads, std::size_t grain, Body&& body) {
+    if (threads <= 1 || count <= grain) {
+        for (std::size_t i = 0; i < count; ++i)
+            body(i, 0);
+        return;
+    }
+    const auto n = static_cast<std::ptrdiff_t>(count);
+    const auto chunk = static_cast<int>(grain);
+#pragma omp parallel num_threads(threads)
+    {
+        const int thread = omp_get_thread_num();
+#pragma omp for schedule(dynamic, chunk)
+        for (std::ptrdiff_t i = 0; i < n; ++i)
+            body(static_cast<std::size_t>(i), thread);
+    }
 }
 
 // [begin, end) of chunk c of count items split into chunks contiguous ranges.

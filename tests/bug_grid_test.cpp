@@ -2,7 +2,9 @@
 // bit-identical worlds.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <span>
 #include <vector>
 
 #include "bug_grid.h"
@@ -48,7 +50,7 @@ TEST(BugGrid, FindsTheSameNeighboursAsBruteForce) {
             const std::vector<Vec2> points = testPoints(rng, shape, n);
             for (const double cell : {5.0, 10.0}) {
                 for (const int threads : {1, 2}) {
-                    buildGrid(grid, points, cell, threads);
+                    buildGrid(grid, points, cell, threads, false, 0);
                     for (int q = 0; q < 200; ++q) {
                         // Queries at points (on cell edges for the lattice) and anywhere.
                         const Vec2 p = q % 2 ? points[static_cast<std::size_t>(q) % n]
@@ -66,35 +68,68 @@ TEST(BugGrid, FindsTheSameNeighboursAsBruteForce) {
     }
 }
 
-TEST(BugGrid, CellsGrowWhenPointsSpreadFarAndTheSearchStaysExact) {
+TEST(BugGrid, FarAwayPointsLeaveTheCellsAtTheirSizeAndTheSearchExact) {
     Random rng(3);
     std::vector<Vec2> points = testPoints(rng, 0, 300);
-    points.emplace_back(1e6, -1e6);  // one far away: 5-unit cells would number ~10^10
+    points.emplace_back(1e6, -1e6);   // a few far away: a grid over the bounding box would need
+    points.emplace_back(-3e5, 2e5);   // 10^10 cells of 5, or cells 10^4 times larger
+    points.emplace_back(1e13, 1e13);  // beyond the clamp of cell coordinates
+    points.emplace_back(1e13 + 1, 1e13);
     UniformGrid grid;
     buildGrid(grid, points, 5.0, 1);
-    EXPECT_LE(grid.layout.cellCount(), 1300u);
-    EXPECT_GE(grid.layout.cellSize, 5.0);
+    EXPECT_EQ(grid.layout.cellSize, 5.0);
+    EXPECT_EQ(grid.layout.bucketCount(), 1024u);  // whatever the extent
     std::vector<std::uint32_t> a, b;
     for (const Vec2& p : points) {
         gridNeighbours(grid, points, p, 5.0, a);
         bruteForceNeighbours(points, p, 5.0, b);
         ASSERT_EQ(a, b);
     }
+    // And a query no point is near.
+    gridNeighbours(grid, points, Vec2(-7e5, 7e5), 5.0, a);
+    EXPECT_TRUE(a.empty());
 }
 
-TEST(BugGrid, KeepsThePointsOfACellInIncreasingOrderAndTheInverseMapping) {
+TEST(BugGrid, KeepsThePointsOfABucketInIncreasingOrderAndTheInverseMapping) {
     Random rng(4);
     const std::vector<Vec2> points = testPoints(rng, 1, 5000);
     UniformGrid one, two;
     buildGrid(one, points, 5.0, 1);
-    buildGrid(two, points, 5.0, 2);
-    EXPECT_EQ(one.items, two.items);  // the stable order, whatever the threads
-    EXPECT_EQ(one.cellStart, two.cellStart);
-    for (std::size_t c = 0; c + 1 < one.cellStart.size(); ++c)
-        for (std::uint32_t s = one.cellStart[c] + 1; s < one.cellStart[c + 1]; ++s)
+    buildGrid(two, points, 5.0, 2, false, 0);  // shared between two threads whatever the size
+    EXPECT_EQ(one.items, two.items);           // the stable order, whatever the threads
+    EXPECT_EQ(one.bucketStart, two.bucketStart);
+    for (std::size_t c = 0; c + 1 < one.bucketStart.size(); ++c)
+        for (std::uint32_t s = one.bucketStart[c] + 1; s < one.bucketStart[c + 1]; ++s)
             ASSERT_LT(one.items[s - 1], one.items[s]);
     for (std::size_t i = 0; i < points.size(); ++i)
         ASSERT_EQ(one.items[one.slotOf[i]], i);
+}
+
+TEST(BugGrid, EachPointIsVisitedOnceEvenWhereCellsWrapOntoTheSameBuckets) {
+    // 1000 points: a table of 32 x 32 buckets, so cells of 1 wrap every 32 units, and queries
+    // near the table's edges wrap too.
+    Random rng(5);
+    std::vector<Vec2> points;
+    for (int i = 0; i < 1000; ++i)
+        points.emplace_back(rng.uniform(-100, 100), rng.uniform(-100, 100));
+    UniformGrid grid;
+    buildGrid(grid, points, 1.0, 1);
+    ASSERT_EQ(grid.layout.columns(), 32u);
+    ASSERT_EQ(grid.layout.rows(), 32u);
+    std::vector<std::uint32_t> seen, a, b;
+    for (int q = 0; q < 3000; ++q) {
+        const Vec2 p(rng.uniform(-100, 100), rng.uniform(-100, 100));
+        for (const double radius : {1.0, 0.5, 10.0, 40.0}) {
+            seen.clear();
+            forEachCandidate(grid, p.x, p.y, radius,
+                             [&](std::uint32_t slot) { seen.push_back(slot); });
+            std::sort(seen.begin(), seen.end());
+            ASSERT_TRUE(std::adjacent_find(seen.begin(), seen.end()) == seen.end()) << radius;
+            gridNeighbours(grid, points, p, radius, a);
+            bruteForceNeighbours(points, p, radius, b);
+            ASSERT_EQ(a, b);
+        }
+    }
 }
 
 TEST(BugGrid, SteppingThroughTheGridOrByBruteForceGivesBitIdenticalWorlds) {

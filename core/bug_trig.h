@@ -1,0 +1,97 @@
+// The sine and cosine the bug world uses (headings, hips, the sine swing), computed here rather
+// than by the C library: every bug turns on most steps, and glibc's sincos takes its slow path
+// for |a| > 0.86, a third of a bug's step. With it, the world's results rest on operations
+// IEEE 754 rounds exactly (+, -, x, /, sqrt, floor, remainder), whatever the C library. The kernels
+// are fdlibm's (Sun Microsystems, 1993; freely distributable), under 1 ulp; written out in plain
+// double arithmetic (no contraction, no library calls) they give the same bits on every platform.
+#pragma once
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+
+namespace motionlab {
+
+struct SinCos {
+    double sin, cos;
+};
+
+namespace bug_trig {
+
+// fdlibm's __kernel_sin(x, y) and __kernel_cos(x, y) for x + y in [-pi/4, pi/4], y the tail.
+inline double kernelSin(double x, double y) {
+    constexpr double S1 = -1.66666666666666324348e-01, S2 = 8.33333333332248946124e-03,
+                     S3 = -1.98412698298579493134e-04, S4 = 2.75573137070700676789e-06,
+                     S5 = -2.50507602534068634195e-08, S6 = 1.58969099521155010221e-10;
+    const double z = x * x, v = z * x;
+    const double r = S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)));
+    if (y == 0.0) return x + v * (S1 + z * r);
+    return x - ((z * (0.5 * y - v * r) - y) - v * S1);
+}
+
+inline double kernelCos(double x, double y) {
+    constexpr double C1 = 4.16666666666666019037e-02, C2 = -1.38888888888741095749e-03,
+                     C3 = 2.48015872894767294178e-05, C4 = -2.75573143513906633035e-07,
+                     C5 = 2.08757232129817482790e-09, C6 = -1.13596475577881948265e-11;
+    const double z = x * x;
+    const double r = z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6)))));
+    const auto high =
+        static_cast<std::uint32_t>(std::bit_cast<std::uint64_t>(x) >> 32) & 0x7fffffffu;
+    if (high < 0x3FD33333u) return 1.0 - (0.5 * z - (z * r - x * y));  // |x| < 0.3
+    // qx: |x| / 4 with its low word cleared, or 0.28125 for |x| > 0.78125.
+    const double qx = high > 0x3FE90000u
+                          ? 0.28125
+                          : std::bit_cast<double>(std::uint64_t{high - 0x00200000u} << 32);
+    const double hz = 0.5 * z - qx;
+    const double a = 1.0 - qx;
+    return a - (hz - (z * r - x * y));
+}
+
+}  // namespace bug_trig
+
+// sin a and cos a, for |a| <= 1e5 within 1 ulp (within 1e-26 of the true value next to the
+// zeros, where the two-part reduction's tail limits it); beyond, std::sin and std::cos.
+inline SinCos sinCos(double a) {
+    const double t = std::abs(a);
+    if (!(t <= 1e5)) return SinCos{std::sin(a), std::cos(a)};
+    if (t <= 0x1.0p-27) return SinCos{a, 1.0};  // fdlibm's tiny-argument case
+    constexpr double kInvPio2 = 6.36619772367581382433e-01;
+    constexpr double kPio2Head = 1.57079632673412561417e+00;  // the first 33 bits of pi/2
+    constexpr double kPio2Tail = 6.07710050650619224932e-11;  // pi/2 - kPio2Head
+    // a = n pi/2 + r, |r| <= pi/4: n pi/2 in two parts, so that the subtraction loses nothing.
+    const auto n = static_cast<std::int64_t>(t * kInvPio2 + 0.5);
+    const double fn = static_cast<double>(n);
+    // Exact: fn * kPio2Head has at most 50 bits, and lies within a factor 2 of t (Sterbenz).
+    const double head = t - fn * kPio2Head;
+    const double w = fn * kPio2Tail;
+    const double y0 = head - w;
+    const double y1 = (head - y0) - w;
+    double s = 0.0, c = 0.0;
+    if (n == 0) {
+        s = bug_trig::kernelSin(t, 0.0);
+        c = bug_trig::kernelCos(t, 0.0);
+    } else {
+        const double ks = bug_trig::kernelSin(y0, y1), kc = bug_trig::kernelCos(y0, y1);
+        switch (n & 3) {
+            case 0:
+                s = ks;
+                c = kc;
+                break;
+            case 1:
+                s = kc;
+                c = -ks;
+                break;
+            case 2:
+                s = -ks;
+                c = -kc;
+                break;
+            default:
+                s = -kc;
+                c = ks;
+                break;
+        }
+    }
+    return SinCos{a < 0.0 ? -s : s, c};
+}
+
+}  // namespace motionlab
