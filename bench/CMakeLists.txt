@@ -13,3 +13,4 @@ endfunction()
 
 motionlab_benchmark(motion_bench)
 motionlab_benchmark(subdivision_bench)
+motionlab_benchmark(bugs_bench)

@@ -413,6 +413,9 @@ std::optional<BugError> stepWorld(BugWorld& world, const BugParams& params,
 
     const bool searching = snapshotBodies(world, b, team);
     const BugPhysics& physics = params.physics;
+    // Cells of the largest radius queried, so that a query scans at most 3 x 3 cells. (Cells of
+    // the repulsion radius, with 5 x 5 for the rarer vicinity searches, test fewer candidates but
+    // measured slower: more rows, a larger table.)
     const double cell =
         searching ? std::max(physics.repulsionRadius, physics.vicinity) : physics.repulsionRadius;
     buildGrid(b.grid, b.positions, cell, team, bruteForce);
