@@ -1,5 +1,5 @@
 // [SECTION] Buffers
-// [SECTION] Snapshot: the start-of-step poses, gathered in grid order
+// [SECTION] Snapshot: the start-of-step poses, by id and by grid slot
 // [SECTION] One bug's step
 // [SECTION] stepWorld
 #include "bug_step.h"
@@ -40,7 +40,6 @@ struct NeighbourEffect {
     bool hasGoal = false;
 };
 
-// Each thread's lists of the repellers of the bug it is stepping.
 // Each thread's lists for the bug it is working on. candidates is a buffer, not a list: its size
 // is its capacity, and the gather counts what it holds.
 struct ThreadScratch {
@@ -59,8 +58,8 @@ struct BugStepBuffers {
     std::vector<Vec2> positions;
     std::vector<std::uint64_t> trigHeading;
     std::vector<double> cosHeading, sinHeading;
-    // By slot of the grid (bugs sorted by cell): the start-of-step snapshot that neighbours read,
-    // contiguous for each row of cells.
+    // By slot of the grid (bugs sorted by bucket, which locally is by cell, row by row): the
+    // start-of-step snapshot that neighbours read, contiguous for each row of cells.
     UniformGrid grid;
     std::vector<Vec2> slotPosition;
     std::vector<double> slotCos, slotSin;
@@ -128,7 +127,7 @@ double wrapHeading(double heading) {
     return std::remainder(heading, kTwoPi);
 }
 
-// [SECTION] Snapshot: the start-of-step poses, gathered in grid order
+// [SECTION] Snapshot: the start-of-step poses, by id and by grid slot
 
 // Fills positions and the cosine and sine of every heading; true if some bug searches for
 // its nearest neighbour (then the grid's cells must cover the vicinity too).
