@@ -13,4 +13,5 @@ endfunction()
 
 motionlab_benchmark(motion_bench)
 motionlab_benchmark(subdivision_bench)
+motionlab_benchmark(bugs_bench)
 motionlab_benchmark(editor_bench motion_ui)
