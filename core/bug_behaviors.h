@@ -49,10 +49,14 @@ inline constexpr double kFollowHalfAngleCos = 0.5;  // cos 60 degrees
 inline bool mayChoose(Behavior behavior, double ox, double oy, double cosA, double sinA,
                       double otherCos, double otherSin, bool otherIsOut) {
     if (behavior == Behavior::Submissive) {
+        // Every test is made and the results and-ed, without a branch: which neighbours pass
+        // is as good as random, and searches call this for every bug in the vicinity.
         const double along = ox * cosA + oy * sinA;
-        return along > 0.0 &&
-               along * along > kFollowHalfAngleCos * kFollowHalfAngleCos * (ox * ox + oy * oy) &&
-               cosA * otherCos + sinA * otherSin > 0.0;
+        const bool inFront = along > 0.0;
+        const bool withinAngle =
+            along * along > kFollowHalfAngleCos * kFollowHalfAngleCos * (ox * ox + oy * oy);
+        const bool headingMyWay = cosA * otherCos + sinA * otherSin > 0.0;
+        return inFront & withinAngle & headingMyWay;
     }
     if (behavior == Behavior::Sumo) return !otherIsOut;
     return true;

@@ -49,7 +49,7 @@ inline void applyAngularFriction(double& omega, double loss) {
     if (std::abs(omega) < loss) {
         omega = 0.0;
     } else {
-        omega = omega > 0.0 ? omega - loss : omega + loss;  // exact sign: |omega| >= loss
+        omega -= std::copysign(loss, omega);  // exact sign: |omega| >= loss; no branch
     }
 }
 

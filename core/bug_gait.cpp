@@ -1,6 +1,7 @@
 #include "bug_gait.h"
 
 #include <cmath>
+#include <cstdint>
 
 #include "bug_trig.h"
 
@@ -98,15 +99,15 @@ void updateFeet(BugBody& body, double cosA, double sinA, std::span<Foot> feet,
     // zone at the body's new pose. A foot that lands this step is toe-down for the lifting rules
     // below but does not lift again before the next step: it stands on its zone's edge, where
     // rounding alone could put it outside and lift it straight back.
+    // offsets[k] is set for the feet that are down at the start of the step, the only ones the
+    // lifting rules read it for; bit k of landed is set for a foot that lands in this step.
     std::array<ZoneOffset, kMaxLegs> offsets;
-    std::array<bool, kMaxLegs> landed;
+    std::uint32_t landed = 0;
     bool anyOut = false;
     for (int i = 0; i < n; ++i) {
         const auto k = static_cast<std::size_t>(i);
         Foot& foot = feet[k];
         const double hipX = layout.hipX[k], hipY = layout.hipY[k];
-        landed[k] = false;
-        offsets[k] = ZoneOffset{0.0, 0.0, 0.0};
         if (isDown(foot)) {
             const Vec2 b = worldToHip(x, y, cosA, sinA, hipX, hipY, foot.x, foot.y);
             ZoneOffset& o = offsets[k];
@@ -121,7 +122,7 @@ void updateFeet(BugBody& body, double cosA, double sinA, std::span<Foot> feet,
         double u = swing.targetX, v = swing.targetY, z = 0.0;
         if (swing.elapsed >= swing.duration) {
             foot.state = FootState::ToeDown;
-            landed[k] = true;
+            landed |= std::uint32_t{1} << i;
         } else {
             const double sigma = mapSwingPhase(mapping, swing.elapsed / swing.duration);
             u = swing.startX + sigma * (swing.targetX - swing.startX);
@@ -135,13 +136,14 @@ void updateFeet(BugBody& body, double cosA, double sinA, std::span<Foot> feet,
     }
     if (!anyOut) return;
 
+    const auto hasLanded = [&](int i) { return ((landed >> i) & 1u) != 0; };
     const auto out = [&](int i) {
         const auto k = static_cast<std::size_t>(i);
-        return isDown(feet[k]) && !landed[k] && offsets[k].distance2 > zone2;
+        return isDown(feet[k]) && !hasLanded(i) && offsets[k].distance2 > zone2;
     };
     const auto liftFoot = [&](int i) {
         const auto k = static_cast<std::size_t>(i);
-        return !landed[k] && lift(i, offsets[k], feet[k], swings[k], layout, gait);
+        return !hasLanded(i) && lift(i, offsets[k], feet[k], swings[k], layout, gait);
     };
     switch (gait.coordination) {
         case LegCoordination::Independent:

@@ -5,6 +5,9 @@
 #include "bug_step.h"
 
 #include <omp.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include <algorithm>
 #include <array>
@@ -40,12 +43,23 @@ struct NeighbourEffect {
     bool hasGoal = false;
 };
 
-// Each thread's lists for the bug it is working on. candidates is a buffer, not a list: its size
-// is its capacity, and the gather counts what it holds.
+// Each thread's lists for the bug it is working on. candidates and bugs are buffers, not lists:
+// their sizes are their capacities, and the gathers count what they hold.
 struct ThreadScratch {
     std::vector<std::uint32_t> candidates;  // slots within R
-    std::vector<Repeller> bugs, trees;
+    std::vector<Repeller> bugs;             // the bugs within R
+    std::vector<Repeller> trees;
 };
+
+// A bug as its neighbours see it at the start of a step, in its grid slot: one record, half a
+// cache line, so that placing it writes one line and a neighbour's test reads one.
+struct alignas(32) SlotBody {
+    double x, y;
+    double cosHeading, sinHeading;
+};
+
+// What else a neighbour's choice needs, a byte a bug: its behaviour, and whether it is out.
+constexpr std::uint8_t kOutFlag = 0x80;
 
 // A heading no bug has (a NaN), marking cache entries that hold nothing yet.
 constexpr std::uint64_t kNoHeading = 0x7FF8DEADBEEF0000ULL;
@@ -58,14 +72,13 @@ struct BugStepBuffers {
     std::vector<Vec2> positions;
     std::vector<std::uint64_t> trigHeading;
     std::vector<double> cosHeading, sinHeading;
+    std::vector<std::uint8_t> flags;  // behaviour | kOutFlag
     // By slot of the grid (bugs sorted by bucket, which locally is by cell, row by row): the
-    // start-of-step snapshot that neighbours read, contiguous for each row of cells.
+    // start-of-step snapshot that neighbours read, contiguous for each row of cells. The bug in
+    // slot s is grid.items[s].
     UniformGrid grid;
-    std::vector<Vec2> slotPosition;
-    std::vector<double> slotCos, slotSin;
-    std::vector<std::uint32_t> slotId;
-    std::vector<Behavior> slotBehavior;
-    std::vector<std::uint8_t> slotOut;
+    std::vector<SlotBody> slotBody;
+    std::vector<std::uint8_t> slotFlags;  // behaviour | kOutFlag
     // Pass A's results, by bug id: what its neighbours do to each bug. (Written by slot and read
     // through the grid's slotOf, measured slower.)
     std::vector<NeighbourEffect> effect;
@@ -97,10 +110,10 @@ constexpr int kMaxTeam = 64;
 // Candidates a thread's buffer holds before it grows (doubling): a crowd of a thousand bugs
 // within one query's cells.
 constexpr std::size_t kCandidateRoom = 1024;
-// Repellers within R of one bug before its list grows (doubling).
-constexpr std::size_t kRepellerRoom = 256;
 // Slots handed out at a time in pass A.
 constexpr std::size_t kPassAGrain = 512;
+// Repellers within R of one bug before its list grows (doubling).
+constexpr std::size_t kRepellerRoom = 256;
 // Trees in range of one bug before the list grows.
 constexpr std::size_t kTreeRoom = 64;
 
@@ -137,6 +150,7 @@ bool snapshotBodies(const BugWorld& world, BugStepBuffers& b, int team) {
     b.trigHeading.resize(n, kNoHeading);
     b.cosHeading.resize(n);
     b.sinHeading.resize(n);
+    b.flags.resize(n);
     std::array<bool, kMaxTeam> searching{};  // per chunk; or-ed below
     const auto chunks = static_cast<std::size_t>(team);
     parallelFor(chunks, team, [&](std::size_t c) {
@@ -150,6 +164,8 @@ bool snapshotBodies(const BugWorld& world, BugStepBuffers& b, int team) {
                 b.sinHeading[i] = sc.sin;
                 b.trigHeading[i] = bits;
             }
+            b.flags[i] = static_cast<std::uint8_t>(static_cast<std::uint8_t>(body.behavior) |
+                                                   (world.outStep[i] >= 0 ? kOutFlag : 0));
             searching[c] = searching[c] || searchesForNearest(body.behavior);
         }
     });
@@ -163,21 +179,14 @@ bool snapshotBodies(const BugWorld& world, BugStepBuffers& b, int team) {
 // the reads then jump about.)
 void scatterSlots(const BugWorld& world, BugStepBuffers& b, int team) {
     const std::size_t n = world.bodies.size();
-    b.slotPosition.resize(n);
-    b.slotCos.resize(n);
-    b.slotSin.resize(n);
-    b.slotId.resize(n);
-    b.slotBehavior.resize(n);
-    b.slotOut.resize(n);
+    b.slotBody.resize(n);
+    b.slotFlags.resize(n);
     b.effect.resize(n);
     parallelFor(n, team, [&](std::size_t i) {
         const std::uint32_t slot = b.grid.slotOf[i];
-        b.slotPosition[slot] = b.positions[i];
-        b.slotCos[slot] = b.cosHeading[i];
-        b.slotSin[slot] = b.sinHeading[i];
-        b.slotId[slot] = static_cast<std::uint32_t>(i);
-        b.slotBehavior[slot] = world.bodies[i].behavior;
-        b.slotOut[slot] = world.outStep[i] >= 0 ? 1 : 0;
+        b.slotBody[slot] =
+            SlotBody{b.positions[i].x, b.positions[i].y, b.cosHeading[i], b.sinHeading[i]};
+        b.slotFlags[slot] = b.flags[i];
     });
 }
 
@@ -206,22 +215,35 @@ struct StepContext {
     std::int64_t stepAfter = 0;  // the step this one completes
 };
 
-// gain_R x (sum of R_d over the bugs in range, in increasing id): coincident centres, which
-// have no direction, push the higher id along +x and the lower along -x.
-Vec2 bugRepulsion(std::uint32_t self, Repeller* list, std::size_t count, double radius) {
-    sortById(list, count);
-    double rx = 0.0, ry = 0.0;
-    for (std::size_t k = 0; k < count; ++k) {
-        const Repeller& r = list[k];
-        if (r.dx == 0.0 && r.dy == 0.0) {
-            rx += self > r.id ? radius : -radius;
-            continue;
-        }
-        const Vec2 push = repulsionProfile(Vec2(r.dx, r.dy), radius);
-        rx += push.x;
-        ry += push.y;
+// Appends to out, from out[count] on, the slots in [begin, end) whose bugs' centres are within
+// radius2 (squared) of (x, y), and returns the new count; out has room for end - begin more.
+// Every slot is written and the count advances only for one in range, without a branch: which
+// candidates are in range is as good as random, and a branch on it would be mispredicted often.
+// With SSE2, two candidates at a time: the same operations, so the same results.
+std::size_t gatherWithin(const SlotBody* bodies, std::uint32_t begin, std::uint32_t end, double x,
+                         double y, double radius2, std::uint32_t* out, std::size_t count) {
+    std::uint32_t other = begin;
+#if defined(__SSE2__)
+    const __m128d px = _mm_set1_pd(x), py = _mm_set1_pd(y), limit = _mm_set1_pd(radius2);
+    for (; other + 1 < end; other += 2) {
+        const __m128d a = _mm_load_pd(&bodies[other].x);      // (x0, y0)
+        const __m128d b = _mm_load_pd(&bodies[other + 1].x);  // (x1, y1)
+        const __m128d dx = _mm_sub_pd(px, _mm_unpacklo_pd(a, b));
+        const __m128d dy = _mm_sub_pd(py, _mm_unpackhi_pd(a, b));
+        const __m128d d2 = _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy));
+        const auto within = static_cast<unsigned>(_mm_movemask_pd(_mm_cmplt_pd(d2, limit)));
+        out[count] = other;
+        count += within & 1u;
+        out[count] = other + 1;
+        count += within >> 1;
     }
-    return Vec2(rx, ry);
+#endif
+    for (; other < end; ++other) {
+        const double dx = x - bodies[other].x, dy = y - bodies[other].y;
+        out[count] = other;
+        count += static_cast<std::size_t>(dx * dx + dy * dy < radius2);
+    }
+    return count;
 }
 
 // The sum of R_{d + radius} over the trees in range, in increasing index: a tree pushes a bug
@@ -257,64 +279,76 @@ Vec2 treeRepulsion(const StepContext& ctx, double x, double y, std::vector<Repel
 void findNeighbourEffect(const StepContext& ctx, std::size_t slot, ThreadScratch& scratch) {
     BugStepBuffers& b = ctx.b;
     const BugPhysics& physics = ctx.params.physics;
-    const std::uint32_t self = b.slotId[slot];
-    const double x = b.slotPosition[slot].x, y = b.slotPosition[slot].y;
-    const double cosA = b.slotCos[slot], sinA = b.slotSin[slot];
-    const Behavior behavior = b.slotBehavior[slot];
+    const auto me = static_cast<std::uint32_t>(slot);
+    const SlotBody* bodies = b.slotBody.data();
+    const std::uint8_t* flags = b.slotFlags.data();
+    const std::uint32_t* ids = b.grid.items.data();
+    const std::uint32_t self = ids[slot];
+    const double x = bodies[slot].x, y = bodies[slot].y;
+    const double cosA = bodies[slot].cosHeading, sinA = bodies[slot].sinHeading;
+    const auto behavior = static_cast<Behavior>(flags[slot] & ~kOutFlag);
+    const auto isOut = [&](std::uint32_t other) { return (flags[other] & kOutFlag) != 0; };
     const bool searching =
-        searchesForNearest(behavior) && !(behavior == Behavior::Sumo && b.slotOut[slot] != 0);
+        searchesForNearest(behavior) && !(behavior == Behavior::Sumo && isOut(me));
     const double radius = physics.repulsionRadius, radius2 = radius * radius;
     const double vicinity2 = physics.vicinity * physics.vicinity;
     NearestBug nearest;
-    const auto me = static_cast<std::uint32_t>(slot);
-    // Within R: the repellers. Every candidate's slot is written and the count advances only for
-    // one in range, without a branch: which candidates are in range is as good as random, and a
-    // branch on it would be mispredicted often.
-    std::size_t inRange = 0;
+    // Within R: the repellers, the bug itself left out (it is one of the candidates, at
+    // distance 0: the test below drops it without a branch).
+    std::size_t candidates = 0;
     forEachCandidateSpan(b.grid, x, y, radius, [&](std::uint32_t begin, std::uint32_t end) {
-        if (scratch.candidates.size() < inRange + (end - begin))
+        if (scratch.candidates.size() < candidates + (end - begin))
             scratch.candidates.resize(
-                std::max(2 * scratch.candidates.size(), inRange + (end - begin)));
-        std::uint32_t* out = scratch.candidates.data();
-        for (std::uint32_t other = begin; other < end; ++other) {
-            const double dx = x - b.slotPosition[other].x, dy = y - b.slotPosition[other].y;
-            out[inRange] = other;
-            inRange += static_cast<std::size_t>((dx * dx + dy * dy < radius2) & (other != me));
-        }
+                std::max(2 * scratch.candidates.size(), candidates + (end - begin)));
+        candidates =
+            gatherWithin(bodies, begin, end, x, y, radius2, scratch.candidates.data(), candidates);
     });
-    if (scratch.bugs.size() < inRange)
-        scratch.bugs.resize(std::max(2 * scratch.bugs.size(), inRange));
+    if (scratch.bugs.size() < candidates)
+        scratch.bugs.resize(std::max(2 * scratch.bugs.size(), candidates));
     Repeller* repellers = scratch.bugs.data();
-    const std::size_t count = inRange;
-    for (std::size_t k = 0; k < count; ++k) {
+    std::size_t count = 0;
+    for (std::size_t k = 0; k < candidates; ++k) {
         const std::uint32_t other = scratch.candidates[k];
-        repellers[k] = Repeller{b.slotId[other], other, x - b.slotPosition[other].x,
-                                y - b.slotPosition[other].y};
+        repellers[count] = Repeller{ids[other], other, x - bodies[other].x, y - bodies[other].y};
+        count += static_cast<std::size_t>(other != me);
     }
-    // The nearest choosable bug, if it is that close.
-    if (searching) {
-        for (std::size_t k = 0; k < count; ++k) {
-            const Repeller& r = repellers[k];
+    // The sum of R_d over them in increasing id, and the nearest choosable one if it is that
+    // close. Coincident centres, which have no direction, push the higher id along +x and the
+    // lower along -x.
+    sortById(repellers, count);
+    Vec2 repulsion(0.0, 0.0);
+    for (std::size_t k = 0; k < count; ++k) {
+        const Repeller& r = repellers[k];
+        if (r.dx == 0.0 && r.dy == 0.0) {
+            repulsion.x += self > r.id ? radius : -radius;
+        } else {
+            const Vec2 push = repulsionProfile(Vec2(r.dx, r.dy), radius);
+            repulsion.x += push.x;
+            repulsion.y += push.y;
+        }
+        if (searching) {
             const double d2 = r.dx * r.dx + r.dy * r.dy;
-            if (d2 < vicinity2 && mayChoose(behavior, -r.dx, -r.dy, cosA, sinA, b.slotCos[r.slot],
-                                            b.slotSin[r.slot], b.slotOut[r.slot] != 0))
-                nearest.offer(r.id, r.slot, d2);
+            const bool choosable =
+                (d2 < vicinity2) & mayChoose(behavior, -r.dx, -r.dy, cosA, sinA,
+                                             bodies[r.slot].cosHeading, bodies[r.slot].sinHeading,
+                                             isOut(r.slot));
+            if (choosable) nearest.offer(r.id, r.slot, d2);
         }
     }
     // Only when none was, the rest of the vicinity. Every bug nearer than one found within R is
     // within R, so this gives the nearest of the whole vicinity, with less scanning.
     if (searching && !nearest.found() && physics.vicinity > radius) {
         forEachCandidate(b.grid, x, y, physics.vicinity, [&](std::uint32_t other) {
-            const double dx = x - b.slotPosition[other].x, dy = y - b.slotPosition[other].y;
+            const double dx = x - bodies[other].x, dy = y - bodies[other].y;
             const double d2 = dx * dx + dy * dy;
-            if (d2 < vicinity2 && other != me &&
-                mayChoose(behavior, -dx, -dy, cosA, sinA, b.slotCos[other], b.slotSin[other],
-                          b.slotOut[other] != 0))
-                nearest.offer(b.slotId[other], other, d2);
+            const bool choosable =
+                (d2 < vicinity2) & (other != me) &
+                mayChoose(behavior, -dx, -dy, cosA, sinA, bodies[other].cosHeading,
+                          bodies[other].sinHeading, isOut(other));
+            if (choosable) nearest.offer(ids[other], other, d2);
         });
     }
     NeighbourEffect& effect = b.effect[self];
-    Vec2 repulsion = bugRepulsion(self, repellers, count, radius);
     if (!ctx.world.trees.empty()) {
         const Vec2 trees = treeRepulsion(ctx, x, y, scratch.trees);
         repulsion.x += trees.x;
@@ -326,15 +360,15 @@ void findNeighbourEffect(const StepContext& ctx, std::size_t slot, ThreadScratch
     if (effect.hasGoal) {
         const std::uint32_t k = nearest.slot;
         const Vec2 goal =
-            goalOnBug(behavior, b.slotPosition[k].x, b.slotPosition[k].y, b.slotCos[k],
-                      b.slotSin[k], Vec2(x + cosA, y + sinA), physics.followGap);
+            goalOnBug(behavior, bodies[k].x, bodies[k].y, bodies[k].cosHeading,
+                      bodies[k].sinHeading, Vec2(x + cosA, y + sinA), physics.followGap);
         effect.goalX = goal.x;
         effect.goalY = goal.y;
     }
 }
 
-// Pass B, for bug i, in id order: steering and attraction, forces, friction, position, feet and
-// ring, touching only bug i's own data.
+// Pass B, for bug i, in id order: steering and attraction, forces, friction, position and ring,
+// touching only bug i's own data (moveFeet then moves its feet).
 void moveBug(const StepContext& ctx, std::size_t i) {
     BugWorld& world = ctx.world;
     BugStepBuffers& b = ctx.b;
@@ -375,7 +409,7 @@ void moveBug(const StepContext& ctx, std::size_t i) {
     }
     body.heading = wrapHeading(body.heading);
 
-    // 5. Feet, at the new pose. Its cosine and sine are kept for the next step.
+    // 5. The cosine and sine of the new heading, for the feet and the next step.
     double cosNew = cosA, sinNew = sinA;
     if (std::bit_cast<std::uint64_t>(body.heading) !=
         std::bit_cast<std::uint64_t>(previousHeading)) {
@@ -386,14 +420,20 @@ void moveBug(const StepContext& ctx, std::size_t i) {
     b.cosHeading[i] = cosNew;
     b.sinHeading[i] = sinNew;
     b.trigHeading[i] = std::bit_cast<std::uint64_t>(body.heading);
-    const auto legs = static_cast<std::size_t>(world.legsPerBug);
-    updateFeet(body, cosNew, sinNew, std::span<Foot>(world.feet.data() + i * legs, legs),
-               std::span<Swing>(world.swings.data() + i * legs, legs), ctx.layout, ctx.params.gait,
-               dt);
 
     // 6. The ring.
     if (world.ring && !isOut && outsideRing(*world.ring, body.x, body.y))
         world.outStep[i] = ctx.stepAfter;
+}
+
+// Pass B's last part, for bug i once moveBug has moved it: its feet, at the new pose.
+void moveFeet(const StepContext& ctx, std::size_t i) {
+    BugWorld& world = ctx.world;
+    const auto legs = static_cast<std::size_t>(world.legsPerBug);
+    updateFeet(world.bodies[i], ctx.b.cosHeading[i], ctx.b.sinHeading[i],
+               std::span<Foot>(world.feet.data() + i * legs, legs),
+               std::span<Swing>(world.swings.data() + i * legs, legs), ctx.layout, ctx.params.gait,
+               ctx.params.dt);
 }
 
 }  // namespace
@@ -438,7 +478,10 @@ std::optional<BugError> stepWorld(BugWorld& world, const BugParams& params,
     parallelForDynamic(n, team, kPassAGrain, [&](std::size_t slot, int thread) {
         findNeighbourEffect(ctx, slot, b.threads[static_cast<std::size_t>(thread)]);
     });
-    parallelFor(n, team, [&](std::size_t i) { moveBug(ctx, i); });
+    parallelFor(n, team, [&](std::size_t i) {
+        moveBug(ctx, i);
+        moveFeet(ctx, i);
+    });
 
     world.step = ctx.stepAfter;
     updateMatch(world);

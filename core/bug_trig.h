@@ -66,32 +66,22 @@ inline SinCos sinCos(double a) {
     const double w = fn * kPio2Tail;
     const double y0 = head - w;
     const double y1 = (head - y0) - w;
-    double s = 0.0, c = 0.0;
-    if (n == 0) {
-        s = bug_trig::kernelSin(t, 0.0);
-        c = bug_trig::kernelCos(t, 0.0);
-    } else {
-        const double ks = bug_trig::kernelSin(y0, y1), kc = bug_trig::kernelCos(y0, y1);
-        switch (n & 3) {
-            case 0:
-                s = ks;
-                c = kc;
-                break;
-            case 1:
-                s = kc;
-                c = -ks;
-                break;
-            case 2:
-                s = -ks;
-                c = -kc;
-                break;
-            default:
-                s = -kc;
-                c = ks;
-                break;
-        }
-    }
-    return SinCos{a < 0.0 ? -s : s, c};
+    // n = 0 needs no case of its own: then y0 = t and y1 = 0 exactly. The quadrant picks and
+    // signs the two kernels through their bits, without a branch: headings fall in every
+    // quadrant, as good as at random.
+    const double ks = bug_trig::kernelSin(y0, y1), kc = bug_trig::kernelCos(y0, y1);
+    const auto sinBits = std::bit_cast<std::uint64_t>(ks),
+               cosBits = std::bit_cast<std::uint64_t>(kc);
+    const std::uint64_t swap =
+        std::uint64_t{0} - static_cast<std::uint64_t>(n & 1);      // all ones if odd
+    const std::uint64_t s = (sinBits & ~swap) | (cosBits & swap);  // sin r, or cos r
+    const std::uint64_t c = (cosBits & ~swap) | (sinBits & swap);
+    constexpr std::uint64_t kSign = std::uint64_t{1} << 63;
+    // Quadrants 2 and 3 negate the sine (and so does a < 0); quadrants 1 and 2 the cosine.
+    const std::uint64_t sinSign = (static_cast<std::uint64_t>((n >> 1) & 1) << 63) ^
+                                  (std::bit_cast<std::uint64_t>(a) & kSign);
+    const std::uint64_t cosSign = static_cast<std::uint64_t>(((n + 1) >> 1) & 1) << 63;
+    return SinCos{std::bit_cast<double>(s ^ sinSign), std::bit_cast<double>(c ^ cosSign)};
 }
 
 }  // namespace motionlab
