@@ -3,6 +3,7 @@
 // nothing here touches another bug's data.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -31,7 +32,7 @@ struct NearestBug {
 };
 
 // Whether a bug looks for the nearest other bug at all (aggressive, submissive, sumo).
-inline bool searchesForNearest(Behavior behavior) {
+constexpr bool searchesForNearest(Behavior behavior) {
     return behavior == Behavior::Aggressive || behavior == Behavior::Submissive ||
            behavior == Behavior::Sumo;
 }
@@ -60,6 +61,36 @@ inline bool mayChoose(Behavior behavior, double ox, double oy, double cosA, doub
     }
     if (behavior == Behavior::Sumo) return !otherIsOut;
     return true;
+}
+
+// An axis-aligned box [x0, x1] x [y0, y1].
+struct SearchBox {
+    double x0, y0, x1, y1;
+};
+
+// A box holding every centre within vicinity of (x, y) that a bug of this behaviour with heading
+// (cosA, sinA) may choose (mayChoose): the square around it, or for a submissive bug the box of
+// its follow cone, the sector of the vicinity within 60 degrees of its heading (about half the
+// square). Both are a little wider than exact, so that rounding never drops a bug.
+inline SearchBox searchBox(Behavior behavior, double x, double y, double cosA, double sinA,
+                           double vicinity) {
+    const double r = vicinity * (1.0 + 0x1.0p-30);
+    if (behavior != Behavior::Submissive) return SearchBox{x - r, y - r, x + r, y + r};
+    // The sector's box is that of its apex and of the arc between the edge directions, heading
+    // -+ 60 degrees; the arc reaches +-r along an axis where it crosses that axis's direction,
+    // which is where the heading is within 60 degrees of it (cosine above 1/2). Near the limit
+    // the full reach is taken.
+    constexpr double kSin60 = 0.86602540378443864676;
+    constexpr double kLimit = 0.5 - 0x1.0p-30;
+    const double cosLow = 0.5 * cosA + kSin60 * sinA, sinLow = 0.5 * sinA - kSin60 * cosA;
+    const double cosHigh = 0.5 * cosA - kSin60 * sinA, sinHigh = 0.5 * sinA + kSin60 * cosA;
+    const double left = -cosA > kLimit ? -1.0 : std::min({0.0, cosLow, cosHigh});
+    const double right = cosA > kLimit ? 1.0 : std::max({0.0, cosLow, cosHigh});
+    const double bottom = -sinA > kLimit ? -1.0 : std::min({0.0, sinLow, sinHigh});
+    const double top = sinA > kLimit ? 1.0 : std::max({0.0, sinLow, sinHigh});
+    const double margin = r * 0x1.0p-30;
+    return SearchBox{x + r * left - margin, y + r * bottom - margin, x + r * right + margin,
+                     y + r * top + margin};
 }
 
 // The point a searching bug goes for on the bug it chose, given that bug's centre and heading

@@ -61,16 +61,29 @@ LegLayout legLayout(const GaitParams& gait) {
     return layout;
 }
 
+namespace {
+
+// mapSwingPhase for a mapping known when compiling: the feet's loop is made once per mapping,
+// without a switch per foot.
+template <SwingMapping kMapping>
+double mappedPhase(double s) {
+    if constexpr (kMapping == SwingMapping::Smoothstep) return s * s * (3.0 - 2.0 * s);
+    if constexpr (kMapping == SwingMapping::Sine) return 0.5 * (1.0 - sinCos(kPi * s).cos);
+    return s;
+}
+
+}  // namespace
+
 double mapSwingPhase(SwingMapping mapping, double s) {
     switch (mapping) {
         case SwingMapping::Smoothstep:
-            return s * s * (3.0 - 2.0 * s);
+            return mappedPhase<SwingMapping::Smoothstep>(s);
         case SwingMapping::Sine:
-            return 0.5 * (1.0 - sinCos(kPi * s).cos);
+            return mappedPhase<SwingMapping::Sine>(s);
         case SwingMapping::Linear:
             break;
     }
-    return s;
+    return mappedPhase<SwingMapping::Linear>(s);
 }
 
 double longestSwing(const GaitParams& gait) {
@@ -88,33 +101,39 @@ double swingHeight(const GaitParams& gait, double duration, double sigma) {
     return 0.5 * gait.gravity * tau * (duration - tau);
 }
 
-void updateFeet(BugBody& body, double cosA, double sinA, std::span<Foot> feet,
-                std::span<Swing> swings, const LegLayout& layout, const GaitParams& gait,
-                double dt) {
-    const int n = layout.legs;
-    const double x = body.x, y = body.y;
-    const double zone2 = gait.zoneRadius * gait.zoneRadius;
-    const SwingMapping mapping = gait.mapping;
-    // One pass: a toe-up foot advances (and may land), a toe-down one is measured against its
-    // zone at the body's new pose. A foot that lands this step is toe-down for the lifting rules
-    // below but does not lift again before the next step: it stands on its zone's edge, where
-    // rounding alone could put it outside and lift it straight back.
-    // offsets[k] is set for the feet that are down at the start of the step, the only ones the
-    // lifting rules read it for; bit k of landed is set for a foot that lands in this step.
+namespace {
+
+// The lifting rules' view of a bug's feet after advanceFeet: offsets[k] is set for the feet that
+// were down at the start of the step (the only ones the rules read it for), bit k of landed for
+// a foot that landed in this step.
+struct FeetState {
     std::array<ZoneOffset, kMaxLegs> offsets;
     std::uint32_t landed = 0;
     bool anyOut = false;
+};
+
+// One pass: a toe-up foot advances (and may land), a toe-down one is measured against its zone
+// at the body's new pose. A foot that lands this step is toe-down for the lifting rules but does
+// not lift again before the next step: it stands on its zone's edge, where rounding alone could
+// put it outside and lift it straight back.
+template <SwingMapping kMapping>
+void advanceFeet(const BugBody& body, double cosA, double sinA, std::span<Foot> feet,
+                 std::span<Swing> swings, const LegLayout& layout, const GaitParams& gait,
+                 double dt, FeetState& state) {
+    const int n = layout.legs;
+    const double x = body.x, y = body.y;
+    const double zone2 = gait.zoneRadius * gait.zoneRadius;
     for (int i = 0; i < n; ++i) {
         const auto k = static_cast<std::size_t>(i);
         Foot& foot = feet[k];
         const double hipX = layout.hipX[k], hipY = layout.hipY[k];
         if (isDown(foot)) {
             const Vec2 b = worldToHip(x, y, cosA, sinA, hipX, hipY, foot.x, foot.y);
-            ZoneOffset& o = offsets[k];
+            ZoneOffset& o = state.offsets[k];
             o.u = b.x - layout.restX[k];
             o.v = b.y - layout.restY[k];
             o.distance2 = o.u * o.u + o.v * o.v;
-            anyOut = anyOut || o.distance2 > zone2;
+            state.anyOut = state.anyOut || o.distance2 > zone2;
             continue;
         }
         Swing& swing = swings[k];
@@ -122,9 +141,9 @@ void updateFeet(BugBody& body, double cosA, double sinA, std::span<Foot> feet,
         double u = swing.targetX, v = swing.targetY, z = 0.0;
         if (swing.elapsed >= swing.duration) {
             foot.state = FootState::ToeDown;
-            landed |= std::uint32_t{1} << i;
+            state.landed |= std::uint32_t{1} << i;
         } else {
-            const double sigma = mapSwingPhase(mapping, swing.elapsed / swing.duration);
+            const double sigma = mappedPhase<kMapping>(swing.elapsed / swing.duration);
             u = swing.startX + sigma * (swing.targetX - swing.startX);
             v = swing.startY + sigma * (swing.targetY - swing.startY);
             z = swingHeight(gait, swing.duration, sigma);
@@ -134,7 +153,33 @@ void updateFeet(BugBody& body, double cosA, double sinA, std::span<Foot> feet,
         foot.y = world.y;
         foot.z = z;
     }
-    if (!anyOut) return;
+}
+
+}  // namespace
+
+void updateFeet(BugBody& body, double cosA, double sinA, std::span<Foot> feet,
+                std::span<Swing> swings, const LegLayout& layout, const GaitParams& gait,
+                double dt) {
+    const int n = layout.legs;
+    const double zone2 = gait.zoneRadius * gait.zoneRadius;
+    FeetState state;
+    switch (gait.mapping) {
+        case SwingMapping::Linear:
+            advanceFeet<SwingMapping::Linear>(body, cosA, sinA, feet, swings, layout, gait, dt,
+                                              state);
+            break;
+        case SwingMapping::Smoothstep:
+            advanceFeet<SwingMapping::Smoothstep>(body, cosA, sinA, feet, swings, layout, gait, dt,
+                                                  state);
+            break;
+        case SwingMapping::Sine:
+            advanceFeet<SwingMapping::Sine>(body, cosA, sinA, feet, swings, layout, gait, dt,
+                                            state);
+            break;
+    }
+    const std::array<ZoneOffset, kMaxLegs>& offsets = state.offsets;
+    const std::uint32_t landed = state.landed;
+    if (!state.anyOut) return;
 
     const auto hasLanded = [&](int i) { return ((landed >> i) & 1u) != 0; };
     const auto out = [&](int i) {

@@ -79,22 +79,19 @@ void buildGrid(UniformGrid& grid, std::span<const Vec2> points, double cellSize,
                bool singleCell = false, std::size_t parallelFrom = kGridParallelPoints);
 
 // Calls visitSpan(begin, end) for the slots [begin, end) of grid.items in the buckets of the
-// cells that the square of half-side radius around (x, y) touches, each bucket once, a row of
-// cells at a time (one span, or two where the row wraps round the table): every point within
-// radius, and others (of the same cells, or of far cells that wrap onto them), which the
-// caller tests. At most 3 x 3 cells while radius <= cellSize; a query as wide as the table
-// visits every bucket.
+// cells that the box [x0, x1] x [y0, y1] touches, each bucket once, a row of cells at a time
+// (one span, or two where the row wraps round the table): every point in the box, and others
+// (of the same cells, or of far cells that wrap onto them), which the caller tests. A box as
+// wide as the table visits every bucket.
 template <class VisitSpan>
-void forEachCandidateSpan(const UniformGrid& grid, double x, double y, double radius,
-                          VisitSpan&& visitSpan) {
+void forEachCandidateSpanInBox(const UniformGrid& grid, double x0, double y0, double x1, double y1,
+                               VisitSpan&& visitSpan) {
     const GridLayout& g = grid.layout;
-    // A hair wider than radius, so that rounding never drops a point at the edge of a cell.
-    const double r = radius * (1.0 + 0x1.0p-40);
-    const std::int64_t c0 = g.cellCoordinate(x - r), c1 = g.cellCoordinate(x + r);
-    const std::int64_t r0 = g.cellCoordinate(y - r), r1 = g.cellCoordinate(y + r);
+    const std::int64_t c0 = g.cellCoordinate(x0), c1 = g.cellCoordinate(x1);
+    const std::int64_t r0 = g.cellCoordinate(y0), r1 = g.cellCoordinate(y1);
     if (c1 - c0 >= static_cast<std::int64_t>(g.columnMask) ||
         r1 - r0 >= static_cast<std::int64_t>(g.rowMask)) {
-        visitSpan(std::uint32_t{0}, static_cast<std::uint32_t>(grid.items.size()));
+        visitSpan(std::uint32_t{0}, grid.bucketStart[g.bucketCount()]);
         return;
     }
     const std::uint32_t* start = grid.bucketStart.data();
@@ -109,6 +106,16 @@ void forEachCandidateSpan(const UniformGrid& grid, double x, double y, double ra
             visitSpan(start[base], start[base + last + 1]);
         }
     }
+}
+
+// The same for the square of half-side radius around (x, y): every point within radius. At most
+// 3 x 3 cells while radius <= cellSize.
+template <class VisitSpan>
+void forEachCandidateSpan(const UniformGrid& grid, double x, double y, double radius,
+                          VisitSpan&& visitSpan) {
+    // A hair wider than radius, so that rounding never drops a point at the edge of a cell.
+    const double r = radius * (1.0 + 0x1.0p-40);
+    forEachCandidateSpanInBox(grid, x - r, y - r, x + r, y + r, visitSpan);
 }
 
 // Calls visit(slot) for every slot forEachCandidateSpan covers.

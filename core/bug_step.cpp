@@ -179,7 +179,8 @@ bool snapshotBodies(const BugWorld& world, BugStepBuffers& b, int team) {
 // the reads then jump about.)
 void scatterSlots(const BugWorld& world, BugStepBuffers& b, int team) {
     const std::size_t n = world.bodies.size();
-    b.slotBody.resize(n);
+    b.slotBody.resize(n + 1);  // one past the last slot, for gatherWithin to read
+    b.slotBody[n] = SlotBody{0.0, 0.0, 1.0, 0.0};
     b.slotFlags.resize(n);
     b.effect.resize(n);
     parallelFor(n, team, [&](std::size_t i) {
@@ -216,34 +217,47 @@ struct StepContext {
 };
 
 // Appends to out, from out[count] on, the slots in [begin, end) whose bugs' centres are within
-// radius2 (squared) of (x, y), and returns the new count; out has room for end - begin more.
+// radius2 (squared) of (x, y), and returns the new count; out has room for end - begin + 1 more.
 // Every slot is written and the count advances only for one in range, without a branch: which
 // candidates are in range is as good as random, and a branch on it would be mispredicted often.
-// With SSE2, two candidates at a time: the same operations, so the same results.
-std::size_t gatherWithin(const SlotBody* bodies, std::uint32_t begin, std::uint32_t end, double x,
-                         double y, double radius2, std::uint32_t* out, std::size_t count) {
-    std::uint32_t other = begin;
+// With SSE2, two candidates at a time (the same operations, so the same results), the second of
+// an odd last pair masked off: bodies has a record past its last slot for it to read.
+inline std::size_t gatherWithin(const SlotBody* bodies, std::uint32_t begin, std::uint32_t end,
+                                double x, double y, double radius2, std::uint32_t* out,
+                                std::size_t count) {
 #if defined(__SSE2__)
     const __m128d px = _mm_set1_pd(x), py = _mm_set1_pd(y), limit = _mm_set1_pd(radius2);
-    for (; other + 1 < end; other += 2) {
+    for (std::uint32_t other = begin; other < end; other += 2) {
         const __m128d a = _mm_load_pd(&bodies[other].x);      // (x0, y0)
         const __m128d b = _mm_load_pd(&bodies[other + 1].x);  // (x1, y1)
         const __m128d dx = _mm_sub_pd(px, _mm_unpacklo_pd(a, b));
         const __m128d dy = _mm_sub_pd(py, _mm_unpackhi_pd(a, b));
         const __m128d d2 = _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy));
-        const auto within = static_cast<unsigned>(_mm_movemask_pd(_mm_cmplt_pd(d2, limit)));
+        const unsigned valid = 2u * static_cast<unsigned>(other + 1 < end) + 1u;
+        const unsigned within =
+            static_cast<unsigned>(_mm_movemask_pd(_mm_cmplt_pd(d2, limit))) & valid;
         out[count] = other;
         count += within & 1u;
         out[count] = other + 1;
         count += within >> 1;
     }
-#endif
-    for (; other < end; ++other) {
+#else
+    for (std::uint32_t other = begin; other < end; ++other) {
         const double dx = x - bodies[other].x, dy = y - bodies[other].y;
         out[count] = other;
         count += static_cast<std::size_t>(dx * dx + dy * dy < radius2);
     }
+#endif
     return count;
+}
+
+// gatherWithin into a buffer that grows (doubling) when the span might not fit.
+inline std::size_t gatherInto(std::vector<std::uint32_t>& buffer, const SlotBody* bodies,
+                              std::uint32_t begin, std::uint32_t end, double x, double y,
+                              double radius2, std::size_t count) {
+    const std::size_t room = count + (end - begin) + 1;
+    if (buffer.size() < room) buffer.resize(std::max(2 * buffer.size(), room));
+    return gatherWithin(bodies, begin, end, x, y, radius2, buffer.data(), count);
 }
 
 // The sum of R_{d + radius} over the trees in range, in increasing index: a tree pushes a bug
@@ -275,8 +289,12 @@ Vec2 treeRepulsion(const StepContext& ctx, double x, double y, std::vector<Repel
 
 // Pass A, for the bug in one slot, reading only the snapshot: its repellers within R, summed
 // in increasing id, and the nearest bug its behaviour may choose within the vicinity. Slots
-// follow the grid's cells, so neighbouring slots scan the same, cached, cells.
-void findNeighbourEffect(const StepContext& ctx, std::size_t slot, ThreadScratch& scratch) {
+// follow the grid's cells, so neighbouring slots scan the same, cached, cells. Made once per
+// behaviour (kBehavior, which the bug's is), so that its tests are decided when compiling:
+// behaviours vary from slot to slot as good as at random, and a branch on one per test would
+// be mispredicted often.
+template <Behavior kBehavior>
+void findNeighbourEffectAs(const StepContext& ctx, std::size_t slot, ThreadScratch& scratch) {
     BugStepBuffers& b = ctx.b;
     const BugPhysics& physics = ctx.params.physics;
     const auto me = static_cast<std::uint32_t>(slot);
@@ -286,7 +304,7 @@ void findNeighbourEffect(const StepContext& ctx, std::size_t slot, ThreadScratch
     const std::uint32_t self = ids[slot];
     const double x = bodies[slot].x, y = bodies[slot].y;
     const double cosA = bodies[slot].cosHeading, sinA = bodies[slot].sinHeading;
-    const auto behavior = static_cast<Behavior>(flags[slot] & ~kOutFlag);
+    constexpr Behavior behavior = kBehavior;
     const auto isOut = [&](std::uint32_t other) { return (flags[other] & kOutFlag) != 0; };
     const bool searching =
         searchesForNearest(behavior) && !(behavior == Behavior::Sumo && isOut(me));
@@ -297,11 +315,7 @@ void findNeighbourEffect(const StepContext& ctx, std::size_t slot, ThreadScratch
     // distance 0: the test below drops it without a branch).
     std::size_t candidates = 0;
     forEachCandidateSpan(b.grid, x, y, radius, [&](std::uint32_t begin, std::uint32_t end) {
-        if (scratch.candidates.size() < candidates + (end - begin))
-            scratch.candidates.resize(
-                std::max(2 * scratch.candidates.size(), candidates + (end - begin)));
-        candidates =
-            gatherWithin(bodies, begin, end, x, y, radius2, scratch.candidates.data(), candidates);
+        candidates = gatherInto(scratch.candidates, bodies, begin, end, x, y, radius2, candidates);
     });
     if (scratch.bugs.size() < candidates)
         scratch.bugs.resize(std::max(2 * scratch.bugs.size(), candidates));
@@ -338,15 +352,22 @@ void findNeighbourEffect(const StepContext& ctx, std::size_t slot, ThreadScratch
     // Only when none was, the rest of the vicinity. Every bug nearer than one found within R is
     // within R, so this gives the nearest of the whole vicinity, with less scanning.
     if (searching && !nearest.found() && physics.vicinity > radius) {
-        forEachCandidate(b.grid, x, y, physics.vicinity, [&](std::uint32_t other) {
+        // The candidates within the vicinity first (as within R), then the choice among them.
+        const SearchBox box = searchBox(behavior, x, y, cosA, sinA, physics.vicinity);
+        std::size_t within = 0;
+        forEachCandidateSpanInBox(
+            b.grid, box.x0, box.y0, box.x1, box.y1, [&](std::uint32_t begin, std::uint32_t end) {
+                within =
+                    gatherInto(scratch.candidates, bodies, begin, end, x, y, vicinity2, within);
+            });
+        for (std::size_t k = 0; k < within; ++k) {
+            const std::uint32_t other = scratch.candidates[k];
             const double dx = x - bodies[other].x, dy = y - bodies[other].y;
-            const double d2 = dx * dx + dy * dy;
             const bool choosable =
-                (d2 < vicinity2) & (other != me) &
-                mayChoose(behavior, -dx, -dy, cosA, sinA, bodies[other].cosHeading,
-                          bodies[other].sinHeading, isOut(other));
-            if (choosable) nearest.offer(ids[other], other, d2);
-        });
+                (other != me) & mayChoose(behavior, -dx, -dy, cosA, sinA, bodies[other].cosHeading,
+                                          bodies[other].sinHeading, isOut(other));
+            if (choosable) nearest.offer(ids[other], other, dx * dx + dy * dy);
+        }
     }
     NeighbourEffect& effect = b.effect[self];
     if (!ctx.world.trees.empty()) {
@@ -365,6 +386,21 @@ void findNeighbourEffect(const StepContext& ctx, std::size_t slot, ThreadScratch
         effect.goalX = goal.x;
         effect.goalY = goal.y;
     }
+}
+
+void findNeighbourEffect(const StepContext& ctx, std::size_t slot, ThreadScratch& scratch) {
+    switch (static_cast<Behavior>(ctx.b.slotFlags[slot] & ~kOutFlag)) {
+        case Behavior::Aggressive:
+            return findNeighbourEffectAs<Behavior::Aggressive>(ctx, slot, scratch);
+        case Behavior::Submissive:
+            return findNeighbourEffectAs<Behavior::Submissive>(ctx, slot, scratch);
+        case Behavior::Sumo:
+            return findNeighbourEffectAs<Behavior::Sumo>(ctx, slot, scratch);
+        case Behavior::Idle:
+        case Behavior::Controlled:
+            break;
+    }
+    findNeighbourEffectAs<Behavior::Idle>(ctx, slot, scratch);  // neither searches
 }
 
 // Pass B, for bug i, in id order: steering and attraction, forces, friction, position and ring,

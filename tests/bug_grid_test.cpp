@@ -7,6 +7,7 @@
 #include <span>
 #include <vector>
 
+#include "bug_behaviors.h"
 #include "bug_grid.h"
 #include "bug_test_support.h"
 #include "test_support.h"
@@ -145,4 +146,47 @@ TEST(BugGrid, SteppingThroughTheGridOrByBruteForceGivesBitIdenticalWorlds) {
         run(brute, spec.params(), 50, bruteForce);
         ASSERT_EQ(stateHash(grid), stateHash(brute)) << "after step " << grid.step;
     }
+}
+
+// The box a submissive bug searches holds every bug it may choose (within the vicinity, in its
+// 60-degree follow cone), checked by sampling the square densely at random headings, also at
+// the headings where the cone's edge lies on an axis; and it is about half the square.
+TEST(BugGrid, ASubmissiveSearchBoxHoldsItsWholeFollowConeInAboutHalfTheSquare) {
+    Random rng(12);
+    const double vicinity = 10.0;
+    double areaRatio = 0.0;
+    int headings = 0;
+    for (int h = 0; h < 400; ++h) {
+        // Random headings, and every multiple of 30 degrees (edges on the axes), a hair off too.
+        double a = rng.uniform(-kPi, kPi);
+        if (h % 4 == 0) a = (h / 4 % 12) * kPi / 6 + (h % 8 == 0 ? 0.0 : 1e-12);
+        const double cosA = std::cos(a), sinA = std::sin(a);
+        const double x = rng.uniform(-50, 50), y = rng.uniform(-50, 50);
+        const SearchBox box = searchBox(Behavior::Submissive, x, y, cosA, sinA, vicinity);
+        for (int k = 0; k < 4000; ++k) {
+            // Points of the square, a quarter of them on the vicinity's circle.
+            double ox = rng.uniform(-vicinity, vicinity), oy = rng.uniform(-vicinity, vicinity);
+            if (k % 4 == 0) {
+                const double t = rng.uniform(-kPi, kPi), r = vicinity * (1 - 1e-15);
+                ox = r * std::cos(t);
+                oy = r * std::sin(t);
+            }
+            if (!(ox * ox + oy * oy < vicinity * vicinity)) continue;
+            if (!mayChoose(Behavior::Submissive, ox, oy, cosA, sinA, cosA, sinA, false)) continue;
+            ASSERT_GE(x + ox, box.x0) << a;
+            ASSERT_LE(x + ox, box.x1) << a;
+            ASSERT_GE(y + oy, box.y0) << a;
+            ASSERT_LE(y + oy, box.y1) << a;
+        }
+        areaRatio += (box.x1 - box.x0) * (box.y1 - box.y0) / (4 * vicinity * vicinity);
+        ++headings;
+    }
+    EXPECT_LT(areaRatio / headings, 0.55);
+    EXPECT_GT(areaRatio / headings, 0.35);
+    // Other behaviours search the whole square.
+    const SearchBox square = searchBox(Behavior::Aggressive, 1, 2, 1, 0, vicinity);
+    EXPECT_LE(square.x0, 1 - vicinity);
+    EXPECT_GE(square.x1, 1 + vicinity);
+    EXPECT_LE(square.y0, 2 - vicinity);
+    EXPECT_GE(square.y1, 2 + vicinity);
 }
