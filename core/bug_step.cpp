@@ -13,6 +13,7 @@
 #include <array>
 #include <bit>
 #include <cmath>
+#include <limits>
 
 #include "bug_behaviors.h"
 #include "bug_forces.h"
@@ -36,11 +37,14 @@ struct Repeller {
 };
 
 // What a bug's neighbours do to it this step, found in pass A: the sum of R_d over bugs and
-// trees (before the gain), and the point its behaviour goes for on the bug it chose.
-struct NeighbourEffect {
+// trees (before the gain), and the point its behaviour goes for on the bug it chose, if it
+// chose one (else goalX is a NaN). Half a cache line: pass A writes it where the bug's id puts
+// it, and one that straddled two lines would cost two.
+struct alignas(32) NeighbourEffect {
     double repulsionX = 0.0, repulsionY = 0.0;
     double goalX = 0.0, goalY = 0.0;
-    bool hasGoal = false;
+
+    bool hasGoal() const { return goalX == goalX; }  // not a NaN
 };
 
 // Each thread's lists for the bug it is working on. candidates and bugs are buffers, not lists:
@@ -377,8 +381,8 @@ void findNeighbourEffectAs(const StepContext& ctx, std::size_t slot, ThreadScrat
     }
     effect.repulsionX = repulsion.x;
     effect.repulsionY = repulsion.y;
-    effect.hasGoal = nearest.found();
-    if (effect.hasGoal) {
+    effect.goalX = std::numeric_limits<double>::quiet_NaN();
+    if (nearest.found()) {
         const std::uint32_t k = nearest.slot;
         const Vec2 goal =
             goalOnBug(behavior, bodies[k].x, bodies[k].y, bodies[k].cosHeading,
@@ -417,7 +421,7 @@ void moveBug(const StepContext& ctx, std::size_t i) {
 
     // 1 and 2. The attractor, then the forces: repulsion and attraction, over the mass.
     std::optional<Vec2> goal;
-    if (effect.hasGoal) goal = Vec2(effect.goalX, effect.goalY);
+    if (effect.hasGoal()) goal = Vec2(effect.goalX, effect.goalY);
     const Attraction attraction =
         steer(body, cosA, sinA, isOut, goal, world.steering[i], world.waypoints, physics, dt);
     const double ax = (physics.repulsionGain * effect.repulsionX + attraction.fx) / body.mass;
