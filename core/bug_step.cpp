@@ -48,8 +48,10 @@ struct alignas(32) NeighbourEffect {
 };
 
 // Each thread's lists for the bug it is working on. candidates and bugs are buffers, not lists:
-// their sizes are their capacities, and the gathers count what they hold.
-struct ThreadScratch {
+// their sizes are their capacities, and the gathers count what they hold. Cache lines of their
+// own: the trees' list changes size for every bug, and a neighbour's lists on the same line
+// would be evicted from its thread's cache each time.
+struct alignas(64) ThreadScratch {
     std::vector<std::uint32_t> candidates;  // slots within R
     std::vector<Repeller> bugs;             // the bugs within R
     std::vector<Repeller> trees;
