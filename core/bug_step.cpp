@@ -29,10 +29,10 @@ namespace motionlab {
 
 namespace {
 
-// A repeller within range: who it is, and the vector from it to the bug's centre.
+// A tree within range: which it is, and the vector from it to the bug's centre. (Bugs within
+// range are keys id << 32 | slot.)
 struct Repeller {
     std::uint32_t id;
-    std::uint32_t slot;  // where its snapshot is (bugs only)
     double dx, dy;
 };
 
@@ -52,8 +52,8 @@ struct alignas(32) NeighbourEffect {
 // own: the trees' list changes size for every bug, and a neighbour's lists on the same line
 // would be evicted from its thread's cache each time.
 struct alignas(64) ThreadScratch {
-    std::vector<std::uint32_t> candidates;  // slots within R
-    std::vector<Repeller> bugs;             // the bugs within R
+    std::vector<std::uint32_t> candidates;  // slots within the vicinity
+    std::vector<std::uint64_t> bugs;        // the bugs within R: id << 32 | slot
     std::vector<Repeller> trees;
 };
 
@@ -118,7 +118,7 @@ constexpr int kMaxTeam = 64;
 constexpr std::size_t kCandidateRoom = 1024;
 // Slots handed out at a time in pass A.
 constexpr std::size_t kPassAGrain = 512;
-// Repellers within R of one bug before its list grows (doubling).
+// Bugs within R of one bug before its list grows (doubling).
 constexpr std::size_t kRepellerRoom = 256;
 // Trees in range of one bug before the list grows.
 constexpr std::size_t kTreeRoom = 64;
@@ -266,6 +266,71 @@ inline std::size_t gatherInto(std::vector<std::uint32_t>& buffer, const SlotBody
     return gatherWithin(bodies, begin, end, x, y, radius2, buffer.data(), count);
 }
 
+// gatherWithin for the repellers of the bug in slot me, which it leaves out: appends the key
+// id << 32 | slot of each (ids[slot] is its id), so that sorting the keys sorts them by id.
+inline std::size_t gatherRepellers(const SlotBody* bodies, const std::uint32_t* ids,
+                                   std::uint32_t begin, std::uint32_t end, std::uint32_t me,
+                                   double x, double y, double radius2, std::uint64_t* out,
+                                   std::size_t count) {
+    const auto key = [&](std::uint32_t slot) { return (std::uint64_t{ids[slot]} << 32) | slot; };
+#if defined(__SSE2__)
+    const __m128d px = _mm_set1_pd(x), py = _mm_set1_pd(y), limit = _mm_set1_pd(radius2);
+    for (std::uint32_t other = begin; other < end; other += 2) {
+        const __m128d a = _mm_load_pd(&bodies[other].x);      // (x0, y0)
+        const __m128d b = _mm_load_pd(&bodies[other + 1].x);  // (x1, y1)
+        const __m128d dx = _mm_sub_pd(px, _mm_unpacklo_pd(a, b));
+        const __m128d dy = _mm_sub_pd(py, _mm_unpackhi_pd(a, b));
+        const __m128d d2 = _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy));
+        const bool second = other + 1 < end;
+        const unsigned valid = (static_cast<unsigned>(second & (other + 1 != me)) << 1) |
+                               static_cast<unsigned>(other != me);
+        const unsigned within =
+            static_cast<unsigned>(_mm_movemask_pd(_mm_cmplt_pd(d2, limit))) & valid;
+        out[count] = key(other);
+        count += within & 1u;
+        out[count] = key(second ? other + 1 : other);  // never counted when not second
+        count += within >> 1;
+    }
+#else
+    for (std::uint32_t other = begin; other < end; ++other) {
+        const double dx = x - bodies[other].x, dy = y - bodies[other].y;
+        out[count] = key(other);
+        count += static_cast<std::size_t>((dx * dx + dy * dy < radius2) & (other != me));
+    }
+#endif
+    return count;
+}
+
+// Sorts a short list of keys, allocating nothing: up to 8 through a sorting network of 19
+// compare-exchanges without a branch (the list has room for 8, and what is past count is set to
+// the largest key), more (rare) by insertion.
+void sortKeys(std::uint64_t* list, std::size_t count) {
+    if (count <= 8) {
+        for (std::size_t i = 0; i < 8; ++i)
+            if (i >= count) list[i] = ~std::uint64_t{0};
+        const auto exchange = [list](int a, int b) {
+            const std::uint64_t x = list[a], y = list[b];
+            list[a] = x < y ? x : y;
+            list[b] = x < y ? y : x;
+        };
+        // Batcher's odd-even merge sort of 8 (Knuth, TAOCP 5.3.4).
+        exchange(0, 1), exchange(2, 3), exchange(4, 5), exchange(6, 7);
+        exchange(0, 2), exchange(1, 3), exchange(4, 6), exchange(5, 7);
+        exchange(1, 2), exchange(5, 6);
+        exchange(0, 4), exchange(1, 5), exchange(2, 6), exchange(3, 7);
+        exchange(2, 4), exchange(3, 5);
+        exchange(1, 2), exchange(3, 4), exchange(5, 6);
+        return;
+    }
+    for (std::size_t i = 1; i < count; ++i) {
+        const std::uint64_t key = list[i];
+        std::size_t j = i;
+        for (; j > 0 && list[j - 1] > key; --j)
+            list[j] = list[j - 1];
+        list[j] = key;
+    }
+}
+
 // The sum of R_{d + radius} over the trees in range, in increasing index: a tree pushes a bug
 // whose centre is within d of its bark. A centre on a tree's centre is pushed along +x.
 Vec2 treeRepulsion(const StepContext& ctx, double x, double y, std::vector<Repeller>& list) {
@@ -276,7 +341,7 @@ Vec2 treeRepulsion(const StepContext& ctx, double x, double y, std::vector<Repel
         const std::uint32_t t = ctx.b.treeGrid.items[slot];
         const double dx = x - trees[t].position.x, dy = y - trees[t].position.y;
         const double reach = radius + trees[t].radius;
-        if (dx * dx + dy * dy < reach * reach) list.push_back({t, 0, dx, dy});
+        if (dx * dx + dy * dy < reach * reach) list.push_back({t, dx, dy});
     });
     sortById(list.data(), list.size());
     double rx = 0.0, ry = 0.0;
@@ -318,41 +383,39 @@ void findNeighbourEffectAs(const StepContext& ctx, std::size_t slot, ThreadScrat
     const double vicinity2 = physics.vicinity * physics.vicinity;
     NearestBug nearest;
     // Within R: the repellers, the bug itself left out (it is one of the candidates, at
-    // distance 0: the test below drops it without a branch).
-    std::size_t candidates = 0;
-    forEachCandidateSpan(b.grid, x, y, radius, [&](std::uint32_t begin, std::uint32_t end) {
-        candidates = gatherInto(scratch.candidates, bodies, begin, end, x, y, radius2, candidates);
-    });
-    if (scratch.bugs.size() < candidates)
-        scratch.bugs.resize(std::max(2 * scratch.bugs.size(), candidates));
-    Repeller* repellers = scratch.bugs.data();
+    // distance 0: the gather drops it without a branch).
     std::size_t count = 0;
-    for (std::size_t k = 0; k < candidates; ++k) {
-        const std::uint32_t other = scratch.candidates[k];
-        repellers[count] = Repeller{ids[other], other, x - bodies[other].x, y - bodies[other].y};
-        count += static_cast<std::size_t>(other != me);
-    }
+    forEachCandidateSpan(b.grid, x, y, radius, [&](std::uint32_t begin, std::uint32_t end) {
+        const std::size_t room = count + (end - begin) + 8;  // 8: sortKeys's network
+        if (scratch.bugs.size() < room)
+            scratch.bugs.resize(std::max(2 * scratch.bugs.size(), room));
+        count =
+            gatherRepellers(bodies, ids, begin, end, me, x, y, radius2, scratch.bugs.data(), count);
+    });
     // The sum of R_d over them in increasing id, and the nearest choosable one if it is that
     // close. Coincident centres, which have no direction, push the higher id along +x and the
     // lower along -x.
-    sortById(repellers, count);
+    std::uint64_t* repellers = scratch.bugs.data();
+    sortKeys(repellers, count);
     Vec2 repulsion(0.0, 0.0);
     for (std::size_t k = 0; k < count; ++k) {
-        const Repeller& r = repellers[k];
-        if (r.dx == 0.0 && r.dy == 0.0) {
-            repulsion.x += self > r.id ? radius : -radius;
+        const auto id = static_cast<std::uint32_t>(repellers[k] >> 32);
+        const auto other = static_cast<std::uint32_t>(repellers[k]);
+        const double dx = x - bodies[other].x, dy = y - bodies[other].y;
+        if (dx == 0.0 && dy == 0.0) {
+            repulsion.x += self > id ? radius : -radius;
         } else {
-            const Vec2 push = repulsionProfile(Vec2(r.dx, r.dy), radius);
+            const Vec2 push = repulsionProfile(Vec2(dx, dy), radius);
             repulsion.x += push.x;
             repulsion.y += push.y;
         }
         if (searching) {
-            const double d2 = r.dx * r.dx + r.dy * r.dy;
+            const double d2 = dx * dx + dy * dy;
             const bool choosable =
-                (d2 < vicinity2) & mayChoose(behavior, -r.dx, -r.dy, cosA, sinA,
-                                             bodies[r.slot].cosHeading, bodies[r.slot].sinHeading,
-                                             isOut(r.slot));
-            if (choosable) nearest.offer(r.id, r.slot, d2);
+                (d2 < vicinity2) & mayChoose(behavior, -dx, -dy, cosA, sinA,
+                                             bodies[other].cosHeading, bodies[other].sinHeading,
+                                             isOut(other));
+            if (choosable) nearest.offer(id, other, d2);
         }
     }
     // Only when none was, the rest of the vicinity. Every bug nearer than one found within R is
