@@ -18,15 +18,20 @@ struct SinCos {
 
 namespace bug_trig {
 
-// fdlibm's __kernel_sin(x, y) and __kernel_cos(x, y) for x + y in [-pi/4, pi/4], y the tail.
+// fdlibm's __kernel_sin(x, y) and __kernel_cos(x, y) for x + y in [-pi/4, pi/4], y the tail,
+// with their cases chosen through bits rather than branches (headings fall in every case, as
+// good as at random): the same results.
 inline double kernelSin(double x, double y) {
     constexpr double S1 = -1.66666666666666324348e-01, S2 = 8.33333333332248946124e-03,
                      S3 = -1.98412698298579493134e-04, S4 = 2.75573137070700676789e-06,
                      S5 = -2.50507602534068634195e-08, S6 = 1.58969099521155010221e-10;
     const double z = x * x, v = z * x;
     const double r = S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)));
-    if (y == 0.0) return x + v * (S1 + z * r);
-    return x - ((z * (0.5 * y - v * r) - y) - v * S1);
+    const double noTail = x + v * (S1 + z * r);
+    const double withTail = x - ((z * (0.5 * y - v * r) - y) - v * S1);
+    const std::uint64_t useNoTail = std::uint64_t{0} - static_cast<std::uint64_t>(y == 0.0);
+    return std::bit_cast<double>((std::bit_cast<std::uint64_t>(noTail) & useNoTail) |
+                                 (std::bit_cast<std::uint64_t>(withTail) & ~useNoTail));
 }
 
 inline double kernelCos(double x, double y) {
@@ -37,11 +42,12 @@ inline double kernelCos(double x, double y) {
     const double r = z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6)))));
     const auto high =
         static_cast<std::uint32_t>(std::bit_cast<std::uint64_t>(x) >> 32) & 0x7fffffffu;
-    if (high < 0x3FD33333u) return 1.0 - (0.5 * z - (z * r - x * y));  // |x| < 0.3
-    // qx: |x| / 4 with its low word cleared, or 0.28125 for |x| > 0.78125.
-    const double qx = high > 0x3FE90000u
-                          ? 0.28125
-                          : std::bit_cast<double>(std::uint64_t{high - 0x00200000u} << 32);
+    // qx: |x| / 4 with its low word cleared, or 0.28125 for |x| > 0.78125, or 0 for |x| < 0.3,
+    // which makes the general formula fdlibm's for small |x|, 1 - (z/2 - (z r - x y)), exactly.
+    const std::uint64_t quarter = high > 0x3FE90000u ? std::bit_cast<std::uint64_t>(0.28125)
+                                                     : std::uint64_t{high - 0x00200000u} << 32;
+    const std::uint64_t large = std::uint64_t{0} - static_cast<std::uint64_t>(high >= 0x3FD33333u);
+    const double qx = std::bit_cast<double>(quarter & large);
     const double hz = 0.5 * z - qx;
     const double a = 1.0 - qx;
     return a - (hz - (z * r - x * y));
