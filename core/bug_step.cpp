@@ -116,6 +116,10 @@ constexpr int kMaxTeam = 64;
 // Candidates a thread's buffer holds before it grows (doubling): a crowd of a thousand bugs
 // within one query's cells.
 constexpr std::size_t kCandidateRoom = 1024;
+// How far ahead (slots in pass A, bugs in the slot scatter) a write to a place as good as random
+// asks for its cache line. It pays while other tenants contend for memory (about 3 %), and
+// costs nothing otherwise (measured paired).
+constexpr std::size_t kEffectAhead = 8;
 // Slots handed out at a time in pass A.
 constexpr std::size_t kPassAGrain = 512;
 // Bugs within R of one bug before its list grows (doubling).
@@ -190,6 +194,11 @@ void scatterSlots(const BugWorld& world, BugStepBuffers& b, int team) {
     b.slotFlags.resize(n);
     b.effect.resize(n);
     parallelFor(n, team, [&](std::size_t i) {
+#if defined(__GNUC__)
+        // The line of the slot record written a few bugs on, as good as at random by id.
+        if (i + kEffectAhead < n)
+            __builtin_prefetch(&b.slotBody[b.grid.slotOf[i + kEffectAhead]], 1);
+#endif
         const std::uint32_t slot = b.grid.slotOf[i];
         b.slotBody[slot] =
             SlotBody{b.positions[i].x, b.positions[i].y, b.cosHeading[i], b.sinHeading[i]};
@@ -439,6 +448,12 @@ void findNeighbourEffectAs(const StepContext& ctx, std::size_t slot, ThreadScrat
         }
     }
     NeighbourEffect& effect = b.effect[self];
+#if defined(__GNUC__)
+    // The record a few slots on will be written where its bug's id puts it, as good as at
+    // random: ask for its line now, so that the write does not wait for it.
+    if (slot + kEffectAhead < b.grid.items.size())
+        __builtin_prefetch(&b.effect[ids[slot + kEffectAhead]], 1);
+#endif
     if (!ctx.world.trees.empty()) {
         const Vec2 trees = treeRepulsion(ctx, x, y, scratch.trees);
         repulsion.x += trees.x;
