@@ -231,6 +231,21 @@ struct StepContext {
     std::int64_t stepAfter = 0;  // the step this one completes
 };
 
+#if defined(__SSE2__)
+// Bit 0 set if the bug in slot other is within the squared distance limit of (px, py), bit 1
+// for the bug in slot other + 1: x - x', y - y', their squares' sum and its comparison, as the
+// scalar test makes them, two at a time.
+inline unsigned pairWithin(const SlotBody* bodies, std::uint32_t other, __m128d px, __m128d py,
+                           __m128d limit) {
+    const __m128d a = _mm_load_pd(&bodies[other].x);      // (x0, y0)
+    const __m128d b = _mm_load_pd(&bodies[other + 1].x);  // (x1, y1)
+    const __m128d dx = _mm_sub_pd(px, _mm_unpacklo_pd(a, b));
+    const __m128d dy = _mm_sub_pd(py, _mm_unpackhi_pd(a, b));
+    const __m128d d2 = _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy));
+    return static_cast<unsigned>(_mm_movemask_pd(_mm_cmplt_pd(d2, limit)));
+}
+#endif
+
 // Appends to out, from out[count] on, the slots in [begin, end) whose bugs' centres are within
 // radius2 (squared) of (x, y), and returns the new count; out has room for end - begin + 1 more.
 // Every slot is written and the count advances only for one in range, without a branch: which
@@ -243,14 +258,8 @@ inline std::size_t gatherWithin(const SlotBody* bodies, std::uint32_t begin, std
 #if defined(__SSE2__)
     const __m128d px = _mm_set1_pd(x), py = _mm_set1_pd(y), limit = _mm_set1_pd(radius2);
     for (std::uint32_t other = begin; other < end; other += 2) {
-        const __m128d a = _mm_load_pd(&bodies[other].x);      // (x0, y0)
-        const __m128d b = _mm_load_pd(&bodies[other + 1].x);  // (x1, y1)
-        const __m128d dx = _mm_sub_pd(px, _mm_unpacklo_pd(a, b));
-        const __m128d dy = _mm_sub_pd(py, _mm_unpackhi_pd(a, b));
-        const __m128d d2 = _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy));
         const unsigned valid = 2u * static_cast<unsigned>(other + 1 < end) + 1u;
-        const unsigned within =
-            static_cast<unsigned>(_mm_movemask_pd(_mm_cmplt_pd(d2, limit))) & valid;
+        const unsigned within = pairWithin(bodies, other, px, py, limit) & valid;
         out[count] = other;
         count += within & 1u;
         out[count] = other + 1;
@@ -285,16 +294,10 @@ inline std::size_t gatherRepellers(const SlotBody* bodies, const std::uint32_t* 
 #if defined(__SSE2__)
     const __m128d px = _mm_set1_pd(x), py = _mm_set1_pd(y), limit = _mm_set1_pd(radius2);
     for (std::uint32_t other = begin; other < end; other += 2) {
-        const __m128d a = _mm_load_pd(&bodies[other].x);      // (x0, y0)
-        const __m128d b = _mm_load_pd(&bodies[other + 1].x);  // (x1, y1)
-        const __m128d dx = _mm_sub_pd(px, _mm_unpacklo_pd(a, b));
-        const __m128d dy = _mm_sub_pd(py, _mm_unpackhi_pd(a, b));
-        const __m128d d2 = _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy));
         const bool second = other + 1 < end;
         const unsigned valid = (static_cast<unsigned>(second & (other + 1 != me)) << 1) |
                                static_cast<unsigned>(other != me);
-        const unsigned within =
-            static_cast<unsigned>(_mm_movemask_pd(_mm_cmplt_pd(d2, limit))) & valid;
+        const unsigned within = pairWithin(bodies, other, px, py, limit) & valid;
         out[count] = key(other);
         count += within & 1u;
         out[count] = key(second ? other + 1 : other);  // never counted when not second
