@@ -1,5 +1,6 @@
 // Preset files: reading a whole file with precise errors, and saving atomically
-// (write a temporary file in the same folder, then rename it over the target).
+// (write and sync a temporary file in the same folder, rename it over the target, then sync
+// the folder).
 // [SECTION] Reading
 // [SECTION] Atomic save
 #include <atomic>
@@ -10,7 +11,8 @@
 #include <new>
 #include <system_error>
 
-#include <unistd.h>  // getpid, fsync
+#include <fcntl.h>   // open (a folder, to sync it)
+#include <unistd.h>  // getpid, fsync, close
 
 #include "preset.h"
 
@@ -169,6 +171,16 @@ std::optional<PresetDiagnostic> checkReplaceable(const fs::path& file) {
     return fileError(file, "not saved: the file exists and is not a regular file");
 }
 
+// Asks the system to write the folder's entries to disk, so that a rename into it survives a
+// crash of the machine too. Best effort: the file is already in place, and a folder that cannot
+// be opened or synced (some file systems refuse) does not undo the save.
+void syncFolder(const fs::path& folder) {
+    const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd < 0) return;
+    ::fsync(fd);
+    ::close(fd);
+}
+
 std::optional<PresetDiagnostic> replaceAtomically(const fs::path& file, std::string_view text) {
     const fs::path folder = file.parent_path().empty() ? fs::path(".") : file.parent_path();
     std::error_code ec;
@@ -183,7 +195,10 @@ std::optional<PresetDiagnostic> replaceAtomically(const fs::path& file, std::str
     if (!temporary) return fileError(file, "not saved: " + reason);
     copyPermissions(file, *temporary);
     fs::rename(*temporary, file, ec);
-    if (!ec) return std::nullopt;
+    if (!ec) {
+        syncFolder(folder);
+        return std::nullopt;
+    }
     std::error_code ignored;
     fs::remove(*temporary, ignored);
     return fileError(file, "not saved: cannot replace the file: " + ec.message());
