@@ -34,11 +34,12 @@ void report(benchmark::State& state, std::size_t bugs) {
         static_cast<double>(items), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-// One step with feet: range(0) bugs, range(1) threads.
-void BM_StepWithFeet(benchmark::State& state) {
+// Steps a warm world of range(0) bugs on range(1) threads, finding neighbours by search.
+void stepBenchmark(benchmark::State& state, NeighbourSearch search) {
     const auto n = static_cast<std::size_t>(state.range(0));
     StepOptions options;
     options.threads = static_cast<int>(state.range(1));
+    options.neighbours = search;
     BugParams params;
     BugWorld world = warmWorld(n, options, params);
     for (auto _ : state) {
@@ -46,6 +47,11 @@ void BM_StepWithFeet(benchmark::State& state) {
         benchmark::DoNotOptimize(world.bodies.data());
     }
     report(state, n);
+}
+
+// One step with feet: range(0) bugs, range(1) threads.
+void BM_StepWithFeet(benchmark::State& state) {
+    stepBenchmark(state, NeighbourSearch::Grid);
 }
 BENCHMARK(BM_StepWithFeet)
     ->ArgsProduct({{1000, 10000, 100000}, {1, 2}})
@@ -55,17 +61,7 @@ BENCHMARK(BM_StepWithFeet)
 
 // The same step with every pair tested: O(bugs^2).
 void BM_StepBruteForce(benchmark::State& state) {
-    const auto n = static_cast<std::size_t>(state.range(0));
-    StepOptions options;
-    options.threads = static_cast<int>(state.range(1));
-    options.neighbours = NeighbourSearch::BruteForce;
-    BugParams params;
-    BugWorld world = warmWorld(n, options, params);
-    for (auto _ : state) {
-        stepWorld(world, params, options);
-        benchmark::DoNotOptimize(world.bodies.data());
-    }
-    report(state, n);
+    stepBenchmark(state, NeighbourSearch::BruteForce);
 }
 BENCHMARK(BM_StepBruteForce)
     ->ArgsProduct({{1000, 10000}, {1, 2}})

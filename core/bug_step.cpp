@@ -29,13 +29,6 @@ namespace motionlab {
 
 namespace {
 
-// A tree within range: which it is, and the vector from it to the bug's centre. (Bugs within
-// range are keys id << 32 | slot.)
-struct Repeller {
-    std::uint32_t id;
-    double dx, dy;
-};
-
 // What a bug's neighbours do to it this step, found in pass A: the sum of R_d over bugs and
 // trees (before the gain), and the point its behaviour goes for on the bug it chose, if it
 // chose one (else goalX is a NaN). Half a cache line: pass A writes it where the bug's id puts
@@ -54,7 +47,7 @@ struct alignas(32) NeighbourEffect {
 struct alignas(64) ThreadScratch {
     std::vector<std::uint32_t> candidates;  // slots within the vicinity
     std::vector<std::uint64_t> bugs;        // the bugs within R: id << 32 | slot
-    std::vector<Repeller> trees;
+    std::vector<std::uint64_t> trees;       // the trees within reach: their indices
 };
 
 // A bug as its neighbours see it at the start of a step, in its grid slot: one record, half a
@@ -126,18 +119,6 @@ constexpr std::size_t kPassAGrain = 512;
 constexpr std::size_t kRepellerRoom = 256;
 // Trees in range of one bug before the list grows.
 constexpr std::size_t kTreeRoom = 64;
-
-// Sorts a short list by id (insertion sort: lists hold a handful of entries, and it allocates
-// nothing), so that forces are summed in the same order whatever found the repellers.
-void sortById(Repeller* list, std::size_t count) {
-    for (std::size_t i = 1; i < count; ++i) {
-        const Repeller r = list[i];
-        std::size_t j = i;
-        for (; j > 0 && list[j - 1].id > r.id; --j)
-            list[j] = list[j - 1];
-        list[j] = r;
-    }
-}
 
 // heading in [-pi, pi]: remainder(heading, 2 pi), which is exact. For pi < |h| < 8 (the usual
 // case, just past +-pi) that is h -+ 2 pi, also exact (Sterbenz: pi <= |h| <= 4 pi), so the same
@@ -345,25 +326,31 @@ void sortKeys(std::uint64_t* list, std::size_t count) {
 
 // The sum of R_{d + radius} over the trees in range, in increasing index: a tree pushes a bug
 // whose centre is within d of its bark. A centre on a tree's centre is pushed along +x.
-Vec2 treeRepulsion(const StepContext& ctx, double x, double y, std::vector<Repeller>& list) {
+Vec2 treeRepulsion(const StepContext& ctx, double x, double y, std::vector<std::uint64_t>& list) {
     const std::vector<Tree>& trees = ctx.world.trees;
     const double radius = ctx.params.physics.repulsionRadius;
+    const auto offset = [&](std::uint64_t t) {
+        return Vec2(x - trees[t].position.x, y - trees[t].position.y);
+    };
     list.clear();
     forEachCandidate(ctx.b.treeGrid, x, y, radius + ctx.largestTree, [&](std::uint32_t slot) {
         const std::uint32_t t = ctx.b.treeGrid.items[slot];
-        const double dx = x - trees[t].position.x, dy = y - trees[t].position.y;
+        const Vec2 d = offset(t);
         const double reach = radius + trees[t].radius;
-        if (dx * dx + dy * dy < reach * reach) list.push_back({t, dx, dy});
+        if (d.x * d.x + d.y * d.y < reach * reach) list.push_back(t);
     });
-    sortById(list.data(), list.size());
+    const std::size_t count = list.size();
+    list.resize(count + 8);  // sortKeys's room
+    sortKeys(list.data(), count);
     double rx = 0.0, ry = 0.0;
-    for (const Repeller& r : list) {
-        const double reach = radius + trees[r.id].radius;
-        if (r.dx == 0.0 && r.dy == 0.0) {
+    for (std::size_t k = 0; k < count; ++k) {
+        const Vec2 d = offset(list[k]);
+        const double reach = radius + trees[list[k]].radius;
+        if (d.x == 0.0 && d.y == 0.0) {
             rx += reach;
             continue;
         }
-        const Vec2 push = repulsionProfile(Vec2(r.dx, r.dy), reach);
+        const Vec2 push = repulsionProfile(d, reach);
         rx += push.x;
         ry += push.y;
     }
