@@ -1,15 +1,15 @@
 # The executables. Thin: all logic lives in core/ (and ui/ for the editor).
 
 # The command-line tool's commands, as a library so tests can also run them in-process.
-add_library(motion_cli STATIC cli/cli.cpp)
-target_include_directories(motion_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-target_link_libraries(motion_cli PUBLIC motion_core PRIVATE motionlab_options)
+add_library(motionlab_cli STATIC cli/cli.cpp)
+target_include_directories(motionlab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_link_libraries(motionlab_cli PUBLIC motionlab_preset PRIVATE motionlab_options)
 
 add_executable(motionlab-cli cli/main.cpp)
-target_link_libraries(motionlab-cli PRIVATE motion_cli motionlab_options)
+target_link_libraries(motionlab-cli PRIVATE motionlab_cli motionlab_options)
 
 # The editor: GLFW window, ImGui backends (in Debian's libimgui), the OpenGL renderer.
 add_executable(motionlab editor/main.cpp)
-target_link_libraries(motionlab PRIVATE motion_gl PkgConfig::GLFW PkgConfig::STB ${CMAKE_DL_LIBS}
+target_link_libraries(motionlab PRIVATE motionlab_gl PkgConfig::GLFW PkgConfig::STB ${CMAKE_DL_LIBS}
   motionlab_options)
 target_compile_definitions(motionlab PRIVATE MOTIONLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -7,9 +7,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "bug_grid.h"
-#include "bug_step.h"
-#include "bug_world.h"
+#include "bugs/grid.h"
+#include "bugs/step.h"
+#include "bugs/world.h"
 
 using namespace motionlab;
 

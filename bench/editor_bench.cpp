@@ -7,7 +7,7 @@
 #include <random>
 
 #include "editor.h"
-#include "quaternion.h"
+#include "math/quaternion.h"
 #include "renderer.h"
 #include "replay.h"
 

@@ -6,10 +6,10 @@
 #include <random>
 #include <vector>
 
-#include "decoupled.h"
-#include "polyscrew.h"
-#include "quaternion.h"
-#include "screw.h"
+#include "math/quaternion.h"
+#include "motion/decoupled.h"
+#include "motion/polyscrew.h"
+#include "motion/screw.h"
 
 using namespace motionlab;
 

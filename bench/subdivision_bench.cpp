@@ -6,8 +6,8 @@
 #include <random>
 #include <vector>
 
-#include "motion.h"
-#include "subdivision.h"
+#include "motion/motion.h"
+#include "motion/subdivision.h"
 
 using namespace motionlab;
 

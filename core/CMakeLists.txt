@@ -1,29 +1,51 @@
-# motion_core: geometry, motion, the bug world, presets. Depends on GLM and nlohmann-json only.
-add_library(motion_core STATIC
-  pose.cpp
-  preset.cpp
-  preset_file.cpp
-  preset_json.cpp
-  preset_bugs.cpp
-  quaternion.cpp
-  screw.cpp
-  decoupled.cpp
-  polyscrew.cpp
-  polytwist.cpp
-  rigid.cpp
-  subdivision.cpp
-  motion.cpp
-  analysis.cpp
-  bug_world.cpp
-  bug_hash.cpp
-  bug_random.cpp
-  bug_grid.cpp
-  bug_behaviors.cpp
-  bug_gait.cpp
-  bug_ring.cpp
-  bug_step.cpp
-)
-target_include_directories(motion_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(motion_core
-  PUBLIC glm::glm
-  PRIVATE nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX motionlab_options)
+# core/: one static library per folder, no GL and no UI. The folders depend on one another in one
+# direction only, and the compiler enforces it: a library's headers are reachable only through
+# its own include folder, which holds one link, <folder> -> core/<folder>. So "bugs/world.h"
+# resolves in code that links motionlab_bugs (or a library that does) and nowhere else, and
+# motion code that included it would not compile. tests/layout checks that this holds.
+#
+#   text    numbers and JSON paths as text               (nothing of ours)
+#   math    types, quaternions, poses, SE(3), parallel   (GLM, OpenMP)
+#   motion  key poses, screws, subdivision, analysis     <- math
+#   bugs    the walking-bug world                        <- math
+#   preset  the file format of motion and bugs           <- motion, bugs
+#
+# Later rooms: geometry (meshes, contact, sweeps, Twister) <- motion; export <- preset, geometry.
+
+set(MOTIONLAB_CORE_INCLUDE_ROOT ${CMAKE_CURRENT_BINARY_DIR}/include)
+
+# motionlab_<folder>: the sources of core/<folder>, its include folder, and the libraries it may
+# use (PUBLIC: what its headers include; PRIVATE_DEPENDS: only its sources).
+function(motionlab_core_library folder)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS;PRIVATE_DEPENDS" ${ARGN})
+  set(target motionlab_${folder})
+  set(include_dir ${MOTIONLAB_CORE_INCLUDE_ROOT}/${folder})
+  file(MAKE_DIRECTORY ${include_dir})
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${folder} ${include_dir}/${folder} SYMBOLIC)
+  list(TRANSFORM ARG_SOURCES PREPEND ${folder}/)
+  add_library(${target} STATIC ${ARG_SOURCES})
+  target_include_directories(${target} PUBLIC ${include_dir})
+  target_link_libraries(${target}
+    PUBLIC ${ARG_DEPENDS}
+    PRIVATE ${ARG_PRIVATE_DEPENDS} motionlab_options)
+  set_property(GLOBAL APPEND PROPERTY MOTIONLAB_CORE_LIBRARIES ${target})
+endfunction()
+
+motionlab_core_library(math
+  SOURCES pose.cpp quaternion.cpp rigid.cpp
+  DEPENDS glm::glm OpenMP::OpenMP_CXX)
+
+motionlab_core_library(motion
+  SOURCES screw.cpp decoupled.cpp polyscrew.cpp polytwist.cpp subdivision.cpp motion.cpp
+          analysis.cpp
+  DEPENDS motionlab_math)
+
+motionlab_core_library(bugs
+  SOURCES world.cpp hash.cpp random_world.cpp grid.cpp behaviors.cpp
+          gait.cpp ring.cpp step.cpp
+  DEPENDS motionlab_math)
+
+motionlab_core_library(preset
+  SOURCES preset.cpp bugs_section.cpp json_reader.cpp file.cpp
+  DEPENDS motionlab_motion motionlab_bugs
+  PRIVATE_DEPENDS nlohmann_json::nlohmann_json)

@@ -16,7 +16,7 @@ add_executable(motion_core_tests
   bug_world_test.cpp
   alloc_counter.cpp
 )
-target_link_libraries(motion_core_tests PRIVATE motion_core motionlab_options OpenMP::OpenMP_CXX
+target_link_libraries(motion_core_tests PRIVATE motionlab_preset motionlab_options OpenMP::OpenMP_CXX
   GTest::gtest_main)
 # Lets tests find files of the source tree, such as the shipped presets/.
 target_compile_definitions(motion_core_tests PRIVATE MOTIONLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -26,7 +26,7 @@ gtest_discover_tests(motion_core_tests
 
 # End-to-end tests of the command-line tool: they run the built binary and parse its output.
 add_executable(cli_tests cli_test.cpp)
-target_link_libraries(cli_tests PRIVATE motion_core motionlab_options nlohmann_json::nlohmann_json
+target_link_libraries(cli_tests PRIVATE motionlab_preset motionlab_options nlohmann_json::nlohmann_json
   GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE
   MOTIONLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -38,7 +38,7 @@ gtest_discover_tests(cli_tests
 
 # The editor's logic, headless: Dear ImGui without a backend, the null renderer.
 add_executable(ui_tests editor_test.cpp document_test.cpp)
-target_link_libraries(ui_tests PRIVATE motion_ui motionlab_options GTest::gtest_main)
+target_link_libraries(ui_tests PRIVATE motionlab_ui motionlab_options GTest::gtest_main)
 target_compile_definitions(ui_tests PRIVATE MOTIONLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(ui_tests
   PROPERTIES LABELS ui
@@ -46,7 +46,7 @@ gtest_discover_tests(ui_tests
 
 # End to end: the real editor under xvfb-run (the test starts it), driven by a replay script.
 add_executable(editor_e2e_tests editor_e2e_test.cpp)
-target_link_libraries(editor_e2e_tests PRIVATE motion_ui motionlab_options PkgConfig::STB
+target_link_libraries(editor_e2e_tests PRIVATE motionlab_ui motionlab_options PkgConfig::STB
   nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(editor_e2e_tests PRIVATE
   MOTIONLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

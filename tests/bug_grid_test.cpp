@@ -7,9 +7,9 @@
 #include <span>
 #include <vector>
 
-#include "bug_behaviors.h"
-#include "bug_grid.h"
 #include "bug_test_support.h"
+#include "bugs/behaviors.h"
+#include "bugs/grid.h"
 #include "test_support.h"
 
 using namespace motionlab;

@@ -12,9 +12,9 @@
 #include <cmath>
 #include <random>
 
-#include "bug_forces.h"
-#include "bug_ring.h"
 #include "bug_test_support.h"
+#include "bugs/forces.h"
+#include "bugs/ring.h"
 #include "test_support.h"
 
 using namespace motionlab;

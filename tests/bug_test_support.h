@@ -8,8 +8,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "bug_step.h"
-#include "bug_world.h"
+#include "bugs/step.h"
+#include "bugs/world.h"
 
 namespace motionlab::test {
 

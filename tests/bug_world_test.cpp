@@ -14,7 +14,7 @@
 
 #include "alloc_counter.h"
 #include "bug_test_support.h"
-#include "bug_trig.h"
+#include "bugs/sin_cos.h"
 #include "test_support.h"
 
 using namespace motionlab;

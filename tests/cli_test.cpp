@@ -13,14 +13,14 @@
 #include <string>
 #include <vector>
 
-#include "analysis.h"
-#include "bug_step.h"
-#include "bug_world.h"
-#include "motion.h"
-#include "polyscrew.h"
-#include "preset.h"
+#include "bugs/step.h"
+#include "bugs/world.h"
+#include "motion/analysis.h"
+#include "motion/motion.h"
+#include "motion/polyscrew.h"
+#include "motion/subdivision.h"
+#include "preset/preset.h"
 #include "shell.h"
-#include "subdivision.h"
 
 using namespace motionlab;
 using nlohmann::json;

@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "quaternion.h"
-#include "screw.h"
+#include "math/quaternion.h"
+#include "motion/screw.h"
 #include "test_support.h"
 #include "ui_harness.h"
 

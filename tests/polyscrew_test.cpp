@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "alloc_counter.h"
-#include "polyscrew.h"
-#include "polytwist.h"
+#include "motion/polyscrew.h"
+#include "motion/polytwist.h"
 #include "test_support.h"
 
 using namespace motionlab;

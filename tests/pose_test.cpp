@@ -5,10 +5,10 @@
 #include <cmath>
 #include <limits>
 
-#include "decoupled.h"
-#include "pose.h"
-#include "quaternion.h"
-#include "screw.h"
+#include "math/pose.h"
+#include "math/quaternion.h"
+#include "motion/decoupled.h"
+#include "motion/screw.h"
 #include "test_support.h"
 
 using namespace motionlab;

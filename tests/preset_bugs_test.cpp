@@ -16,8 +16,8 @@
 #include <limits>
 #include <string>
 
-#include "bug_step.h"
-#include "preset.h"
+#include "bugs/step.h"
+#include "preset/preset.h"
 #include "test_support.h"
 
 using namespace motionlab;

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "bug_world.h"
-#include "preset.h"
-#include "quaternion.h"
+#include "bugs/world.h"
+#include "math/quaternion.h"
+#include "preset/preset.h"
 
 using namespace motionlab;
 

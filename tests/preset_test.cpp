@@ -31,9 +31,9 @@
 #include <utility>
 #include <vector>
 
-#include "preset.h"
-#include "quaternion.h"
-#include "subdivision.h"
+#include "math/quaternion.h"
+#include "motion/subdivision.h"
+#include "preset/preset.h"
 
 using namespace motionlab;
 

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <vector>
 
-#include "quaternion.h"
-#include "screw.h"
+#include "math/quaternion.h"
+#include "motion/screw.h"
 #include "test_support.h"
 
 using namespace motionlab;

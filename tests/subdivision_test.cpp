@@ -8,10 +8,10 @@
 #include <vector>
 
 #include "alloc_counter.h"
-#include "analysis.h"
-#include "motion.h"
-#include "screw.h"
-#include "subdivision.h"
+#include "motion/analysis.h"
+#include "motion/motion.h"
+#include "motion/screw.h"
+#include "motion/subdivision.h"
 #include "test_support.h"
 
 using namespace motionlab;

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <random>
 
-#include "math_types.h"
-#include "pose.h"
+#include "math/pose.h"
+#include "math/types.h"
 
 namespace motionlab::test {
 

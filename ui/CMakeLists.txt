@@ -1,7 +1,7 @@
-# motion_ui: the editor's logic (document, camera, gizmo, panels, scene building). Dear ImGui and
+# motionlab_ui: the editor's logic (document, camera, gizmo, panels, scene building). Dear ImGui and
 # the core; no GLFW and no OpenGL, so headless tests run it with a null renderer.
 
-add_library(motion_ui STATIC
+add_library(motionlab_ui STATIC
   app_settings.cpp
   camera.cpp
   document.cpp
@@ -13,11 +13,11 @@ add_library(motion_ui STATIC
   replay.cpp
   scene.cpp
 )
-target_include_directories(motion_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(motion_ui
-  PUBLIC motion_core PkgConfig::IMGUI
+target_include_directories(motionlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(motionlab_ui
+  PUBLIC motionlab_preset PkgConfig::IMGUI
   PRIVATE nlohmann_json::nlohmann_json motionlab_options)
 
 # The OpenGL 3.3 renderer: the only code of ours that calls OpenGL.
-add_library(motion_gl STATIC gl/gl_renderer.cpp)
-target_link_libraries(motion_gl PUBLIC motion_ui OpenGL::GL PRIVATE motionlab_options)
+add_library(motionlab_gl STATIC gl/gl_renderer.cpp)
+target_link_libraries(motionlab_gl PUBLIC motionlab_ui OpenGL::GL PRIVATE motionlab_options)

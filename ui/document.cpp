@@ -2,9 +2,9 @@
 
 #include <algorithm>
 
-#include "pose.h"
-#include "quaternion.h"
-#include "screw.h"
+#include "math/pose.h"
+#include "math/quaternion.h"
+#include "motion/screw.h"
 
 namespace motionlab::ui {
 

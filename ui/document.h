@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "preset.h"
+#include "preset/preset.h"
 
 namespace motionlab::ui {
 

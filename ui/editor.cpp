@@ -7,7 +7,7 @@
 #include <cstdio>
 
 #include "keys.h"
-#include "quaternion.h"
+#include "math/quaternion.h"
 
 namespace motionlab::ui {
 

@@ -13,13 +13,13 @@
 #include <string_view>
 #include <vector>
 
-#include "analysis.h"
 #include "app_settings.h"
 #include "camera.h"
 #include "document.h"
 #include "file_browser.h"
 #include "gizmo.h"
-#include "motion.h"
+#include "motion/analysis.h"
+#include "motion/motion.h"
 #include "renderer.h"
 #include "scene.h"
 

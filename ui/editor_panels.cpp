@@ -8,9 +8,9 @@
 #include <cstdio>
 
 #include "editor.h"
-#include "quaternion.h"
-#include "screw.h"
-#include "subdivision.h"
+#include "math/quaternion.h"
+#include "motion/screw.h"
+#include "motion/subdivision.h"
 
 namespace motionlab::ui {
 

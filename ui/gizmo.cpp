@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "quaternion.h"
+#include "math/quaternion.h"
 
 namespace motionlab::ui {
 

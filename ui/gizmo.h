@@ -6,7 +6,7 @@
 #include <glm/vec2.hpp>
 
 #include "camera.h"
-#include "keypose.h"
+#include "motion/spec.h"
 
 struct ImDrawList;
 

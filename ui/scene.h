@@ -8,8 +8,8 @@
 
 #include <glm/vec3.hpp>
 
-#include "pose.h"
-#include "screw.h"
+#include "math/pose.h"
+#include "motion/screw.h"
 
 namespace motionlab::ui {
 

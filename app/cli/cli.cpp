@@ -17,14 +17,14 @@
 #include <string_view>
 #include <vector>
 
-#include "analysis.h"
-#include "bug_step.h"
-#include "bug_world.h"
-#include "motion.h"
-#include "polyscrew.h"
-#include "preset.h"
-#include "quaternion.h"
-#include "subdivision.h"
+#include "bugs/step.h"
+#include "bugs/world.h"
+#include "math/quaternion.h"
+#include "motion/analysis.h"
+#include "motion/motion.h"
+#include "motion/polyscrew.h"
+#include "motion/subdivision.h"
+#include "preset/preset.h"
 
 namespace motionlab::cli {
 

@@ -1,0 +1,20 @@
+#include "motion/decoupled.h"
+
+namespace motionlab {
+
+DecoupledSegment makeDecoupledSegment(const Pose& a, const Pose& b) {
+    return DecoupledSegment{a.O, b.O, makeSlerpArc(a.rotation(), b.rotation())};
+}
+
+Pose DecoupledSegment::evaluate(double t) const {
+    Pose p;
+    frameFromQuat(arc.at(t), p.I, p.J, p.K);
+    p.O = p0 + t * (p1 - p0);
+    return p;
+}
+
+Pose interpolateDecoupled(const Pose& a, const Pose& b, double t) {
+    return makeDecoupledSegment(a, b).evaluate(t);
+}
+
+}  // namespace motionlab

@@ -1,0 +1,65 @@
+// Smoothing a polyscrew by subdividing its key poses (Powell & Rossignac's ScrewBender): the
+// split-and-tweak point rules of the J-spline family, lifted to poses by chaining two-pose
+// screw averages (screw-math.md section 4). See docs/subdivision.md for the end rules.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "math/pose.h"
+#include "math/rigid.h"
+#include "motion/spec.h"
+
+namespace motionlab {
+
+// The tweak parameter s of the J-spline family J_s that each named scheme stands for.
+inline constexpr double kFourPointS = 0.0;  // J_0: interpolating, C1
+inline constexpr double kJarekS = 0.5;      // J_1/2: between the two, C2
+inline constexpr double kBSplineS = 1.0;    // J_1: cubic B-spline, C2, approximating
+
+// Valid ranges of the settings (a preset outside them is an error).
+inline constexpr int kMaxLevels = 8;
+inline constexpr double kMinJSplineS = -1.5;
+inline constexpr double kMaxJSplineS = 4.0;
+
+// The preset / UI name of a scheme ("polyscrew", "fourpoint", "jarek", "bspline", "jspline"),
+// and back (nothing for an unknown name).
+std::string_view schemeName(Scheme scheme);
+std::optional<Scheme> schemeFromName(std::string_view name);
+
+// The J-spline parameter s of the settings' scheme (settings.s for Scheme::JSpline). Not
+// meaningful for Scheme::Polyscrew, which does not subdivide.
+double tweakParameter(const SubdivisionSettings& settings);
+
+// One level of J_s subdivision of poses v (at least two), written to out: a closed loop of n poses
+// gives 2n, an open motion 2n - 1. The two-pose average is the screw (screwBlend) or, for
+// Interpolation::Decoupled, lerp of positions + slerp of rotations. Open motions keep their first
+// and last pose; the missing neighbours beyond them are phantom poses extrapolated by the end
+// screws, S(V_0, -1, V_1) and S(V_{n-1}, -1, V_{n-2}). Fewer than two poses are copied unchanged.
+// out must not alias v. For tests and tools: it allocates its working buffers; subdivide() is the
+// allocation-free path.
+void subdivideOnce(std::span<const Pose> v, bool closed, double s, Interpolation interpolation,
+                   std::vector<Pose>& out);
+
+// Buffers for subdivide(), kept between calls so that re-subdividing allocates nothing once
+// they have grown to size.
+struct SubdivisionWorkspace {
+    std::vector<Rigid> current, next;
+};
+
+// The refined poses of the settings' scheme after settings.levels levels, into out.
+// Scheme::Polyscrew and levels == 0 copy the key poses. An open motion of two key poses is
+// refined to evenly spaced poses of the one screw (or lerp + slerp) between them, the pose
+// analogue of every J_s rule keeping two points on their line. Refined pose i of N is reached at
+// u = i/N (closed) or i/(N - 1) (open), so key pose j stays at u = j/m.
+void subdivide(std::span<const Pose> keyPoses, bool closed, const SubdivisionSettings& settings,
+               Interpolation interpolation, std::vector<Pose>& out,
+               SubdivisionWorkspace& workspace);
+
+// The number of refined poses subdivide() produces.
+std::size_t refinedPoseCount(std::size_t keyPoses, bool closed,
+                             const SubdivisionSettings& settings);
+
+}  // namespace motionlab

@@ -1,0 +1,235 @@
+// [SECTION] Reading
+// [SECTION] Writing
+#include "preset/bugs_section.h"
+
+#include <string>
+#include <utility>
+
+namespace motionlab::preset_bugs {
+
+using preset_json::formatNumber;
+using preset_json::Json;
+using preset_json::JsonObject;
+using preset_json::JsonValue;
+using preset_json::quoteForMessage;
+
+namespace {
+
+// [SECTION] Reading
+
+double numberIn(const JsonValue& value, ValueRange range) {
+    return value.numberInRange(range.lo, range.hi);
+}
+
+// [x, y], each coordinate within bug_limits::kCoordinate.
+Vec2 parsePoint(const JsonValue& value) {
+    value.finiteNumbers<2>("[x, y]");  // the shape and the types, with their messages
+    const std::vector<JsonValue> c = value.elements();
+    return Vec2(numberIn(c[0], bug_limits::kCoordinate), numberIn(c[1], bug_limits::kCoordinate));
+}
+
+// "a", "b", "c": the names of a table, quoted, for messages.
+template <class Enum, std::size_t N, class NameOf>
+std::string nameList(const Enum (&values)[N], NameOf nameOf) {
+    std::string list;
+    for (const Enum v : values) {
+        if (!list.empty()) list += ", ";
+        list += '"';
+        list += nameOf(v);
+        list += '"';
+    }
+    return list;
+}
+
+template <class Enum, std::size_t N, class FromName, class NameOf>
+Enum parseName(const JsonValue& value, const Enum (&values)[N], FromName fromName, NameOf nameOf) {
+    const std::string name = value.string();
+    if (const std::optional<Enum> v = fromName(name)) return *v;
+    value.fail("expected one of " + nameList(values, nameOf) + ", found " + quoteForMessage(name));
+}
+
+Ring parseRing(const JsonValue& value) {
+    JsonObject object = value.object();
+    Ring ring;
+    ring.centre = parsePoint(object.required("centre", "an array of 2 numbers [x, y]"));
+    ring.radius = numberIn(object.required("radius", "a number"), bug_limits::kRingRadius);
+    object.warnUnknownFields();
+    return ring;
+}
+
+Tree parseTree(const JsonValue& value) {
+    JsonObject object = value.object();
+    Tree tree;
+    tree.position = parsePoint(object.required("position", "an array of 2 numbers [x, y]"));
+    tree.radius = numberIn(object.required("radius", "a number"), bug_limits::kTreeRadius);
+    object.warnUnknownFields();
+    return tree;
+}
+
+void parseWorld(const JsonValue& value, BugWorldSpec& spec) {
+    JsonObject object = value.object();
+    if (const auto ring = object.optional("ring")) spec.ring = parseRing(*ring);
+    if (const auto trees = object.optional("trees")) {
+        const std::vector<JsonValue> elements = trees->elements();
+        if (elements.size() > bug_limits::kMaxTrees)
+            trees->fail("expected at most " + std::to_string(bug_limits::kMaxTrees) +
+                        " trees, found " + std::to_string(elements.size()));
+        for (const JsonValue& element : elements)
+            spec.trees.push_back(parseTree(element));
+    }
+    object.warnUnknownFields();
+}
+
+void parsePhysics(const JsonValue& value, BugPhysics& physics) {
+    JsonObject object = value.object();
+    for (const auto& field : kPhysicsFields)
+        if (const auto v = object.optional(field.name))
+            physics.*field.member = numberIn(*v, field.range);
+    object.warnUnknownFields();
+}
+
+void parseGait(const JsonValue& value, GaitParams& gait) {
+    JsonObject object = value.object();
+    if (const auto legs = object.optional("legs"))
+        gait.legs =
+            static_cast<int>(legs->integerInRange(bug_limits::kMinLegs, bug_limits::kMaxLegs));
+    for (const auto& field : kGaitFields)
+        if (const auto v = object.optional(field.name))
+            gait.*field.member = numberIn(*v, field.range);
+    if (const auto mapping = object.optional("mapping"))
+        gait.mapping = parseName(*mapping, kSwingMappings, swingMappingFromName, swingMappingName);
+    if (const auto coordination = object.optional("coordination"))
+        gait.coordination = parseName(*coordination, kLegCoordinations, legCoordinationFromName,
+                                      legCoordinationName);
+    object.warnUnknownFields();
+}
+
+// A target or waypoints on a bug that is not controlled: kept (switching the behaviour to
+// "controlled" later uses them), with a warning that says so.
+void warnUnused(const JsonValue& value, Behavior behavior) {
+    if (behavior == Behavior::Controlled) return;
+    value.warn("used only by controlled bugs; \"" + std::string(behaviorName(behavior)) +
+               "\" ignores it (the value is kept)");
+}
+
+BugSpec parseBug(const JsonValue& value) {
+    JsonObject object = value.object();
+    BugSpec bug;
+    bug.behavior = parseName(object.required("behavior", "a behaviour name"), kBehaviors,
+                             behaviorFromName, behaviorName);
+    bug.mass = bug.behavior == Behavior::Sumo ? kDefaultSumoMass : kDefaultMass;
+    if (const auto mass = object.optional("mass")) bug.mass = numberIn(*mass, bug_limits::kMass);
+    bug.position = parsePoint(object.required("position", "an array of 2 numbers [x, y]"));
+    if (const auto heading = object.optional("heading"))
+        bug.heading = numberIn(*heading, bug_limits::kHeading);
+    const auto target = object.optional("target");
+    const auto waypoints = object.optional("waypoints");
+    if (target && waypoints) value.fail("has both a target and waypoints; expected one of them");
+    if (target) {
+        bug.target = parsePoint(*target);
+        warnUnused(*target, bug.behavior);
+    }
+    if (waypoints) {
+        const std::vector<JsonValue> elements = waypoints->elements();
+        if (elements.empty()) waypoints->fail("expected at least 1 waypoint [x, y], found none");
+        for (const JsonValue& element : elements)
+            bug.waypoints.push_back(parsePoint(element));
+        warnUnused(*waypoints, bug.behavior);
+    }
+    object.warnUnknownFields();
+    return bug;
+}
+
+}  // namespace
+
+void parseBugs(const JsonValue& value, Preset& preset) {
+    JsonObject object = value.object();
+    BugWorldSpec spec;
+    if (const auto world = object.optional("world")) parseWorld(*world, spec);
+    if (const auto physics = object.optional("physics")) parsePhysics(*physics, spec.physics);
+    if (const auto gait = object.optional("gait")) parseGait(*gait, spec.gait);
+    if (const auto bugs = object.optional("bugs")) {
+        const std::vector<JsonValue> elements = bugs->elements();
+        if (elements.size() > bug_limits::kMaxBugs)
+            bugs->fail("expected at most " + std::to_string(bug_limits::kMaxBugs) +
+                       " bugs, found " + std::to_string(elements.size()));
+        spec.bugs.reserve(elements.size());
+        for (const JsonValue& element : elements)
+            spec.bugs.push_back(parseBug(element));
+    }
+    if (const auto seed = object.optional("seed"))
+        spec.seed = static_cast<std::uint64_t>(seed->integerInRange(0, bug_limits::kMaxSeed));
+    if (const auto dt = object.optional("dt")) spec.dt = numberIn(*dt, bug_limits::kDt);
+    object.warnUnknownFields();
+    // Every field is in its range; what is left are the rules that join fields.
+    if (const std::optional<BugError> error = validate(spec))
+        value.failAt(error->field, error->message);
+    preset.bugs = std::move(spec);
+}
+
+// [SECTION] Writing
+
+namespace {
+
+Json point(Vec2 p) {
+    return Json::array({p.x, p.y});
+}
+
+}  // namespace
+
+Json writeBugs(const Preset& preset) {
+    const BugWorldSpec& spec = preset.bugs.value();
+    Json world = Json::object();
+    if (spec.ring) {
+        Json ring = Json::object();
+        ring["centre"] = point(spec.ring->centre);
+        ring["radius"] = spec.ring->radius;
+        world["ring"] = std::move(ring);
+    }
+    Json trees = Json::array();
+    for (const Tree& tree : spec.trees) {
+        Json t = Json::object();
+        t["position"] = point(tree.position);
+        t["radius"] = tree.radius;
+        trees.push_back(std::move(t));
+    }
+    world["trees"] = std::move(trees);
+
+    Json physics = Json::object();
+    for (const auto& field : kPhysicsFields)
+        physics[std::string(field.name)] = spec.physics.*field.member;
+    Json gait = Json::object();
+    gait["legs"] = spec.gait.legs;
+    for (const auto& field : kGaitFields)
+        gait[std::string(field.name)] = spec.gait.*field.member;
+    gait["mapping"] = std::string(swingMappingName(spec.gait.mapping));
+    gait["coordination"] = std::string(legCoordinationName(spec.gait.coordination));
+
+    Json bugs = Json::array();
+    for (const BugSpec& bug : spec.bugs) {
+        Json b = Json::object();
+        b["behavior"] = std::string(behaviorName(bug.behavior));
+        b["mass"] = bug.mass;
+        b["position"] = point(bug.position);
+        b["heading"] = bug.heading;
+        if (bug.target) b["target"] = point(*bug.target);
+        if (!bug.waypoints.empty()) {
+            Json waypoints = Json::array();
+            for (const Vec2& w : bug.waypoints)
+                waypoints.push_back(point(w));
+            b["waypoints"] = std::move(waypoints);
+        }
+        bugs.push_back(std::move(b));
+    }
+
+    Json json = Json::object();
+    json["world"] = std::move(world);
+    json["physics"] = std::move(physics);
+    json["gait"] = std::move(gait);
+    json["bugs"] = std::move(bugs);
+    json["seed"] = spec.seed;
+    json["dt"] = spec.dt;
+    return json;
+}
+
+}  // namespace motionlab::preset_bugs
