@@ -35,11 +35,11 @@ void report(benchmark::State& state, std::size_t bugs) {
 }
 
 // Steps a warm world of range(0) bugs on range(1) threads, finding neighbours by search.
-void stepBenchmark(benchmark::State& state, NeighbourSearch search) {
+void stepBenchmark(benchmark::State& state, NeighborSearch search) {
     const auto n = static_cast<std::size_t>(state.range(0));
     StepOptions options;
     options.threads = static_cast<int>(state.range(1));
-    options.neighbours = search;
+    options.neighbors = search;
     BugParams params;
     BugWorld world = warmWorld(n, options, params);
     for (auto _ : state) {
@@ -51,7 +51,7 @@ void stepBenchmark(benchmark::State& state, NeighbourSearch search) {
 
 // One step with feet: range(0) bugs, range(1) threads.
 void BM_StepWithFeet(benchmark::State& state) {
-    stepBenchmark(state, NeighbourSearch::Grid);
+    stepBenchmark(state, NeighborSearch::Grid);
 }
 BENCHMARK(BM_StepWithFeet)
     ->ArgsProduct({{1000, 10000, 100000}, {1, 2}})
@@ -61,7 +61,7 @@ BENCHMARK(BM_StepWithFeet)
 
 // The same step with every pair tested: O(bugs^2).
 void BM_StepBruteForce(benchmark::State& state) {
-    stepBenchmark(state, NeighbourSearch::BruteForce);
+    stepBenchmark(state, NeighborSearch::BruteForce);
 }
 BENCHMARK(BM_StepBruteForce)
     ->ArgsProduct({{1000, 10000}, {1, 2}})

@@ -118,7 +118,7 @@ TEST(BugGait, FeetStayWithinTheirZonePlusTheHipFramesMotionOverOneStep) {
         const BugBody before = world.bodies[0];
         run(world, spec.params(), 1);
         const BugBody& b = world.bodies[0];
-        const double moved = distance(centreOf(b), centreOf(before));
+        const double moved = distance(centerOf(b), centerOf(before));
         const double turned = std::abs(std::remainder(b.heading - before.heading, 2 * kPi));
         for (int k = 0; k < gait.legs; ++k) {
             const auto i = static_cast<std::size_t>(k);
@@ -128,7 +128,7 @@ TEST(BugGait, FeetStayWithinTheirZonePlusTheHipFramesMotionOverOneStep) {
             if (f.state == FootState::ToeDown && wasInside[i]) {
                 // A toe-down foot moves in its hip's frame only as the frame moves: by at most
                 // the centre's travel plus the turn times the foot's distance from the centre.
-                const double frame = moved + turned * distance(Vec2(f.x, f.y), centreOf(b));
+                const double frame = moved + turned * distance(Vec2(f.x, f.y), centerOf(b));
                 EXPECT_LE(off, gait.zoneRadius + frame + 1e-12) << "leg " << k << " step " << step;
                 ++checked;
             }
@@ -146,8 +146,8 @@ TEST(BugGait, FeetStayWithinTheirZonePlusTheHipFramesMotionOverOneStep) {
     EXPECT_GT(farthest, gait.zoneRadius);  // the feet do step over the edge before lifting
 }
 
-TEST(BugGait, NoNeighbourLiftNeverLiftsTwoNeighboursTogether) {
-    const BugWorldSpec spec = walker(LegCoordination::NoNeighbourLift);
+TEST(BugGait, NoNeighborLiftNeverLiftsTwoNeighborsTogether) {
+    const BugWorldSpec spec = walker(LegCoordination::NoNeighborLift);
     BugWorld world = worldOf(spec);
     const int n = spec.gait.legs;
     int lifts = 0;

@@ -42,7 +42,7 @@ std::vector<Vec2> testPoints(Random& rng, int shape, std::size_t n) {
 
 }  // namespace
 
-TEST(BugGrid, FindsTheSameNeighboursAsBruteForce) {
+TEST(BugGrid, FindsTheSameNeighborsAsBruteForce) {
     Random rng(17);
     std::vector<std::uint32_t> fromGrid, fromAll;
     UniformGrid grid;  // reused: rebuilds must not keep stale cells
@@ -58,8 +58,8 @@ TEST(BugGrid, FindsTheSameNeighboursAsBruteForce) {
                                              : Vec2(rng.uniform(-60, 60), rng.uniform(-40, 40));
                         for (const double radius : {cell, cell / 2, 5.0 * (1 - 1e-16)}) {
                             if (radius > cell) continue;
-                            gridNeighbours(grid, points, p, radius, fromGrid);
-                            bruteForceNeighbours(points, p, radius, fromAll);
+                            gridNeighbors(grid, points, p, radius, fromGrid);
+                            bruteForceNeighbors(points, p, radius, fromAll);
                             ASSERT_EQ(fromGrid, fromAll) << "shape " << shape << " n " << n;
                         }
                     }
@@ -82,12 +82,12 @@ TEST(BugGrid, FarAwayPointsLeaveTheCellsAtTheirSizeAndTheSearchExact) {
     EXPECT_EQ(grid.layout.bucketCount(), 1024u);  // whatever the extent
     std::vector<std::uint32_t> a, b;
     for (const Vec2& p : points) {
-        gridNeighbours(grid, points, p, 5.0, a);
-        bruteForceNeighbours(points, p, 5.0, b);
+        gridNeighbors(grid, points, p, 5.0, a);
+        bruteForceNeighbors(points, p, 5.0, b);
         ASSERT_EQ(a, b);
     }
     // And a query no point is near.
-    gridNeighbours(grid, points, Vec2(-7e5, 7e5), 5.0, a);
+    gridNeighbors(grid, points, Vec2(-7e5, 7e5), 5.0, a);
     EXPECT_TRUE(a.empty());
 }
 
@@ -126,8 +126,8 @@ TEST(BugGrid, EachPointIsVisitedOnceEvenWhereCellsWrapOntoTheSameBuckets) {
                              [&](std::uint32_t slot) { seen.push_back(slot); });
             std::sort(seen.begin(), seen.end());
             ASSERT_TRUE(std::adjacent_find(seen.begin(), seen.end()) == seen.end()) << radius;
-            gridNeighbours(grid, points, p, radius, a);
-            bruteForceNeighbours(points, p, radius, b);
+            gridNeighbors(grid, points, p, radius, a);
+            bruteForceNeighbors(points, p, radius, b);
             ASSERT_EQ(a, b);
         }
     }
@@ -140,7 +140,7 @@ TEST(BugGrid, SteppingThroughTheGridOrByBruteForceGivesBitIdenticalWorlds) {
     const BugWorldSpec spec = randomWorldSpec(base, 300, 8);
     BugWorld grid = worldOf(spec), brute = worldOf(spec);
     StepOptions bruteForce;
-    bruteForce.neighbours = NeighbourSearch::BruteForce;
+    bruteForce.neighbors = NeighborSearch::BruteForce;
     for (int chunk = 0; chunk < 4; ++chunk) {
         run(grid, spec.params(), 50);
         run(brute, spec.params(), 50, bruteForce);

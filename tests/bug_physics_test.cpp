@@ -109,9 +109,9 @@ TEST(BugForces, AnUnforcedBugStopsWithinItsSpeedOverTheFrictionInSteps) {
     EXPECT_GT(stopped, 0);
     EXPECT_LE(stopped, bound);
     EXPECT_EQ(world.bodies[0].omega, 0.0);
-    const Vec2 rest = centreOf(world.bodies[0]);
+    const Vec2 rest = centerOf(world.bodies[0]);
     run(world, spec.params(), 10);
-    EXPECT_EQ(centreOf(world.bodies[0]), rest);
+    EXPECT_EQ(centerOf(world.bodies[0]), rest);
 }
 
 // [SECTION] Integration order
@@ -258,7 +258,7 @@ TEST(BugBehaviors, ASubmissiveFollowerSettlesBehindItsLeadersTail) {
     const BugBody& follower = world.bodies[1];
     // Balance of spring and repulsion on the line: gain_A (D - 2) = gain_R (5 - D), D = 3.5,
     // within the friction's dead band (0.1 of force on a unit mass).
-    EXPECT_NEAR(distance(centreOf(follower), centreOf(leader)), 3.5, 0.06);
+    EXPECT_NEAR(distance(centerOf(follower), centerOf(leader)), 3.5, 0.06);
     EXPECT_LT(follower.x, leader.x - 3.0);  // behind
     EXPECT_NEAR(distance(headOf(follower), tailOf(leader)), 1.5, 0.06);
     // Facing the leader's tail.
@@ -276,7 +276,7 @@ TEST(BugBehaviors, ASubmissiveBugFollowsOnlyABugAheadOfIt) {
     spec.bugs = {bugAt(Behavior::Submissive, 0, 0, 0.0), bugAt(Behavior::Idle, -7, 0)};
     BugWorld world = worldOf(spec);
     run(world, spec.params(), 100);
-    EXPECT_EQ(centreOf(world.bodies[0]), Vec2(0.0, 0.0));
+    EXPECT_EQ(centerOf(world.bodies[0]), Vec2(0.0, 0.0));
 }
 
 TEST(BugBehaviors, AnAggressiveBugReachesItsTargetsHead) {
@@ -336,7 +336,7 @@ TEST(BugBehaviors, AControlledBugWithoutATargetFeelsNoAttraction) {
     spec.bugs = {bugAt(Behavior::Controlled, 0, 0), bugAt(Behavior::Idle, 30, 0)};
     BugWorld world = worldOf(spec);
     run(world, spec.params(), 50);
-    EXPECT_EQ(centreOf(world.bodies[0]), Vec2(0.0, 0.0));
+    EXPECT_EQ(centerOf(world.bodies[0]), Vec2(0.0, 0.0));
     // The editor's mouse: a target set later pulls it; clearing it lets it coast to a stop.
     setTarget(world, 0, Vec2(0.0, 10.0));
     run(world, spec.params(), 200);
@@ -434,7 +434,7 @@ TEST(BugRing, ASumoBugIgnoresBugsThatAreOutAndStopsPullingOnceOut) {
     BugWorld world = worldOf(spec);
     ASSERT_EQ(world.outStep[1], 0);
     run(world, spec.params(), 100);
-    EXPECT_EQ(centreOf(world.bodies[0]), Vec2(0.0, 0.0));  // nobody left to fight
+    EXPECT_EQ(centerOf(world.bodies[0]), Vec2(0.0, 0.0));  // nobody left to fight
 }
 
 // [SECTION] Time step and robustness

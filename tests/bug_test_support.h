@@ -39,7 +39,7 @@ inline void run(BugWorld& world, const BugParams& params, int count,
     }
 }
 
-inline Vec2 centreOf(const BugBody& b) {
+inline Vec2 centerOf(const BugBody& b) {
     return Vec2(b.x, b.y);
 }
 inline Vec2 headOf(const BugBody& b) {

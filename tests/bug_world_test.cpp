@@ -272,7 +272,7 @@ TEST(BugWorldBuild, NamesRoundTrip) {
     for (const LegCoordination c : kLegCoordinations)
         EXPECT_EQ(legCoordinationFromName(legCoordinationName(c)), c);
     EXPECT_FALSE(behaviorFromName("Sumo").has_value());
-    EXPECT_EQ(legCoordinationName(LegCoordination::NoNeighbourLift), "no-neighbour-lift");
+    EXPECT_EQ(legCoordinationName(LegCoordination::NoNeighborLift), "no-neighbour-lift");
     EXPECT_EQ(matchWinnerName(MatchWinner::Draw), "draw");
 }
 

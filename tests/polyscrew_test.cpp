@@ -173,7 +173,7 @@ TEST(Polytwist, IsThePlanarCaseOfTheScrew) {
     }
 }
 
-TEST(Polytwist, TheCentreStaysFixedAndPointsMoveOnCircles) {
+TEST(Polytwist, TheCenterStaysFixedAndPointsMoveOnCircles) {
     const Pose2 a{Vec2(1, 0), 0.0}, b{Vec2(0, 1), kPi / 2};  // a quarter turn about the origin
     const Twist twist = makeTwist(a, b);
     EXPECT_NEAR(twist.angle, kPi / 2, 1e-15);

@@ -55,7 +55,7 @@ TEST(Pose, FromPositionRotationRotatesLikeRodrigues) {
     }
 }
 
-TEST(Pose, FromPositionRotationNormalisesTheQuaternion) {
+TEST(Pose, FromPositionRotationNormalizesTheQuaternion) {
     const Quat q = axisAngle(Vec3(1, 2, 3), 1.0);
     const Pose unit = Pose::fromPositionRotation(Vec3(0), q);
     const Pose scaled =

@@ -91,7 +91,7 @@ TEST(PresetBugs, ReadsEveryFieldOfTheExample) {
     EXPECT_FALSE(r.preset->hasMotion());
     const BugWorldSpec& b = bugsOf(r);
     ASSERT_TRUE(b.ring.has_value());
-    EXPECT_EQ(b.ring->centre, Vec2(1.5, -2.0));
+    EXPECT_EQ(b.ring->center, Vec2(1.5, -2.0));
     EXPECT_EQ(b.ring->radius, 14.0);
     ASSERT_EQ(b.trees.size(), 1u);
     EXPECT_EQ(b.trees[0], (Tree{Vec2(5.0, 5.0), 1.5}));

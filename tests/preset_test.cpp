@@ -550,7 +550,7 @@ TEST(PresetSubdivision, SchemeAfterSIsStillKnownWhenSIsRead) {
 
 // [SECTION] Warnings
 
-TEST(PresetParse, NonUnitQuaternionIsNormalisedWithAWarning) {
+TEST(PresetParse, NonUnitQuaternionIsNormalizedWithAWarning) {
     const PresetLoadResult r = parse(withFirstKeyPose("[0, 0, 0]", "[0, 0, 3, 4]"));
     ASSERT_TRUE(r.ok()) << r.error->toString();
     ASSERT_EQ(r.warnings.size(), 1u);
@@ -565,7 +565,7 @@ TEST(PresetParse, NonUnitQuaternionIsNormalisedWithAWarning) {
     EXPECT_EQ(q.w, 0.8);
 }
 
-TEST(PresetParse, TinyAndHugeQuaternionsNormaliseWithoutUnderOrOverflow) {
+TEST(PresetParse, TinyAndHugeQuaternionsNormalizeWithoutUnderOrOverflow) {
     const PresetLoadResult tiny = parse(withFirstKeyPose("[0, 0, 0]", "[0, 3e-200, 0, 4e-200]"));
     ASSERT_TRUE(tiny.ok()) << tiny.error->toString();
     EXPECT_NEAR(tiny.preset->motion.keyPoses[0].rotation.y, 0.6, 1e-15);

@@ -195,7 +195,7 @@ void updateFeet(BugBody& body, double cosA, double sinA, std::span<Foot> feet,
             for (int i = 0; i < n; ++i)
                 if (out(i)) liftFoot(i);
             break;
-        case LegCoordination::NoNeighbourLift:
+        case LegCoordination::NoNeighborLift:
             // In leg order, against the states as they change: a foot lifted here blocks its
             // neighbours for the rest of the step.
             for (int i = 0; i < n; ++i) {

@@ -72,8 +72,8 @@ void buildGrid(UniformGrid& grid, std::span<const Vec2> points, double cellSize,
     });
 }
 
-void gridNeighbours(const UniformGrid& grid, std::span<const Vec2> points, Vec2 p, double radius,
-                    std::vector<std::uint32_t>& out) {
+void gridNeighbors(const UniformGrid& grid, std::span<const Vec2> points, Vec2 p, double radius,
+                   std::vector<std::uint32_t>& out) {
     out.clear();
     const double r2 = radius * radius;
     forEachCandidate(grid, p.x, p.y, radius, [&](std::uint32_t slot) {
@@ -84,8 +84,8 @@ void gridNeighbours(const UniformGrid& grid, std::span<const Vec2> points, Vec2 
     std::sort(out.begin(), out.end());
 }
 
-void bruteForceNeighbours(std::span<const Vec2> points, Vec2 p, double radius,
-                          std::vector<std::uint32_t>& out) {
+void bruteForceNeighbors(std::span<const Vec2> points, Vec2 p, double radius,
+                         std::vector<std::uint32_t>& out) {
     out.clear();
     const double r2 = radius * radius;
     for (std::size_t i = 0; i < points.size(); ++i) {

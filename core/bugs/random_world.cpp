@@ -21,18 +21,18 @@ BugWorldSpec randomWorldSpec(const BugWorldSpec& base, std::size_t count, std::u
     const auto uniform = [&](double lo, double hi) {
         return lo + (hi - lo) * unitInterval(engine());
     };
-    const Vec2 centre = base.ring ? base.ring->centre : Vec2(0.0, 0.0);
+    const Vec2 center = base.ring ? base.ring->center : Vec2(0.0, 0.0);
     const double half = 0.5 * std::sqrt(kAreaPerBug * static_cast<double>(count));
     for (std::size_t i = 0; i < count; ++i) {
         BugSpec bug;
-        bug.position = Vec2(uniform(centre.x - half, centre.x + half),
-                            uniform(centre.y - half, centre.y + half));
+        bug.position = Vec2(uniform(center.x - half, center.x + half),
+                            uniform(center.y - half, center.y + half));
         bug.heading = uniform(-kPi, kPi);
         const double kind = unitInterval(engine());
         if (kind < 0.4) {
             bug.behavior = Behavior::Controlled;
-            bug.target = Vec2(uniform(centre.x - half, centre.x + half),
-                              uniform(centre.y - half, centre.y + half));
+            bug.target = Vec2(uniform(center.x - half, center.x + half),
+                              uniform(center.y - half, center.y + half));
         } else if (kind < 0.6) {
             bug.behavior = Behavior::Aggressive;
         } else if (kind < 0.8) {

@@ -8,7 +8,7 @@ namespace motionlab {
 
 // Whether a centre at (x, y) is outside the ring: strictly farther than its radius.
 inline bool outsideRing(const Ring& ring, double x, double y) {
-    const double dx = x - ring.centre.x, dy = y - ring.centre.y;
+    const double dx = x - ring.center.x, dy = y - ring.center.y;
     return dx * dx + dy * dy > ring.radius * ring.radius;
 }
 

@@ -33,7 +33,7 @@ namespace {
 // trees (before the gain), and the point its behaviour goes for on the bug it chose, if it
 // chose one (else goalX is a NaN). Half a cache line: pass A writes it where the bug's id puts
 // it, and one that straddled two lines would cost two.
-struct alignas(32) NeighbourEffect {
+struct alignas(32) NeighborEffect {
     double repulsionX = 0.0, repulsionY = 0.0;
     double goalX = 0.0, goalY = 0.0;
 
@@ -80,7 +80,7 @@ struct BugStepBuffers {
     std::vector<std::uint8_t> slotFlags;  // behaviour | kOutFlag
     // Pass A's results, by bug id: what its neighbours do to each bug. (Written by slot and read
     // through the grid's slotOf, measured slower.)
-    std::vector<NeighbourEffect> effect;
+    std::vector<NeighborEffect> effect;
     // Trees, in a grid of their own.
     std::vector<Vec2> treePositions;
     UniformGrid treeGrid;
@@ -364,7 +364,7 @@ Vec2 treeRepulsion(const StepContext& ctx, double x, double y, std::vector<std::
 // behaviours vary from slot to slot as good as at random, and a branch on one per test would
 // be mispredicted often.
 template <Behavior kBehavior>
-void findNeighbourEffectAs(const StepContext& ctx, std::size_t slot, ThreadScratch& scratch) {
+void findNeighborEffectAs(const StepContext& ctx, std::size_t slot, ThreadScratch& scratch) {
     BugStepBuffers& b = ctx.b;
     const BugPhysics& physics = ctx.params.physics;
     const auto me = static_cast<std::uint32_t>(slot);
@@ -437,7 +437,7 @@ void findNeighbourEffectAs(const StepContext& ctx, std::size_t slot, ThreadScrat
             if (choosable) nearest.offer(ids[other], other, dx * dx + dy * dy);
         }
     }
-    NeighbourEffect& effect = b.effect[self];
+    NeighborEffect& effect = b.effect[self];
 #if defined(__GNUC__)
     // The record a few slots on will be written where its bug's id puts it, as good as at
     // random: ask for its line now, so that the write does not wait for it.
@@ -462,19 +462,19 @@ void findNeighbourEffectAs(const StepContext& ctx, std::size_t slot, ThreadScrat
     }
 }
 
-void findNeighbourEffect(const StepContext& ctx, std::size_t slot, ThreadScratch& scratch) {
+void findNeighborEffect(const StepContext& ctx, std::size_t slot, ThreadScratch& scratch) {
     switch (static_cast<Behavior>(ctx.b.slotFlags[slot] & ~kOutFlag)) {
         case Behavior::Aggressive:
-            return findNeighbourEffectAs<Behavior::Aggressive>(ctx, slot, scratch);
+            return findNeighborEffectAs<Behavior::Aggressive>(ctx, slot, scratch);
         case Behavior::Submissive:
-            return findNeighbourEffectAs<Behavior::Submissive>(ctx, slot, scratch);
+            return findNeighborEffectAs<Behavior::Submissive>(ctx, slot, scratch);
         case Behavior::Sumo:
-            return findNeighbourEffectAs<Behavior::Sumo>(ctx, slot, scratch);
+            return findNeighborEffectAs<Behavior::Sumo>(ctx, slot, scratch);
         case Behavior::Idle:
         case Behavior::Controlled:
             break;
     }
-    findNeighbourEffectAs<Behavior::Idle>(ctx, slot, scratch);  // neither searches
+    findNeighborEffectAs<Behavior::Idle>(ctx, slot, scratch);  // neither searches
 }
 
 // Pass B, for bug i, in id order: steering and attraction, forces, friction, position and ring,
@@ -487,7 +487,7 @@ void moveBug(const StepContext& ctx, std::size_t i) {
     BugBody& body = world.bodies[i];
     const double cosA = b.cosHeading[i], sinA = b.sinHeading[i];
     const bool isOut = world.outStep[i] >= 0;
-    const NeighbourEffect& effect = b.effect[i];
+    const NeighborEffect& effect = b.effect[i];
 
     // 1 and 2. The attractor, then the forces: repulsion and attraction, over the mass.
     std::optional<Vec2> goal;
@@ -558,7 +558,7 @@ std::optional<BugError> stepWorld(BugWorld& world, const BugParams& params,
     const std::size_t n = world.bodies.size();
     const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
     const int team = n >= kParallelBugs ? std::clamp(threads, 1, kMaxTeam) : 1;
-    const bool bruteForce = options.neighbours == NeighbourSearch::BruteForce;
+    const bool bruteForce = options.neighbors == NeighborSearch::BruteForce;
 
     const bool searching = snapshotBodies(world, b, team);
     const BugPhysics& physics = params.physics;
@@ -586,7 +586,7 @@ std::optional<BugError> stepWorld(BugWorld& world, const BugParams& params,
     // crowding, which varies along the slots, so its runs go to whichever thread is free; each
     // thread has its own scratch lists.
     parallelForDynamic(n, team, kPassAGrain, [&](std::size_t slot, int thread) {
-        findNeighbourEffect(ctx, slot, b.threads[static_cast<std::size_t>(thread)]);
+        findNeighborEffect(ctx, slot, b.threads[static_cast<std::size_t>(thread)]);
     });
     parallelFor(n, team, [&](std::size_t i) {
         moveBug(ctx, i);

@@ -20,14 +20,14 @@ enum class UpdateOrder : std::uint8_t {
 
 // How a step finds each bug's neighbours. Both give bit-identical worlds: the forces are summed
 // over neighbours in increasing id, whoever found them.
-enum class NeighbourSearch : std::uint8_t {
+enum class NeighborSearch : std::uint8_t {
     Grid,        // the uniform grid: O(bugs)
     BruteForce,  // every pair: O(bugs^2), the reference
 };
 
 struct StepOptions {
     int threads = 0;  // 0: OpenMP's default (every core). Results never depend on it.
-    NeighbourSearch neighbours = NeighbourSearch::Grid;
+    NeighborSearch neighbors = NeighborSearch::Grid;
     UpdateOrder order = UpdateOrder::VelocityThenPosition;
 };
 

@@ -38,7 +38,7 @@ constexpr std::array<EnumName<SwingMapping>, 3> kMappingNames{{
 }};
 constexpr std::array<EnumName<LegCoordination>, 3> kCoordinationNames{{
     {LegCoordination::Independent, "independent"},
-    {LegCoordination::NoNeighbourLift, "no-neighbour-lift"},
+    {LegCoordination::NoNeighborLift, "no-neighbour-lift"},
     {LegCoordination::Tripod, "tripod"},
 }};
 constexpr std::array<EnumName<MatchWinner>, 4> kWinnerNames{{
@@ -159,7 +159,7 @@ std::optional<BugError> checkMass(const std::string& field, double mass, const B
 }
 
 std::optional<BugError> checkRing(const Ring& ring) {
-    if (auto e = checkPoint("world.ring.centre", ring.centre)) return e;
+    if (auto e = checkPoint("world.ring.centre", ring.center)) return e;
     return checkNumber("world.ring.radius", ring.radius, bug_limits::kRingRadius);
 }
 

@@ -93,12 +93,12 @@ inline constexpr SwingMapping kSwingMappings[] = {SwingMapping::Linear, SwingMap
 
 // Which legs may lift together (docs/bugs.md, "Coordination").
 enum class LegCoordination : std::uint8_t {
-    Independent,      // the lecture's: each foot steps when it leaves its zone
-    NoNeighbourLift,  // a foot may not lift while a neighbour on the hip ring is up
-    Tripod,           // even and odd legs lift as two groups, in turn
+    Independent,     // the lecture's: each foot steps when it leaves its zone
+    NoNeighborLift,  // a foot may not lift while a neighbour on the hip ring is up
+    Tripod,          // even and odd legs lift as two groups, in turn
 };
 inline constexpr LegCoordination kLegCoordinations[] = {
-    LegCoordination::Independent, LegCoordination::NoNeighbourLift, LegCoordination::Tripod};
+    LegCoordination::Independent, LegCoordination::NoNeighborLift, LegCoordination::Tripod};
 
 // The names used in presets and the UI ("idle", "controlled", ...), and back (nothing for an
 // unknown name; names are case-sensitive).
@@ -192,7 +192,7 @@ inline constexpr NumberField<GaitParams> kGaitFields[] = {
 // [SECTION] The document form: BugWorldSpec, as a preset holds it
 
 struct Ring {
-    Vec2 centre{0.0, 0.0};
+    Vec2 center{0.0, 0.0};
     double radius = 15.0;
 
     bool operator==(const Ring&) const = default;

@@ -51,7 +51,7 @@ Enum parseName(const JsonValue& value, const Enum (&values)[N], FromName fromNam
 Ring parseRing(const JsonValue& value) {
     JsonObject object = value.object();
     Ring ring;
-    ring.centre = parsePoint(object.required("centre", "an array of 2 numbers [x, y]"));
+    ring.center = parsePoint(object.required("centre", "an array of 2 numbers [x, y]"));
     ring.radius = numberIn(object.required("radius", "a number"), bug_limits::kRingRadius);
     object.warnUnknownFields();
     return ring;
@@ -182,7 +182,7 @@ Json writeBugs(const Preset& preset) {
     Json world = Json::object();
     if (spec.ring) {
         Json ring = Json::object();
-        ring["centre"] = point(spec.ring->centre);
+        ring["centre"] = point(spec.ring->center);
         ring["radius"] = spec.ring->radius;
         world["ring"] = std::move(ring);
     }
