@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "bugs/grid.h"
+#include "bugs/make_world.h"
+#include "bugs/random_world.h"
 #include "bugs/step.h"
 #include "bugs/world.h"
 

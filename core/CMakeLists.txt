@@ -4,10 +4,10 @@
 # resolves in code that links motionlab_bugs (or a library that does) and nowhere else, and
 # motion code that included it would not compile. tests/layout checks that this holds.
 #
-#   text    numbers and JSON paths as text               (nothing of ours)
+#   text    numbers, JSON paths, field errors as text    (nothing of ours)
 #   math    types, quaternions, poses, SE(3), parallel   (GLM, OpenMP)
-#   motion  key poses, screws, subdivision, analysis     <- math
-#   bugs    the walking-bug world                        <- math
+#   motion  key poses, screws, subdivision, analysis     <- math, text
+#   bugs    the walking-bug world                        <- math, text
 #   preset  the file format of motion and bugs           <- motion, bugs
 #
 # Later rooms: geometry (meshes, contact, sweeps, Twister) <- motion; export <- preset, geometry.
@@ -31,21 +31,26 @@ function(motionlab_core_library folder)
   set_property(GLOBAL APPEND PROPERTY MOTIONLAB_CORE_LIBRARIES ${target})
 endfunction()
 
+motionlab_core_library(text
+  SOURCES format.cpp
+  PRIVATE_DEPENDS nlohmann_json::nlohmann_json)
+
 motionlab_core_library(math
   SOURCES pose.cpp quaternion.cpp rigid.cpp
   DEPENDS glm::glm OpenMP::OpenMP_CXX)
 
 motionlab_core_library(motion
-  SOURCES screw.cpp decoupled.cpp polyscrew.cpp polytwist.cpp subdivision.cpp motion.cpp
+  SOURCES spec.cpp screw.cpp decoupled.cpp polyscrew.cpp polytwist.cpp subdivision.cpp motion.cpp
           analysis.cpp
-  DEPENDS motionlab_math)
+  DEPENDS motionlab_math motionlab_text)
 
 motionlab_core_library(bugs
-  SOURCES world.cpp hash.cpp random_world.cpp grid.cpp behaviors.cpp
+  SOURCES spec.cpp world.cpp make_world.cpp hash.cpp random_world.cpp grid.cpp behaviors.cpp
           gait.cpp ring.cpp step.cpp
-  DEPENDS motionlab_math)
+  DEPENDS motionlab_math motionlab_text)
 
 motionlab_core_library(preset
-  SOURCES preset.cpp bugs_section.cpp json_reader.cpp file.cpp
+  SOURCES diagnostic.cpp preset.cpp motion_section.cpp bugs_section.cpp json.cpp json_reader.cpp
+          file.cpp
   DEPENDS motionlab_motion motionlab_bugs
-  PRIVATE_DEPENDS nlohmann_json::nlohmann_json)
+  PRIVATE_DEPENDS motionlab_text nlohmann_json::nlohmann_json)

@@ -10,6 +10,7 @@
 #include "bug_test_support.h"
 #include "bugs/behaviors.h"
 #include "bugs/grid.h"
+#include "bugs/random_world.h"
 #include "test_support.h"
 
 using namespace motionlab;

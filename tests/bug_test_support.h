@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "bugs/make_world.h"
 #include "bugs/step.h"
 #include "bugs/world.h"
 
@@ -25,7 +26,7 @@ inline BugSpec bugAt(Behavior behavior, double x, double y, double heading = 0.0
 
 // A world of the given bugs with default parameters, checked by validate().
 inline BugWorld worldOf(const BugWorldSpec& spec) {
-    const std::optional<BugError> error = validate(spec);
+    const std::optional<FieldError> error = validate(spec);
     EXPECT_FALSE(error.has_value()) << error->toString();
     return makeWorld(spec);
 }
@@ -34,7 +35,7 @@ inline BugWorld worldOf(const BugWorldSpec& spec) {
 inline void run(BugWorld& world, const BugParams& params, int count,
                 const StepOptions& options = {}) {
     for (int i = 0; i < count; ++i) {
-        const std::optional<BugError> error = stepWorld(world, params, options);
+        const std::optional<FieldError> error = stepWorld(world, params, options);
         ASSERT_FALSE(error.has_value()) << error->toString();
     }
 }

@@ -14,6 +14,8 @@
 
 #include "alloc_counter.h"
 #include "bug_test_support.h"
+#include "bugs/make_world.h"
+#include "bugs/random_world.h"
 #include "bugs/sin_cos.h"
 #include "test_support.h"
 
@@ -34,7 +36,7 @@ BugWorldSpec busyWorld(std::uint64_t seed = 11) {
     return randomWorldSpec(base, 300, seed);
 }
 
-std::string expectError(const std::optional<BugError>& error, const std::string& field,
+std::string expectError(const std::optional<FieldError>& error, const std::string& field,
                         const std::string& part) {
     EXPECT_TRUE(error.has_value()) << field;
     if (!error) return "";

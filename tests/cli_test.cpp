@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "bugs/make_world.h"
+#include "bugs/random_world.h"
 #include "bugs/step.h"
 #include "bugs/world.h"
 #include "motion/analysis.h"

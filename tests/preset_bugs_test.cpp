@@ -16,6 +16,7 @@
 #include <limits>
 #include <string>
 
+#include "bugs/make_world.h"
 #include "bugs/step.h"
 #include "preset/preset.h"
 #include "test_support.h"

@@ -17,32 +17,24 @@
 #include <string_view>
 #include <vector>
 
+#include "bugs/make_world.h"
+#include "bugs/random_world.h"
 #include "bugs/step.h"
-#include "bugs/world.h"
 #include "math/quaternion.h"
 #include "motion/analysis.h"
 #include "motion/motion.h"
 #include "motion/polyscrew.h"
 #include "motion/subdivision.h"
 #include "preset/preset.h"
+#include "text/format.h"
 
 namespace motionlab::cli {
 
 namespace {
 
-// [SECTION] Output
+using text::appendNumber;
 
-// Appends the shortest decimal form that reads back as the same double (at most 17
-// significant digits). JSON has no NaN or infinity; they cannot come from a valid preset.
-void appendNumber(std::string& s, double x) {
-    if (!std::isfinite(x)) {
-        s += "null";
-        return;
-    }
-    char buffer[32];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
-    s.append(buffer, result.ptr);
-}
+// [SECTION] Output
 
 void appendVec3(std::string& s, const Vec3& v) {
     s += '[';
@@ -133,10 +125,6 @@ bool write(std::ostream& out, std::ostream& err, const std::string& text) {
         return false;
     }
     return true;
-}
-
-const char* interpolationName(Interpolation interpolation) {
-    return interpolation == Interpolation::Screw ? "screw" : "decoupled";
 }
 
 // [SECTION] Arguments
@@ -574,7 +562,7 @@ int validateCommand(const Arguments& args, std::ostream& out, std::ostream& err)
         scheme += ", " + std::to_string(settings.levels) + " levels";
     std::string text = args.preset + ": valid, " + std::to_string(m.keyPoses.size()) +
                        " key poses, " + (m.closed ? "closed" : "open") + ", " +
-                       interpolationName(m.interpolation) + ", " + scheme;
+                       std::string(interpolationName(m.interpolation)) + ", " + scheme;
     if (preset->bugs) {
         text += "; and ";
         text += describeBugs(*preset->bugs);
@@ -668,7 +656,7 @@ int simulateCommand(const Arguments& args, std::ostream& out, std::ostream& err)
     BugWorldSpec spec = std::move(*preset->bugs);
     if (bugs) {
         spec = randomWorldSpec(spec, static_cast<std::size_t>(*bugs), spec.seed);
-        if (const std::optional<BugError> error = validate(spec)) {
+        if (const std::optional<FieldError> error = validate(spec)) {
             err << "error: --bugs: the random world does not fit the preset's parameters: "
                 << error->toString() << '\n';
             return kExitUsage;
@@ -683,7 +671,7 @@ int simulateCommand(const Arguments& args, std::ostream& out, std::ostream& err)
     for (long long k = 0;; ++k) {
         if (every > 0 && k % every == 0) appendWorldState(output, world);
         if (!output.pass() || k == steps) break;
-        if (const std::optional<BugError> error = stepWorld(world, params, options)) {
+        if (const std::optional<FieldError> error = stepWorld(world, params, options)) {
             err << "error: " << error->toString() << '\n';  // cannot happen for a valid preset
             return kExitFailure;
         }

@@ -1,8 +1,8 @@
 // randomWorldSpec: seeded random bug worlds for scale tests and benchmarks.
+#include "bugs/random_world.h"
+
 #include <cmath>
 #include <random>
-
-#include "bugs/world.h"
 
 namespace motionlab {
 

@@ -550,8 +550,8 @@ void moveFeet(const StepContext& ctx, std::size_t i) {
 
 // [SECTION] stepWorld
 
-std::optional<BugError> stepWorld(BugWorld& world, const BugParams& params,
-                                  const StepOptions& options) {
+std::optional<FieldError> stepWorld(BugWorld& world, const BugParams& params,
+                                    const StepOptions& options) {
     if (auto e = validate(params)) return e;
     if (auto e = validateShape(world, params)) return e;
     BugStepBuffers& b = world.scratch.get();

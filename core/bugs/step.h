@@ -45,7 +45,7 @@ struct StepOptions {
 // Returns an error and leaves the world unchanged when params fail validate(params) or do not
 // fit the world (legs per bug). The world's own values must pass validate(world, params); a
 // valid world and valid parameters never produce a NaN or an infinity.
-std::optional<BugError> stepWorld(BugWorld& world, const BugParams& params,
-                                  const StepOptions& options = {});
+std::optional<FieldError> stepWorld(BugWorld& world, const BugParams& params,
+                                    const StepOptions& options = {});
 
 }  // namespace motionlab

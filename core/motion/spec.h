@@ -1,11 +1,16 @@
-// Key poses as the user edits and stores them (the document form), and the motion settings.
+// Key poses as the user edits and stores them (the document form of a motion), the motion
+// settings, their valid ranges and names, and validate(), which states every rule a MotionSpec
+// must keep before Motion (motion/motion.h) bakes it.
 #pragma once
 
 #include <array>
+#include <optional>
+#include <string_view>
 #include <vector>
 
 #include "math/pose.h"
 #include "math/types.h"
+#include "text/field_error.h"
 
 namespace motionlab {
 
@@ -14,8 +19,10 @@ enum class Interpolation {
     Screw,      // one screw motion per pair: the polyscrew
     Decoupled,  // linear position + quaternion slerp, for comparison
 };
+inline constexpr std::array<Interpolation, 2> kInterpolations{Interpolation::Screw,
+                                                              Interpolation::Decoupled};
 
-// How the key poses are smoothed before they are joined (core/subdivision.h).
+// How the key poses are smoothed before they are joined (motion/subdivision.h).
 enum class Scheme {
     Polyscrew,  // no subdivision: one screw per pair of key poses
     FourPoint,  // J_0, interpolating (Dyn-Levin-Gregory)
@@ -27,6 +34,21 @@ enum class Scheme {
 // Every scheme, in the order that lists of them (messages, help, menus) follow.
 inline constexpr std::array<Scheme, 5> kSchemes{Scheme::Polyscrew, Scheme::FourPoint, Scheme::Jarek,
                                                 Scheme::BSpline, Scheme::JSpline};
+
+// Valid ranges of the settings (a spec outside them fails validate()).
+inline constexpr int kMinKeyPoses = 2;
+inline constexpr int kMaxLevels = 8;
+inline constexpr double kMinJSplineS = -1.5;
+inline constexpr double kMaxJSplineS = 4.0;
+// A key pose's rotation is a unit quaternion when its norm is within this of 1.
+inline constexpr double kUnitQuaternionTolerance = 1e-9;
+
+// The preset / UI names: "screw", "decoupled"; "polyscrew", "fourpoint", "jarek", "bspline",
+// "jspline". And back: nothing for an unknown name (names are case-sensitive).
+std::string_view interpolationName(Interpolation interpolation);
+std::optional<Interpolation> interpolationFromName(std::string_view name);
+std::string_view schemeName(Scheme scheme);
+std::optional<Scheme> schemeFromName(std::string_view name);
 
 struct SubdivisionSettings {
     Scheme scheme = Scheme::Polyscrew;
@@ -48,10 +70,17 @@ struct KeyPose {
 
 // The "motion" section of a preset: what a polyscrew is built from.
 struct MotionSpec {
-    std::vector<KeyPose> keyPoses;  // at least two in a valid preset
+    std::vector<KeyPose> keyPoses;  // at least kMinKeyPoses in a valid spec
     bool closed = false;            // closed: the last key pose is joined back to the first
     Interpolation interpolation = Interpolation::Screw;
     SubdivisionSettings subdivision;
 };
+
+// The rules of a valid spec: at least kMinKeyPoses key poses, each with a finite position and a
+// unit rotation (within kUnitQuaternionTolerance); a known interpolation and scheme; levels from
+// 0 to kMaxLevels; s from kMinJSplineS to kMaxJSplineS (kept with every scheme, used by
+// "jspline"). The first problem found, or nothing; its field is the path inside the preset's
+// "motion" section ("keyposes[2].rotation", "levels"). O(key poses); allocates only for an error.
+std::optional<FieldError> validate(const MotionSpec& spec);
 
 }  // namespace motionlab

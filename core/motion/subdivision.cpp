@@ -8,18 +8,6 @@ namespace motionlab {
 
 namespace {
 
-struct SchemeName {
-    Scheme scheme;
-    std::string_view name;
-};
-constexpr std::array<SchemeName, 5> kSchemeNames{{
-    {Scheme::Polyscrew, "polyscrew"},
-    {Scheme::FourPoint, "fourpoint"},
-    {Scheme::Jarek, "jarek"},
-    {Scheme::BSpline, "bspline"},
-    {Scheme::JSpline, "jspline"},
-}};
-
 // Levels with fewer poses than this run on one thread: below it, waking the second thread
 // costs more than it saves.
 constexpr std::size_t kParallelPoses = 256;
@@ -106,18 +94,6 @@ void toPoses(std::span<const Rigid> transforms, std::vector<Pose>& out) {
 }
 
 }  // namespace
-
-std::string_view schemeName(Scheme scheme) {
-    for (const SchemeName& entry : kSchemeNames)
-        if (entry.scheme == scheme) return entry.name;
-    return kSchemeNames[0].name;
-}
-
-std::optional<Scheme> schemeFromName(std::string_view name) {
-    for (const SchemeName& entry : kSchemeNames)
-        if (entry.name == name) return entry.scheme;
-    return std::nullopt;
-}
 
 double tweakParameter(const SubdivisionSettings& settings) {
     switch (settings.scheme) {

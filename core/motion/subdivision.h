@@ -19,16 +19,6 @@ inline constexpr double kFourPointS = 0.0;  // J_0: interpolating, C1
 inline constexpr double kJarekS = 0.5;      // J_1/2: between the two, C2
 inline constexpr double kBSplineS = 1.0;    // J_1: cubic B-spline, C2, approximating
 
-// Valid ranges of the settings (a preset outside them is an error).
-inline constexpr int kMaxLevels = 8;
-inline constexpr double kMinJSplineS = -1.5;
-inline constexpr double kMaxJSplineS = 4.0;
-
-// The preset / UI name of a scheme ("polyscrew", "fourpoint", "jarek", "bspline", "jspline"),
-// and back (nothing for an unknown name).
-std::string_view schemeName(Scheme scheme);
-std::optional<Scheme> schemeFromName(std::string_view name);
-
 // The J-spline parameter s of the settings' scheme (settings.s for Scheme::JSpline). Not
 // meaningful for Scheme::Polyscrew, which does not subdivide.
 double tweakParameter(const SubdivisionSettings& settings);

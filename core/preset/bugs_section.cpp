@@ -1,3 +1,4 @@
+// The "bugs" section of a preset: a BugWorldSpec (docs/presets.md, "The bugs section").
 // [SECTION] Reading
 // [SECTION] Writing
 #include "preset/bugs_section.h"
@@ -5,13 +6,14 @@
 #include <string>
 #include <utility>
 
-namespace motionlab::preset_bugs {
+#include "text/format.h"
 
-using preset_json::formatNumber;
+namespace motionlab::preset_sections {
+
 using preset_json::Json;
 using preset_json::JsonObject;
 using preset_json::JsonValue;
-using preset_json::quoteForMessage;
+using text::quoteForMessage;
 
 namespace {
 
@@ -162,7 +164,7 @@ void parseBugs(const JsonValue& value, Preset& preset) {
     if (const auto dt = object.optional("dt")) spec.dt = numberIn(*dt, bug_limits::kDt);
     object.warnUnknownFields();
     // Every field is in its range; what is left are the rules that join fields.
-    if (const std::optional<BugError> error = validate(spec))
+    if (const std::optional<FieldError> error = validate(spec))
         value.failAt(error->field, error->message);
     preset.bugs = std::move(spec);
 }
@@ -232,4 +234,4 @@ Json writeBugs(const Preset& preset) {
     return json;
 }
 
-}  // namespace motionlab::preset_bugs
+}  // namespace motionlab::preset_sections

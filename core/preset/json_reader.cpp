@@ -6,40 +6,22 @@
 #include <limits>
 #include <utility>
 
+#include "text/format.h"
+
 namespace motionlab::preset_json {
+
+using text::childPath;
+using text::elementPath;
+using text::formatNumber;
+using text::quoteForMessage;
 
 namespace {
 
 // nlohmann's exception id for a number literal that does not fit a double, such as 1e999.
 constexpr int kNumberOverflowId = 406;
-// Longest string value or token quoted in full in a message; longer ones are cut.
-constexpr std::size_t kMaxQuotedLength = 40;
 
 bool isContinuationByte(char c) {
     return (static_cast<unsigned char>(c) & 0xC0) == 0x80;
-}
-
-bool isIdentifier(std::string_view key) {
-    const auto letter = [](char c) {
-        return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
-    };
-    const auto letterOrDigit = [&](char c) { return letter(c) || (c >= '0' && c <= '9'); };
-    return !key.empty() && letter(key[0]) && std::all_of(key.begin() + 1, key.end(), letterOrDigit);
-}
-
-// s as a JSON string literal: quoted, escaped, invalid UTF-8 replaced by U+FFFD.
-std::string jsonString(std::string_view s) {
-    return Json(std::string(s)).dump(-1, ' ', false, Json::error_handler_t::replace);
-}
-
-// s cut to about kMaxQuotedLength bytes at a character boundary, with "..." when cut.
-std::string_view cut(std::string_view s, bool& wasCut) {
-    wasCut = s.size() > kMaxQuotedLength;
-    if (!wasCut) return s;
-    std::size_t n = kMaxQuotedLength;
-    while (n > 0 && isContinuationByte(s[n]))
-        --n;
-    return s.substr(0, n);
 }
 
 // What a value is, for "found ..." in messages: "null", "the number 1.5", "an object".
@@ -266,95 +248,11 @@ Json parseJson(std::string_view text, ParseContext& context) {
     const std::string where =
         "line " + std::to_string(at.line) + ", column " + std::to_string(at.column);
     if (error.id == kNumberOverflowId) {
-        bool wasCut = false;
-        const std::string number = std::string(cut(error.token, wasCut)) + (wasCut ? "..." : "");
+        const std::string number = text::cutForMessage(error.token);
         context.fail(error.path, "must be a finite number; " + number +
                                      " is too large for a double (" + where + ")");
     }
     context.fail("", "malformed JSON at " + where + ": " + syntaxReason(error.what));
-}
-
-std::string childPath(std::string_view parent, std::string_view key) {
-    std::string path(parent);
-    if (isIdentifier(key)) {
-        if (!path.empty()) path += '.';
-        path += key;
-    } else {
-        path += '[';
-        path += jsonString(key);
-        path += ']';
-    }
-    return path;
-}
-
-std::string quoteForMessage(std::string_view s) {
-    bool wasCut = false;
-    std::string text = jsonString(cut(s, wasCut));
-    if (wasCut) text += "...";
-    return text;
-}
-
-std::string elementPath(std::string_view parent, std::size_t index) {
-    return std::string(parent) + '[' + std::to_string(index) + ']';
-}
-
-std::string formatNumber(double v) {
-    char buffer[32];
-    const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
-    if (ec != std::errc()) return "?";
-    return std::string(buffer, end);
-}
-
-namespace {
-
-void appendReadable(std::string& out, const Json& value, int depth) {
-    const auto newline = [&out](int level) {
-        out += '\n';
-        out.append(static_cast<std::size_t>(2 * level), ' ');
-    };
-    if (value.is_object()) {
-        if (value.empty()) {
-            out += "{}";
-            return;
-        }
-        out += '{';
-        bool first = true;
-        for (const auto& [key, field] : value.items()) {
-            if (!first) out += ',';
-            first = false;
-            newline(depth + 1);
-            out += Json(key).dump(-1, ' ', false, Json::error_handler_t::replace);
-            out += ": ";
-            appendReadable(out, field, depth + 1);
-        }
-        newline(depth);
-        out += '}';
-        return;
-    }
-    if (value.is_array()) {
-        const bool scalars = std::none_of(value.begin(), value.end(),
-                                          [](const Json& e) { return e.is_structured(); });
-        out += '[';
-        bool first = true;
-        for (const Json& element : value) {
-            if (!first) out += scalars ? ", " : ",";
-            first = false;
-            if (!scalars) newline(depth + 1);
-            appendReadable(out, element, depth + 1);
-        }
-        if (!scalars && !value.empty()) newline(depth);
-        out += ']';
-        return;
-    }
-    out += value.dump(-1, ' ', false, Json::error_handler_t::replace);
-}
-
-}  // namespace
-
-std::string dumpReadable(const Json& value) {
-    std::string out;
-    appendReadable(out, value, 0);
-    return out;
 }
 
 void JsonValue::failType(std::string_view expected) const {

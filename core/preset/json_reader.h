@@ -1,8 +1,8 @@
 // Reading preset JSON with precise diagnostics: a strict parser that reports line and column,
 // and a cursor over the parsed document that knows its JSON path and checks every type.
-// Private to core/: this header includes nlohmann-json, which motion_core does not export.
-// Each preset section (preset.cpp, and later sections in their own files) reads its fields
-// through JsonValue and JsonObject, so every section reports errors the same way.
+// Private to core/preset (it includes nlohmann-json, which the library does not export). Each
+// section (motion_section.cpp, bugs_section.cpp) reads its fields through JsonValue and
+// JsonObject, so every section reports errors the same way.
 #pragma once
 
 #include <array>
@@ -13,15 +13,11 @@
 #include <string_view>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
-#include "preset/preset.h"
+#include "preset/diagnostic.h"
+#include "preset/json.h"
+#include "text/format.h"
 
 namespace motionlab::preset_json {
-
-// Objects keep the order of the file, so unknown-field warnings come in file order and
-// written files list their fields in the order they were added.
-using Json = nlohmann::ordered_json;
 
 // The first error of a parse, thrown by ParseContext::fail and caught by parsePreset. It is
 // internal to core/: parsePreset turns it into PresetLoadResult::error.
@@ -54,24 +50,6 @@ class ParseContext {
 // is skipped). Fails with the line and column of a syntax error, and with the JSON path of a
 // number too large for a double. A key repeated in one object is a warning; the last wins.
 Json parseJson(std::string_view text, ParseContext& context);
-
-// JSON paths as used in diagnostics: "motion", "motion.keyposes[2].rotation". A key that is
-// not an identifier is quoted: parent["my key"].
-std::string childPath(std::string_view parent, std::string_view key);
-std::string elementPath(std::string_view parent, std::size_t index);
-
-// s as a JSON string literal for a message: quoted, escaped, invalid UTF-8 replaced by U+FFFD,
-// and cut with "..." after about 40 bytes.
-std::string quoteForMessage(std::string_view s);
-
-// The shortest text that reads back as exactly v ("0.5", "1e+300", "inf", "nan").
-std::string formatNumber(double v);
-
-// value as readable JSON: objects one field per line, indented by 2 spaces a level; arrays of
-// scalars on one line ("[0.0, 0.6, 0.0, 0.8]"), other arrays one element per line. Doubles in
-// the shortest form that reads back exactly; invalid UTF-8 in strings becomes U+FFFD. Ends
-// without a newline.
-std::string dumpReadable(const Json& value);
 
 class JsonObject;
 
@@ -112,11 +90,7 @@ class JsonValue {
     [[noreturn]] void fail(std::string message) const { context_.fail(path_, std::move(message)); }
     // Fails at a path below this value: relative is ".field", "[2].field" or "field".
     [[noreturn]] void failAt(std::string_view relative, std::string message) const {
-        std::string path = path_;
-        if (!relative.empty() && relative[0] != '.' && relative[0] != '[' && !path.empty())
-            path += '.';
-        path += relative;
-        context_.fail(std::move(path), std::move(message));
+        context_.fail(text::joinPath(path_, relative), std::move(message));
     }
     void warn(std::string message) const { context_.warn(path_, std::move(message)); }
 

@@ -7,23 +7,14 @@
 #include <string_view>
 #include <vector>
 
-#include "bugs/world.h"
+#include "bugs/spec.h"
 #include "motion/spec.h"
+#include "preset/diagnostic.h"
 
 namespace motionlab {
 
 // The preset format version this build reads and writes.
 inline constexpr int kPresetVersion = 1;
-
-// An error or warning about a preset: which file, which field (a JSON path such as
-// "motion.keyposes[2].rotation", empty for the whole file) and what was expected.
-struct PresetDiagnostic {
-    std::string file;     // the path as given, or a label such as "<stdin>"
-    std::string path;     // JSON path of the field; empty when the problem is the file itself
-    std::string message;  // what is wrong and what was expected
-    // "file: path: message" (or "file: message" when path is empty): one line for a user.
-    std::string toString() const;
-};
 
 // The whole document a preset file holds: a motion, a bug world, or both. Each section is
 // parsed and written by its own section functions; later ones (contact) are added the same way.
@@ -49,6 +40,13 @@ struct PresetLoadResult {
 PresetLoadResult parsePreset(std::string_view text, const std::string& fileLabel);
 // Reads and parses a preset file. A missing or unreadable file is an error. Never throws.
 PresetLoadResult loadPreset(const std::filesystem::path& file);
+
+// The rules of a valid preset, section by section: a motion (if it has one) passes
+// validate(MotionSpec), a bug world validate(BugWorldSpec), and it has at least one of the two.
+// The first problem as a diagnostic that names fileLabel and the field's full path
+// ("motion.keyposes[2].rotation", "bugs.physics.repulsion_radius"), or nothing. What the reader
+// checks after reading each section, and what an editor checks before it accepts an edit.
+std::optional<PresetDiagnostic> validate(const Preset& preset, const std::string& fileLabel);
 
 // The preset as JSON text (2-space indent, shortest round-trip form of every double).
 std::string serializePreset(const Preset& preset);
