@@ -55,6 +55,13 @@ bool Document::commitEdit(std::string label) {
     Step start = std::move(*editStart_);
     editStart_.reset();
     if (samePreset(start.state.preset, state_.preset)) return false;
+    // The rules of a valid preset live in core/ (the reader checks the same ones).
+    if (std::optional<PresetDiagnostic> error =
+            validate(state_.preset, hasPath() ? path_.string() : "untitled")) {
+        state_ = std::move(start.state);
+        rejection_ = std::move(error);
+        return false;
+    }
     start.label = std::move(label);
     undo_.push_back(std::move(start));
     if (undo_.size() > kMaxUndoSteps) undo_.erase(undo_.begin());

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "preset/preset.h"
@@ -44,8 +45,12 @@ class Document {
     void beginEdit();
     Preset& mutablePreset() { return state_.preset; }
     void setSelectedDuringEdit(int keyPose) { state_.selected = keyPose; }
-    // Returns whether the edit changed the document.
+    // Returns whether the edit changed the document. An edit that would leave the preset
+    // invalid (validate(Preset): a NaN typed into a field, a level out of range) is undone
+    // instead, as cancelEdit() does, and takeRejection() then says why.
     bool commitEdit(std::string label);
+    // Why the last edit was refused, once: the next call returns nothing until another is.
+    std::optional<PresetDiagnostic> takeRejection() { return std::exchange(rejection_, {}); }
     // Drops the open edit, restoring the state of beginEdit().
     void cancelEdit();
     bool editing() const { return editStart_.has_value(); }
@@ -100,6 +105,7 @@ class Document {
     long revision_ = 0;
     long nextRevision_ = 1;
     long savedRevision_ = 0;
+    std::optional<PresetDiagnostic> rejection_;
 };
 
 // A small default document: two key poses a screw apart, as File > New makes.

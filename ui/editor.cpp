@@ -164,6 +164,10 @@ void Editor::frame(double dt) {
         framedOnce_ = true;
     }
     handleViewport();
+    if (std::optional<PresetDiagnostic> refused = document_.takeRejection()) {
+        showError("The edit was undone: it would make the preset invalid.\n\n" + refused->path +
+                  ": " + refused->message);
+    }
 
     // Playback.
     if (playback_.playing) {

@@ -66,7 +66,7 @@ struct UniformGrid {
 
 // Below this many points one thread builds the grid: the prefix sum over (bucket, chunk) is
 // serial and grows with the chunks, so sharing the count and the scatter between threads does
-// not pay at these sizes (measured: 0.66 ms on one thread, 1.2 ms on two, for 100,000 points).
+// not pay at these sizes (docs/benchmarks.md).
 inline constexpr std::size_t kGridParallelPoints = std::size_t{1} << 20;
 
 // Rebuilds grid over points with square cells of side cellSize, in a table of W x H buckets

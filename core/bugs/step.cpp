@@ -1,13 +1,13 @@
+// One step of the bug world, phase after phase: the snapshot of the start-of-step poses, the
+// grids, pass A by grid slot (each bug's repellers and chosen neighbour, from the snapshot only),
+// pass B by id (steering, forces, semi-implicit Euler, the feet, the ring), then the match. The
+// candidate gathers, the key sorting network and the prefetching that pass A uses are rooms of
+// their own: slot_gather.h, sort_keys.h, prefetch.h.
 // [SECTION] Buffers
 // [SECTION] Snapshot: the start-of-step poses, by id and by grid slot
 // [SECTION] One bug's step
 // [SECTION] stepWorld
 #include "bugs/step.h"
-
-#include <omp.h>
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 #include <algorithm>
 #include <array>
@@ -19,8 +19,11 @@
 #include "bugs/forces.h"
 #include "bugs/gait.h"
 #include "bugs/grid.h"
+#include "bugs/prefetch.h"
 #include "bugs/ring.h"
 #include "bugs/sin_cos.h"
+#include "bugs/slot_gather.h"
+#include "bugs/sort_keys.h"
 #include "math/parallel.h"
 
 namespace motionlab {
@@ -50,13 +53,6 @@ struct alignas(64) ThreadScratch {
     std::vector<std::uint64_t> trees;       // the trees within reach: their indices
 };
 
-// A bug as its neighbours see it at the start of a step, in its grid slot: one record, half a
-// cache line, so that placing it writes one line and a neighbour's test reads one.
-struct alignas(32) SlotBody {
-    double x, y;
-    double cosHeading, sinHeading;
-};
-
 // What else a neighbour's choice needs, a byte a bug: its behaviour, and whether it is out.
 constexpr std::uint8_t kOutFlag = 0x80;
 
@@ -78,8 +74,7 @@ struct BugStepBuffers {
     UniformGrid grid;
     std::vector<SlotBody> slotBody;
     std::vector<std::uint8_t> slotFlags;  // behaviour | kOutFlag
-    // Pass A's results, by bug id: what its neighbours do to each bug. (Written by slot and read
-    // through the grid's slotOf, measured slower.)
+    // Pass A's results, by bug id: what its neighbours do to each bug.
     std::vector<NeighborEffect> effect;
     // Trees, in a grid of their own.
     std::vector<Vec2> treePositions;
@@ -109,10 +104,6 @@ constexpr int kMaxTeam = 64;
 // Candidates a thread's buffer holds before it grows (doubling): a crowd of a thousand bugs
 // within one query's cells.
 constexpr std::size_t kCandidateRoom = 1024;
-// How far ahead (slots in pass A, bugs in the slot scatter) a write to a place as good as random
-// asks for its cache line. It pays while other tenants contend for memory (about 3 %), and
-// costs nothing otherwise (measured paired).
-constexpr std::size_t kEffectAhead = 8;
 // Slots handed out at a time in pass A.
 constexpr std::size_t kPassAGrain = 512;
 // Bugs within R of one bug before its list grows (doubling).
@@ -166,8 +157,6 @@ bool snapshotBodies(const BugWorld& world, BugStepBuffers& b, int team) {
 }
 
 // Writes each bug's snapshot into its slot: read in id order, written where the grid put it.
-// (Gathering in slot order instead, so that threads write lines of their own, measured slower:
-// the reads then jump about.)
 void scatterSlots(const BugWorld& world, BugStepBuffers& b, int team) {
     const std::size_t n = world.bodies.size();
     b.slotBody.resize(n + 1);  // one past the last slot, for gatherWithin to read
@@ -175,11 +164,9 @@ void scatterSlots(const BugWorld& world, BugStepBuffers& b, int team) {
     b.slotFlags.resize(n);
     b.effect.resize(n);
     parallelFor(n, team, [&](std::size_t i) {
-#if defined(__GNUC__)
         // The line of the slot record written a few bugs on, as good as at random by id.
-        if (i + kEffectAhead < n)
-            __builtin_prefetch(&b.slotBody[b.grid.slotOf[i + kEffectAhead]], 1);
-#endif
+        if (i + kPrefetchAhead < n)
+            prefetchForWrite(&b.slotBody[b.grid.slotOf[i + kPrefetchAhead]]);
         const std::uint32_t slot = b.grid.slotOf[i];
         b.slotBody[slot] =
             SlotBody{b.positions[i].x, b.positions[i].y, b.cosHeading[i], b.sinHeading[i]};
@@ -211,118 +198,6 @@ struct StepContext {
     double largestTree = 0.0;
     std::int64_t stepAfter = 0;  // the step this one completes
 };
-
-#if defined(__SSE2__)
-// Bit 0 set if the bug in slot other is within the squared distance limit of (px, py), bit 1
-// for the bug in slot other + 1: x - x', y - y', their squares' sum and its comparison, as the
-// scalar test makes them, two at a time.
-inline unsigned pairWithin(const SlotBody* bodies, std::uint32_t other, __m128d px, __m128d py,
-                           __m128d limit) {
-    const __m128d a = _mm_load_pd(&bodies[other].x);      // (x0, y0)
-    const __m128d b = _mm_load_pd(&bodies[other + 1].x);  // (x1, y1)
-    const __m128d dx = _mm_sub_pd(px, _mm_unpacklo_pd(a, b));
-    const __m128d dy = _mm_sub_pd(py, _mm_unpackhi_pd(a, b));
-    const __m128d d2 = _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy));
-    return static_cast<unsigned>(_mm_movemask_pd(_mm_cmplt_pd(d2, limit)));
-}
-#endif
-
-// Appends to out, from out[count] on, the slots in [begin, end) whose bugs' centres are within
-// radius2 (squared) of (x, y), and returns the new count; out has room for end - begin + 1 more.
-// Every slot is written and the count advances only for one in range, without a branch: which
-// candidates are in range is as good as random, and a branch on it would be mispredicted often.
-// With SSE2, two candidates at a time (the same operations, so the same results), the second of
-// an odd last pair masked off: bodies has a record past its last slot for it to read.
-inline std::size_t gatherWithin(const SlotBody* bodies, std::uint32_t begin, std::uint32_t end,
-                                double x, double y, double radius2, std::uint32_t* out,
-                                std::size_t count) {
-#if defined(__SSE2__)
-    const __m128d px = _mm_set1_pd(x), py = _mm_set1_pd(y), limit = _mm_set1_pd(radius2);
-    for (std::uint32_t other = begin; other < end; other += 2) {
-        const unsigned valid = 2u * static_cast<unsigned>(other + 1 < end) + 1u;
-        const unsigned within = pairWithin(bodies, other, px, py, limit) & valid;
-        out[count] = other;
-        count += within & 1u;
-        out[count] = other + 1;
-        count += within >> 1;
-    }
-#else
-    for (std::uint32_t other = begin; other < end; ++other) {
-        const double dx = x - bodies[other].x, dy = y - bodies[other].y;
-        out[count] = other;
-        count += static_cast<std::size_t>(dx * dx + dy * dy < radius2);
-    }
-#endif
-    return count;
-}
-
-// gatherWithin into a buffer that grows (doubling) when the span might not fit.
-inline std::size_t gatherInto(std::vector<std::uint32_t>& buffer, const SlotBody* bodies,
-                              std::uint32_t begin, std::uint32_t end, double x, double y,
-                              double radius2, std::size_t count) {
-    const std::size_t room = count + (end - begin) + 1;
-    if (buffer.size() < room) buffer.resize(std::max(2 * buffer.size(), room));
-    return gatherWithin(bodies, begin, end, x, y, radius2, buffer.data(), count);
-}
-
-// gatherWithin for the repellers of the bug in slot me, which it leaves out: appends the key
-// id << 32 | slot of each (ids[slot] is its id), so that sorting the keys sorts them by id.
-inline std::size_t gatherRepellers(const SlotBody* bodies, const std::uint32_t* ids,
-                                   std::uint32_t begin, std::uint32_t end, std::uint32_t me,
-                                   double x, double y, double radius2, std::uint64_t* out,
-                                   std::size_t count) {
-    const auto key = [&](std::uint32_t slot) { return (std::uint64_t{ids[slot]} << 32) | slot; };
-#if defined(__SSE2__)
-    const __m128d px = _mm_set1_pd(x), py = _mm_set1_pd(y), limit = _mm_set1_pd(radius2);
-    for (std::uint32_t other = begin; other < end; other += 2) {
-        const bool second = other + 1 < end;
-        const unsigned valid = (static_cast<unsigned>(second & (other + 1 != me)) << 1) |
-                               static_cast<unsigned>(other != me);
-        const unsigned within = pairWithin(bodies, other, px, py, limit) & valid;
-        out[count] = key(other);
-        count += within & 1u;
-        out[count] = key(second ? other + 1 : other);  // never counted when not second
-        count += within >> 1;
-    }
-#else
-    for (std::uint32_t other = begin; other < end; ++other) {
-        const double dx = x - bodies[other].x, dy = y - bodies[other].y;
-        out[count] = key(other);
-        count += static_cast<std::size_t>((dx * dx + dy * dy < radius2) & (other != me));
-    }
-#endif
-    return count;
-}
-
-// Sorts a short list of keys, allocating nothing: up to 8 through a sorting network of 19
-// compare-exchanges without a branch (the list has room for 8, and what is past count is set to
-// the largest key), more (rare) by insertion.
-void sortKeys(std::uint64_t* list, std::size_t count) {
-    if (count <= 8) {
-        for (std::size_t i = 0; i < 8; ++i)
-            if (i >= count) list[i] = ~std::uint64_t{0};
-        const auto exchange = [list](int a, int b) {
-            const std::uint64_t x = list[a], y = list[b];
-            list[a] = x < y ? x : y;
-            list[b] = x < y ? y : x;
-        };
-        // Batcher's odd-even merge sort of 8 (Knuth, TAOCP 5.3.4).
-        exchange(0, 1), exchange(2, 3), exchange(4, 5), exchange(6, 7);
-        exchange(0, 2), exchange(1, 3), exchange(4, 6), exchange(5, 7);
-        exchange(1, 2), exchange(5, 6);
-        exchange(0, 4), exchange(1, 5), exchange(2, 6), exchange(3, 7);
-        exchange(2, 4), exchange(3, 5);
-        exchange(1, 2), exchange(3, 4), exchange(5, 6);
-        return;
-    }
-    for (std::size_t i = 1; i < count; ++i) {
-        const std::uint64_t key = list[i];
-        std::size_t j = i;
-        for (; j > 0 && list[j - 1] > key; --j)
-            list[j] = list[j - 1];
-        list[j] = key;
-    }
-}
 
 // The sum of R_{d + radius} over the trees in range, in increasing index: a tree pushes a bug
 // whose centre is within d of its bark. A centre on a tree's centre is pushed along +x.
@@ -438,12 +313,10 @@ void findNeighborEffectAs(const StepContext& ctx, std::size_t slot, ThreadScratc
         }
     }
     NeighborEffect& effect = b.effect[self];
-#if defined(__GNUC__)
     // The record a few slots on will be written where its bug's id puts it, as good as at
     // random: ask for its line now, so that the write does not wait for it.
-    if (slot + kEffectAhead < b.grid.items.size())
-        __builtin_prefetch(&b.effect[ids[slot + kEffectAhead]], 1);
-#endif
+    if (slot + kPrefetchAhead < b.grid.items.size())
+        prefetchForWrite(&b.effect[ids[slot + kPrefetchAhead]]);
     if (!ctx.world.trees.empty()) {
         const Vec2 trees = treeRepulsion(ctx, x, y, scratch.trees);
         repulsion.x += trees.x;
@@ -556,15 +429,14 @@ std::optional<FieldError> stepWorld(BugWorld& world, const BugParams& params,
     if (auto e = validateShape(world, params)) return e;
     BugStepBuffers& b = world.scratch.get();
     const std::size_t n = world.bodies.size();
-    const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+    const int threads = options.threads > 0 ? options.threads : defaultThreadCount();
     const int team = n >= kParallelBugs ? std::clamp(threads, 1, kMaxTeam) : 1;
     const bool bruteForce = options.neighbors == NeighborSearch::BruteForce;
 
     const bool searching = snapshotBodies(world, b, team);
     const BugPhysics& physics = params.physics;
-    // Cells of the largest radius queried, so that a query scans at most 3 x 3 cells. (Cells of
-    // the repulsion radius, with 5 x 5 for the rarer vicinity searches, test fewer candidates but
-    // measured slower: more rows, a larger table.)
+    // Cells of the largest radius queried, so that a query scans at most 3 x 3 cells
+    // (docs/benchmarks.md says why not smaller ones).
     const double cell =
         searching ? std::max(physics.repulsionRadius, physics.vicinity) : physics.repulsionRadius;
     buildGrid(b.grid, b.positions, cell, team, bruteForce);

@@ -42,8 +42,6 @@ struct Pose {
     void Rx(double a);
     void Ry(double a);
     void Rz(double a);
-    // Move O by the local vector (x, y, z).
-    void translateLocal(const Vec3& local) { O += transformVector(local); }
 
     // Re-orthonormalise the frame after accumulated rounding: K is kept in direction, I is
     // made orthogonal to it (Gram-Schmidt), J = K x I.

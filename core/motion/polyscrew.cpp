@@ -4,6 +4,8 @@
 #include <cfloat>
 #include <cmath>
 
+#include "math/parallel.h"
+
 namespace motionlab {
 
 namespace {
@@ -30,9 +32,8 @@ void Polyscrew::assign(std::span<const Pose> keyPoses, bool closed, Interpolatio
     // The screws are independent, so both cores may build them; only a half-turn, whose axis
     // sign is a free choice, then follows the previous screw's axis (in order, so the result
     // is the same on any number of threads).
-#pragma omp parallel for schedule(static) if (m >= kParallelSegments)
-    for (std::size_t k = 0; k < m; ++k)
-        screws_[k] = makeScrew(keyPoses_[k], keyPoses_[next(k)]);
+    parallelFor(m, m >= kParallelSegments ? defaultThreadCount() : 1,
+                [&](std::size_t k) { screws_[k] = makeScrew(keyPoses_[k], keyPoses_[next(k)]); });
     for (std::size_t k = 1; k < m; ++k) {
         const Vec3& previousAxis = screws_[k - 1].axisDirection;
         if (screws_[k].angle > kPi - 1e-14 &&

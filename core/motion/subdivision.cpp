@@ -2,6 +2,7 @@
 
 #include <array>
 
+#include "math/parallel.h"
 #include "math/rigid.h"
 
 namespace motionlab {
@@ -45,17 +46,14 @@ void refineLevel(std::span<const Rigid> v, bool closed, double s, Blend S,
     const double edgeParameter = 1.0 + (1.0 - s) / 8.0;
     // Each phase writes disjoint elements from inputs of earlier phases, so both cores may share
     // a level without changing any result. Small levels stay on one thread.
-    const bool parallel = n >= kParallelPoses;
-#pragma omp parallel if (parallel)
-    {
+    const int threads = n >= kParallelPoses ? defaultThreadCount() : 1;
+    parallelRegion(threads, [&](const ParallelTeam& team) {
         // Split: M_ij = S(V_i, 1/2, V_j), kept in the edge slots until the edge poses replace them.
-#pragma omp for schedule(static)
-        for (std::size_t e = 0; e < edges; ++e) {
+        team.forEach(edges, [&](std::size_t e) {
             out[2 * e + 1] = S(v[e], 0.5, at(static_cast<std::ptrdiff_t>(e) + 1));
-        }
+        });
         // Vertices: V_j' = S(V_j, s/2, S(M_ij, 1/2, M_jk)); the ends of an open motion stay.
-#pragma omp for schedule(static)
-        for (std::size_t j = 0; j < n; ++j) {
+        team.forEach(n, [&](std::size_t j) {
             if (s == 0.0 || (!closed && (j == 0 || j == n - 1))) {
                 out[2 * j] = v[j];
             } else {
@@ -63,7 +61,7 @@ void refineLevel(std::span<const Rigid> v, bool closed, double s, Blend S,
                 const Rigid& nextMid = out[2 * j + 1];
                 out[2 * j] = S(v[j], 0.5 * s, S(previousMid, 0.5, nextMid));
             }
-        }
+        });
         // Edges: F_ij = S(L_ij, 9/8, M_ij) with L_ij = S(V_h, 1/2, V_k), and E_ij = S(F_ij, s,
         // M_ij). F_ij lies on the screw from L_ij through M_ij, so E_ij does too: with
         // D = M_ij L_ij^-1, F_ij = D^(1/8) M_ij and E_ij = (D^(-1/8))^s F_ij = D^((1-s)/8) M_ij
@@ -71,14 +69,13 @@ void refineLevel(std::span<const Rigid> v, bool closed, double s, Blend S,
         // pi/8, so no branch of the logarithm is crossed). For s = 1 (B-spline) E_ij = M_ij,
         // already in place.
         if (s != 1.0) {
-#pragma omp for schedule(static)
-            for (std::size_t e = 0; e < edges; ++e) {
+            team.forEach(edges, [&](std::size_t e) {
                 const std::ptrdiff_t i = static_cast<std::ptrdiff_t>(e);
                 Rigid& mid = out[2 * e + 1];
                 mid = S(S(at(i - 1), 0.5, at(i + 2)), edgeParameter, mid);
-            }
+            });
         }
-    }
+    });
 }
 
 void toRigid(std::span<const Pose> poses, std::vector<Rigid>& out) {
