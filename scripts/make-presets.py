@@ -181,7 +181,7 @@ def number(v):
 
 def preset_text(name, poses, closed=False, interpolation="screw", scheme="polyscrew", levels=4,
                 s=None):
-    """The preset as motionlab writes it (core/preset.cpp): the motion fields in the order
+    """The preset as motionlab writes it (core/preset/motion_section.cpp): the motion fields in the order
     keyposes, closed, interpolation, scheme, levels, s. Like the writer, s is written for the
     scheme "jspline" (default 0.5) and otherwise only when it differs from the default."""
     if scheme == "jspline" and s is None:
@@ -222,7 +222,7 @@ def preset_text(name, poses, closed=False, interpolation="screw", scheme="polysc
 
 
 def readable(value, depth=0):
-    """value as core/preset_json.cpp's dumpReadable writes it: objects one field per line,
+    """value as core/preset/json.cpp's dumpReadable writes it: objects one field per line,
     indented by 2 spaces a level, arrays of scalars on one line, other arrays one element per
     line, floats in the shortest form that reads back exactly."""
     pad = "  " * (depth + 1)
@@ -239,7 +239,7 @@ def readable(value, depth=0):
     return json.dumps(value)
 
 
-# The bug world's defaults (core/bug_world.h), which every bug preset writes out in full, as a
+# The bug world's defaults (core/bugs/spec.h), which every bug preset writes out in full, as a
 # save does.
 BUG_PHYSICS = {
     "repulsion_radius": 5.0, "repulsion_gain": 1.0, "attraction_radius": 3.0,
@@ -271,7 +271,7 @@ def bug(behavior, position, heading_degrees=0.0, mass=None, target=None, waypoin
 
 
 def bug_preset_text(name, bugs, ring=None, trees=(), physics=None, gait=None, seed=1, dt=1.0):
-    """A preset with only a bugs section, in the order core/preset_bugs.cpp writes it."""
+    """A preset with only a bugs section, in the order core/preset/bugs_section.cpp writes it."""
     world = {}
     if ring is not None:
         centre, radius = ring

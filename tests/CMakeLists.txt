@@ -55,3 +55,4 @@ add_dependencies(editor_e2e_tests motionlab)
 gtest_discover_tests(editor_e2e_tests
   PROPERTIES LABELS e2e
   DISCOVERY_TIMEOUT 60)
+add_subdirectory(layout)

@@ -1,0 +1,44 @@
+# The direction of core/'s dependencies, checked by the compiler: for each library, a one-line
+# source that includes a header of one folder is compiled with exactly that library's include
+# folders (its own and those of what it depends on). Where the folder is a dependency the probe
+# must compile; where it is not (motion including bugs, math including motion, ...) it must
+# not. The compiling probes are the control: they show that a failure means "not reachable",
+# not a broken probe.
+
+# A header of each folder, and the folders each library may include.
+set(probe_header_text text/format.h)
+set(probe_header_math math/pose.h)
+set(probe_header_motion motion/screw.h)
+set(probe_header_bugs bugs/world.h)
+set(probe_header_preset preset/preset.h)
+set(folders text math motion bugs preset)
+set(allowed_text text)
+set(allowed_math math)
+set(allowed_motion motion math text)
+set(allowed_bugs bugs math text)
+set(allowed_preset preset motion bugs math text)
+
+foreach(library IN LISTS folders)
+  foreach(folder IN LISTS folders)
+    set(probe layout_probe_${library}_includes_${folder})
+    set(source ${CMAKE_CURRENT_BINARY_DIR}/${probe}.cpp)
+    file(WRITE ${source} "#include \"${probe_header_${folder}}\"\n")
+    add_library(${probe} OBJECT EXCLUDE_FROM_ALL ${source})
+    target_link_libraries(${probe} PRIVATE motionlab_${library})
+    list(FIND allowed_${library} ${folder} index)
+    if(index EQUAL -1)
+      set(name layout.${library}_cannot_include_${folder})
+    else()
+      set(name layout.${library}_can_include_${folder})
+    endif()
+    add_test(NAME ${name}
+      COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target ${probe})
+    # One build of the tree at a time. A probe of a folder the library must not reach passes
+    # only when the compiler says the header is not there (not for any other failure).
+    set_tests_properties(${name} PROPERTIES LABELS layout RESOURCE_LOCK build_tree)
+    if(index EQUAL -1)
+      set_tests_properties(${name} PROPERTIES
+        PASS_REGULAR_EXPRESSION "${probe_header_${folder}}: No such file or directory")
+    endif()
+  endforeach()
+endforeach()
