@@ -1,6 +1,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Helpers that tests of several folders share live in tests/support/, included as "support/...".
+include_directories(${CMAKE_CURRENT_SOURCE_DIR})
+
 # Unit tests of core/, one file per area. Labelled "core": the sanitizer preset runs them.
 add_executable(motion_core_tests
   pose_test.cpp
@@ -14,7 +17,7 @@ add_executable(motion_core_tests
   bug_gait_test.cpp
   bug_grid_test.cpp
   bug_world_test.cpp
-  alloc_counter.cpp
+  support/alloc_counter.cpp
 )
 target_link_libraries(motion_core_tests PRIVATE motionlab_preset motionlab_options OpenMP::OpenMP_CXX
   GTest::gtest_main)

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "bug_test_support.h"
 #include "bugs/gait.h"
+#include "support/bugs_support.h"
 
 using namespace motionlab;
 using namespace motionlab::test;

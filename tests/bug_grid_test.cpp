@@ -7,11 +7,11 @@
 #include <span>
 #include <vector>
 
-#include "bug_test_support.h"
 #include "bugs/behaviors.h"
 #include "bugs/grid.h"
 #include "bugs/random_world.h"
-#include "test_support.h"
+#include "support/bugs_support.h"
+#include "support/test_support.h"
 
 using namespace motionlab;
 using namespace motionlab::test;

@@ -12,10 +12,10 @@
 #include <cmath>
 #include <random>
 
-#include "bug_test_support.h"
 #include "bugs/forces.h"
 #include "bugs/ring.h"
-#include "test_support.h"
+#include "support/bugs_support.h"
+#include "support/test_support.h"
 
 using namespace motionlab;
 using namespace motionlab::test;

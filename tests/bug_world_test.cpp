@@ -12,12 +12,12 @@
 #include <cmath>
 #include <limits>
 
-#include "alloc_counter.h"
-#include "bug_test_support.h"
 #include "bugs/make_world.h"
 #include "bugs/random_world.h"
 #include "bugs/sin_cos.h"
-#include "test_support.h"
+#include "support/alloc_counter.h"
+#include "support/bugs_support.h"
+#include "support/test_support.h"
 
 using namespace motionlab;
 using namespace motionlab::test;

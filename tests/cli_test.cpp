@@ -22,7 +22,7 @@
 #include "motion/polyscrew.h"
 #include "motion/subdivision.h"
 #include "preset/preset.h"
-#include "shell.h"
+#include "support/shell.h"
 
 using namespace motionlab;
 using nlohmann::json;

@@ -14,7 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "shell.h"
+#include "support/shell.h"
 #include "ui_harness.h"
 
 using namespace motionlab;

@@ -8,7 +8,7 @@
 
 #include "math/quaternion.h"
 #include "motion/screw.h"
-#include "test_support.h"
+#include "support/test_support.h"
 #include "ui_harness.h"
 
 using namespace motionlab;

@@ -6,10 +6,10 @@
 #include <limits>
 #include <vector>
 
-#include "alloc_counter.h"
 #include "motion/polyscrew.h"
 #include "motion/polytwist.h"
-#include "test_support.h"
+#include "support/alloc_counter.h"
+#include "support/test_support.h"
 
 using namespace motionlab;
 using motionlab::test::Random;

@@ -9,7 +9,7 @@
 #include "math/quaternion.h"
 #include "motion/decoupled.h"
 #include "motion/screw.h"
-#include "test_support.h"
+#include "support/test_support.h"
 
 using namespace motionlab;
 using motionlab::test::axisAngle;

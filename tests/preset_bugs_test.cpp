@@ -19,7 +19,7 @@
 #include "bugs/make_world.h"
 #include "bugs/step.h"
 #include "preset/preset.h"
-#include "test_support.h"
+#include "support/test_support.h"
 
 using namespace motionlab;
 

@@ -7,12 +7,12 @@
 #include <cmath>
 #include <vector>
 
-#include "alloc_counter.h"
 #include "motion/analysis.h"
 #include "motion/motion.h"
 #include "motion/screw.h"
 #include "motion/subdivision.h"
-#include "test_support.h"
+#include "support/alloc_counter.h"
+#include "support/test_support.h"
 
 using namespace motionlab;
 using motionlab::test::Random;
