@@ -1,60 +1,73 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Helpers that tests of several folders share live in tests/support/, included as "support/...".
-include_directories(${CMAKE_CURRENT_SOURCE_DIR})
+# The tests mirror the sources: tests/<folder>/<name>_test.cpp tests core/<folder>/<name>.cpp
+# (and ui/, app/cli/). One executable per library, linking that library and only what its tests
+# need; helpers that several folders share are in tests/support/, included as "support/...".
 
-# Unit tests of core/, one file per area. Labelled "core": the sanitizer preset runs them.
-add_executable(motion_core_tests
-  pose_test.cpp
-  screw_test.cpp
-  polyscrew_test.cpp
-  subdivision_test.cpp
-  preset_test.cpp
-  preset_fuzz_test.cpp
-  preset_bugs_test.cpp
-  bug_physics_test.cpp
-  bug_gait_test.cpp
-  bug_grid_test.cpp
-  bug_world_test.cpp
-  support/alloc_counter.cpp
-)
-target_link_libraries(motion_core_tests PRIVATE motionlab_preset motionlab_options OpenMP::OpenMP_CXX
-  GTest::gtest_main)
-# Lets tests find files of the source tree, such as the shipped presets/.
-target_compile_definitions(motion_core_tests PRIVATE MOTIONLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(motion_core_tests
-  PROPERTIES LABELS core
-  DISCOVERY_TIMEOUT 60)
+# motionlab_test(<name> LABEL <label> SOURCES <files> LIBRARIES <libraries>): a test executable,
+# its tests discovered by ctest under the label.
+function(motionlab_test name)
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBRARIES" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBRARIES} motionlab_options GTest::gtest_main)
+  # Lets tests find files of the source tree, such as the shipped presets/.
+  target_compile_definitions(${name} PRIVATE MOTIONLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name}
+    PROPERTIES LABELS ${ARG_LABEL}
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# Unit tests of core/, one executable per library, one file per area. Labelled "core": the
+# sanitizer preset runs them. support/alloc_counter.cpp replaces operator new, so it is linked
+# only into the executables whose tests count allocations.
+motionlab_test(math_tests LABEL core
+  SOURCES
+    math/pose_test.cpp
+    math/quaternion_test.cpp
+  LIBRARIES motionlab_math)
+
+motionlab_test(motion_tests LABEL core
+  SOURCES
+    motion/screw_test.cpp
+    motion/decoupled_test.cpp
+    motion/polyscrew_test.cpp
+    motion/polytwist_test.cpp
+    motion/subdivision_test.cpp
+    motion/motion_test.cpp
+    motion/analysis_test.cpp
+    support/alloc_counter.cpp
+  LIBRARIES motionlab_motion OpenMP::OpenMP_CXX)
+
+motionlab_test(motion_core_tests LABEL core
+  SOURCES
+    preset_test.cpp
+    preset_fuzz_test.cpp
+    preset_bugs_test.cpp
+    bug_physics_test.cpp
+    bug_gait_test.cpp
+    bug_grid_test.cpp
+    bug_world_test.cpp
+    support/alloc_counter.cpp
+  LIBRARIES motionlab_preset OpenMP::OpenMP_CXX)
 
 # End-to-end tests of the command-line tool: they run the built binary and parse its output.
-add_executable(cli_tests cli_test.cpp)
-target_link_libraries(cli_tests PRIVATE motionlab_preset motionlab_options nlohmann_json::nlohmann_json
-  GTest::gtest_main)
-target_compile_definitions(cli_tests PRIVATE
-  MOTIONLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  MOTIONLAB_CLI_PATH="$<TARGET_FILE:motionlab-cli>")
+motionlab_test(cli_tests LABEL cli
+  SOURCES cli_test.cpp
+  LIBRARIES motionlab_preset nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_tests PRIVATE MOTIONLAB_CLI_PATH="$<TARGET_FILE:motionlab-cli>")
 add_dependencies(cli_tests motionlab-cli)
-gtest_discover_tests(cli_tests
-  PROPERTIES LABELS cli
-  DISCOVERY_TIMEOUT 60)
 
 # The editor's logic, headless: Dear ImGui without a backend, the null renderer.
-add_executable(ui_tests editor_test.cpp document_test.cpp)
-target_link_libraries(ui_tests PRIVATE motionlab_ui motionlab_options GTest::gtest_main)
-target_compile_definitions(ui_tests PRIVATE MOTIONLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(ui_tests
-  PROPERTIES LABELS ui
-  DISCOVERY_TIMEOUT 60)
+motionlab_test(ui_tests LABEL ui
+  SOURCES editor_test.cpp document_test.cpp
+  LIBRARIES motionlab_ui)
 
 # End to end: the real editor under xvfb-run (the test starts it), driven by a replay script.
-add_executable(editor_e2e_tests editor_e2e_test.cpp)
-target_link_libraries(editor_e2e_tests PRIVATE motionlab_ui motionlab_options PkgConfig::STB
-  nlohmann_json::nlohmann_json GTest::gtest_main)
+motionlab_test(editor_e2e_tests LABEL e2e
+  SOURCES editor_e2e_test.cpp
+  LIBRARIES motionlab_ui PkgConfig::STB nlohmann_json::nlohmann_json)
 target_compile_definitions(editor_e2e_tests PRIVATE
-  MOTIONLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MOTIONLAB_EDITOR_PATH="$<TARGET_FILE:motionlab>")
 add_dependencies(editor_e2e_tests motionlab)
-gtest_discover_tests(editor_e2e_tests
-  PROPERTIES LABELS e2e
-  DISCOVERY_TIMEOUT 60)

@@ -1,7 +1,9 @@
-// Shared helpers for the core tests: seeded random poses and independent reference
-// computations (matrix exponential series, dual-quaternion ScLERP) that share no code with core/.
+// Shared helpers for the core tests: seeded random poses, the distance between two rotations,
+// and independent reference computations (matrix exponential series, dual-quaternion ScLERP)
+// that share no code with core/.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <random>
@@ -48,6 +50,17 @@ inline Quat axisAngle(const Vec3& axis, double angle) {
     const Vec3 k = glm::normalize(axis);
     const double s = std::sin(angle / 2);
     return Quat(std::cos(angle / 2), s * k.x, s * k.y, s * k.z);
+}
+
+// The distance between two rotations as quaternions, whichever sign each has: the 1-norm of
+// a - b or of a + b, the smaller.
+inline double quatDistance(const Quat& a, const Quat& b) {
+    // Same rotation up to sign.
+    const double plus =
+        std::abs(a.w - b.w) + std::abs(a.x - b.x) + std::abs(a.y - b.y) + std::abs(a.z - b.z);
+    const double minus =
+        std::abs(a.w + b.w) + std::abs(a.x + b.x) + std::abs(a.y + b.y) + std::abs(a.z + b.z);
+    return std::min(plus, minus);
 }
 
 // A 4x4 homogeneous matrix, row-major, for the independent reference computations.

@@ -11,7 +11,6 @@
 #include "motion/motion.h"
 #include "motion/screw.h"
 #include "motion/subdivision.h"
-#include "support/alloc_counter.h"
 #include "support/test_support.h"
 
 using namespace motionlab;
@@ -372,92 +371,4 @@ TEST(Subdivision, DegenerateKeyPosesStayFinite) {
             expectFinite(m4, "two poses, closed");
         }
     }
-}
-
-TEST(Subdivision, MotionRebuildsOnlyWhenItsInputChangesAndThenWithoutAllocating) {
-    Random rng(59);
-    std::vector<Pose> keys;
-    for (int i = 0; i < 10; ++i)
-        keys.push_back(rng.pose(4));
-    const SubdivisionSettings settings{Scheme::Jarek, 4, 0.5};
-    Motion motion;
-    EXPECT_TRUE(motion.update(keys, true, Interpolation::Screw, settings));
-    EXPECT_FALSE(motion.update(keys, true, Interpolation::Screw, settings));
-    EXPECT_TRUE(motion.update(keys, false, Interpolation::Screw, settings));
-    EXPECT_TRUE(motion.update(keys, false, Interpolation::Screw, {Scheme::BSpline, 4, 0.5}));
-    keys[3].O.x += 0.5;  // a drag
-    test::AllocationScope scope;
-    EXPECT_TRUE(motion.update(keys, false, Interpolation::Screw, {Scheme::BSpline, 4, 0.5}));
-    EXPECT_EQ(scope.count(), 0u);
-    EXPECT_EQ(motion.keyPoses()[3], keys[3]);
-}
-
-TEST(Analysis, DerivativesMatchFiniteDifferences) {
-    Random rng(60);
-    std::vector<Pose> keys;
-    for (int i = 0; i < 5; ++i)
-        keys.push_back(rng.pose(4));
-    for (Interpolation mode : {Interpolation::Screw, Interpolation::Decoupled}) {
-        const Polyscrew path(keys, false, mode);
-        const double h = 1e-5;
-        for (int k = 0; k < 4; ++k) {
-            for (double t : {0.2, 0.5, 0.8}) {
-                const double u = (k + t) / 4.0;
-                const MotionDerivatives d = segmentDerivatives(path, k, t);
-                const Pose minus = path.evaluate(u - h), here = path.evaluate(u),
-                           plus = path.evaluate(u + h);
-                const Vec3 velocity = (plus.O - minus.O) / (2 * h);
-                const Vec3 acceleration = (plus.O - 2.0 * here.O + minus.O) / (h * h);
-                EXPECT_NEAR(glm::length(d.velocity - velocity), 0.0,
-                            1e-6 * (1 + glm::length(velocity)));
-                EXPECT_NEAR(glm::length(d.acceleration - acceleration), 0.0,
-                            1e-3 * (1 + glm::length(acceleration)));
-                // Angular velocity: the relative rotation over a small step, as a rotation vector.
-                const Pose rel = plus * minus.inverse();
-                const Quat q = rel.rotation();
-                const Vec3 rotationVector = 2.0 * Vec3(q.x, q.y, q.z) / (2 * h);
-                EXPECT_NEAR(glm::length(d.angularVelocity - rotationVector), 0.0,
-                            1e-6 * (1 + glm::length(rotationVector)));
-            }
-        }
-    }
-}
-
-TEST(Analysis, PathLengthAndRotationAgreeWithDenseSampling) {
-    Random rng(61);
-    std::vector<Pose> keys;
-    for (int i = 0; i < 4; ++i)
-        keys.push_back(rng.pose(4));
-    for (Interpolation mode : {Interpolation::Screw, Interpolation::Decoupled}) {
-        const Polyscrew path(keys, true, mode);
-        const MotionAnalysis a = analyzeMotion(path);
-        double length = 0.0, rotation = 0.0;
-        const int n = 200000;
-        Pose previous = path.evaluate(0.0);
-        for (int i = 1; i <= n; ++i) {
-            const Pose p = path.evaluate(static_cast<double>(i) / n);
-            length += glm::length(p.O - previous.O);
-            rotation += rotationAngle((p * previous.inverse()).rotation());
-            previous = p;
-        }
-        EXPECT_NEAR(a.pathLength, length, 1e-6 * length);
-        EXPECT_NEAR(a.totalRotation, rotation, 1e-6 * rotation);
-        EXPECT_EQ(a.segments, 4);
-    }
-}
-
-TEST(Analysis, SpeedProfileSamplesTheExactSpeeds) {
-    Random rng(62);
-    std::vector<Pose> keys;
-    for (int i = 0; i < 3; ++i)
-        keys.push_back(rng.pose(4));
-    const Polyscrew path(keys, false);
-    std::vector<double> linear(5), angular(5);
-    speedProfile(path, linear, angular);
-    // u = 0, 0.25, 0.5 (the start of segment 1), 0.75, 1.
-    EXPECT_DOUBLE_EQ(linear[0], glm::length(segmentDerivatives(path, 0, 0.0).velocity));
-    EXPECT_DOUBLE_EQ(linear[2], glm::length(segmentDerivatives(path, 1, 0.0).velocity));
-    EXPECT_DOUBLE_EQ(angular[3], 2.0 * path.screw(1).angle);
-    // Screw speed is constant along each helix.
-    EXPECT_NEAR(linear[1], linear[0], 1e-12 * linear[0]);
 }
