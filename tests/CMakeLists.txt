@@ -40,17 +40,27 @@ motionlab_test(motion_tests LABEL core
     support/alloc_counter.cpp
   LIBRARIES motionlab_motion OpenMP::OpenMP_CXX)
 
+motionlab_test(bugs_tests LABEL core
+  SOURCES
+    bugs/spec_test.cpp
+    bugs/world_test.cpp
+    bugs/determinism_test.cpp
+    bugs/forces_test.cpp
+    bugs/step_test.cpp
+    bugs/behaviors_test.cpp
+    bugs/gait_test.cpp
+    bugs/grid_test.cpp
+    bugs/ring_test.cpp
+    bugs/sin_cos_test.cpp
+    support/alloc_counter.cpp
+  LIBRARIES motionlab_bugs)
+
 motionlab_test(motion_core_tests LABEL core
   SOURCES
     preset_test.cpp
     preset_fuzz_test.cpp
     preset_bugs_test.cpp
-    bug_physics_test.cpp
-    bug_gait_test.cpp
-    bug_grid_test.cpp
-    bug_world_test.cpp
-    support/alloc_counter.cpp
-  LIBRARIES motionlab_preset OpenMP::OpenMP_CXX)
+  LIBRARIES motionlab_preset)
 
 # End-to-end tests of the command-line tool: they run the built binary and parse its output.
 motionlab_test(cli_tests LABEL cli

@@ -1,5 +1,5 @@
-// Shared helpers for the bug-world tests: small worlds, stepping, and geometry written out here
-// independently of core/ (heads, tails, hip frames).
+// Shared helpers for the bug-world tests: small worlds (and a busy one, and a sumo match),
+// stepping, and geometry written out here independently of core/ (heads, tails, hip frames).
 #pragma once
 
 #include <gtest/gtest.h>
@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bugs/make_world.h"
+#include "bugs/random_world.h"
 #include "bugs/step.h"
 #include "bugs/world.h"
 
@@ -84,6 +85,27 @@ inline bool allFinite(const BugWorld& w) {
         for (double v : {s.startX, s.startY, s.targetX, s.targetY, s.duration, s.elapsed})
             if (!std::isfinite(v)) return false;
     return true;
+}
+
+// A few hundred bugs (enough for the step to share them between threads) of every behaviour,
+// in a ring with trees, walking in tripods.
+inline BugWorldSpec busyWorld(std::uint64_t seed = 11) {
+    BugWorldSpec base;
+    base.ring = Ring{Vec2(0, 0), 35};
+    base.trees = {Tree{Vec2(10, 0), 2}, Tree{Vec2(-15, 12), 1}};
+    base.gait.coordination = LegCoordination::Tripod;
+    base.gait.mapping = SwingMapping::Smoothstep;
+    base.seed = seed;
+    return randomWorldSpec(base, 300, seed);
+}
+
+// Two sumo bugs facing each other in a ring of radius 12.
+inline BugWorldSpec sumoPair(double heavy, double light, double dt = 1.0) {
+    BugWorldSpec spec;
+    spec.dt = dt;
+    spec.ring = Ring{Vec2(0.0, 0.0), 12.0};
+    spec.bugs = {bugAt(Behavior::Sumo, -4, 0, 0.0, heavy), bugAt(Behavior::Sumo, 4, 0, kPi, light)};
+    return spec;
 }
 
 }  // namespace motionlab::test
