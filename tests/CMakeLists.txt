@@ -55,11 +55,16 @@ motionlab_test(bugs_tests LABEL core
     support/alloc_counter.cpp
   LIBRARIES motionlab_bugs)
 
-motionlab_test(motion_core_tests LABEL core
+motionlab_test(preset_tests LABEL core
   SOURCES
-    preset_test.cpp
-    preset_fuzz_test.cpp
-    preset_bugs_test.cpp
+    preset/json_reader_test.cpp
+    preset/diagnostic_test.cpp
+    preset/preset_test.cpp
+    preset/motion_section_test.cpp
+    preset/bugs_section_test.cpp
+    preset/file_test.cpp
+    preset/shipped_presets_test.cpp
+    preset/fuzz_test.cpp
   LIBRARIES motionlab_preset)
 
 # End-to-end tests of the command-line tool: they run the built binary and parse its output.

@@ -6,27 +6,23 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "bugs/world.h"
 #include "math/quaternion.h"
 #include "preset/preset.h"
+#include "support/preset_support.h"
 
 using namespace motionlab;
+using motionlab::test::kPresetFolder;
+using motionlab::test::readText;
 
 namespace {
 
 std::string readShipped(const std::string& name) {
-    std::ifstream in(std::filesystem::path(MOTIONLAB_SOURCE_DIR) / "presets" / name,
-                     std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
+    return readText(kPresetFolder / name);
 }
 
 // Fragments a hostile or careless editor might leave in a file.

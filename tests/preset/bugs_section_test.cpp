@@ -1,54 +1,32 @@
-// The "bugs" section of a preset: fields and defaults, the section rules (a preset holds a
-// motion, bugs or both), errors with their JSON paths, warnings, and bit-exact round trips.
+// The "bugs" section of a preset (preset/bugs_section.cpp): fields and defaults, the section rules
+// (a preset holds a motion, bugs or both), errors with their JSON paths, warnings, and bit-exact
+// round trips.
 // [SECTION] Reading
 // [SECTION] Errors
 // [SECTION] Warnings
 // [SECTION] Writing and round trips
-// [SECTION] Shipped bug presets
 #include <gtest/gtest.h>
 #include <unistd.h>  // getpid
 
 #include <algorithm>
 #include <bit>
-#include <cmath>
 #include <cstdint>
 #include <filesystem>
-#include <limits>
 #include <string>
+#include <vector>
 
-#include "bugs/make_world.h"
-#include "bugs/step.h"
 #include "preset/preset.h"
+#include "support/preset_support.h"
 #include "support/test_support.h"
 
 using namespace motionlab;
+using namespace motionlab::test;
 
 namespace {
-
-constexpr const char* kLabel = "bugs.json";
-
-PresetLoadResult parse(const std::string& text) {
-    return parsePreset(text, kLabel);
-}
 
 // A preset whose only section is the given bugs section.
 std::string withBugs(const std::string& section) {
     return R"({"format": "motionlab-preset", "version": 1, "name": "b", "bugs": )" + section + "}";
-}
-
-bool contains(const std::string& text, const std::string& part) {
-    return text.find(part) != std::string::npos;
-}
-
-void expectError(const PresetLoadResult& result, const std::string& path,
-                 std::initializer_list<std::string> parts) {
-    ASSERT_FALSE(result.ok()) << path;
-    ASSERT_TRUE(result.error.has_value());
-    EXPECT_EQ(result.error->file, kLabel);
-    EXPECT_EQ(result.error->path, path) << result.error->message;
-    for (const std::string& part : parts)
-        EXPECT_TRUE(contains(result.error->message, part))
-            << "message: " << result.error->message << "\nexpected to contain: " << part;
 }
 
 const BugWorldSpec& bugsOf(const PresetLoadResult& r) {
@@ -400,132 +378,4 @@ TEST(PresetBugs, SaveRefusesABugWorldThatWouldNotLoad) {
     ASSERT_TRUE(back.ok());
     EXPECT_EQ(*back.preset->bugs, *preset.bugs);
     std::filesystem::remove(file);
-}
-
-// [SECTION] Shipped bug presets
-
-namespace {
-
-BugWorldSpec shipped(const std::string& name) {
-    const PresetLoadResult r =
-        loadPreset(std::filesystem::path(MOTIONLAB_SOURCE_DIR) / "presets" / name);
-    EXPECT_TRUE(r.ok()) << name << ": " << (r.error ? r.error->toString() : "");
-    EXPECT_TRUE(r.warnings.empty()) << name;
-    if (!r.ok() || !r.preset->bugs) {
-        ADD_FAILURE() << name << " has no bugs section";
-        return BugWorldSpec{};
-    }
-    EXPECT_FALSE(r.preset->hasMotion()) << name;
-    return *r.preset->bugs;
-}
-
-BugWorld stepped(const BugWorldSpec& spec, int steps) {
-    BugWorld world = makeWorld(spec);
-    for (int i = 0; i < steps; ++i)
-        EXPECT_FALSE(stepWorld(world, spec.params()).has_value());
-    return world;
-}
-
-std::size_t countOf(const BugWorldSpec& spec, Behavior behavior) {
-    return static_cast<std::size_t>(
-        std::count_if(spec.bugs.begin(), spec.bugs.end(),
-                      [&](const BugSpec& b) { return b.behavior == behavior; }));
-}
-
-Vec2 head(const BugBody& b) {
-    return Vec2(b.x + std::cos(b.heading), b.y + std::sin(b.heading));
-}
-
-double apart(Vec2 a, Vec2 b) {
-    return std::hypot(a.x - b.x, a.y - b.y);
-}
-
-}  // namespace
-
-TEST(ShippedBugPresets, SumoRingPitsYourBugAgainstAHeavierSumoBugThatPushesItOut) {
-    const BugWorldSpec spec = shipped("sumo-ring.json");
-    ASSERT_TRUE(spec.ring.has_value());
-    ASSERT_EQ(spec.bugs.size(), 2u);
-    EXPECT_EQ(spec.bugs[0].behavior, Behavior::Controlled);
-    EXPECT_EQ(spec.bugs[1].behavior, Behavior::Sumo);
-    EXPECT_GT(spec.bugs[1].mass, spec.bugs[0].mass);
-    const BugWorld world = stepped(spec, 300);
-    EXPECT_EQ(world.match.winner, MatchWinner::Sumo);
-    EXPECT_GE(world.outStep[0], 0);
-}
-
-TEST(ShippedBugPresets, SumoBrawlHasSeveralSumoBugsThatPushOneAnotherOut) {
-    const BugWorldSpec spec = shipped("sumo-brawl.json");
-    ASSERT_TRUE(spec.ring.has_value());
-    EXPECT_GE(countOf(spec, Behavior::Sumo), 3u);
-    EXPECT_EQ(countOf(spec, Behavior::Controlled), 1u);
-    const BugWorld world = stepped(spec, 500);
-    int sumoOut = 0;
-    for (std::size_t i = 0; i < world.bugCount(); ++i)
-        sumoOut += world.bodies[i].behavior == Behavior::Sumo && world.outStep[i] >= 0;
-    EXPECT_GE(sumoOut, 1);
-}
-
-TEST(ShippedBugPresets, AggressiveBugsReachTheHeadsOfOtherBugs) {
-    const BugWorldSpec spec = shipped("aggressive.json");
-    EXPECT_GE(countOf(spec, Behavior::Aggressive), 3u);
-    const BugWorld world = stepped(spec, 600);
-    for (std::size_t i = 0; i < world.bugCount(); ++i) {
-        if (world.bodies[i].behavior != Behavior::Aggressive) continue;
-        double nearest = 1e9;
-        for (std::size_t j = 0; j < world.bugCount(); ++j)
-            if (j != i)
-                nearest = std::min(nearest, apart(head(world.bodies[i]), head(world.bodies[j])));
-        EXPECT_LT(nearest, 3.5) << "hunter " << i;
-    }
-}
-
-TEST(ShippedBugPresets, SubmissiveCongaKeepsItsChainOfFollowers) {
-    const BugWorldSpec spec = shipped("submissive-conga.json");
-    ASSERT_GE(spec.bugs.size(), 6u);
-    EXPECT_EQ(spec.bugs[0].behavior, Behavior::Controlled);
-    EXPECT_EQ(countOf(spec, Behavior::Submissive), spec.bugs.size() - 1);
-    BugWorld world = makeWorld(spec);
-    double longest = 0.0;
-    for (int chunk = 0; chunk < 20; ++chunk) {
-        for (int i = 0; i < 100; ++i)
-            ASSERT_FALSE(stepWorld(world, spec.params()).has_value());
-        for (std::size_t k = 1; k < world.bugCount(); ++k) {
-            const BugBody& a = world.bodies[k - 1];
-            const BugBody& b = world.bodies[k];
-            longest = std::max(longest, std::hypot(a.x - b.x, a.y - b.y));
-        }
-    }
-    // Every follower stays about 5 behind the one in front, within the vicinity, for 2000 steps
-    // while the leader walks its loop.
-    EXPECT_LT(longest, 8.0);
-    EXPECT_GT(world.steering[0].waypointIndex + world.step / 1000, 1u);
-}
-
-TEST(ShippedBugPresets, ForestBugsWalkTheirLoopsAmongTheTrees) {
-    const BugWorldSpec spec = shipped("forest.json");
-    EXPECT_GE(spec.trees.size(), 8u);
-    EXPECT_GE(countOf(spec, Behavior::Controlled), 3u);
-    BugWorld world = makeWorld(spec);
-    std::vector<int> moves(world.bugCount(), 0);
-    std::vector<std::uint32_t> last(world.bugCount());
-    for (std::size_t i = 0; i < world.bugCount(); ++i)
-        last[i] = world.steering[i].waypointIndex;
-    double closestBark = 1e9;
-    for (int step = 0; step < 1500; ++step) {
-        ASSERT_FALSE(stepWorld(world, spec.params()).has_value());
-        for (std::size_t i = 0; i < world.bugCount(); ++i) {
-            if (world.steering[i].waypointIndex != last[i]) ++moves[i];
-            last[i] = world.steering[i].waypointIndex;
-            for (const Tree& t : world.trees)
-                closestBark = std::min(
-                    closestBark,
-                    apart(Vec2(world.bodies[i].x, world.bodies[i].y), t.position) - t.radius);
-        }
-    }
-    for (std::size_t i = 0; i < world.bugCount(); ++i)
-        if (spec.bugs[i].behavior == Behavior::Controlled) {
-            EXPECT_GE(moves[i], 3) << "walker " << i;
-        }
-    EXPECT_GT(closestBark, 1.0);  // the trees keep the bodies off their bark
 }

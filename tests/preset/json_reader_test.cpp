@@ -1,0 +1,141 @@
+// Reading preset JSON (preset/json_reader.cpp): a byte order mark, malformed JSON with its line
+// and column, numbers beyond a double, and the reader's warnings (unknown and duplicate fields,
+// at most a hundred).
+// [SECTION] JSON syntax
+// [SECTION] Warnings
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "preset/preset.h"
+#include "support/preset_support.h"
+
+using namespace motionlab;
+using namespace motionlab::test;
+
+// [SECTION] JSON syntax
+
+TEST(PresetParse, LeadingByteOrderMarkIsSkipped) {
+    const PresetLoadResult r =
+        parse("\xEF\xBB\xBF" + withHeader(R"("format": "motionlab-preset", "version": 1)"));
+    ASSERT_TRUE(r.ok()) << r.error->toString();
+    EXPECT_TRUE(r.warnings.empty());
+}
+
+TEST(PresetParse, SyntaxErrorReportsLineAndColumn) {
+    // The comma after "version": 1 is missing; the parser notices at the string "motion",
+    // which ends on line 4 at column 10.
+    const PresetLoadResult r = parse(
+        "{\n"
+        "  \"format\": \"motionlab-preset\",\n"
+        "  \"version\": 1\n"
+        "  \"motion\": {}\n"
+        "}\n");
+    expectError(r, "", {"malformed JSON", "line 4, column 10", "expected '}'"});
+    EXPECT_EQ(r.error->toString().rfind("test.json: malformed JSON at line 4, column 10: ", 0), 0u)
+        << r.error->toString();
+}
+
+TEST(PresetParse, ColumnCountsCharactersNotBytes) {
+    // "é" is two bytes in UTF-8 but one column; the stray x is the 12th character of line 2.
+    const PresetLoadResult r = parse("{\n\"name\": \"é\"x}");
+    expectError(r, "", {"line 2, column 12"});
+}
+
+TEST(PresetParse, TrailingTextAfterTheDocumentIsAnError) {
+    expectError(parse(withHeader(R"("format": "motionlab-preset", "version": 1)") + " {}"), "",
+                {"malformed JSON", "line 2", "expected end of input"});
+}
+
+TEST(PresetParse, CommentsAreNotJson) {
+    expectError(parse("{ // a comment\n}"), "", {"malformed JSON", "line 1, column 3"});
+}
+
+TEST(PresetParse, EmptyTextIsAnError) {
+    expectError(parse(""), "", {"the file is empty", "expected a motionlab preset"});
+    expectError(parse(" \n\t\r\n"), "", {"the file is empty"});
+}
+
+TEST(PresetParse, BinaryGarbageIsMalformedJsonWithValidUtf8Message) {
+    const PresetLoadResult r = parse(std::string("\x89PNG\r\n\x1a\n\0\0\xff", 11));
+    expectError(r, "", {"malformed JSON", "line 1, column 1"});
+    // The raw bytes nlohmann quotes are replaced by U+FFFD, so the message is valid text.
+    EXPECT_FALSE(contains(r.error->message, "\x89"));
+}
+
+TEST(PresetParse, NumberTooLargeForADoubleIsNotFinite) {
+    // nlohmann refuses 1e999 while parsing; the error still names the field and the place.
+    const PresetLoadResult r = parse(withFirstKeyPose("[0, 1e999, 0]", "[0, 0, 0, 1]"));
+    expectError(r, "motion.keyposes[0].position[1]",
+                {"must be a finite number", "1e999", "too large for a double", "line 1"});
+    expectError(parse(withFirstKeyPose("[0, 0, 0]", "[0, 0, 0, -1e400]")),
+                "motion.keyposes[0].rotation[3]", {"must be a finite number", "-1e400"});
+}
+
+TEST(PresetParse, EveryTruncationOfAValidPresetIsAnError) {
+    const std::string full = withFirstKeyPose("[0, 1.5, -2]", "[0, 0, 0, 1]");
+    ASSERT_TRUE(parse(full).ok());
+    for (std::size_t n = 0; n < full.size(); ++n) {
+        const PresetLoadResult r = parse(full.substr(0, n));
+        ASSERT_FALSE(r.ok()) << "prefix of " << n << " bytes";
+        EXPECT_EQ(r.error->file, kLabel);
+        EXPECT_TRUE(contains(r.error->message, n == 0 ? "empty" : "line 1, column"))
+            << "prefix of " << n << " bytes: " << r.error->message;
+    }
+}
+
+TEST(PresetParse, DeepNestingInAnUnknownFieldIsOnlyAWarning) {
+    const int depth = 100000;
+    const std::string deep = std::string(depth, '[') + std::string(depth, ']');
+    const PresetLoadResult r =
+        parse(withHeader(R"("format": "motionlab-preset", "version": 1, "deep": )" + deep));
+    ASSERT_TRUE(r.ok()) << r.error->toString();
+    ASSERT_EQ(r.warnings.size(), 1u);
+    EXPECT_EQ(r.warnings[0].path, "deep");
+}
+
+// [SECTION] Warnings
+
+TEST(PresetParse, UnknownFieldsAreWarningsWithTheirPaths) {
+    const PresetLoadResult r = parse(R"({"format": "motionlab-preset", "version": 1,
+        "extra": 1, "my key": {},
+        "motion": {"smoothing": "four-point",
+                   "keyposes": [{"position": [0, 0, 0], "rotation": [0, 0, 0, 1]},
+                                {"position": [1, 0, 0], "rotation": [0, 0, 0, 1], "speed": 2}]}})");
+    ASSERT_TRUE(r.ok()) << r.error->toString();
+    ASSERT_EQ(r.warnings.size(), 4u);
+    EXPECT_EQ(r.warnings[0].path, "motion.keyposes[1].speed");
+    EXPECT_EQ(r.warnings[0].message,
+              "unknown field, ignored; the fields known here are position, rotation");
+    EXPECT_EQ(r.warnings[1].path, "motion.smoothing");
+    EXPECT_EQ(r.warnings[1].message,
+              "unknown field, ignored; the fields known here are keyposes, closed, "
+              "interpolation, scheme, levels, s");
+    EXPECT_EQ(r.warnings[2].path, "extra");
+    EXPECT_TRUE(contains(r.warnings[2].message, "format, version, name, motion"));
+    EXPECT_EQ(r.warnings[3].path, "[\"my key\"]");
+    for (const PresetDiagnostic& w : r.warnings)
+        EXPECT_EQ(w.file, kLabel);
+}
+
+TEST(PresetParse, DuplicateFieldIsAWarningAndTheLastOneIsUsed) {
+    const PresetLoadResult r = parse(
+        withHeader(R"("format": "motionlab-preset", "version": 1, "name": "a", "name": "b")"));
+    ASSERT_TRUE(r.ok()) << r.error->toString();
+    EXPECT_EQ(r.preset->name, "b");
+    ASSERT_EQ(r.warnings.size(), 1u);
+    EXPECT_EQ(r.warnings[0].path, "name");
+    EXPECT_EQ(r.warnings[0].message, "duplicate field; only the last one is used");
+}
+
+TEST(PresetParse, WarningsStopAfterAHundredWithACount) {
+    std::string extra;
+    for (int i = 0; i < 150; ++i)
+        extra += ", \"x" + std::to_string(i) + "\": 0";
+    const PresetLoadResult r =
+        parse(withHeader(R"("format": "motionlab-preset", "version": 1)" + extra));
+    ASSERT_TRUE(r.ok()) << r.error->toString();
+    ASSERT_EQ(r.warnings.size(), 101u);
+    EXPECT_EQ(r.warnings[99].path, "x99");
+    EXPECT_EQ(r.warnings[100].message, "50 more warnings not listed");
+}

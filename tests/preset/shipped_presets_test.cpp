@@ -1,0 +1,310 @@
+// The presets shipped in presets/: every one loads without errors or warnings and is written as
+// motionlab writes it; each motion preset shows what it is meant to, and each bug preset, stepped,
+// plays out as described.
+// [SECTION] Motion presets
+// [SECTION] Bug presets
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "bugs/make_world.h"
+#include "bugs/step.h"
+#include "math/quaternion.h"
+#include "preset/preset.h"
+#include "support/bugs_support.h"
+#include "support/preset_support.h"
+
+using namespace motionlab;
+using namespace motionlab::test;
+
+namespace fs = std::filesystem;
+
+// [SECTION] Motion presets
+
+namespace {
+
+Preset loadShipped(const std::string& name) {
+    const PresetLoadResult r = loadPreset(kPresetFolder / name);
+    if (!r.ok()) ADD_FAILURE() << r.error->toString();
+    return r.preset.value_or(Preset{});
+}
+
+// The rotation angles between consecutive key poses (and from the last to the first of a
+// closed loop).
+std::vector<double> turnAngles(const MotionSpec& motion) {
+    std::vector<double> angles;
+    const std::size_t n = motion.keyPoses.size();
+    for (std::size_t i = 0; i < (motion.closed ? n : n - 1); ++i) {
+        const Quat& a = motion.keyPoses[i].rotation;
+        const Quat& b = motion.keyPoses[(i + 1) % n].rotation;
+        angles.push_back(rotationAngle(b * glm::conjugate(a)));
+    }
+    return angles;
+}
+
+// The unit axis of the rotation that takes a to b (b a^-1), for a rotation of more than 1e-6.
+Vec3 relativeAxis(const Quat& a, const Quat& b) {
+    const Quat r = b * glm::conjugate(a);
+    return glm::normalize(Vec3(r.x, r.y, r.z));
+}
+
+}  // namespace
+
+TEST(ShippedPresets, AllLoadWithoutErrorsOrWarnings) {
+    std::vector<std::string> names;
+    for (const fs::directory_entry& e : fs::directory_iterator(kPresetFolder)) {
+        if (e.path().extension() != ".json") continue;
+        names.push_back(e.path().filename().string());
+        const PresetLoadResult r = loadPreset(e.path());
+        ASSERT_TRUE(r.ok()) << r.error->toString();
+        for (const PresetDiagnostic& w : r.warnings)
+            ADD_FAILURE() << w.toString();
+        for (const KeyPose& k : r.preset->motion.keyPoses)
+            EXPECT_TRUE(isUnit(k.rotation, 1e-12)) << e.path();
+        // Shipped files are written as motionlab writes them: an editor save changes no text.
+        EXPECT_EQ(serializePreset(*r.preset), readText(e.path())) << e.path();
+    }
+    std::sort(names.begin(), names.end());
+    const std::vector<std::string> required = {"compare-decoupled.json", "default.json",
+                                               "flying-loop.json",       "flying-path.json",
+                                               "screwbender.json",       "two-poses.json"};
+    EXPECT_TRUE(std::includes(names.begin(), names.end(), required.begin(), required.end()));
+}
+
+TEST(ShippedPresets, DefaultIsAnOpenScrewMotionOfFourOrFivePoses) {
+    const Preset p = loadShipped("default.json");
+    EXPECT_GE(p.motion.keyPoses.size(), 4u);
+    EXPECT_LE(p.motion.keyPoses.size(), 5u);
+    EXPECT_FALSE(p.motion.closed);
+    EXPECT_EQ(p.motion.interpolation, Interpolation::Screw);
+}
+
+TEST(ShippedPresets, TwoPosesTurnALongWayAboutATiltedAxisWhileMoving) {
+    const Preset p = loadShipped("two-poses.json");
+    ASSERT_EQ(p.motion.keyPoses.size(), 2u);
+    const KeyPose& s = p.motion.keyPoses[0];
+    const KeyPose& e = p.motion.keyPoses[1];
+    EXPECT_GT(rotationAngle(e.rotation * glm::conjugate(s.rotation)), kPi / 2);
+    const Vec3 axis = relativeAxis(s.rotation, e.rotation);
+    for (int c = 0; c < 3; ++c)
+        EXPECT_LT(std::abs(axis[c]), 0.95) << "axis along a world axis";
+    EXPECT_GT(glm::length(e.position - s.position), 1.0);
+}
+
+TEST(ShippedPresets, FlyingPathTurnsAboutDifferentAxes) {
+    const Preset p = loadShipped("flying-path.json");
+    ASSERT_GE(p.motion.keyPoses.size(), 6u);
+    // Collect the axes of the rotations between consecutive poses that differ by more than
+    // 20 degrees from every axis seen so far (in either direction).
+    std::vector<Vec3> distinct;
+    for (std::size_t i = 0; i + 1 < p.motion.keyPoses.size(); ++i) {
+        const Vec3 axis =
+            relativeAxis(p.motion.keyPoses[i].rotation, p.motion.keyPoses[i + 1].rotation);
+        const bool seen = std::any_of(distinct.begin(), distinct.end(), [&](const Vec3& d) {
+            return std::abs(glm::dot(d, axis)) > std::cos(20.0 * kPi / 180.0);
+        });
+        if (!seen) distinct.push_back(axis);
+    }
+    EXPECT_GE(distinct.size(), 4u);
+}
+
+TEST(ShippedPresets, FlyingLoopIsAClosedBSplineCircuitWithModerateTurns) {
+    const Preset p = loadShipped("flying-loop.json");
+    EXPECT_TRUE(p.motion.closed);
+    EXPECT_EQ(p.motion.interpolation, Interpolation::Screw);
+    EXPECT_EQ(p.motion.subdivision.scheme, Scheme::BSpline);
+    EXPECT_EQ(p.motion.subdivision.levels, 4);
+    ASSERT_GE(p.motion.keyPoses.size(), 6u);
+    // Every neighbour turns, and none nearly half a turn (where smoothing breaks down).
+    for (const double angle : turnAngles(p.motion)) {
+        EXPECT_GT(angle, 0.3);
+        EXPECT_LT(angle, 1.5);
+    }
+}
+
+TEST(ShippedPresets, ScrewBenderTurnsEveryControlPoseAndUsesJarek) {
+    const Preset p = loadShipped("screwbender.json");
+    EXPECT_FALSE(p.motion.closed);
+    EXPECT_EQ(p.motion.interpolation, Interpolation::Screw);
+    EXPECT_EQ(p.motion.subdivision.scheme, Scheme::Jarek);
+    EXPECT_EQ(p.motion.subdivision.levels, 4);
+    ASSERT_GE(p.motion.keyPoses.size(), 5u);
+    for (const double angle : turnAngles(p.motion)) {
+        EXPECT_GT(angle, 0.9);
+        EXPECT_LT(angle, 1.5);
+    }
+}
+
+TEST(ShippedPresets, CompareDecoupledHasTheScrewBenderPosesWithLerpAndSlerp) {
+    const Preset screws = loadShipped("screwbender.json");
+    const Preset decoupled = loadShipped("compare-decoupled.json");
+    EXPECT_EQ(decoupled.motion.interpolation, Interpolation::Decoupled);
+    EXPECT_EQ(decoupled.motion.subdivision.scheme, Scheme::FourPoint);
+    EXPECT_EQ(decoupled.motion.subdivision.levels, screws.motion.subdivision.levels);
+    EXPECT_EQ(decoupled.motion.closed, screws.motion.closed);
+    // The same control poses, bit for bit: only the averaging differs.
+    ASSERT_EQ(decoupled.motion.keyPoses.size(), screws.motion.keyPoses.size());
+    for (std::size_t i = 0; i < screws.motion.keyPoses.size(); ++i) {
+        EXPECT_EQ(decoupled.motion.keyPoses[i].position, screws.motion.keyPoses[i].position);
+        EXPECT_EQ(decoupled.motion.keyPoses[i].rotation, screws.motion.keyPoses[i].rotation);
+    }
+}
+
+TEST(ShippedPresets, SmoothedPresetsKeepEveryFourPointStencilWellUnderAHalfTurn) {
+    // The edge rule averages V_h and V_k, three segments apart (with the phantom poses beyond
+    // the ends of an open motion); near a half-turn that average could take the other way
+    // round (docs/subdivision.md, Limits).
+    int smoothed = 0;
+    for (const fs::directory_entry& e : fs::directory_iterator(kPresetFolder)) {
+        if (e.path().extension() != ".json") continue;
+        const Preset p = loadShipped(e.path().filename().string());
+        const MotionSpec& m = p.motion;
+        if (m.subdivision.scheme == Scheme::Polyscrew) continue;
+        ++smoothed;
+        std::vector<Quat> q;
+        for (const KeyPose& k : m.keyPoses)
+            q.push_back(k.rotation);
+        const std::size_t n = q.size();
+        std::vector<std::pair<Quat, Quat>> stencils;
+        if (m.closed) {
+            for (std::size_t i = 0; i < n; ++i)
+                stencils.emplace_back(q[(i + n - 1) % n], q[(i + 2) % n]);
+        } else {
+            // The rotations of the phantoms S(V_0, -1, V_1) and S(V_{n-1}, -1, V_{n-2}).
+            std::vector<Quat> extended = {q[0] * glm::conjugate(q[1]) * q[0]};
+            extended.insert(extended.end(), q.begin(), q.end());
+            extended.push_back(q[n - 1] * glm::conjugate(q[n - 2]) * q[n - 1]);
+            for (std::size_t i = 0; i + 1 < n; ++i)
+                stencils.emplace_back(extended[i], extended[i + 3]);
+        }
+        for (const auto& [h, k] : stencils)
+            EXPECT_LT(rotationAngle(k * glm::conjugate(h)), 2.6) << e.path();
+    }
+    EXPECT_EQ(smoothed, 3);
+}
+
+// [SECTION] Bug presets
+
+namespace {
+
+BugWorldSpec shipped(const std::string& name) {
+    const PresetLoadResult r = loadPreset(kPresetFolder / name);
+    EXPECT_TRUE(r.ok()) << name << ": " << (r.error ? r.error->toString() : "");
+    EXPECT_TRUE(r.warnings.empty()) << name;
+    if (!r.ok() || !r.preset->bugs) {
+        ADD_FAILURE() << name << " has no bugs section";
+        return BugWorldSpec{};
+    }
+    EXPECT_FALSE(r.preset->hasMotion()) << name;
+    return *r.preset->bugs;
+}
+
+BugWorld stepped(const BugWorldSpec& spec, int steps) {
+    BugWorld world = makeWorld(spec);
+    for (int i = 0; i < steps; ++i)
+        EXPECT_FALSE(stepWorld(world, spec.params()).has_value());
+    return world;
+}
+
+std::size_t countOf(const BugWorldSpec& spec, Behavior behavior) {
+    return static_cast<std::size_t>(
+        std::count_if(spec.bugs.begin(), spec.bugs.end(),
+                      [&](const BugSpec& b) { return b.behavior == behavior; }));
+}
+
+}  // namespace
+
+TEST(ShippedBugPresets, SumoRingPitsYourBugAgainstAHeavierSumoBugThatPushesItOut) {
+    const BugWorldSpec spec = shipped("sumo-ring.json");
+    ASSERT_TRUE(spec.ring.has_value());
+    ASSERT_EQ(spec.bugs.size(), 2u);
+    EXPECT_EQ(spec.bugs[0].behavior, Behavior::Controlled);
+    EXPECT_EQ(spec.bugs[1].behavior, Behavior::Sumo);
+    EXPECT_GT(spec.bugs[1].mass, spec.bugs[0].mass);
+    const BugWorld world = stepped(spec, 300);
+    EXPECT_EQ(world.match.winner, MatchWinner::Sumo);
+    EXPECT_GE(world.outStep[0], 0);
+}
+
+TEST(ShippedBugPresets, SumoBrawlHasSeveralSumoBugsThatPushOneAnotherOut) {
+    const BugWorldSpec spec = shipped("sumo-brawl.json");
+    ASSERT_TRUE(spec.ring.has_value());
+    EXPECT_GE(countOf(spec, Behavior::Sumo), 3u);
+    EXPECT_EQ(countOf(spec, Behavior::Controlled), 1u);
+    const BugWorld world = stepped(spec, 500);
+    int sumoOut = 0;
+    for (std::size_t i = 0; i < world.bugCount(); ++i)
+        sumoOut += world.bodies[i].behavior == Behavior::Sumo && world.outStep[i] >= 0;
+    EXPECT_GE(sumoOut, 1);
+}
+
+TEST(ShippedBugPresets, AggressiveBugsReachTheHeadsOfOtherBugs) {
+    const BugWorldSpec spec = shipped("aggressive.json");
+    EXPECT_GE(countOf(spec, Behavior::Aggressive), 3u);
+    const BugWorld world = stepped(spec, 600);
+    for (std::size_t i = 0; i < world.bugCount(); ++i) {
+        if (world.bodies[i].behavior != Behavior::Aggressive) continue;
+        double nearest = 1e9;
+        for (std::size_t j = 0; j < world.bugCount(); ++j)
+            if (j != i)
+                nearest =
+                    std::min(nearest, distance(headOf(world.bodies[i]), headOf(world.bodies[j])));
+        EXPECT_LT(nearest, 3.5) << "hunter " << i;
+    }
+}
+
+TEST(ShippedBugPresets, SubmissiveCongaKeepsItsChainOfFollowers) {
+    const BugWorldSpec spec = shipped("submissive-conga.json");
+    ASSERT_GE(spec.bugs.size(), 6u);
+    EXPECT_EQ(spec.bugs[0].behavior, Behavior::Controlled);
+    EXPECT_EQ(countOf(spec, Behavior::Submissive), spec.bugs.size() - 1);
+    BugWorld world = makeWorld(spec);
+    double longest = 0.0;
+    for (int chunk = 0; chunk < 20; ++chunk) {
+        for (int i = 0; i < 100; ++i)
+            ASSERT_FALSE(stepWorld(world, spec.params()).has_value());
+        for (std::size_t k = 1; k < world.bugCount(); ++k) {
+            const BugBody& a = world.bodies[k - 1];
+            const BugBody& b = world.bodies[k];
+            longest = std::max(longest, std::hypot(a.x - b.x, a.y - b.y));
+        }
+    }
+    // Every follower stays about 5 behind the one in front, within the vicinity, for 2000 steps
+    // while the leader walks its loop.
+    EXPECT_LT(longest, 8.0);
+    EXPECT_GT(world.steering[0].waypointIndex + world.step / 1000, 1u);
+}
+
+TEST(ShippedBugPresets, ForestBugsWalkTheirLoopsAmongTheTrees) {
+    const BugWorldSpec spec = shipped("forest.json");
+    EXPECT_GE(spec.trees.size(), 8u);
+    EXPECT_GE(countOf(spec, Behavior::Controlled), 3u);
+    BugWorld world = makeWorld(spec);
+    std::vector<int> moves(world.bugCount(), 0);
+    std::vector<std::uint32_t> last(world.bugCount());
+    for (std::size_t i = 0; i < world.bugCount(); ++i)
+        last[i] = world.steering[i].waypointIndex;
+    double closestBark = 1e9;
+    for (int step = 0; step < 1500; ++step) {
+        ASSERT_FALSE(stepWorld(world, spec.params()).has_value());
+        for (std::size_t i = 0; i < world.bugCount(); ++i) {
+            if (world.steering[i].waypointIndex != last[i]) ++moves[i];
+            last[i] = world.steering[i].waypointIndex;
+            for (const Tree& t : world.trees)
+                closestBark = std::min(
+                    closestBark,
+                    distance(Vec2(world.bodies[i].x, world.bodies[i].y), t.position) - t.radius);
+        }
+    }
+    for (std::size_t i = 0; i < world.bugCount(); ++i)
+        if (spec.bugs[i].behavior == Behavior::Controlled) {
+            EXPECT_GE(moves[i], 3) << "walker " << i;
+        }
+    EXPECT_GT(closestBark, 1.0);  // the trees keep the bodies off their bark
+}
