@@ -69,19 +69,24 @@ motionlab_test(preset_tests LABEL core
 
 # End-to-end tests of the command-line tool: they run the built binary and parse its output.
 motionlab_test(cli_tests LABEL cli
-  SOURCES cli_test.cpp
+  SOURCES cli/cli_test.cpp
   LIBRARIES motionlab_preset nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE MOTIONLAB_CLI_PATH="$<TARGET_FILE:motionlab-cli>")
 add_dependencies(cli_tests motionlab-cli)
 
 # The editor's logic, headless: Dear ImGui without a backend, the null renderer.
 motionlab_test(ui_tests LABEL ui
-  SOURCES editor_test.cpp document_test.cpp
+  SOURCES
+    ui/document_test.cpp
+    ui/replay_test.cpp
+    ui/file_browser_test.cpp
+    ui/app_settings_test.cpp
+    ui/editor_test.cpp
   LIBRARIES motionlab_ui)
 
 # End to end: the real editor under xvfb-run (the test starts it), driven by a replay script.
 motionlab_test(editor_e2e_tests LABEL e2e
-  SOURCES editor_e2e_test.cpp
+  SOURCES ui/editor_e2e_test.cpp
   LIBRARIES motionlab_ui PkgConfig::STB nlohmann_json::nlohmann_json)
 target_compile_definitions(editor_e2e_tests PRIVATE
   MOTIONLAB_EDITOR_PATH="$<TARGET_FILE:motionlab>")

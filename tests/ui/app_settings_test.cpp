@@ -1,0 +1,42 @@
+// The editor's settings (ui/app_settings.cpp): recent files round-trip without duplicates, and the
+// folders follow the XDG environment.
+#include <gtest/gtest.h>
+
+#include <cstdlib>  // setenv
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "app_settings.h"
+#include "support/ui_support.h"
+
+using namespace motionlab;
+using motionlab::test::scratch;
+namespace fs = std::filesystem;
+
+TEST(AppSettings, RecentFilesRoundTripWithoutDuplicates) {
+    const fs::path dir = scratch("settings");
+    ui::AppSettings s;
+    for (int i = 0; i < 12; ++i)
+        s.noteRecent(dir / ("f" + std::to_string(i) + ".json"));
+    s.noteRecent(dir / "f5.json");
+    ASSERT_EQ(s.recentFiles.size(), ui::AppSettings::kMaxRecent);
+    EXPECT_EQ(s.recentFiles.front(), dir / "f5.json");
+    EXPECT_FALSE(s.save(dir / "settings.json").has_value());
+    const ui::AppSettings loaded = ui::AppSettings::load(dir / "settings.json");
+    EXPECT_EQ(loaded.recentFiles, s.recentFiles);
+    // A broken settings file is ignored, not an error.
+    std::ofstream(dir / "broken.json") << "{ not json";
+    EXPECT_TRUE(ui::AppSettings::load(dir / "broken.json").recentFiles.empty());
+    fs::remove_all(dir);
+}
+
+TEST(AppSettings, XdgFoldersFollowTheEnvironment) {
+    ::setenv("XDG_CONFIG_HOME", "/tmp/xdg-config-test", 1);
+    ::setenv("XDG_STATE_HOME", "/tmp/xdg-state-test", 1);
+    EXPECT_EQ(ui::configFolder(), fs::path("/tmp/xdg-config-test/motionlab"));
+    EXPECT_EQ(ui::stateFolder(), fs::path("/tmp/xdg-state-test/motionlab"));
+    ::setenv("XDG_CONFIG_HOME", "relative/is/ignored", 1);
+    ::setenv("HOME", "/home/someone", 1);
+    EXPECT_EQ(ui::configFolder(), fs::path("/home/someone/.config/motionlab"));
+}
