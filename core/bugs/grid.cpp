@@ -72,26 +72,4 @@ void buildGrid(UniformGrid& grid, std::span<const Vec2> points, double cellSize,
     });
 }
 
-void gridNeighbors(const UniformGrid& grid, std::span<const Vec2> points, Vec2 p, double radius,
-                   std::vector<std::uint32_t>& out) {
-    out.clear();
-    const double r2 = radius * radius;
-    forEachCandidate(grid, p.x, p.y, radius, [&](std::uint32_t slot) {
-        const std::uint32_t i = grid.items[slot];
-        const double dx = points[i].x - p.x, dy = points[i].y - p.y;
-        if (dx * dx + dy * dy < r2) out.push_back(i);
-    });
-    std::sort(out.begin(), out.end());
-}
-
-void bruteForceNeighbors(std::span<const Vec2> points, Vec2 p, double radius,
-                         std::vector<std::uint32_t>& out) {
-    out.clear();
-    const double r2 = radius * radius;
-    for (std::size_t i = 0; i < points.size(); ++i) {
-        const double dx = points[i].x - p.x, dy = points[i].y - p.y;
-        if (dx * dx + dy * dy < r2) out.push_back(static_cast<std::uint32_t>(i));
-    }
-}
-
 }  // namespace motionlab

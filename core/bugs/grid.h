@@ -127,11 +127,4 @@ void forEachCandidate(const UniformGrid& grid, double x, double y, double radius
     });
 }
 
-// The indices of points strictly within radius of p (|q - p|^2 < radius^2), in increasing order,
-// into out: through the grid, and by testing every point. The tests compare the two.
-void gridNeighbors(const UniformGrid& grid, std::span<const Vec2> points, Vec2 p, double radius,
-                   std::vector<std::uint32_t>& out);
-void bruteForceNeighbors(std::span<const Vec2> points, Vec2 p, double radius,
-                         std::vector<std::uint32_t>& out);
-
 }  // namespace motionlab

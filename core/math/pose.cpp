@@ -24,25 +24,6 @@ Pose Pose::fromPositionRotation(const Vec3& position, const Quat& rotation) {
     return p;
 }
 
-Pose Pose::fromDirectionUp(const Vec3& position, const Vec3& direction, const Vec3& up) {
-    Pose p;
-    p.O = position;
-    p.K = glm::normalize(direction);
-    Vec3 side = glm::cross(up, p.K);
-    const double upLength = glm::length(up);
-    if (!(glm::length(side) > 1e-9 * upLength) || !(upLength > 0.0)) {
-        // up is zero or parallel to direction: use the world axis least aligned with it.
-        const Vec3 a = glm::abs(p.K);
-        const Vec3 fallback = (a.x <= a.y && a.x <= a.z) ? Vec3(1, 0, 0)
-                              : (a.y <= a.z)             ? Vec3(0, 1, 0)
-                                                         : Vec3(0, 0, 1);
-        side = glm::cross(fallback, p.K);
-    }
-    p.I = glm::normalize(side);
-    p.J = glm::cross(p.K, p.I);
-    return p;
-}
-
 Quat Pose::rotation() const {
     return quatFromFrame(I, J, K);
 }
@@ -81,12 +62,6 @@ void Pose::Rz(double a) {
     J = -s * i + c * J;
 }
 
-void Pose::orthonormalize() {
-    K = glm::normalize(K);
-    I = glm::normalize(I - glm::dot(I, K) * K);
-    J = glm::cross(K, I);
-}
-
 bool Pose::isValid(double tol) const {
     if (!finite(O) || !finite(I) || !finite(J) || !finite(K)) return false;
     const auto unit = [tol](const Vec3& v) { return std::abs(glm::length(v) - 1.0) <= tol; };
@@ -104,14 +79,6 @@ Pose operator*(const Pose& a, const Pose& b) {
     p.J = a.transformVector(b.J);
     p.K = a.transformVector(b.K);
     return p;
-}
-
-double poseDistance(const Pose& a, const Pose& b, double scale) {
-    double d = glm::length(a.O - b.O) / scale;
-    d = std::max(d, glm::length(a.I - b.I));
-    d = std::max(d, glm::length(a.J - b.J));
-    d = std::max(d, glm::length(a.K - b.K));
-    return d;
 }
 
 }  // namespace motionlab

@@ -17,11 +17,6 @@ struct Pose {
     static Pose identity() { return Pose{}; }
     // From a position and a rotation; q is normalised first (it must not be zero).
     static Pose fromPositionRotation(const Vec3& position, const Quat& rotation);
-    // K along direction, I along up x direction, J = K x I (the lecture's pose(T, U)).
-    // When up is parallel to direction (or zero), the world axis least aligned with direction
-    // is used as up instead. direction must not be zero.
-    static Pose fromDirectionUp(const Vec3& position, const Vec3& direction, const Vec3& up);
-
     // The rotation as a unit quaternion with w >= 0 (see quatFromFrame).
     Quat rotation() const;
 
@@ -43,9 +38,6 @@ struct Pose {
     void Ry(double a);
     void Rz(double a);
 
-    // Re-orthonormalise the frame after accumulated rounding: K is kept in direction, I is
-    // made orthogonal to it (Gram-Schmidt), J = K x I.
-    void orthonormalize();
     // Finite, unit axes, mutually orthogonal and right-handed, all within tol.
     bool isValid(double tol = 1e-9) const;
 
@@ -55,9 +47,5 @@ struct Pose {
 
 // Composition: (a * b).transformPoint(p) == a.transformPoint(b.transformPoint(p)).
 Pose operator*(const Pose& a, const Pose& b);
-
-// Largest absolute difference between the origins and the frame axes of a and b, with the
-// origin difference divided by scale (so it can be used as a relative error).
-double poseDistance(const Pose& a, const Pose& b, double scale = 1.0);
 
 }  // namespace motionlab

@@ -112,10 +112,6 @@ Vec3 eulerFromQuat(const Quat& q) {
     return Vec3(std::atan2(r21, r22), std::atan2(-r20, cy), std::atan2(r10, r00));
 }
 
-double rotationAngle(const Quat& q) {
-    return 2.0 * std::atan2(std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z), std::abs(q.w));
-}
-
 bool isUnit(const Quat& q, double tol) {
     if (!std::isfinite(q.w) || !std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z))
         return false;

@@ -55,9 +55,6 @@ Quat slerp(const Quat& q0, const Quat& q1, double u);
 Quat quatFromEuler(const Vec3& e);
 Vec3 eulerFromQuat(const Quat& q);
 
-// Rotation angle in [0, pi] of a unit quaternion, 2 atan2(|v|, |w|).
-double rotationAngle(const Quat& q);
-
 // A quaternion's four components are finite and its norm is within tol of 1.
 bool isUnit(const Quat& q, double tol = 1e-9);
 

@@ -13,8 +13,4 @@ Pose DecoupledSegment::evaluate(double t) const {
     return p;
 }
 
-Pose interpolateDecoupled(const Pose& a, const Pose& b, double t) {
-    return makeDecoupledSegment(a, b).evaluate(t);
-}
-
 }  // namespace motionlab

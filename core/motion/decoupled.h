@@ -20,7 +20,4 @@ struct DecoupledSegment {
 
 DecoupledSegment makeDecoupledSegment(const Pose& a, const Pose& b);
 
-// Linear position + short-arc slerp from a to b: makeDecoupledSegment(a, b).evaluate(t).
-Pose interpolateDecoupled(const Pose& a, const Pose& b, double t);
-
 }  // namespace motionlab

@@ -20,7 +20,11 @@ Blend blendFor(Interpolation interpolation) {
                                                  : static_cast<Blend>(decoupledBlend);
 }
 
-// One level of J_s on v (at least two transforms) into out; see subdivideOnce.
+// One level of J_s subdivision of v (at least two transforms), written to out (which must not
+// alias v): a closed loop of n poses gives 2n, an open motion 2n - 1. S is the two-pose average,
+// the screw or lerp + slerp. Open motions keep their first and last pose; the missing
+// neighbours beyond them are phantom poses extrapolated by the end screws, S(V_0, -1, V_1) and
+// S(V_{n-1}, -1, V_{n-2}).
 void refineLevel(std::span<const Rigid> v, bool closed, double s, Blend S,
                  std::vector<Rigid>& out) {
     const std::size_t n = v.size();
@@ -106,18 +110,6 @@ double tweakParameter(const SubdivisionSettings& settings) {
             break;
     }
     return kFourPointS;
-}
-
-void subdivideOnce(std::span<const Pose> v, bool closed, double s, Interpolation interpolation,
-                   std::vector<Pose>& out) {
-    if (v.size() < 2) {
-        out.assign(v.begin(), v.end());
-        return;
-    }
-    std::vector<Rigid> in, refined;
-    toRigid(v, in);
-    refineLevel(in, closed, s, blendFor(interpolation), refined);
-    toPoses(refined, out);
 }
 
 std::size_t refinedPoseCount(std::size_t keyPoses, bool closed,

@@ -23,24 +23,18 @@ inline constexpr double kBSplineS = 1.0;    // J_1: cubic B-spline, C2, approxim
 // meaningful for Scheme::Polyscrew, which does not subdivide.
 double tweakParameter(const SubdivisionSettings& settings);
 
-// One level of J_s subdivision of poses v (at least two), written to out: a closed loop of n poses
-// gives 2n, an open motion 2n - 1. The two-pose average is the screw (screwBlend) or, for
-// Interpolation::Decoupled, lerp of positions + slerp of rotations. Open motions keep their first
-// and last pose; the missing neighbours beyond them are phantom poses extrapolated by the end
-// screws, S(V_0, -1, V_1) and S(V_{n-1}, -1, V_{n-2}). Fewer than two poses are copied unchanged.
-// out must not alias v. For tests and tools: it allocates its working buffers; subdivide() is the
-// allocation-free path.
-void subdivideOnce(std::span<const Pose> v, bool closed, double s, Interpolation interpolation,
-                   std::vector<Pose>& out);
-
 // Buffers for subdivide(), kept between calls so that re-subdividing allocates nothing once
 // they have grown to size.
 struct SubdivisionWorkspace {
     std::vector<Rigid> current, next;
 };
 
-// The refined poses of the settings' scheme after settings.levels levels, into out.
-// Scheme::Polyscrew and levels == 0 copy the key poses. An open motion of two key poses is
+// The refined poses of the settings' scheme after settings.levels levels, into out. Each level
+// doubles the poses (a closed loop of n gives 2n, an open motion 2n - 1) with the J_s rules,
+// whose two-pose average is the screw (screwBlend) or, for Interpolation::Decoupled, lerp +
+// slerp; an open motion keeps its first and last pose, with phantom poses extrapolated by the
+// end screws as their missing neighbours. Scheme::Polyscrew and levels == 0 copy the key
+// poses. An open motion of two key poses is
 // refined to evenly spaced poses of the one screw (or lerp + slerp) between them, the pose
 // analogue of every J_s rule keeping two points on their line. Refined pose i of N is reached at
 // u = i/N (closed) or i/(N - 1) (open), so key pose j stays at u = j/m.

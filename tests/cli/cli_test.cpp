@@ -23,8 +23,11 @@
 #include "motion/subdivision.h"
 #include "preset/preset.h"
 #include "support/shell.h"
+#include "support/test_support.h"
 
 using namespace motionlab;
+using motionlab::test::poseDistance;
+using motionlab::test::rotationAngle;
 using nlohmann::json;
 namespace fs = std::filesystem;
 

@@ -11,8 +11,10 @@
 
 using namespace motionlab;
 using motionlab::test::axisAngle;
+using motionlab::test::poseDistance;
 using motionlab::test::quatDistance;
 using motionlab::test::Random;
+using motionlab::test::rotationAngle;
 
 namespace {
 
@@ -82,34 +84,6 @@ TEST(Pose, HalfTurnQuaternionsRoundTripWithAPositiveLeadingComponent) {
     EXPECT_EQ(q.z, 1.0);
 }
 
-TEST(Pose, FromDirectionUpBuildsTheLectureFrame) {
-    const Pose p = Pose::fromDirectionUp(Vec3(1, 2, 3), Vec3(0, 0, 2), Vec3(0, 1, 0));
-    EXPECT_TRUE(p.isValid(1e-15));
-    EXPECT_EQ(p.O, Vec3(1, 2, 3));
-    EXPECT_EQ(p.K, Vec3(0, 0, 1));
-    EXPECT_EQ(p.I, Vec3(1, 0, 0));  // up x K
-    EXPECT_EQ(p.J, Vec3(0, 1, 0));
-    Random rng(24);
-    for (int i = 0; i < 100; ++i) {
-        const Vec3 dir = rng.vec(-3, 3), up = rng.vec(-3, 3);
-        const Pose q = Pose::fromDirectionUp(Vec3(0), dir, up);
-        EXPECT_TRUE(q.isValid(1e-14));
-        EXPECT_NEAR(glm::length(q.K - glm::normalize(dir)), 0.0, 1e-15);
-        EXPECT_NEAR(glm::dot(q.I, up), 0.0, 1e-13);  // I is perpendicular to up
-        EXPECT_GT(glm::dot(q.J, up), 0.0);           // J leans towards up
-    }
-}
-
-TEST(Pose, FromDirectionUpFallsBackWhenUpIsParallelOrZero) {
-    for (const Vec3& dir : {Vec3(0, 1, 0), Vec3(0, 0, -3), Vec3(1e-3, 1, 0)}) {
-        for (const Vec3& up : {dir, -2.0 * dir, Vec3(0)}) {
-            const Pose p = Pose::fromDirectionUp(Vec3(0), dir, up);
-            EXPECT_TRUE(p.isValid(1e-14)) << dir.x << " " << dir.y << " " << dir.z;
-            EXPECT_NEAR(glm::length(p.K - glm::normalize(dir)), 0.0, 1e-15);
-        }
-    }
-}
-
 TEST(Pose, ComposeAndInverseAgreeWithPointMaps) {
     Random rng(25);
     for (int i = 0; i < 200; ++i) {
@@ -143,18 +117,6 @@ TEST(Pose, LocalRotationsTurnAboutTheFramesOwnAxes) {
                         0.0, 1e-15);
         }
     }
-}
-
-TEST(Pose, OrthonormalizeRepairsDriftAndKeepsK) {
-    Pose p = Pose::fromPositionRotation(Vec3(1, 2, 3), axisAngle(Vec3(1, 1, 0), 0.7));
-    const Vec3 k = p.K;
-    p.I *= 1.001;
-    p.J += Vec3(1e-4, -2e-4, 3e-5);
-    p.K *= 0.999;
-    EXPECT_FALSE(p.isValid());
-    p.orthonormalize();
-    EXPECT_TRUE(p.isValid(1e-15));
-    EXPECT_NEAR(glm::length(p.K - k), 0.0, 1e-15);
 }
 
 TEST(Pose, IsValidRejectsNonRigidFrames) {

@@ -11,6 +11,7 @@ using namespace motionlab;
 using motionlab::test::axisAngle;
 using motionlab::test::quatDistance;
 using motionlab::test::Random;
+using motionlab::test::rotationAngle;
 
 TEST(Slerp, FollowsTheClosedFormRotation) {
     Random rng(27);

@@ -11,6 +11,7 @@
 
 using namespace motionlab;
 using motionlab::test::Random;
+using motionlab::test::rotationAngle;
 
 TEST(Analysis, DerivativesMatchFiniteDifferences) {
     Random rng(60);

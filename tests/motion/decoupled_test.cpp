@@ -9,6 +9,7 @@
 #include "support/test_support.h"
 
 using namespace motionlab;
+using motionlab::test::poseDistance;
 using motionlab::test::quatDistance;
 using motionlab::test::Random;
 
@@ -16,14 +17,12 @@ TEST(Decoupled, MovesTheOriginOnAStraightLineAndSlerpsTheFrame) {
     Random rng(29);
     for (int i = 0; i < 100; ++i) {
         const Pose a = rng.pose(), b = rng.pose();
-        EXPECT_LT(poseDistance(interpolateDecoupled(a, b, 0.0), a), 1e-15 * 16);
-        EXPECT_LT(poseDistance(interpolateDecoupled(a, b, 1.0), b, 10.0), 1e-14);
+        EXPECT_LT(poseDistance(makeDecoupledSegment(a, b).evaluate(0.0), a), 1e-15 * 16);
+        EXPECT_LT(poseDistance(makeDecoupledSegment(a, b).evaluate(1.0), b, 10.0), 1e-14);
         const double t = rng.uniform(-0.5, 1.5);
-        const Pose m = interpolateDecoupled(a, b, t);
+        const Pose m = makeDecoupledSegment(a, b).evaluate(t);
         EXPECT_LT(glm::length(m.O - (a.O + t * (b.O - a.O))), 1e-13);
         EXPECT_LT(quatDistance(m.rotation(), slerp(a.rotation(), b.rotation(), t)), 1e-14);
-        const DecoupledSegment seg = makeDecoupledSegment(a, b);
-        EXPECT_LT(poseDistance(seg.evaluate(t), m), 1e-15);
     }
 }
 
@@ -32,8 +31,8 @@ TEST(Decoupled, DependsOnTheObjectFrameWhereTheScrewDoesNot) {
     const Pose a = rng.pose(), b = rng.pose();
     Pose g = rng.pose();
     g.O = Vec3(3, 0, 0);  // an object frame away from the body's origin
-    const Pose viaFrame = interpolateDecoupled(a * g, b * g, 0.5) * g.inverse();
-    EXPECT_GT(poseDistance(viaFrame, interpolateDecoupled(a, b, 0.5)), 1e-3);
+    const Pose viaFrame = makeDecoupledSegment(a * g, b * g).evaluate(0.5) * g.inverse();
+    EXPECT_GT(poseDistance(viaFrame, makeDecoupledSegment(a, b).evaluate(0.5)), 1e-3);
     const Screw s = makeScrew(a, b), sg = makeScrew(a * g, b * g);
     EXPECT_LT(poseDistance(sg.evaluate(0.5) * g.inverse(), s.evaluate(0.5), 10.0), 1e-13);
 }

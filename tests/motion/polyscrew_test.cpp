@@ -11,6 +11,7 @@
 #include "support/test_support.h"
 
 using namespace motionlab;
+using motionlab::test::poseDistance;
 using motionlab::test::Random;
 
 namespace {

@@ -13,6 +13,7 @@
 
 using namespace motionlab;
 using motionlab::test::axisAngle;
+using motionlab::test::poseDistance;
 using motionlab::test::Random;
 
 namespace {

@@ -14,9 +14,18 @@
 #include "support/test_support.h"
 
 using namespace motionlab;
+using motionlab::test::poseDistance;
 using motionlab::test::Random;
 
 namespace {
+
+// One level of J_s on v: subdivide() with the J-spline of parameter s, one level (the tests below
+// use closed loops or open motions of more than two poses, where that is the rule alone).
+void subdivideOnce(std::span<const Pose> v, bool closed, double s, Interpolation interpolation,
+                   std::vector<Pose>& out) {
+    SubdivisionWorkspace workspace;
+    subdivide(v, closed, SubdivisionSettings{Scheme::JSpline, 1, s}, interpolation, out, workspace);
+}
 
 // One level of the J_s point rule on a closed polygon (screw-math.md section 4): vertex mask
 // (s, 8 - 2s, s)/8 and edge mask (-(1 - s), 9 - s, 9 - s, -(1 - s))/16.

@@ -19,6 +19,7 @@
 #include "preset/preset.h"
 #include "support/bugs_support.h"
 #include "support/preset_support.h"
+#include "support/test_support.h"
 
 using namespace motionlab;
 using namespace motionlab::test;

@@ -4,10 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <span>
 #include <vector>
 
+#include "bugs/grid.h"
 #include "bugs/make_world.h"
 #include "bugs/random_world.h"
 #include "bugs/step.h"
@@ -106,6 +109,30 @@ inline BugWorldSpec sumoPair(double heavy, double light, double dt = 1.0) {
     spec.ring = Ring{Vec2(0.0, 0.0), 12.0};
     spec.bugs = {bugAt(Behavior::Sumo, -4, 0, 0.0, heavy), bugAt(Behavior::Sumo, 4, 0, kPi, light)};
     return spec;
+}
+
+// The indices of points strictly within radius of p (|q - p|^2 < radius^2), in increasing order,
+// into out: through the grid's candidates, and by testing every point (the reference).
+inline void gridNeighbors(const UniformGrid& grid, std::span<const Vec2> points, Vec2 p,
+                          double radius, std::vector<std::uint32_t>& out) {
+    out.clear();
+    const double r2 = radius * radius;
+    forEachCandidate(grid, p.x, p.y, radius, [&](std::uint32_t slot) {
+        const std::uint32_t i = grid.items[slot];
+        const double dx = points[i].x - p.x, dy = points[i].y - p.y;
+        if (dx * dx + dy * dy < r2) out.push_back(i);
+    });
+    std::sort(out.begin(), out.end());
+}
+
+inline void bruteForceNeighbors(std::span<const Vec2> points, Vec2 p, double radius,
+                                std::vector<std::uint32_t>& out) {
+    out.clear();
+    const double r2 = radius * radius;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const double dx = points[i].x - p.x, dy = points[i].y - p.y;
+        if (dx * dx + dy * dy < r2) out.push_back(static_cast<std::uint32_t>(i));
+    }
 }
 
 }  // namespace motionlab::test

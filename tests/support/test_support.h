@@ -63,6 +63,21 @@ inline double quatDistance(const Quat& a, const Quat& b) {
     return std::min(plus, minus);
 }
 
+// Largest absolute difference between the origins and the frame axes of a and b, with the
+// origin difference divided by scale (so it can be used as a relative error).
+inline double poseDistance(const Pose& a, const Pose& b, double scale = 1.0) {
+    double d = glm::length(a.O - b.O) / scale;
+    d = std::max(d, glm::length(a.I - b.I));
+    d = std::max(d, glm::length(a.J - b.J));
+    d = std::max(d, glm::length(a.K - b.K));
+    return d;
+}
+
+// Rotation angle in [0, pi] of a unit quaternion, 2 atan2(|v|, |w|).
+inline double rotationAngle(const Quat& q) {
+    return 2.0 * std::atan2(std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z), std::abs(q.w));
+}
+
 // A 4x4 homogeneous matrix, row-major, for the independent reference computations.
 using Mat4 = std::array<std::array<double, 4>, 4>;
 

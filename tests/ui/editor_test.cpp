@@ -13,6 +13,8 @@
 
 using namespace motionlab;
 using motionlab::test::HeadlessEditor;
+using motionlab::test::poseDistance;
+using motionlab::test::rotationAngle;
 using ui::GizmoHandle;
 namespace fs = std::filesystem;
 
