@@ -1,7 +1,12 @@
 # The executables. Thin: all logic lives in core/ (and ui/ for the editor).
 
 # The command-line tool's commands, as a library so tests can also run them in-process.
-add_library(motionlab_cli STATIC cli/cli.cpp)
+add_library(motionlab_cli STATIC
+  cli/cli.cpp
+  cli/arguments.cpp
+  cli/output.cpp
+  cli/motion_options.cpp
+)
 target_include_directories(motionlab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(motionlab_cli PUBLIC motionlab_preset PRIVATE motionlab_options)
 

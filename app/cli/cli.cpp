@@ -1,30 +1,26 @@
-// [SECTION] Output
-// [SECTION] Arguments
-// [SECTION] Subdivision options
 // [SECTION] Commands
 // [SECTION] simulate
 // [SECTION] Help
 #include "cli.h"
 
 #include <algorithm>
-#include <charconv>
-#include <cmath>
 #include <cstdio>
 #include <exception>
-#include <map>
 #include <optional>
 #include <ostream>
 #include <string_view>
 #include <vector>
 
+#include "arguments.h"
 #include "bugs/make_world.h"
 #include "bugs/random_world.h"
 #include "bugs/step.h"
-#include "math/quaternion.h"
 #include "motion/analysis.h"
 #include "motion/motion.h"
 #include "motion/polyscrew.h"
 #include "motion/subdivision.h"
+#include "motion_options.h"
+#include "output.h"
 #include "preset/preset.h"
 #include "text/format.h"
 
@@ -33,309 +29,6 @@ namespace motionlab::cli {
 namespace {
 
 using text::appendNumber;
-
-// [SECTION] Output
-
-void appendVec3(std::string& s, const Vec3& v) {
-    s += '[';
-    appendNumber(s, v.x);
-    s += ',';
-    appendNumber(s, v.y);
-    s += ',';
-    appendNumber(s, v.z);
-    s += ']';
-}
-
-// glTF order [x, y, z, w].
-void appendQuat(std::string& s, const Quat& q) {
-    s += '[';
-    appendNumber(s, q.x);
-    s += ',';
-    appendNumber(s, q.y);
-    s += ',';
-    appendNumber(s, q.z);
-    s += ',';
-    appendNumber(s, q.w);
-    s += ']';
-}
-
-void appendString(std::string& s, std::string_view text) {
-    s += '"';
-    s += text;  // only names from fixed tables: nothing to escape
-    s += '"';
-}
-
-// Rotations of consecutive poses, kept on one hemisphere: Pose::rotation() (w >= 0), negated
-// when it is on the other side of the previous one, so that consumers that interpolate the
-// quaternions linearly (glTF LINEAR) take the short way.
-class HemisphereKeeper {
-  public:
-    Quat next(const Pose& pose) {
-        Quat q = pose.rotation();
-        if (started_ && glm::dot(q, previous_) < 0.0) q = -q;
-        previous_ = q;
-        started_ = true;
-        return q;
-    }
-
-  private:
-    Quat previous_{1, 0, 0, 0};
-    bool started_ = false;
-};
-
-// Writes the whole output at once; false (with a message on err) when it could not be written.
-// Output built in a string and written in chunks, so that a million samples need a megabyte
-// of buffer, not a gigabyte. Commands print nothing before their input has been checked.
-class ChunkedOutput {
-  public:
-    explicit ChunkedOutput(std::ostream& out) : out_(out) { text.reserve(2 * kChunk); }
-
-    // Writes the buffer once it holds a chunk. False once the stream has failed.
-    bool pass() {
-        if (text.size() >= kChunk) {
-            out_ << text;
-            text.clear();
-        }
-        return static_cast<bool>(out_);
-    }
-    // Writes the rest; false (with a message on err) when any write failed.
-    bool finish(std::ostream& err) {
-        out_ << text;
-        out_.flush();
-        text.clear();
-        if (!out_) {
-            err << "error: could not write the output\n";
-            return false;
-        }
-        return true;
-    }
-
-    std::string text;
-
-  private:
-    static constexpr std::size_t kChunk = std::size_t{1} << 20;
-    std::ostream& out_;
-};
-
-bool write(std::ostream& out, std::ostream& err, const std::string& text) {
-    out << text;
-    out.flush();
-    if (!out) {
-        err << "error: could not write the output\n";
-        return false;
-    }
-    return true;
-}
-
-// [SECTION] Arguments
-
-struct Command;
-
-struct Arguments {
-    std::string preset;
-    std::map<std::string, std::string, std::less<>> options;
-    bool help = false;
-};
-
-struct Option {
-    std::string_view name;       // without the leading "--"
-    std::string_view valueName;  // empty for a flag, which takes no value
-    std::string_view help;
-};
-
-struct Command {
-    std::string_view name;
-    std::string_view summary;
-    std::vector<Option> options;
-    int (*handler)(const Arguments&, std::ostream& out, std::ostream& err);
-    std::string_view details = {};  // printed by --help after the options: the output format
-};
-
-class UsageError : public std::exception {
-  public:
-    explicit UsageError(std::string message) : message_(std::move(message)) {}
-    const char* what() const noexcept override { return message_.c_str(); }
-
-  private:
-    std::string message_;
-};
-
-// Splits "PRESET --name value --flag=value" according to the command's options.
-Arguments parseArguments(const Command& command, std::span<const std::string> args) {
-    Arguments parsed;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string& arg = args[i];
-        if (arg == "--help" || arg == "-h") {
-            parsed.help = true;
-            continue;
-        }
-        if (arg.starts_with("--")) {
-            std::string name = arg.substr(2);
-            std::optional<std::string> value;
-            if (const std::size_t eq = name.find('='); eq != std::string::npos) {
-                value = name.substr(eq + 1);
-                name.resize(eq);
-            }
-            const Option* option = nullptr;
-            for (const Option& candidate : command.options)
-                if (candidate.name == name) option = &candidate;
-            if (option == nullptr) {
-                throw UsageError("unknown option --" + name + " for '" + std::string(command.name) +
-                                 "'");
-            }
-            if (option->valueName.empty()) {
-                if (value) throw UsageError("option --" + name + " takes no value");
-                parsed.options[name] = "";
-                continue;
-            }
-            if (!value) {
-                if (i + 1 >= args.size()) throw UsageError("option --" + name + " needs a value");
-                value = args[++i];
-            }
-            parsed.options[name] = *value;
-            continue;
-        }
-        if (arg.starts_with("-") && arg != "-") throw UsageError("unknown option " + arg);
-        if (!parsed.preset.empty()) throw UsageError("unexpected argument '" + arg + "'");
-        parsed.preset = arg;
-    }
-    if (!parsed.help && parsed.preset.empty()) throw UsageError("missing PRESET argument");
-    return parsed;
-}
-
-// A whole number in [lo, hi], or a usage error naming the option.
-long long integerOption(const Arguments& args, std::string_view name, long long fallback,
-                        long long lo, long long hi) {
-    const auto it = args.options.find(name);
-    if (it == args.options.end()) return fallback;
-    const std::string& text = it->second;
-    long long value = 0;
-    const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (ec != std::errc() || ptr != text.data() + text.size() || value < lo || value > hi) {
-        throw UsageError("--" + std::string(name) + " must be a whole number from " +
-                         std::to_string(lo) + " to " + std::to_string(hi) + ", got '" + text + "'");
-    }
-    return value;
-}
-
-std::string choiceOption(const Arguments& args, std::string_view name, std::string fallback,
-                         std::initializer_list<std::string_view> choices) {
-    const auto it = args.options.find(name);
-    if (it == args.options.end()) return fallback;
-    for (std::string_view c : choices)
-        if (it->second == c) return it->second;
-    std::string list;
-    for (std::string_view c : choices)
-        list += (list.empty() ? "" : ", ") + std::string(c);
-    throw UsageError("--" + std::string(name) + " must be one of " + list + ", got '" + it->second +
-                     "'");
-}
-
-bool hasOption(const Arguments& args, std::string_view name) {
-    return args.options.find(name) != args.options.end();
-}
-
-// A finite number in [lo, hi], in decimal or exponent form without a leading '+' ("1.5",
-// "-0.25", "2e-1"), or a usage error naming the option.
-std::optional<double> numberOption(const Arguments& args, std::string_view name, double lo,
-                                   double hi) {
-    const auto it = args.options.find(name);
-    if (it == args.options.end()) return std::nullopt;
-    const std::string& text = it->second;
-    double value = 0.0;
-    const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(value) ||
-        value < lo || value > hi) {
-        std::string range;
-        appendNumber(range, lo);
-        range += " to ";
-        appendNumber(range, hi);
-        throw UsageError("--" + std::string(name) + " must be a number from " + range + ", got '" +
-                         text + "'");
-    }
-    return value;
-}
-
-// Loads the preset, printing warnings; on failure prints the error and returns nothing.
-std::optional<Preset> load(const Arguments& args, std::ostream& err) {
-    PresetLoadResult result = loadPreset(args.preset);
-    for (const PresetDiagnostic& w : result.warnings)
-        err << "warning: " << w.toString() << '\n';
-    if (!result.ok()) {
-        err << "error: " << result.error->toString() << '\n';
-        return std::nullopt;
-    }
-    return std::move(*result.preset);
-}
-
-// [SECTION] Subdivision options
-
-// --scheme, --levels and --s: the preset's motion.scheme, motion.levels and motion.s for one
-// run, checked like the preset checks them.
-const std::vector<Option>& subdivisionOptions() {
-    static const std::vector<Option> options = {
-        {"scheme", "NAME",
-         "override motion.scheme: polyscrew, fourpoint, jarek, bspline or jspline"},
-        {"levels", "N", "override motion.levels: subdivision levels, 0 to 8"},
-        {"s", "X", "override motion.s: the J-spline parameter for jspline, -1.5 to 4"},
-    };
-    return options;
-}
-
-struct SubdivisionOverrides {
-    std::optional<Scheme> scheme;
-    std::optional<int> levels;
-    std::optional<double> s;
-    bool any() const { return scheme || levels || s; }
-};
-
-// The overrides given on the command line, validated (a usage error for a bad value), before
-// the preset is read.
-SubdivisionOverrides readOverrides(const Arguments& args) {
-    SubdivisionOverrides overrides;
-    if (const auto it = args.options.find("scheme"); it != args.options.end()) {
-        overrides.scheme = schemeFromName(it->second);
-        if (!overrides.scheme) {
-            std::string names;
-            for (const Scheme scheme : kSchemes)
-                names += (names.empty() ? "" : ", ") + std::string(schemeName(scheme));
-            throw UsageError("--scheme must be one of " + names + ", got '" + it->second + "'");
-        }
-    }
-    if (hasOption(args, "levels"))
-        overrides.levels = static_cast<int>(integerOption(args, "levels", 0, 0, kMaxLevels));
-    overrides.s = numberOption(args, "s", kMinJSplineS, kMaxJSplineS);
-    return overrides;
-}
-
-// Applies the overrides to the motion. --s with a scheme that does not use it is a warning,
-// as motion.s is in a preset.
-void applyOverrides(const SubdivisionOverrides& overrides, MotionSpec& motion, std::ostream& err) {
-    SubdivisionSettings& settings = motion.subdivision;
-    if (overrides.scheme) settings.scheme = *overrides.scheme;
-    if (overrides.levels) settings.levels = *overrides.levels;
-    if (overrides.s) {
-        settings.s = *overrides.s;
-        if (settings.scheme != Scheme::JSpline) {
-            err << "warning: --s is used only by the scheme jspline; "
-                << schemeName(settings.scheme) << " ignores it\n";
-        }
-    }
-}
-
-// Loads the preset and applies the overrides: the motion to bake, or nothing (the error printed).
-std::optional<MotionSpec> loadMotion(const Arguments& args, const SubdivisionOverrides& overrides,
-                                     std::ostream& err) {
-    std::optional<Preset> preset = load(args, err);
-    if (!preset) return std::nullopt;
-    if (!preset->hasMotion()) {
-        err << "error: " << args.preset
-            << ": has no motion section (it holds a bug world: try 'motionlab-cli simulate')\n";
-        return std::nullopt;
-    }
-    applyOverrides(overrides, preset->motion, err);
-    return std::move(preset->motion);
-}
 
 // [SECTION] Commands
 
@@ -680,13 +373,6 @@ int simulateCommand(const Arguments& args, std::ostream& out, std::ostream& err)
     return output.finish(err) ? kExitOk : kExitFailure;
 }
 
-// The options of a command that bakes the motion: its own, then the subdivision overrides.
-std::vector<Option> withSubdivisionOptions(std::vector<Option> options) {
-    const std::vector<Option>& subdivision = subdivisionOptions();
-    options.insert(options.end(), subdivision.begin(), subdivision.end());
-    return options;
-}
-
 // [SECTION] Help
 
 constexpr std::string_view kEvalDetails =
@@ -805,29 +491,6 @@ void printToolHelp(std::ostream& s) {
          "Numbers are written in the shortest form that reads back to the same double.\n"
          "Exit status: 0 success, 1 output could not be written, 2 bad arguments or invalid "
          "preset.\n";
-}
-
-// "--name VALUE", or "--name" for a flag.
-std::string optionSynopsis(const Option& o) {
-    std::string text = "--" + std::string(o.name);
-    if (!o.valueName.empty()) text += " " + std::string(o.valueName);
-    return text;
-}
-
-void printCommandHelp(const Command& c, std::ostream& s) {
-    s << "usage: motionlab-cli " << c.name << " PRESET";
-    for (const Option& o : c.options)
-        s << " [" << optionSynopsis(o) << ']';
-    s << "\n\n" << c.summary << ".\n";
-    if (!c.options.empty()) {
-        s << "\noptions:\n";
-        for (const Option& o : c.options) {
-            const std::string flag = optionSynopsis(o);
-            s << "  " << flag << std::string(flag.size() < 20 ? 20 - flag.size() : 1, ' ') << o.help
-              << '\n';
-        }
-    }
-    if (!c.details.empty()) s << '\n' << c.details;
 }
 
 }  // namespace

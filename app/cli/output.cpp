@@ -1,0 +1,71 @@
+// The commands' output helpers (output.h).
+// [SECTION] Values
+// [SECTION] Writing
+#include "output.h"
+
+#include <ostream>
+
+#include "text/format.h"
+
+namespace motionlab::cli {
+
+using text::appendNumber;
+
+// [SECTION] Values
+
+void appendVec3(std::string& s, const Vec3& v) {
+    s += '[';
+    appendNumber(s, v.x);
+    s += ',';
+    appendNumber(s, v.y);
+    s += ',';
+    appendNumber(s, v.z);
+    s += ']';
+}
+
+void appendQuat(std::string& s, const Quat& q) {
+    s += '[';
+    appendNumber(s, q.x);
+    s += ',';
+    appendNumber(s, q.y);
+    s += ',';
+    appendNumber(s, q.z);
+    s += ',';
+    appendNumber(s, q.w);
+    s += ']';
+}
+
+void appendString(std::string& s, std::string_view text) {
+    s += '"';
+    s += text;
+    s += '"';
+}
+
+// [SECTION] Writing
+
+bool write(std::ostream& out, std::ostream& err, const std::string& text) {
+    out << text;
+    out.flush();
+    if (!out) {
+        err << "error: could not write the output\n";
+        return false;
+    }
+    return true;
+}
+
+ChunkedOutput::ChunkedOutput(std::ostream& out) : out_(out) {
+    text.reserve(2 * kChunk);
+}
+
+bool ChunkedOutput::finish(std::ostream& err) {
+    out_ << text;
+    out_.flush();
+    text.clear();
+    if (!out_) {
+        err << "error: could not write the output\n";
+        return false;
+    }
+    return true;
+}
+
+}  // namespace motionlab::cli

@@ -1,0 +1,76 @@
+// What the commands print with: the JSON and CSV writers of vectors, quaternions and names, the
+// hemisphere of consecutive rotations, and the writing of the output to the stream. Numbers go
+// through text::appendNumber (text/format.h), the one shortest-round-trip writer.
+// [SECTION] Values
+// [SECTION] Writing
+#pragma once
+
+#include <cstddef>
+#include <ostream>
+#include <string>
+#include <string_view>
+
+#include "math/pose.h"
+#include "math/types.h"
+
+namespace motionlab::cli {
+
+// [SECTION] Values
+
+// Appends [x,y,z].
+void appendVec3(std::string& s, const Vec3& v);
+// Appends [x,y,z,w], glTF order.
+void appendQuat(std::string& s, const Quat& q);
+// Appends "text" as a JSON string. Only for names from fixed tables: nothing is escaped.
+void appendString(std::string& s, std::string_view text);
+
+// Rotations of consecutive poses, kept on one hemisphere: Pose::rotation() (w >= 0), negated
+// when it is on the other side of the previous one, so that consumers that interpolate the
+// quaternions linearly (glTF LINEAR) take the short way.
+class HemisphereKeeper {
+  public:
+    // The next pose's rotation, on the previous one's hemisphere.
+    Quat next(const Pose& pose) {
+        Quat q = pose.rotation();
+        if (started_ && glm::dot(q, previous_) < 0.0) q = -q;
+        previous_ = q;
+        started_ = true;
+        return q;
+    }
+
+  private:
+    Quat previous_{1, 0, 0, 0};
+    bool started_ = false;
+};
+
+// [SECTION] Writing
+
+// Writes the whole output at once; false (with a message on err) when it could not be written.
+bool write(std::ostream& out, std::ostream& err, const std::string& text);
+
+// Output built in a string and written in chunks, so that a million samples need a megabyte
+// of buffer, not a gigabyte. Commands print nothing before their input has been checked.
+class ChunkedOutput {
+  public:
+    explicit ChunkedOutput(std::ostream& out);
+
+    // Writes the buffer once it holds a chunk. False once the stream has failed. Inline: the
+    // commands call it once a sample.
+    bool pass() {
+        if (text.size() >= kChunk) {
+            out_ << text;
+            text.clear();
+        }
+        return static_cast<bool>(out_);
+    }
+    // Writes the rest; false (with a message on err) when any write failed.
+    bool finish(std::ostream& err);
+
+    std::string text;  // the output not yet written: append to it, then call pass()
+
+  private:
+    static constexpr std::size_t kChunk = std::size_t{1} << 20;
+    std::ostream& out_;
+};
+
+}  // namespace motionlab::cli
