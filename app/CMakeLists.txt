@@ -6,6 +6,13 @@ add_library(motionlab_cli STATIC
   cli/arguments.cpp
   cli/output.cpp
   cli/motion_options.cpp
+  cli/commands.cpp
+  cli/eval.cpp
+  cli/screws.cpp
+  cli/refine.cpp
+  cli/analyze.cpp
+  cli/validate.cpp
+  cli/simulate.cpp
 )
 target_include_directories(motionlab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(motionlab_cli PUBLIC motionlab_preset PRIVATE motionlab_options)
