@@ -25,7 +25,7 @@ gtest_discover_tests(motion_core_tests
   DISCOVERY_TIMEOUT 60)
 
 # End-to-end tests of the command-line tool: they run the built binary and parse its output.
-add_executable(cli_tests cli_test.cpp)
+add_executable(cli_tests cli_test.cpp cli/help_test.cpp)
 target_link_libraries(cli_tests PRIVATE motionlab_preset motionlab_options nlohmann_json::nlohmann_json
   GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE
