@@ -39,7 +39,7 @@ struct Option {
 
 // A row of the command table (commands.h). The string views point to text of static storage.
 struct Command {
-    std::string_view name;
+    std::string_view name;     // at most 9 characters: the tool help pads it to 10 columns
     std::string_view summary;  // one line, lower case, no final period: the tool help's line
     std::vector<Option> options;
     // Runs the command: the exit status (cli.h). Throws UsageError for a bad argument, before
