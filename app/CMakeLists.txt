@@ -1,6 +1,6 @@
 # The executables. Thin: all logic lives in core/ (and ui/ for the editor).
 
-# The command-line tool's commands, as a library so tests can also run them in-process.
+# The command-line tool: its commands as a library, the executable main.cpp alone.
 add_library(motionlab_cli STATIC
   cli/cli.cpp
   cli/arguments.cpp

@@ -1,6 +1,7 @@
 // How a command reads its arguments and prints its help (arguments.h).
 // [SECTION] Parsing
 // [SECTION] Option values
+// [SECTION] The PRESET argument
 // [SECTION] Help
 #include "arguments.h"
 
@@ -107,6 +108,19 @@ std::optional<double> numberOption(const Arguments& args, std::string_view name,
 
 bool hasOption(const Arguments& args, std::string_view name) {
     return args.options.find(name) != args.options.end();
+}
+
+// [SECTION] The PRESET argument
+
+std::optional<Preset> load(const Arguments& args, std::ostream& err) {
+    PresetLoadResult result = loadPreset(args.preset);
+    for (const PresetDiagnostic& w : result.warnings)
+        err << "warning: " << w.toString() << '\n';
+    if (!result.ok()) {
+        err << "error: " << result.error->toString() << '\n';
+        return std::nullopt;
+    }
+    return std::move(*result.preset);
 }
 
 // [SECTION] Help

@@ -1,8 +1,10 @@
 // A command's row in the tool's table (name, summary, options, handler, details), the parsing
-// of its arguments, the readers of option values, and the per-command help.
+// of its arguments, the readers of option values, the loading of the PRESET argument, and the
+// per-command help.
 // [SECTION] Commands and their arguments
 // [SECTION] Parsing
 // [SECTION] Option values
+// [SECTION] The PRESET argument
 // [SECTION] Help
 #pragma once
 
@@ -17,6 +19,8 @@
 #include <string_view>
 #include <utility>
 #include <vector>
+
+#include "preset/preset.h"
 
 namespace motionlab::cli {
 
@@ -39,7 +43,7 @@ struct Option {
 
 // A row of the command table (commands.h). The string views point to text of static storage.
 struct Command {
-    std::string_view name;     // at most 9 characters: the tool help pads it to 10 columns
+    std::string_view name;     // what the user types: "eval"
     std::string_view summary;  // one line, lower case, no final period: the tool help's line
     std::vector<Option> options;
     // Runs the command: the exit status (cli.h). Throws UsageError for a bad argument, before
@@ -84,6 +88,18 @@ std::optional<double> numberOption(const Arguments& args, std::string_view name,
 
 // Whether the option (or flag) was given.
 bool hasOption(const Arguments& args, std::string_view name);
+
+// [SECTION] The PRESET argument
+
+// Loads args.preset, printing its warnings on err; on failure prints the error and returns
+// nothing.
+std::optional<Preset> load(const Arguments& args, std::ostream& err);
+
+// [SECTION] The PRESET argument
+
+// Loads args.preset, printing its warnings on err; on failure prints the error and returns
+// nothing.
+std::optional<Preset> load(const Arguments& args, std::ostream& err);
 
 // [SECTION] Help
 

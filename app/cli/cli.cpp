@@ -1,6 +1,7 @@
 // motionlab-cli: run() finds the command in the table (commands.h) and runs it; the tool help.
 #include "cli.h"
 
+#include <algorithm>
 #include <exception>
 #include <ostream>
 #include <string>
@@ -18,9 +19,11 @@ void printToolHelp(std::ostream& s) {
          "Key-pose motions through screws, smoothed by subdivision, and walking bugs (see\n"
          "README.md, docs/presets.md, docs/subdivision.md and docs/bugs.md).\n\n"
          "commands:\n";
-    for (const Command& c : commands()) {
-        s << "  " << c.name << std::string(10 - c.name.size(), ' ') << c.summary << '\n';
-    }
+    std::size_t width = 0;  // the longest name, and two spaces
+    for (const Command& c : commands())
+        width = std::max(width, c.name.size() + 2);
+    for (const Command& c : commands())
+        s << "  " << c.name << std::string(width - c.name.size(), ' ') << c.summary << '\n';
     s << "\nRun 'motionlab-cli COMMAND --help' for a command's options.\n"
          "Numbers are written in the shortest form that reads back to the same double.\n"
          "Exit status: 0 success, 1 output could not be written, 2 bad arguments or invalid "

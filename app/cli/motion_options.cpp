@@ -63,17 +63,6 @@ void applyOverrides(const SubdivisionOverrides& overrides, MotionSpec& motion, s
 
 // [SECTION] Loading
 
-std::optional<Preset> load(const Arguments& args, std::ostream& err) {
-    PresetLoadResult result = loadPreset(args.preset);
-    for (const PresetDiagnostic& w : result.warnings)
-        err << "warning: " << w.toString() << '\n';
-    if (!result.ok()) {
-        err << "error: " << result.error->toString() << '\n';
-        return std::nullopt;
-    }
-    return std::move(*result.preset);
-}
-
 std::optional<MotionSpec> loadMotion(const Arguments& args, const SubdivisionOverrides& overrides,
                                      std::ostream& err) {
     std::optional<Preset> preset = load(args, err);

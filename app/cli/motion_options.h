@@ -38,10 +38,6 @@ void applyOverrides(const SubdivisionOverrides& overrides, MotionSpec& motion, s
 
 // [SECTION] Loading
 
-// Loads args.preset, printing its warnings on err; on failure prints the error and returns
-// nothing.
-std::optional<Preset> load(const Arguments& args, std::ostream& err);
-
 // Loads the preset and applies the overrides: the motion to bake, or nothing (the error printed,
 // also for a preset without a motion).
 std::optional<MotionSpec> loadMotion(const Arguments& args, const SubdivisionOverrides& overrides,

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <limits>
+#include <optional>
+#include <string>
 
 #include "document.h"
 #include "support/ui_support.h"
@@ -82,4 +85,37 @@ TEST(Document, AddStartsAMotionWhenThereAreNoKeyPoses) {
     EXPECT_EQ(doc.motion().keyPoses.size(), 2u);
     EXPECT_EQ(doc.selected(), 0);
     EXPECT_EQ(doc.undoLabel(), "Add a motion");
+}
+
+TEST(Document, AnEditThatWouldMakeThePresetInvalidIsUndoneAndSaysWhy) {
+    ui::Document doc;
+    const Preset start = doc.preset();
+    const long revision = doc.revision();
+    // A NaN typed into a position field: the preset's rules (validate) refuse it.
+    EXPECT_FALSE(doc.apply("Move", [](Preset& p) {
+        p.motion.keyPoses[1].position.y = std::numeric_limits<double>::quiet_NaN();
+    }));
+    EXPECT_TRUE(ui::samePreset(doc.preset(), start));
+    EXPECT_EQ(doc.revision(), revision);
+    EXPECT_FALSE(doc.canUndo());
+    EXPECT_FALSE(doc.dirty());
+    const std::optional<PresetDiagnostic> why = doc.takeRejection();
+    ASSERT_TRUE(why.has_value());
+    EXPECT_EQ(why->path, "motion.keyposes[1].position[1]");
+    EXPECT_NE(why->message.find("finite"), std::string::npos) << why->message;
+    EXPECT_FALSE(doc.takeRejection().has_value());  // said once
+
+    // A level out of range, and a bug world's parameter out of range, the same way.
+    EXPECT_FALSE(doc.apply("Levels", [](Preset& p) { p.motion.subdivision.levels = 9; }));
+    EXPECT_EQ(doc.takeRejection()->path, "motion.levels");
+    EXPECT_FALSE(doc.apply("Bugs", [](Preset& p) {
+        p.bugs.emplace();
+        p.bugs->physics.repulsionRadius = -1.0;
+    }));
+    EXPECT_EQ(doc.takeRejection()->path, "bugs.physics.repulsion_radius");
+    EXPECT_FALSE(doc.preset().bugs.has_value());
+
+    // A valid edit goes through and leaves no rejection.
+    EXPECT_TRUE(doc.apply("Move", [](Preset& p) { p.motion.keyPoses[1].position.y = 2.0; }));
+    EXPECT_FALSE(doc.takeRejection().has_value());
 }

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <string>
 
 #include "math/quaternion.h"
 #include "motion/screw.h"
@@ -560,4 +562,21 @@ TEST_F(EditorTest, PlaneScreenAndLocalHandlesMoveInTheirFrames) {
     const glm::dvec3 along = keyPose().position - before.position;
     EXPECT_GT(glm::length(along), 0.05);
     EXPECT_NEAR(glm::length(glm::cross(along, localX)), 0.0, 1e-9 * glm::length(along) + 1e-12);
+}
+
+TEST_F(EditorTest, AnEditTheRulesRefuseIsUndoneAndTheErrorModalSaysWhich) {
+    HeadlessEditor h;
+    ASSERT_TRUE(h.editor().open(kPresets / "default.json"));
+    h.frame();
+    const Preset before = h.editor().document().preset();
+    // What a NaN typed into a position field leaves when the field lets go.
+    h.editor().document().apply("Move key pose", [](Preset& p) {
+        p.motion.keyPoses[0].position.x = std::numeric_limits<double>::quiet_NaN();
+    });
+    h.frame();
+    EXPECT_TRUE(ui::samePreset(h.editor().document().preset(), before));
+    ASSERT_TRUE(h.editor().errorMessage().has_value());
+    EXPECT_NE(h.editor().errorMessage()->find("motion.keyposes[0].position[0]"), std::string::npos)
+        << *h.editor().errorMessage();
+    EXPECT_TRUE(std::isfinite(h.editor().motion().evaluate(0.0).O.x));
 }
