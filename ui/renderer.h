@@ -3,6 +3,9 @@
 // (ui/gl/) draws it, the null renderer (tests, benchmarks) only counts it.
 #pragma once
 
+#include <array>
+#include <cstddef>
+
 #include <glm/mat4x4.hpp>
 
 #include "camera.h"
@@ -21,8 +24,8 @@ struct RenderView {
 class Renderer {
   public:
     virtual ~Renderer() = default;
-    // Draws the scene into view.viewport (depth-tested; lines, then opaque and transparent
-    // triangles). Called once per frame, before the UI is drawn over it.
+    // Draws the scene into view.viewport (depth-tested; lines, then opaque triangles and shape
+    // instances, then transparent ones). Called once per frame, before the UI is drawn over it.
     virtual void render(const SceneGeometry& scene, const RenderView& view) = 0;
 };
 
@@ -32,12 +35,15 @@ class NullRenderer final : public Renderer {
     void render(const SceneGeometry& scene, const RenderView& view) override {
         lineVertices = scene.lines.size();
         triangleVertices = scene.triangles.size() + scene.transparent.size();
+        for (std::size_t k = 0; k < kShapeCount; ++k)
+            instances[k] = scene.instances[k].size();
         lastView = view;
         ++frames;
     }
 
     std::size_t lineVertices = 0;
     std::size_t triangleVertices = 0;
+    std::array<std::size_t, kShapeCount> instances{};  // per Shape
     RenderView lastView;
     long frames = 0;
 };

@@ -2,6 +2,8 @@
 // nothing else. Building them is the CPU half of a frame (the editor benchmark measures it).
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -29,17 +31,52 @@ struct MeshVertex {
     std::uint32_t color;  // alpha < 255 goes to the transparent list
 };
 
-// Line segments (pairs of vertices) and triangles (triples). Buffers keep their capacity
-// between frames: clear() does not free.
+// The unit shapes that are drawn instanced, many copies in one draw call each (the bug
+// playground's bodies, heads, leg segments and feet).
+enum class Shape : std::uint8_t {
+    Sphere,    // radius 1 about the origin
+    Cylinder,  // radius 1 about the z axis, from z = 0 to z = 1, capped
+    Disc,      // radius 1 in the plane z = 0, facing +z (both sides lit)
+};
+inline constexpr std::size_t kShapeCount = 3;
+
+// One copy of a unit shape: its local point p goes to origin + p.x x + p.y y + p.z z, so the
+// axes carry the scale (a sphere of radius r has axes of length r; a cylinder from a to b of
+// radius r has z = b - a and x, y of length r perpendicular to it). 40 bytes.
+struct ShapeInstance {
+    glm::vec3 origin;
+    glm::vec3 x, y, z;
+    std::uint32_t color;  // RGBA8; alpha < 255 is drawn in the transparent pass
+};
+
+// Line segments (pairs of vertices), triangles (triples) and instanced shapes. Buffers keep
+// their capacity between frames: clear() does not free.
 struct SceneGeometry {
     std::vector<LineVertex> lines;
     std::vector<MeshVertex> triangles;    // opaque, depth-written
     std::vector<MeshVertex> transparent;  // drawn after, blended, without depth writes
+    // Per shape; a renderer draws each list in at most two calls (its opaque and its
+    // translucent instances), whatever its length.
+    std::array<std::vector<ShapeInstance>, kShapeCount> instances;
 
+    std::vector<ShapeInstance>& shapes(Shape shape) {
+        return instances[static_cast<std::size_t>(shape)];
+    }
+    const std::vector<ShapeInstance>& shapes(Shape shape) const {
+        return instances[static_cast<std::size_t>(shape)];
+    }
+    std::size_t instanceCount() const {
+        std::size_t n = 0;
+        for (const auto& list : instances)
+            n += list.size();
+        return n;
+    }
     void clear() {
         lines.clear();
         triangles.clear();
         transparent.clear();
+        for (auto& list : instances)
+            list.clear();
     }
 };
 

@@ -15,7 +15,6 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -130,16 +129,43 @@ std::vector<std::string> firstCells(const std::string& markdown, std::string_vie
     return result;
 }
 
-// Every match of pattern's first group in text.
-Names matches(const std::string& text, const std::regex& pattern) {
+bool isNameStart(char c) {
+    return c >= 'a' && c <= 'z';
+}
+bool isNameChar(char c, char extra) {
+    return isNameStart(c) || (c >= '0' && c <= '9') || c == extra;
+}
+
+// The name that starts at text[at] (a lowercase letter, then letters, digits or extra).
+std::string nameAt(std::string_view text, std::size_t at, char extra) {
+    if (at >= text.size() || !isNameStart(text[at])) return {};
+    std::size_t end = at + 1;
+    while (end < text.size() && isNameChar(text[end], extra))
+        ++end;
+    return std::string(text.substr(at, end - at));
+}
+
+// Every "--name" in text.
+Names optionNames(std::string_view text) {
     Names result;
-    for (auto it = std::sregex_iterator(text.begin(), text.end(), pattern);
-         it != std::sregex_iterator(); ++it)
-        result.insert((*it)[1].str());
+    for (std::size_t at = text.find("--"); at != std::string_view::npos;
+         at = text.find("--", at + 2)) {
+        if (const std::string name = nameAt(text, at + 2, '-'); !name.empty()) result.insert(name);
+    }
     return result;
 }
 
-const std::regex kOptionName(R"(--([a-z][a-z0-9-]*))");
+// Every `span` in text.
+Names backticked(std::string_view text) {
+    Names result;
+    for (std::size_t open = text.find('`'); open != std::string_view::npos;) {
+        const std::size_t close = text.find('`', open + 1);
+        if (close == std::string_view::npos) break;
+        result.insert(std::string(text.substr(open + 1, close - open - 1)));
+        open = text.find('`', close + 1);
+    }
+    return result;
+}
 
 // The README's command table: for each row, the command (the first word of its first cell) and
 // the --option names of that cell ("[--scheme ..]" counts as scheme).
@@ -148,7 +174,7 @@ std::map<std::string, Names> readmeCommands(const std::string& readme) {
     for (const std::string& cell : firstCells(readme, "| command | what it prints |")) {
         if (cell.find_first_not_of('`') == std::string::npos) continue;
         const std::string synopsis = cell.substr(cell.find_first_not_of('`'));
-        result[synopsis.substr(0, synopsis.find_first_of(" `"))] = matches(cell, kOptionName);
+        result[synopsis.substr(0, synopsis.find_first_of(" `"))] = optionNames(cell);
     }
     return result;
 }
@@ -157,7 +183,7 @@ std::map<std::string, Names> readmeCommands(const std::string& readme) {
 Names readmeAnalyzeFields(const std::string& readme) {
     Names result;
     for (const std::string& cell : firstCells(readme, "| field | meaning |"))
-        result.merge(matches(cell, std::regex("`([^`]+)`")));
+        result.merge(backticked(cell));
     return result;
 }
 
@@ -190,9 +216,8 @@ Names helpCommands(const std::string& toolHelp) {
 Names helpOptions(const std::string& commandHelp) {
     Names result;
     for (const std::string& line : block(commandHelp, "options:")) {
-        std::smatch m;
-        if (std::regex_search(line, m, std::regex(R"(^  --([a-z][a-z0-9-]*))")))
-            result.insert(m[1].str());
+        if (!line.starts_with("  --")) continue;
+        if (const std::string name = nameAt(line, 4, '-'); !name.empty()) result.insert(name);
     }
     return result;
 }
@@ -202,8 +227,15 @@ Names helpAnalyzeFields(const std::string& analyzeHelp) {
     const std::size_t options = analyzeHelp.find("\noptions:\n");
     const std::size_t details =
         options == std::string::npos ? 0 : analyzeHelp.find("\n\n", options + 1);
-    return matches(details == std::string::npos ? "" : analyzeHelp.substr(details),
-                   std::regex(R"(\n  ([a-z][a-z0-9_]*)  )"));
+    Names result;
+    if (details == std::string::npos) return result;
+    for (const std::string& line : lines(analyzeHelp.substr(details))) {
+        // "  name   meaning": a name right after two spaces, and two spaces after it.
+        if (!line.starts_with("  ")) continue;
+        const std::string name = nameAt(line, 2, '_');
+        if (!name.empty() && line.compare(2 + name.size(), 2, "  ") == 0) result.insert(name);
+    }
+    return result;
 }
 
 }  // namespace
