@@ -3,13 +3,17 @@
 
 add_library(motionlab_ui STATIC
   app_settings.cpp
+  bug_scene.cpp
+  bug_templates.cpp
   camera.cpp
   document.cpp
   editor.cpp
+  editor_bugs.cpp
   editor_files.cpp
   editor_panels.cpp
   file_browser.cpp
   gizmo.cpp
+  playground.cpp
   replay.cpp
   scene.cpp
 )

@@ -46,12 +46,15 @@ bool Editor::open(const std::filesystem::path& file) {
     // Frame the new motion now when the viewport is known, else on the first frame.
     framedOnce_ = viewport_.width > 1.0f;
     if (framedOnce_) frameAll();
-    if (document_.motion().keyPoses.empty()) {
-        showError(
-            "This preset has no motion section, so there are no key poses to edit (it may hold "
-            "only a walking-bug world, which the motion editor does not show). Saving keeps "
-            "everything it holds; Add in the Key poses panel starts a motion.");
-    }
+    // A bug world without a motion opens in Bugs; a preset with both opens in Motion, Bugs one
+    // click away. Either way the playground starts at the preset's initial state.
+    playground_.select(-1);
+    playground_.controls().playing = false;
+    if (const auto& bugs = document_.preset().bugs) playground_.reset(*bugs);
+    bugsFramed_ = false;
+    setWorkspace(document_.preset().bugs && document_.motion().keyPoses.empty()
+                     ? Workspace::Bugs
+                     : Workspace::Motion);
     if (!warnings.empty()) {
         std::string text = error_ ? *error_ + "\n\n" : std::string();
         text += "The preset was opened with warnings:\n";
@@ -154,6 +157,17 @@ void Editor::frame(double dt) {
     const float bottomHeight = std::min(230.0f * scale, 0.4f * (displaySize_.y - top));
     viewport_ = Rect{sideWidth, top, std::max(displaySize_.x - sideWidth, 1.0f),
                      std::max(displaySize_.y - top - bottomHeight, 1.0f)};
+    if (workspace_ == Workspace::Bugs) {
+        drawBugsSidePanel(Rect{0.0f, top, sideWidth, displaySize_.y - top});
+        drawBugsBottomPanel(Rect{sideWidth, top + viewport_.height, viewport_.width, bottomHeight});
+        drawBugsToolbar();
+        handleShortcuts();
+        frameBugs(dt);
+        drawModals();
+        drawHelp();
+        maybeAutosave(dt);
+        return;
+    }
     drawSidePanel(Rect{0.0f, top, sideWidth, displaySize_.y - top});
     drawBottomPanel(Rect{sideWidth, top + viewport_.height, viewport_.width, bottomHeight});
     drawViewportToolbar();
@@ -214,6 +228,8 @@ void Editor::handleShortcuts() {
     }
     if (ctrl && keyPressed(key::O)) openWithBrowser();
     if (ctrl && keyPressed(key::N)) newDocument();
+    if (ctrl && keyPressed(key::Num0 + 1)) setWorkspace(Workspace::Motion);
+    if (ctrl && keyPressed(key::Num0 + 2)) setWorkspace(Workspace::Bugs);
     if (io.WantTextInput) return;
     if (ctrl && keyPressed(key::Z)) {
         if (shift) {
@@ -226,6 +242,10 @@ void Editor::handleShortcuts() {
     if (keyPressed(key::F1)) help_ = !help_;
     // Single keys belong to a widget that is being used, and to an open dialog.
     if (ImGui::IsAnyItemActive() || ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId)) return;
+    if (workspace_ == Workspace::Bugs) {
+        if (!ctrl) handleBugsKeys();
+        return;
+    }
     if (!ctrl) {
         if (keyPressed(key::G)) gizmoSettings_.mode = GizmoMode::Translate;
         if (keyPressed(key::R)) gizmoSettings_.mode = GizmoMode::Rotate;
@@ -253,18 +273,15 @@ void Editor::handleShortcuts() {
     }
 }
 
-void Editor::handleViewport() {
+bool Editor::navigateCamera(bool mayStart) {
+    // Middle button (Shift: pan), wheel, and Alt + left/middle/right for laptops.
     const ImGuiIO& io = ImGui::GetIO();
-    const glm::vec2 mouse = toGlm(io.MousePos);
-    const bool overViewport = viewport_.contains(mouse) && !io.WantCaptureMouse;
     const glm::vec2 delta = toGlm(io.MouseDelta);
-
-    // Camera: middle button (Shift: pan), wheel, and Alt + left/middle/right for laptops.
     const bool alt = io.KeyAlt;
     bool& navigating = navigating_;
     if (!io.MouseDown[mouse::Left] && !io.MouseDown[mouse::Middle] && !io.MouseDown[mouse::Right])
         navigating = false;
-    if (overViewport && !gizmo_.dragging() &&
+    if (mayStart &&
         (ImGui::IsMouseClicked(mouse::Middle) ||
          (alt && (ImGui::IsMouseClicked(mouse::Left) || ImGui::IsMouseClicked(mouse::Right)))))
         navigating = true;
@@ -279,7 +296,18 @@ void Editor::handleViewport() {
             camera_.zoom(-delta.y * 0.02);
         }
     }
-    if (overViewport && io.MouseWheel != 0.0f) camera_.zoom(io.MouseWheel);
+    const glm::vec2 mouse = toGlm(io.MousePos);
+    if (viewport_.contains(mouse) && !io.WantCaptureMouse && io.MouseWheel != 0.0f)
+        camera_.zoom(io.MouseWheel);
+    return navigating;
+}
+
+void Editor::handleViewport() {
+    const ImGuiIO& io = ImGui::GetIO();
+    const glm::vec2 mouse = toGlm(io.MousePos);
+    const bool overViewport = viewport_.contains(mouse) && !io.WantCaptureMouse;
+    const bool alt = io.KeyAlt;
+    const bool navigating = navigateCamera(overViewport && !gizmo_.dragging());
 
     // The gizmo on the selected key pose.
     const int selected = document_.selected();

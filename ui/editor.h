@@ -14,12 +14,14 @@
 #include <vector>
 
 #include "app_settings.h"
+#include "bug_scene.h"
 #include "camera.h"
 #include "document.h"
 #include "file_browser.h"
 #include "gizmo.h"
 #include "motion/analysis.h"
 #include "motion/motion.h"
+#include "playground.h"
 #include "renderer.h"
 #include "scene.h"
 
@@ -50,6 +52,17 @@ struct ViewOptions {
     int helixSamplesPerSegment = 24;                         // raw polyscrew helices
     int smoothSamples = 1024;  // samples of the smoothed motion (paths, helices)
 };
+
+// The two workspaces: key-pose motions, and the bug playground. Each keeps its own state.
+enum class Workspace { Motion, Bugs };
+
+// What a click in the Bugs viewport does.
+enum class BugTool { Select, AddBug, AddTree };
+
+// The bug worlds File > New offers.
+enum class BugTemplate { RingMatch, Crowd, Forest };
+// The bugs section of a new document made from a template.
+BugWorldSpec bugWorldTemplate(BugTemplate which);
 
 struct Playback {
     double u = 0.0;  // the playhead, in [0, 1]
@@ -101,6 +114,15 @@ class Editor {
     ViewOptions& view() { return view_; }
     Playback& playback() { return playback_; }
     const SceneGeometry& scene() const { return scene_; }
+    Workspace workspace() const { return workspace_; }
+    void setWorkspace(Workspace workspace);
+    Playground& playground() { return playground_; }
+    const Playground& playground() const { return playground_; }
+    BugSceneOptions& bugView() { return bugView_; }
+    BugTool& bugTool() { return bugTool_; }
+    Behavior& newBugBehavior() { return newBugBehavior_; }
+    // Keeps the selected bug in the middle of the view.
+    bool& followSelection() { return follow_; }
     const Rect& viewport() const { return viewport_; }
     FileBrowser& fileBrowser() { return browser_; }
     AppSettings& settings() { return settings_; }
@@ -115,9 +137,10 @@ class Editor {
     std::optional<Rect> itemRect(std::string_view id) const;
 
     // The commands of the menus and shortcuts.
-    void newDocument();      // asks first when there are unsaved changes
-    void openWithBrowser();  // the file browser, then (asking first) the file
-    void save();             // Save As when the document has no file yet
+    void newDocument();                   // asks first when there are unsaved changes
+    void newBugWorld(BugTemplate which);  // the same, with a bug world from a template
+    void openWithBrowser();               // the file browser, then (asking first) the file
+    void save();                          // Save As when the document has no file yet
     void saveAsWithBrowser();
     bool saveTo(const std::filesystem::path& file);
     void undo();
@@ -126,7 +149,7 @@ class Editor {
     void frameAll();
 
   private:
-    enum class Pending { None, New, Open, Quit };
+    enum class Pending { None, New, NewBugs, Open, Quit };
 
     void rebuildMotion();
     double suggestedObjectScale() const;
@@ -141,6 +164,9 @@ class Editor {
     void drawPlots();
     void drawViewportToolbar();
     void handleViewport();
+    // Orbit, pan and zoom from the mouse; a drag may start when mayStart. Returns whether the
+    // camera is being navigated (the press belongs to it).
+    bool navigateCamera(bool mayStart);
     void buildScene();
     void drawOverlay(ImDrawList* list);
     void drawModals();
@@ -151,6 +177,23 @@ class Editor {
     void openNow(const std::filesystem::path& file);
     void afterDiscardConfirmed(Pending what);
     std::filesystem::path browserFolder() const;
+    // The Bugs workspace (editor_bugs.cpp).
+    void frameBugs(double dt);
+    void drawBugsSidePanel(const Rect& area);
+    void drawSimulationPanel();
+    void drawSelectedBugPanel();
+    void drawParameterPanel(bool gaitFields);  // the physics, or the gait
+    void drawWorldPanel();
+    void drawBugsViewPanel();
+    void drawBugsBottomPanel(const Rect& area);
+    void drawGaitCharts();
+    void drawScoreboard();
+    void drawBugsToolbar();
+    void handleBugsKeys();
+    void handleBugsViewport();
+    void drawBugsOverlay(ImDrawList* list);
+    void frameBugWorld();
+    int pickBug(const glm::vec2& mouse) const;
 
     EditorOptions options_;
     Document document_;
@@ -192,6 +235,19 @@ class Editor {
         Rect rect;
     };
     std::vector<ItemProbe> items_;
+    // The Bugs workspace.
+    Workspace workspace_ = Workspace::Motion;
+    Playground playground_;
+    BugSceneOptions bugView_;
+    BugTool bugTool_ = BugTool::Select;
+    Behavior newBugBehavior_ = Behavior::Idle;
+    BugTemplate pendingTemplate_ = BugTemplate::RingMatch;
+    bool follow_ = false;
+    bool bugsFramed_ = false;
+    bool steering_ = false;      // the left button is down on the floor, steering
+    bool draggingBug_ = false;   // the left button is down on the selected bug, paused
+    Vec2 dragOffset_{0.0, 0.0};  // bug centre minus the floor point where the drag began
+    int selectedTree_ = -1;
 };
 
 }  // namespace motionlab::ui

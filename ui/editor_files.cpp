@@ -38,7 +38,23 @@ constexpr Shortcut kShortcuts[] = {
     {"Ctrl+Shift+Z, Ctrl+Y", "redo"},
     {"Ctrl+N / Ctrl+O", "new / open"},
     {"Ctrl+S / Ctrl+Shift+S", "save / save as"},
+    {"Ctrl+1 / Ctrl+2", "the Motion / the Bugs workspace"},
     {"F1", "this help"},
+};
+
+// The Bugs workspace's own keys (the camera, undo and files work as in Motion).
+constexpr Shortcut kBugShortcuts[] = {
+    {"Space", "play / pause the simulation"},
+    {". (period)", "one step"},
+    {"R", "reset to the preset's initial state"},
+    {"Left drag on the floor", "steer the controlled bug: its target follows the cursor"},
+    {"Left click on a bug", "select it; drag it while paused"},
+    {"B / T", "add-bug / add-tree tool (a click places one)"},
+    {"Esc", "select tool, clear the selection"},
+    {"Delete", "delete the selected bug or tree"},
+    {"F", "follow the selected bug"},
+    {"Home", "frame the world"},
+    {"Keypad 7 (or 7)", "top view"},
 };
 
 }  // namespace
@@ -53,9 +69,16 @@ void Editor::newDocument() {
         pending_ = Pending::New;
         return;
     }
-    document_.reset(newPreset());
-    playback_.u = 0.0;
-    framedOnce_ = false;
+    afterDiscardConfirmed(Pending::New);
+}
+
+void Editor::newBugWorld(BugTemplate which) {
+    pendingTemplate_ = which;
+    if (document_.dirty()) {
+        pending_ = Pending::NewBugs;
+        return;
+    }
+    afterDiscardConfirmed(Pending::NewBugs);
 }
 
 void Editor::openWithBrowser() {
@@ -109,7 +132,20 @@ void Editor::afterDiscardConfirmed(Pending what) {
             document_.reset(newPreset());
             playback_.u = 0.0;
             framedOnce_ = false;
+            setWorkspace(Workspace::Motion);
             break;
+        case Pending::NewBugs: {
+            Preset preset;
+            preset.name = "untitled";
+            preset.bugs = bugWorldTemplate(pendingTemplate_);
+            document_.reset(std::move(preset));
+            playground_.select(-1);
+            playground_.controls().playing = false;
+            playground_.reset(*document_.preset().bugs);
+            bugsFramed_ = false;
+            setWorkspace(Workspace::Bugs);
+            break;
+        }
         case Pending::Open:
             if (pendingOpen_) openNow(*pendingOpen_);
             pendingOpen_.reset();
@@ -130,7 +166,15 @@ void Editor::shutdown() {
 void Editor::drawMenuBar() {
     if (!ImGui::BeginMainMenuBar()) return;
     if (ImGui::BeginMenu("File")) {
-        if (ImGui::MenuItem("New", "Ctrl+N")) newDocument();
+        if (ImGui::BeginMenu("New")) {
+            if (ImGui::MenuItem("Motion", "Ctrl+N")) newDocument();
+            ImGui::Separator();
+            ImGui::TextDisabled("Bug world");
+            if (ImGui::MenuItem("Ring match")) newBugWorld(BugTemplate::RingMatch);
+            if (ImGui::MenuItem("Crowd")) newBugWorld(BugTemplate::Crowd);
+            if (ImGui::MenuItem("Forest")) newBugWorld(BugTemplate::Forest);
+            ImGui::EndMenu();
+        }
         if (ImGui::MenuItem("Open...", "Ctrl+O")) openWithBrowser();
         if (ImGui::BeginMenu("Open recent", !settings_.recentFiles.empty())) {
             std::optional<fs::path> chosen;
@@ -160,11 +204,21 @@ void Editor::drawMenuBar() {
         if (ImGui::MenuItem(undoText.c_str(), "Ctrl+Z", false, document_.canUndo())) undo();
         if (ImGui::MenuItem(redoText.c_str(), "Ctrl+Shift+Z", false, document_.canRedo())) redo();
         ImGui::Separator();
-        const int s = document_.selected();
-        if (ImGui::MenuItem("Duplicate key pose", "Ctrl+D", false, s >= 0)) document_.duplicate(s);
-        if (ImGui::MenuItem("Delete key pose", "Delete", false,
-                            s >= 0 && document_.motion().keyPoses.size() > 2))
-            document_.remove(s);
+        if (workspace_ == Workspace::Motion) {
+            const int s = document_.selected();
+            if (ImGui::MenuItem("Duplicate key pose", "Ctrl+D", false, s >= 0))
+                document_.duplicate(s);
+            if (ImGui::MenuItem("Delete key pose", "Delete", false,
+                                s >= 0 && document_.motion().keyPoses.size() > 2))
+                document_.remove(s);
+        } else {
+            const int s = playground_.selected();
+            if (ImGui::MenuItem("Delete bug", "Delete", false, s >= 0 && document_.preset().bugs))
+                document_.apply("Delete bug", [&](Preset& p) {
+                    p.bugs->bugs.erase(p.bugs->bugs.begin() + s);
+                    playground_.select(-1);
+                });
+        }
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("View")) {
@@ -180,6 +234,14 @@ void Editor::drawMenuBar() {
         ImGui::MenuItem("Shortcuts", "F1", &help_);
         ImGui::EndMenu();
     }
+    // The workspaces, as tabs of the menu bar.
+    ImGui::TextDisabled("|");
+    if (ImGui::MenuItem("Motion", "Ctrl+1", workspace_ == Workspace::Motion))
+        setWorkspace(Workspace::Motion);
+    noteItem("workspace.motion");
+    if (ImGui::MenuItem("Bugs", "Ctrl+2", workspace_ == Workspace::Bugs))
+        setWorkspace(Workspace::Bugs);
+    noteItem("workspace.bugs");
     const std::string title = document_.title();
     ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(title.c_str()).x - 16.0f);
     ImGui::TextDisabled("%s", title.c_str());
@@ -298,13 +360,22 @@ void Editor::drawHelp() {
     if (ImGui::Begin("Shortcuts", &help_)) {
         if (ImGui::BeginTable("##shortcuts", 2,
                               ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
-            for (const Shortcut& s : kShortcuts) {
+            const auto rows = [](const auto& shortcuts) {
+                for (const Shortcut& s : shortcuts) {
+                    ImGui::TableNextRow();
+                    ImGui::TableNextColumn();
+                    ImGui::TextUnformatted(s.keys);
+                    ImGui::TableNextColumn();
+                    ImGui::TextUnformatted(s.action);
+                }
+            };
+            if (workspace_ == Workspace::Bugs) {
+                rows(kBugShortcuts);
                 ImGui::TableNextRow();
                 ImGui::TableNextColumn();
-                ImGui::TextUnformatted(s.keys);
-                ImGui::TableNextColumn();
-                ImGui::TextUnformatted(s.action);
+                ImGui::TextDisabled("Motion workspace");
             }
+            rows(kShortcuts);
             ImGui::EndTable();
         }
     }

@@ -11,6 +11,7 @@
 #include "math/quaternion.h"
 #include "motion/screw.h"
 #include "motion/subdivision.h"
+#include "widgets.h"
 
 namespace motionlab::ui {
 
@@ -19,19 +20,8 @@ namespace {
 constexpr double kDegrees = 180.0 / 3.141592653589793;
 constexpr double kMinSpeed = 0.1, kMaxSpeed = 4.0;
 
-// One undo step per widget edit: open it when the widget activates, commit when it lets go
-// (commitEdit makes no step when nothing changed).
-void trackEdit(Document& document, const char* label) {
-    if (ImGui::IsItemActivated()) document.beginEdit();
-    if (ImGui::IsItemDeactivated()) document.commitEdit(label);
-}
-
 constexpr std::array<const char*, 5> kSchemeLabels = {
     "Polyscrew (no smoothing)", "4-point (J0)", "Jarek (J1/2)", "B-spline (J1)", "J-spline (Js)"};
-
-bool dragDouble(const char* label, double& value, float speed, const char* format) {
-    return ImGui::DragScalar(label, ImGuiDataType_Double, &value, speed, nullptr, nullptr, format);
-}
 
 }  // namespace
 

@@ -7,8 +7,10 @@
 namespace motionlab::ui::key {
 
 inline constexpr int Space = 32;
+inline constexpr int Period = 46;
 inline constexpr int Num0 = 48;  // '0' .. '9' are 48 .. 57
 inline constexpr int A = 65;     // 'A' .. 'Z' are 65 .. 90
+inline constexpr int B = 66;
 inline constexpr int D = 68;
 inline constexpr int F = 70;
 inline constexpr int G = 71;
@@ -17,6 +19,7 @@ inline constexpr int N = 78;
 inline constexpr int O = 79;
 inline constexpr int R = 82;
 inline constexpr int S = 83;
+inline constexpr int T = 84;
 inline constexpr int X = 88;
 inline constexpr int Y = 89;
 inline constexpr int Z = 90;

@@ -34,6 +34,8 @@ static_assert(ui::key::Space == GLFW_KEY_SPACE && ui::key::A == GLFW_KEY_A &&
 static_assert(ui::key::Delete == GLFW_KEY_DELETE && ui::key::Home == GLFW_KEY_HOME &&
               ui::key::F1 == GLFW_KEY_F1);
 static_assert(ui::key::Escape == GLFW_KEY_ESCAPE && ui::key::Keypad7 == GLFW_KEY_KP_7);
+static_assert(ui::key::Period == GLFW_KEY_PERIOD && ui::key::B == GLFW_KEY_B &&
+              ui::key::T == GLFW_KEY_T);
 static_assert(ui::key::LeftControl == GLFW_KEY_LEFT_CONTROL &&
               ui::key::RightAlt == GLFW_KEY_RIGHT_ALT);
 static_assert(ui::key::Right == GLFW_KEY_RIGHT && ui::key::Up == GLFW_KEY_UP &&

@@ -1,0 +1,413 @@
+// The bug playground (ui/playground.cpp, ui/bug_scene.cpp, ui/editor_bugs.cpp): the simulation
+// as the Bugs workspace steps it, the scene it draws, and the workspace driven headless as a
+// user would (clicks, drags, keys).
+// [SECTION] Playground
+// [SECTION] Bug scene
+// [SECTION] The Bugs workspace
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <string>
+
+#include "bug_scene.h"
+#include "bugs/make_world.h"
+#include "bugs/step.h"
+#include "playground.h"
+#include "support/ui_support.h"
+#include "ui_harness.h"
+
+using namespace motionlab;
+using motionlab::test::HeadlessEditor;
+using motionlab::test::scratch;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kPresets = fs::path(MOTIONLAB_SOURCE_DIR) / "presets";
+
+BugWorldSpec loadBugs(const std::string& name) {
+    PresetLoadResult r = loadPreset(kPresets / name);
+    EXPECT_TRUE(r.ok()) << name;
+    return r.ok() && r.preset->bugs ? *r.preset->bugs : BugWorldSpec{};
+}
+
+// The world of spec after steps steps, stepped here without the playground.
+std::uint64_t referenceHash(const BugWorldSpec& spec, std::int64_t steps) {
+    BugWorld world = makeWorld(spec);
+    for (std::int64_t k = 0; k < steps; ++k)
+        EXPECT_FALSE(stepWorld(world, spec.params()).has_value());
+    return stateHash(world);
+}
+
+std::string hex(std::uint64_t h) {
+    char text[17];
+    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+    return text;
+}
+
+glm::vec2 pixelOf(ui::Editor& e, double x, double y, double z) {
+    glm::vec2 p;
+    EXPECT_TRUE(e.camera().project(ui::bugToView(x, y, z), e.viewport(), p));
+    return glm::floor(p);
+}
+
+}  // namespace
+
+// [SECTION] Playground
+
+TEST(Playground, StepsForFrameAccumulateAndNeverExceedTheCap) {
+    double accumulator = 0.0;
+    EXPECT_EQ(ui::stepsForFrame(1.0 / 60.0, 60.0, 8, accumulator), 1);
+    EXPECT_NEAR(accumulator, 0.0, 1e-12);
+    // Half a step a frame: one step every second frame.
+    int total = 0;
+    for (int i = 0; i < 10; ++i)
+        total += ui::stepsForFrame(1.0 / 60.0, 30.0, 8, accumulator);
+    EXPECT_EQ(total, 5);
+    // A frame of one second at 60 steps/s takes only the cap, and the rest is dropped.
+    accumulator = 0.0;
+    EXPECT_EQ(ui::stepsForFrame(1.0, 60.0, 8, accumulator), 8);
+    EXPECT_GE(accumulator, 0.0);
+    EXPECT_LT(accumulator, 1.0);
+    EXPECT_EQ(ui::stepsForFrame(-1.0, 60.0, 8, accumulator), 0);
+    EXPECT_EQ(ui::stepsForFrame(std::nan(""), 60.0, 8, accumulator), 0);
+}
+
+TEST(Playground, StepsAsTheCommandLineDoesAndParametersTakeEffectOnTheNextStep) {
+    const BugWorldSpec spec = loadBugs("sumo-ring.json");
+    ui::Playground a, b;
+    a.reset(spec);
+    b.reset(spec);
+    for (int k = 0; k < 40; ++k) {
+        ASSERT_TRUE(a.step(spec));
+        ASSERT_TRUE(b.step(spec));
+    }
+    EXPECT_EQ(a.stateHashText(), hex(referenceHash(spec, 40)));
+    // A parameter edit is not a rebuild: the world runs on with the new value.
+    BugWorldSpec edited = spec;
+    edited.physics.repulsionRadius = 7.5;
+    EXPECT_FALSE(b.sync(edited));
+    EXPECT_EQ(b.world().step, 40);
+    EXPECT_EQ(b.stateHashText(), a.stateHashText());
+    a.step(spec);
+    b.step(edited);
+    EXPECT_NE(b.stateHashText(), a.stateHashText());
+    // The same as stepping a copy of the old world with the new parameters.
+    BugWorld copy = makeWorld(spec);
+    for (int k = 0; k < 40; ++k)
+        stepWorld(copy, spec.params());
+    stepWorld(copy, edited.params());
+    EXPECT_EQ(b.stateHashText(), hex(stateHash(copy)));
+}
+
+TEST(Playground, InvalidParametersStopTheStepAndSayWhy) {
+    BugWorldSpec spec = loadBugs("sumo-ring.json");
+    ui::Playground p;
+    p.reset(spec);
+    spec.physics.linearFriction = -1.0;  // what a field being dragged may hold for a moment
+    EXPECT_FALSE(p.step(spec));
+    ASSERT_TRUE(p.error().has_value());
+    EXPECT_EQ(p.error()->field, "physics.linear_friction");
+    EXPECT_EQ(p.world().step, 0);
+}
+
+TEST(Playground, ABugMovedMidRunIsPlacedAtRestWithItsFeetDownAndOthersRunOn) {
+    const BugWorldSpec spec = loadBugs("aggressive.json");
+    ui::Playground p;
+    p.reset(spec);
+    for (int k = 0; k < 30; ++k)
+        p.step(spec);
+    const BugBody other = p.world().bodies[1];
+    BugWorldSpec edited = spec;
+    edited.bugs[0].position = Vec2(40.0, -3.0);
+    edited.bugs[0].heading = 1.0;
+    EXPECT_FALSE(p.sync(edited));
+    const BugWorld& w = p.world();
+    EXPECT_EQ(w.step, 30);
+    EXPECT_EQ(w.bodies[0].x, 40.0);
+    EXPECT_EQ(w.bodies[0].y, -3.0);
+    EXPECT_EQ(w.bodies[0].heading, 1.0);
+    EXPECT_EQ(w.bodies[0].vx, 0.0);
+    EXPECT_EQ(w.bodies[1].x, other.x);  // untouched
+    const auto legs = static_cast<std::size_t>(w.legsPerBug);
+    for (std::size_t k = 0; k < legs; ++k) {
+        const Foot& f = w.feet[k];
+        EXPECT_EQ(f.state, FootState::ToeDown);
+        EXPECT_NEAR(std::hypot(f.x - 40.0, f.y + 3.0), spec.gait.restRadius, 1e-9);
+    }
+    // A bug more or less rebuilds the world at step 0.
+    edited.bugs.push_back(BugSpec{});
+    EXPECT_TRUE(p.sync(edited));
+    EXPECT_EQ(p.world().step, 0);
+    EXPECT_EQ(p.world().bugCount(), spec.bugs.size() + 1);
+}
+
+TEST(Playground, TheHistoryKeepsTheSelectedBugsFeetForFiveSeconds) {
+    const BugWorldSpec spec = loadBugs("aggressive.json");
+    ui::Playground p;
+    p.reset(spec);
+    p.select(0);
+    for (std::size_t k = 0; k < ui::Playground::kHistorySteps + 20; ++k)
+        p.step(spec);
+    const auto legs = static_cast<std::size_t>(p.world().legsPerBug);
+    ASSERT_EQ(p.footHeights(0).size(), ui::Playground::kHistorySteps);
+    EXPECT_EQ(p.feetDown().size(), ui::Playground::kHistorySteps);
+    // The newest entries are the world's feet now.
+    int down = 0;
+    for (std::size_t k = 0; k < legs; ++k) {
+        const Foot& f = p.world().feet[k];
+        EXPECT_EQ(p.footHeights(static_cast<int>(k)).back(), static_cast<float>(f.z));
+        down += f.state == FootState::ToeDown ? 1 : 0;
+    }
+    EXPECT_EQ(p.feetDown().back(), static_cast<float>(down));
+    // Walking bugs lift their feet: some heights above the floor in the history.
+    float highest = 0.0f;
+    for (std::size_t k = 0; k < legs; ++k)
+        for (const float h : p.footHeights(static_cast<int>(k)))
+            highest = std::max(highest, h);
+    EXPECT_GT(highest, 0.0f);
+    EXPECT_LE(highest, static_cast<float>(spec.gait.stepHeight) + 1e-6f);
+}
+
+// [SECTION] Bug scene
+
+TEST(BugScene, KneesKeepTheBoneLengthsAndBendUpAndOutward) {
+    const glm::dvec3 hip(0.0, 0.5, 0.0);
+    const glm::dvec3 bend(0.0, 1.0, 0.0);
+    for (const glm::dvec3 foot :
+         {glm::dvec3(1.0, 0.0, 0.0), glm::dvec3(0.3, 0.0, 0.8), glm::dvec3(-0.9, 0.1, -0.4)}) {
+        const glm::dvec3 knee = ui::kneePosition(hip, foot, 0.8, 0.7, bend);
+        EXPECT_NEAR(glm::length(knee - hip), 0.8, 1e-12);
+        EXPECT_NEAR(glm::length(foot - knee), 0.7, 1e-12);
+        // Above the straight line from hip to foot.
+        const glm::dvec3 mid =
+            hip + glm::dot(knee - hip, glm::normalize(foot - hip)) * glm::normalize(foot - hip);
+        EXPECT_GT(knee.y, mid.y);
+    }
+    // Out of reach: straight towards the foot, the thigh at full length.
+    const glm::dvec3 far(5.0, 0.5, 0.0);
+    const glm::dvec3 knee = ui::kneePosition(hip, far, 0.8, 0.7, bend);
+    EXPECT_NEAR(glm::length(knee - hip), 0.8, 1e-12);
+    EXPECT_NEAR(knee.y, 0.5, 1e-12);
+    EXPECT_GT(knee.x, 0.0);
+}
+
+TEST(BugScene, EveryBugIsBodyHeadLegsAndFeetAsInstancesAndTheFloorMapsBack) {
+    const BugWorldSpec spec = loadBugs("forest.json");
+    const BugWorld world = makeWorld(spec);
+    ui::SceneGeometry scene;
+    ui::addBugWorld(scene, world, spec.params(), ui::BugSceneOptions{});
+    const std::size_t bugs = world.bugCount(), legs = static_cast<std::size_t>(spec.gait.legs);
+    EXPECT_EQ(scene.shapes(ui::Shape::Sphere).size(),
+              bugs * (2 + legs) + spec.trees.size());  // bodies, heads, feet; canopies
+    EXPECT_EQ(scene.shapes(ui::Shape::Cylinder).size(), bugs * legs * 2 + spec.trees.size());
+    // The body of bug 0 is a ball of radius 1 at height 0.5 over its centre.
+    const ui::ShapeInstance& body = scene.shapes(ui::Shape::Sphere)[spec.trees.size()];
+    EXPECT_FLOAT_EQ(body.origin.x, static_cast<float>(world.bodies[0].x));
+    EXPECT_FLOAT_EQ(body.origin.y, 0.5f);
+    EXPECT_FLOAT_EQ(body.origin.z, static_cast<float>(-world.bodies[0].y));
+    EXPECT_FLOAT_EQ(glm::length(body.x), 1.0f);
+    // The ray straight down through a floor point finds it again.
+    const ui::Ray down{ui::bugToView(3.0, -7.0, 10.0), glm::dvec3(0.0, -1.0, 0.0)};
+    const std::optional<Vec2> p = ui::floorPoint(down);
+    ASSERT_TRUE(p.has_value());
+    EXPECT_NEAR(p->x, 3.0, 1e-12);
+    EXPECT_NEAR(p->y, -7.0, 1e-12);
+    EXPECT_FALSE(ui::floorPoint(ui::Ray{glm::dvec3(0, 1, 0), glm::dvec3(0, 1, 0)}).has_value());
+}
+
+// [SECTION] The Bugs workspace
+
+TEST(BugsWorkspace, ABugPresetOpensInBugsAndSpacePlaysItAsTheCommandLineWould) {
+    HeadlessEditor h;
+    ui::Editor& e = h.editor();
+    ASSERT_TRUE(e.open(kPresets / "sumo-ring.json"));
+    EXPECT_EQ(e.workspace(), ui::Workspace::Bugs);
+    EXPECT_FALSE(e.errorMessage().has_value());
+    h.frame();
+    EXPECT_EQ(e.playground().world().step, 0);
+    h.press({ui::key::Space});
+    for (int i = 0; i < 30; ++i)
+        h.frame();
+    const std::int64_t steps = e.playground().world().step;
+    EXPECT_GE(steps, 29);  // a step per 1/60 s frame at 60 steps per second
+    EXPECT_LE(steps, 32);
+    EXPECT_EQ(e.playground().stateHashText(),
+              hex(referenceHash(*e.document().preset().bugs, steps)));
+    // Bugs are drawn: two balls and six legs of two segments each, per bug.
+    EXPECT_EQ(h.renderer().instances[static_cast<std::size_t>(ui::Shape::Cylinder)], 2u * 12u);
+    // Space pauses; the period key takes one step.
+    h.press({ui::key::Space});
+    h.frame();
+    const std::int64_t paused = e.playground().world().step;
+    h.frame();
+    EXPECT_EQ(e.playground().world().step, paused);
+    h.press({ui::key::Period});
+    EXPECT_EQ(e.playground().world().step, paused + 1);
+    // R resets to the preset's initial state.
+    h.press({ui::key::R});
+    EXPECT_EQ(e.playground().world().step, 0);
+    EXPECT_EQ(e.playground().stateHashText(), hex(referenceHash(*e.document().preset().bugs, 0)));
+}
+
+TEST(BugsWorkspace, APresetWithAMotionAndBugsOpensInMotionWithBugsOneClickAway) {
+    HeadlessEditor h;
+    ui::Editor& e = h.editor();
+    Preset both;
+    both.name = "both";
+    both.motion = ui::newPreset().motion;
+    both.bugs = loadBugs("sumo-ring.json");
+    const fs::path file = scratch("both") / "both.json";
+    ASSERT_FALSE(savePreset(file, both).has_value());
+    ASSERT_TRUE(e.open(file));
+    EXPECT_EQ(e.workspace(), ui::Workspace::Motion);
+    ASSERT_TRUE(h.clickItem("workspace.bugs"));
+    EXPECT_EQ(e.workspace(), ui::Workspace::Bugs);
+    ASSERT_TRUE(h.clickItem("workspace.motion"));
+    EXPECT_EQ(e.workspace(), ui::Workspace::Motion);
+    EXPECT_EQ(e.document().motion().keyPoses.size(), 2u);
+}
+
+TEST(BugsWorkspace, AFloorDragMovesTheControlledBugsTargetToTheRayFloorPoint) {
+    HeadlessEditor h;
+    ui::Editor& e = h.editor();
+    ASSERT_TRUE(e.open(kPresets / "sumo-ring.json"));
+    h.frame();
+    const int steered = e.playground().steeredBug();
+    ASSERT_GE(steered, 0);
+    // From empty floor (between the bugs, off their bodies) to another floor point.
+    const glm::vec2 from = pixelOf(e, 0.0, 8.0, 0.0), to = pixelOf(e, 3.0, -6.0, 0.0);
+    h.drag(from, to);
+    // Where the ray through the last pixel meets the floor, computed here.
+    const ui::Ray ray = e.camera().ray(to, e.viewport());
+    const double t = -ray.origin.y / ray.direction.y;
+    const glm::dvec3 hit = ray.origin + t * ray.direction;
+    const BugSteering& s = e.playground().world().steering[static_cast<std::size_t>(steered)];
+    ASSERT_TRUE(s.hasTarget);
+    EXPECT_NEAR(s.targetX, hit.x, 1e-9);
+    EXPECT_NEAR(s.targetY, -hit.z, 1e-9);
+    EXPECT_NEAR(s.targetX, 3.0, 0.1);
+    EXPECT_NEAR(s.targetY, -6.0, 0.1);
+    // Steering is not an edit of the preset.
+    EXPECT_FALSE(e.document().canUndo());
+}
+
+TEST(BugsWorkspace, ClickingABugSelectsTheOneUnderTheCursorAndDraggingItWhilePausedIsOneUndo) {
+    HeadlessEditor h;
+    ui::Editor& e = h.editor();
+    ASSERT_TRUE(e.open(kPresets / "aggressive.json"));
+    h.frame();
+    const BugWorld& w = e.playground().world();
+    for (const int i : {2, 0}) {
+        const BugBody& b = w.bodies[static_cast<std::size_t>(i)];
+        h.click(pixelOf(e, b.x, b.y, 0.5));
+        EXPECT_EQ(e.playground().selected(), i);
+    }
+    // Drag bug 0 by a floor vector while paused.
+    const Vec2 start = e.document().preset().bugs->bugs[0].position;
+    const BugBody b0 = w.bodies[0];
+    h.drag(pixelOf(e, b0.x, b0.y, 0.0), pixelOf(e, b0.x + 4.0, b0.y + 2.0, 0.0));
+    const Vec2 moved = e.document().preset().bugs->bugs[0].position;
+    EXPECT_NEAR(moved.x - start.x, 4.0, 0.15);
+    EXPECT_NEAR(moved.y - start.y, 2.0, 0.15);
+    EXPECT_EQ(w.bodies[0].x, moved.x);  // the world follows the document
+    EXPECT_EQ(e.document().undoLabel(), "Move bug");
+    e.undo();
+    h.frame();
+    EXPECT_EQ(e.document().preset().bugs->bugs[0].position, start);
+    EXPECT_FALSE(e.document().canUndo());
+}
+
+TEST(BugsWorkspace, APhysicsDragChangesTheParameterForTheNextStepAndUndoRestoresIt) {
+    HeadlessEditor h;
+    ui::Editor& e = h.editor();
+    ASSERT_TRUE(e.open(kPresets / "sumo-ring.json"));
+    h.frame();
+    const double before = e.document().preset().bugs->physics.repulsionRadius;
+    const std::optional<ui::Rect> field = e.itemRect("bugs.physics.repulsion_radius");
+    ASSERT_TRUE(field.has_value());
+    h.drag(field->center(), field->center() + glm::vec2(40.0f, 0.0f));
+    const double after = e.document().preset().bugs->physics.repulsionRadius;
+    EXPECT_GT(after, before);
+    EXPECT_EQ(e.document().undoLabel(), "Change repulsion_radius");
+    // The next step runs with it: as a reference world stepped with the edited parameters.
+    h.press({ui::key::Period});
+    BugWorldSpec edited = *e.document().preset().bugs;
+    EXPECT_EQ(e.playground().stateHashText(), hex(referenceHash(edited, 1)));
+    e.undo();
+    h.frame();
+    EXPECT_EQ(e.document().preset().bugs->physics.repulsionRadius, before);
+}
+
+TEST(BugsWorkspace, AValueOutOfItsRangeIsRefusedWithTheRangeAndNeverApplied) {
+    HeadlessEditor h;
+    ui::Editor& e = h.editor();
+    ASSERT_TRUE(e.open(kPresets / "sumo-ring.json"));
+    h.frame();
+    const Preset before = e.document().preset();
+    // What a value typed into the field does when the field lets go: one edit, refused.
+    e.document().apply("Change linear_friction",
+                       [](Preset& p) { p.bugs->physics.linearFriction = -3.0; });
+    h.frame();
+    EXPECT_TRUE(ui::samePreset(e.document().preset(), before));
+    ASSERT_TRUE(e.errorMessage().has_value());
+    EXPECT_NE(e.errorMessage()->find("bugs.physics.linear_friction"), std::string::npos)
+        << *e.errorMessage();
+    EXPECT_NE(e.errorMessage()->find("expected a number from 0 to 100"), std::string::npos)
+        << *e.errorMessage();
+}
+
+TEST(BugsWorkspace, AddAndDeleteAreUndoStepsAndSaveReloadKeepsTheBugsSection) {
+    HeadlessEditor h;
+    ui::Editor& e = h.editor();
+    ASSERT_TRUE(e.open(kPresets / "forest.json"));
+    h.frame();
+    const std::size_t bugs = e.document().preset().bugs->bugs.size();
+    const std::size_t trees = e.document().preset().bugs->trees.size();
+    h.press({ui::key::B});
+    e.newBugBehavior() = Behavior::Sumo;
+    h.click(pixelOf(e, 4.0, 27.0, 0.0));
+    ASSERT_EQ(e.document().preset().bugs->bugs.size(), bugs + 1);
+    const BugSpec& added = e.document().preset().bugs->bugs.back();
+    EXPECT_EQ(added.behavior, Behavior::Sumo);
+    EXPECT_NEAR(added.position.x, 4.0, 0.1);
+    EXPECT_NEAR(added.position.y, 27.0, 0.1);
+    EXPECT_EQ(e.playground().world().bugCount(), bugs + 1);
+    h.press({ui::key::T});
+    h.click(pixelOf(e, -25.0, 0.0, 0.0));
+    EXPECT_EQ(e.document().preset().bugs->trees.size(), trees + 1);
+    // Delete removes the selection (the bug just added, selected), then undo brings it back.
+    h.press({ui::key::Escape});
+    e.playground().select(static_cast<int>(bugs));
+    h.press({ui::key::Delete});
+    EXPECT_EQ(e.document().preset().bugs->bugs.size(), bugs);
+    e.undo();
+    h.frame();
+    EXPECT_EQ(e.document().preset().bugs->bugs.size(), bugs + 1);
+    // Save and reload: the same bugs section, field for field.
+    const fs::path file = scratch("bugsave") / "forest-edited.json";
+    ASSERT_TRUE(e.saveTo(file));
+    const PresetLoadResult back = loadPreset(file);
+    ASSERT_TRUE(back.ok());
+    EXPECT_EQ(*back.preset->bugs, *e.document().preset().bugs);
+    EXPECT_FALSE(back.preset->hasMotion());
+}
+
+TEST(BugsWorkspace, NewOffersBugWorldsFromTemplatesThatAreValid) {
+    for (const ui::BugTemplate t :
+         {ui::BugTemplate::RingMatch, ui::BugTemplate::Crowd, ui::BugTemplate::Forest}) {
+        const BugWorldSpec spec = ui::bugWorldTemplate(t);
+        EXPECT_FALSE(validate(spec).has_value()) << validate(spec)->toString();
+        EXPECT_FALSE(spec.bugs.empty());
+    }
+    HeadlessEditor h;
+    h.editor().newBugWorld(ui::BugTemplate::RingMatch);
+    h.frame();
+    EXPECT_EQ(h.editor().workspace(), ui::Workspace::Bugs);
+    ASSERT_TRUE(h.editor().document().preset().bugs.has_value());
+    EXPECT_TRUE(h.editor().document().preset().bugs->ring.has_value());
+    EXPECT_FALSE(h.editor().document().dirty());
+}
