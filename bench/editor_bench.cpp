@@ -1,11 +1,13 @@
 // One editor frame's CPU time: ImGui UI, draw lists and the viewport's vertex building, with
-// the null renderer, for 64 key poses refined by 5 levels, helices of 8 points and 32 ghosts.
+// the null renderer, for 64 key poses refined by 5 levels, helices of 8 points and 32 ghosts;
+// and one frame of the Bugs workspace playing a random world (a step and the scene).
 #include <benchmark/benchmark.h>
 #include <imgui.h>
 
 #include <cmath>
 #include <random>
 
+#include "bugs/random_world.h"
 #include "editor.h"
 #include "math/quaternion.h"
 #include "renderer.h"
@@ -95,6 +97,36 @@ void BM_EditorFrame(benchmark::State& state) {
     state.SetLabel(editing ? "editing (re-subdivide each frame)" : "steady");
 }
 BENCHMARK(BM_EditorFrame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// The Bugs workspace playing a random world of state.range(0) bugs with six legs (the crowd of
+// docs/bugs.md, "Random worlds", in a ring): each frame takes one step (60 steps per second at
+// 60 frames per second) and builds the scene; the selected bug's gait charts are drawn.
+void BM_BugsFrame(benchmark::State& state) {
+    Headless h;
+    Preset p;
+    p.name = "bugs benchmark";
+    BugWorldSpec base;
+    base.ring = Ring{Vec2(0.0, 0.0), 400.0};
+    p.bugs = randomWorldSpec(base, static_cast<std::size_t>(state.range(0)), 5);
+    h.editor_.document().reset(p);
+    h.editor_.setWorkspace(ui::Workspace::Bugs);
+    h.editor_.playground().reset(*p.bugs);
+    h.editor_.playground().select(0);
+    h.editor_.playground().controls().playing = true;
+    h.frame();
+    h.frame();
+    for (auto _ : state) {
+        h.frame();
+        benchmark::DoNotOptimize(h.renderer_.instances);
+    }
+    std::size_t instances = 0;
+    for (const std::size_t n : h.renderer_.instances)
+        instances += n;
+    state.counters["instances"] = static_cast<double>(instances);
+    state.counters["line_vertices"] = static_cast<double>(h.renderer_.lineVertices);
+    state.counters["steps"] = static_cast<double>(h.editor_.playground().world().step);
+}
+BENCHMARK(BM_BugsFrame)->Arg(2000)->Arg(10000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -7,12 +7,15 @@
 #include <cmath>
 
 #include "bugs/gait.h"
+#include "math/parallel.h"
 
 namespace motionlab::ui {
 
 namespace {
 
 constexpr double kTwoPi = 6.283185307179586;
+// Below this many bugs one thread builds their shapes.
+constexpr std::size_t kParallelBugs = 256;
 
 // [SECTION] Geometry helpers
 
@@ -38,24 +41,29 @@ void floorCircle(SceneGeometry& scene, double x, double y, double r, std::uint32
     }
 }
 
-void sphere(SceneGeometry& scene, const glm::dvec3& center, double r, std::uint32_t color) {
+ShapeInstance sphereAt(const glm::dvec3& center, double r, std::uint32_t color) {
     const auto f = static_cast<float>(r);
-    scene.shapes(Shape::Sphere)
-        .push_back({toFloat(center), {f, 0.0f, 0.0f}, {0.0f, f, 0.0f}, {0.0f, 0.0f, f}, color});
+    return {toFloat(center), {f, 0.0f, 0.0f}, {0.0f, f, 0.0f}, {0.0f, 0.0f, f}, color};
 }
 
-// A cylinder of radius r from a to b.
-void cylinder(SceneGeometry& scene, const glm::dvec3& a, const glm::dvec3& b, double r,
-              std::uint32_t color) {
+ShapeInstance cylinderAt(const glm::dvec3& a, const glm::dvec3& b, double r, std::uint32_t color) {
     const glm::dvec3 axis = b - a;
     const double length = glm::length(axis);
-    if (!(length > 0.0)) return;
+    if (!(length > 0.0)) return {toFloat(a), {}, {}, {}, color};  // nothing to draw
     const glm::dvec3 k = axis / length;
     const glm::dvec3 other = std::abs(k.y) < 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0);
     const glm::dvec3 i = glm::normalize(glm::cross(other, k));
     const glm::dvec3 j = glm::cross(k, i);
-    scene.shapes(Shape::Cylinder)
-        .push_back({toFloat(a), toFloat(r * i), toFloat(r * j), toFloat(axis), color});
+    return {toFloat(a), toFloat(r * i), toFloat(r * j), toFloat(axis), color};
+}
+
+void sphere(SceneGeometry& scene, const glm::dvec3& center, double r, std::uint32_t color) {
+    scene.shapes(Shape::Sphere).push_back(sphereAt(center, r, color));
+}
+
+void cylinder(SceneGeometry& scene, const glm::dvec3& a, const glm::dvec3& b, double r,
+              std::uint32_t color) {
+    scene.shapes(Shape::Cylinder).push_back(cylinderAt(a, b, r, color));
 }
 
 // A disc of radius r lying on the floor about the bug point (x, y), at height z.
@@ -126,7 +134,7 @@ void spring(SceneGeometry& scene, Vec2 a, Vec2 b, double z, bool broken) {
         return;
     }
     const Vec2 side(-d.y / length * 0.15, d.x / length * 0.15);
-    constexpr int kCoils = 10;
+    constexpr int kCoils = 6;
     glm::dvec3 previous = bugToView(a.x, a.y, z);
     for (int i = 1; i <= 2 * kCoils; ++i) {
         const double t = static_cast<double>(i) / (2 * kCoils);
@@ -137,16 +145,16 @@ void spring(SceneGeometry& scene, Vec2 a, Vec2 b, double z, bool broken) {
     }
 }
 
-void addBug(SceneGeometry& scene, const BugWorld& world, std::size_t i, const BugParams& params,
-            const LegLayout& layout, const LegLengths& legs, const BugSceneOptions& options) {
+// The shapes of bug i, into its own slots: spheres (body, head, then each foot) and cylinders
+// (thigh and shin of each leg). Touches nothing else, so bugs may be filled in parallel.
+void fillBugShapes(const BugWorld& world, std::size_t i, const LegLayout& layout,
+                   const LegLengths& legs, ShapeInstance* spheres, ShapeInstance* cylinders) {
     const BugBody& b = world.bodies[i];
     const bool out = world.outStep[i] >= 0;
     const double c = std::cos(b.heading), s = std::sin(b.heading);
-    const std::uint32_t color = behaviorColor(b.behavior, out);
-    sphere(scene, bugToView(b.x, b.y, kBodyHeight), 1.0, color);
-    const Vec2 head(b.x + c, b.y + s);
-    sphere(scene, bugToView(head.x, head.y, kBodyHeight + 0.15), 0.42,
-           out ? rgba(150, 150, 150) : rgba(245, 235, 215));
+    spheres[0] = sphereAt(bugToView(b.x, b.y, kBodyHeight), 1.0, behaviorColor(b.behavior, out));
+    spheres[1] = sphereAt(bugToView(b.x + c, b.y + s, kBodyHeight + 0.15), 0.42,
+                          out ? rgba(150, 150, 150) : rgba(245, 235, 215));
     // Legs: hip on the hip ring, knee by inverse kinematics, foot where the world has it.
     const std::size_t n = static_cast<std::size_t>(world.legsPerBug);
     for (std::size_t k = 0; k < n; ++k) {
@@ -155,24 +163,39 @@ void addBug(SceneGeometry& scene, const BugWorld& world, std::size_t i, const Bu
         const double hy = b.y + s * layout.hipX[k] + c * layout.hipY[k];
         const glm::dvec3 hip = bugToView(hx, hy, kBodyHeight);
         const glm::dvec3 foot = bugToView(f.x, f.y, f.z);
-        const glm::dvec3 outward = bugToView(hx - b.x, hy - b.y, 0.0);
-        const glm::dvec3 bend = glm::dvec3(0.0, 1.0, 0.0) + 0.5 * outward;
+        const glm::dvec3 bend =
+            glm::dvec3(0.0, 1.0, 0.0) + 0.5 * bugToView(hx - b.x, hy - b.y, 0.0);
         const glm::dvec3 knee = kneePosition(hip, foot, legs.thigh, legs.shin, bend);
-        cylinder(scene, hip, knee, 0.07, rgba(60, 55, 50));
-        cylinder(scene, knee, foot, 0.06, rgba(60, 55, 50));
+        cylinders[2 * k] = cylinderAt(hip, knee, 0.07, rgba(60, 55, 50));
+        cylinders[2 * k + 1] = cylinderAt(knee, foot, 0.06, rgba(60, 55, 50));
         const bool down = f.state == FootState::ToeDown;
-        sphere(scene, foot, 0.11, down ? rgba(90, 210, 120) : rgba(250, 150, 50));
-        if (options.zones) {
+        spheres[2 + k] = sphereAt(foot, 0.11, down ? rgba(90, 210, 120) : rgba(250, 150, 50));
+    }
+}
+
+// What the toggles add for bug i, and the highlights: lines and discs, in order.
+void addBugOverlays(SceneGeometry& scene, const BugWorld& world, std::size_t i,
+                    const BugParams& params, const LegLayout& layout,
+                    const BugSceneOptions& options) {
+    const BugBody& b = world.bodies[i];
+    const bool out = world.outStep[i] >= 0;
+    const BugSteering& st = world.steering[i];
+    const bool guided = b.behavior == Behavior::Controlled || b.behavior == Behavior::Aggressive ||
+                        b.behavior == Behavior::Submissive;
+    const bool needsFrame = options.zones;
+    const double c = needsFrame ? std::cos(b.heading) : 0.0;
+    const double s = needsFrame ? std::sin(b.heading) : 0.0;
+    if (options.zones) {
+        for (int k = 0; k < world.legsPerBug; ++k) {
             const Vec2 g = hipToWorld(b.x, b.y, c, s, layout.hipX[k], layout.hipY[k],
                                       layout.restX[k], layout.restY[k]);
             floorCircle(scene, g.x, g.y, params.gait.zoneRadius, rgba(120, 180, 255, 160), 20);
         }
     }
     // Springs from the head to the attractor (the guide) of guided bugs that have one.
-    const BugSteering& st = world.steering[i];
-    const bool guided = b.behavior == Behavior::Controlled || b.behavior == Behavior::Aggressive ||
-                        b.behavior == Behavior::Submissive;
     if (options.springs && guided && !out) {
+        const double ch = std::cos(b.heading), sh = std::sin(b.heading);
+        const Vec2 head(b.x + ch, b.y + sh);
         const Vec2 guide(st.guideX, st.guideY);
         const Vec2 d = guide - head;
         const bool broken = d.x * d.x + d.y * d.y >=
@@ -260,8 +283,19 @@ void addBugWorld(SceneGeometry& scene, const BugWorld& world, const BugParams& p
     if (world.legsPerBug != params.gait.legs) return;  // legs being changed: feet not placed yet
     const LegLayout layout = legLayout(params.gait);
     const LegLengths legs = legLengths(params.gait);
-    for (std::size_t i = 0; i < world.bugCount(); ++i)
-        addBug(scene, world, i, params, layout, legs, options);
+    // The shapes in slots of their own, in parallel for a crowd; then the overlays in order.
+    const std::size_t n = world.bugCount(), legCount = static_cast<std::size_t>(world.legsPerBug);
+    std::vector<ShapeInstance>& spheres = scene.shapes(Shape::Sphere);
+    std::vector<ShapeInstance>& cylinders = scene.shapes(Shape::Cylinder);
+    const std::size_t sphereBase = spheres.size(), cylinderBase = cylinders.size();
+    spheres.resize(sphereBase + n * (2 + legCount));
+    cylinders.resize(cylinderBase + n * 2 * legCount);
+    parallelFor(n, n >= kParallelBugs ? defaultThreadCount() : 1, [&](std::size_t i) {
+        fillBugShapes(world, i, layout, legs, &spheres[sphereBase + i * (2 + legCount)],
+                      &cylinders[cylinderBase + i * 2 * legCount]);
+    });
+    for (std::size_t i = 0; i < n; ++i)
+        addBugOverlays(scene, world, i, params, layout, options);
 }
 
 }  // namespace motionlab::ui

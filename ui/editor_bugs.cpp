@@ -30,6 +30,8 @@ namespace {
 
 constexpr double kPi = 3.141592653589793;
 constexpr double kDegrees = 180.0 / kPi;
+// While playing, the status line's state hash is taken every this many steps.
+constexpr std::int64_t kStatusHashEvery = 15;
 
 bool keyPressed(int key) {
     return ImGui::IsKeyPressed(key, false);
@@ -644,12 +646,22 @@ void Editor::drawBugsBottomPanel(const Rect& area) {
     ImGui::Begin("##bugbottom", nullptr, flags);
     if (document_.preset().bugs) {
         const BugWorld& world = playground_.world();
-        ImGui::Text("step %lld   t %.1f frames   state %s", static_cast<long long>(world.step),
+        // Hashing a large world costs milliseconds: while it plays, the hash is taken a few
+        // times a second, and the status says at which step.
+        const bool playing = playground_.controls().playing;
+        if (!playing || statusHashStep_ < 0 || world.step < statusHashStep_ ||
+            world.step - statusHashStep_ >= kStatusHashEvery) {
+            statusHash_ = playground_.stateHashText();
+            statusHashStep_ = world.step;
+        }
+        ImGui::Text("step %lld   t %.1f frames   state %s at step %lld",
+                    static_cast<long long>(world.step),
                     static_cast<double>(world.step) * document_.preset().bugs->dt,
-                    playground_.stateHashText().c_str());
+                    statusHash_.c_str(), static_cast<long long>(statusHashStep_));
         noteItem("bugs.status");
         if (ImGui::IsItemHovered())
-            ImGui::SetTooltip("The state hash motionlab-cli simulate prints after as many steps");
+            ImGui::SetTooltip(
+                "The state hash that motionlab-cli simulate --steps N prints for that step");
         const float width = ImGui::GetContentRegionAvail().x;
         ImGui::BeginChild("##scoreboard", ImVec2(std::min(260.0f, 0.3f * width), 0), true);
         drawScoreboard();

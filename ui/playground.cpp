@@ -61,6 +61,7 @@ void Playground::reset(const BugWorldSpec& spec) {
 
 void Playground::rebuild(const BugWorldSpec& spec) {
     world_ = makeWorld(spec);
+    hashText_.clear();
     synced_ = spec;
     built_ = true;
     accumulator_ = 0.0;
@@ -77,6 +78,7 @@ bool Playground::sync(const BugWorldSpec& spec) {
         rebuild(spec);
         return true;
     }
+    hashText_.clear();
     world_.ring = spec.ring;
     world_.trees = spec.trees;
     for (std::size_t i = 0; i < spec.bugs.size(); ++i) {
@@ -112,14 +114,19 @@ bool Playground::step(const BugWorldSpec& spec) {
     if (!built_) rebuild(spec);
     error_ = stepWorld(world_, spec.params());
     if (error_) return false;
+    hashText_.clear();
     recordHistory();
     return true;
 }
 
-std::string Playground::stateHashText() const {
-    char text[17];
-    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(stateHash(world_)));
-    return text;
+const std::string& Playground::stateHashText() const {
+    if (hashText_.empty()) {
+        char text[17];
+        std::snprintf(text, sizeof text, "%016llx",
+                      static_cast<unsigned long long>(stateHash(world_)));
+        hashText_ = text;
+    }
+    return hashText_;
 }
 
 int Playground::steeredBug() const {
@@ -134,7 +141,9 @@ int Playground::steeredBug() const {
 
 void Playground::steer(std::optional<Vec2> target) {
     const int bug = steeredBug();
-    if (bug >= 0) setTarget(world_, static_cast<std::size_t>(bug), target);
+    if (bug < 0) return;
+    setTarget(world_, static_cast<std::size_t>(bug), target);
+    hashText_.clear();
 }
 
 const std::vector<float>& Playground::footHeights(int leg) const {

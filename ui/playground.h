@@ -60,14 +60,14 @@ class Playground {
     bool step(const BugWorldSpec& spec);
 
     const BugWorld& world() const { return world_; }
-    BugWorld& mutableWorld() { return world_; }
     bool hasWorld() const { return built_; }
     SimulationControls& controls() { return controls_; }
     const SimulationControls& controls() const { return controls_; }
     // The last step's error (invalid parameters while a field is being dragged), if any.
     const std::optional<FieldError>& error() const { return error_; }
-    // stateHash(world()), as motionlab-cli simulate prints it: 16 hexadecimal digits.
-    std::string stateHashText() const;
+    // stateHash(world()), as motionlab-cli simulate prints it: 16 hexadecimal digits. Hashed
+    // once per change of the world (a status line asks every frame).
+    const std::string& stateHashText() const;
 
     // [SECTION] Steering. The steered bug is the selected bug when it is controlled, else the
     // first controlled bug (none: -1). While steering, its target is the cursor's floor point.
@@ -98,6 +98,7 @@ class Playground {
     std::vector<std::vector<float>> footHeights_;  // per leg
     std::vector<float> feetDown_;
     int historyBug_ = -1;
+    mutable std::string hashText_;  // empty: not hashed since the world last changed
 };
 
 }  // namespace motionlab::ui
