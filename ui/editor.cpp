@@ -52,9 +52,13 @@ bool Editor::open(const std::filesystem::path& file) {
     playground_.controls().playing = false;
     if (const auto& bugs = document_.preset().bugs) playground_.reset(*bugs);
     bugsFramed_ = false;
-    setWorkspace(document_.preset().bugs && document_.motion().keyPoses.empty()
+    // A new document: neither workspace's old view applies.
+    motionCamera_.reset();
+    bugsCamera_.reset();
+    steering_ = draggingBug_ = false;
+    workspace_ = document_.preset().bugs && document_.motion().keyPoses.empty()
                      ? Workspace::Bugs
-                     : Workspace::Motion);
+                     : Workspace::Motion;
     if (!warnings.empty()) {
         std::string text = error_ ? *error_ + "\n\n" : std::string();
         text += "The preset was opened with warnings:\n";

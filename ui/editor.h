@@ -248,6 +248,7 @@ class Editor {
     bool draggingBug_ = false;   // the left button is down on the selected bug, paused
     Vec2 dragOffset_{0.0, 0.0};  // bug centre minus the floor point where the drag began
     int selectedTree_ = -1;
+    std::optional<OrbitCamera> motionCamera_, bugsCamera_;  // the view each workspace left
     std::string statusHash_;  // the status line's state hash, of step statusHashStep_
     std::int64_t statusHashStep_ = -1;
 };

@@ -117,15 +117,22 @@ float dragSpeed(double value) {
 
 void Editor::setWorkspace(Workspace workspace) {
     if (workspace == workspace_) return;
+    // Each workspace keeps its own view: the camera is swapped, not reframed.
+    (workspace_ == Workspace::Motion ? motionCamera_ : bugsCamera_) = camera_;
     workspace_ = workspace;
     steering_ = false;
+    if (draggingBug_) document_.cancelEdit();
     draggingBug_ = false;
-    if (workspace == Workspace::Bugs) {
+    const std::optional<OrbitCamera>& saved =
+        workspace == Workspace::Motion ? motionCamera_ : bugsCamera_;
+    if (saved) {
+        camera_ = *saved;
+    } else if (workspace == Workspace::Bugs) {
         bugsFramed_ = false;
     } else {
-        playground_.controls().playing = false;
         framedOnce_ = false;
     }
+    if (workspace == Workspace::Motion) playground_.controls().playing = false;
 }
 
 // [SECTION] Frame: sync, steer, step, scene

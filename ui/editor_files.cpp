@@ -131,8 +131,10 @@ void Editor::afterDiscardConfirmed(Pending what) {
         case Pending::New:
             document_.reset(newPreset());
             playback_.u = 0.0;
-            framedOnce_ = false;
             setWorkspace(Workspace::Motion);
+            framedOnce_ = false;  // a new document: neither workspace's old view applies
+            motionCamera_.reset();
+            bugsCamera_.reset();
             break;
         case Pending::NewBugs: {
             Preset preset;
@@ -142,8 +144,10 @@ void Editor::afterDiscardConfirmed(Pending what) {
             playground_.select(-1);
             playground_.controls().playing = false;
             playground_.reset(*document_.preset().bugs);
-            bugsFramed_ = false;
             setWorkspace(Workspace::Bugs);
+            bugsFramed_ = false;  // a new document: neither workspace's old view applies
+            motionCamera_.reset();
+            bugsCamera_.reset();
             break;
         }
         case Pending::Open:

@@ -264,11 +264,20 @@ TEST(BugsWorkspace, APresetWithAMotionAndBugsOpensInMotionWithBugsOneClickAway) 
     ASSERT_FALSE(savePreset(file, both).has_value());
     ASSERT_TRUE(e.open(file));
     EXPECT_EQ(e.workspace(), ui::Workspace::Motion);
+    h.frame();
+    e.camera().yaw = 1.234;  // the user turned the Motion view
     ASSERT_TRUE(h.clickItem("workspace.bugs"));
     EXPECT_EQ(e.workspace(), ui::Workspace::Bugs);
+    h.frame();
+    EXPECT_NEAR(e.camera().pitch, 0.85, 1e-12);  // the Bugs view looks down at the floor
+    e.camera().yaw = -0.5;
     ASSERT_TRUE(h.clickItem("workspace.motion"));
     EXPECT_EQ(e.workspace(), ui::Workspace::Motion);
+    EXPECT_EQ(e.camera().yaw, 1.234);  // each workspace keeps its own view
     EXPECT_EQ(e.document().motion().keyPoses.size(), 2u);
+    h.press({ui::key::LeftControl, ui::key::Num0 + 2});
+    EXPECT_EQ(e.workspace(), ui::Workspace::Bugs);
+    EXPECT_EQ(e.camera().yaw, -0.5);
 }
 
 TEST(BugsWorkspace, AFloorDragMovesTheControlledBugsTargetToTheRayFloorPoint) {
