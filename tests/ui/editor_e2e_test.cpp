@@ -3,7 +3,6 @@
 // the drag implies with the same editor logic run headlessly, then checks the saved preset and
 // image statistics of the screenshots.
 #include <gtest/gtest.h>
-#include <stb_image.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -14,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "support/image.h"
 #include "support/shell.h"
 #include "ui_harness.h"
 
@@ -22,36 +22,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
+using test::Image;
+using test::luminance;
+using test::readPng;
+
 const fs::path kSource = MOTIONLAB_SOURCE_DIR;
 const std::string kEditor = MOTIONLAB_EDITOR_PATH;
 constexpr int kWidth = 1280, kHeight = 720;
-
-struct Image {
-    int width = 0, height = 0;
-    std::vector<unsigned char> rgba;
-
-    const unsigned char* at(int x, int y) const {
-        return &rgba[(static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
-                      static_cast<std::size_t>(x)) *
-                     4];
-    }
-};
-
-Image readPng(const fs::path& file) {
-    Image image;
-    int channels = 0;
-    unsigned char* data = stbi_load(file.c_str(), &image.width, &image.height, &channels, 4);
-    if (data) {
-        image.rgba.assign(data, data + static_cast<std::size_t>(image.width) *
-                                           static_cast<std::size_t>(image.height) * 4);
-        stbi_image_free(data);
-    }
-    return image;
-}
-
-double luminance(const unsigned char* p) {
-    return 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
-}
 
 // Standard deviation of the luminance in a rectangle.
 double contrast(const Image& image, const ui::Rect& r) {
