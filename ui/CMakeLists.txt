@@ -19,5 +19,5 @@ target_link_libraries(motionlab_ui
   PRIVATE nlohmann_json::nlohmann_json motionlab_options)
 
 # The OpenGL 3.3 renderer: the only code of ours that calls OpenGL.
-add_library(motionlab_gl STATIC gl/gl_renderer.cpp)
+add_library(motionlab_gl STATIC gl/gl_renderer.cpp gl/unit_meshes.cpp)
 target_link_libraries(motionlab_gl PUBLIC motionlab_ui OpenGL::GL PRIVATE motionlab_options)

@@ -24,8 +24,9 @@ struct RenderView {
 class Renderer {
   public:
     virtual ~Renderer() = default;
-    // Draws the scene into view.viewport (depth-tested; lines, then opaque triangles and shape
-    // instances, then transparent ones). Called once per frame, before the UI is drawn over it.
+    // Draws the scene into view.viewport, depth-tested: opaque triangles and shape instances,
+    // then transparent ones (blended, without depth writes), then lines. Called once per frame,
+    // before the UI is drawn over it.
     virtual void render(const SceneGeometry& scene, const RenderView& view) = 0;
 };
 
