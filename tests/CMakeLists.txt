@@ -99,5 +99,19 @@ target_compile_definitions(editor_e2e_tests PRIVATE
   MOTIONLAB_EDITOR_PATH="$<TARGET_FILE:motionlab>")
 add_dependencies(editor_e2e_tests motionlab)
 
+# End to end: the OpenGL renderer's instanced shapes. gl_shapes_render (a test program, not
+# shipped) draws known scenes through GlRenderer into PNG images under xvfb-run, which the test
+# starts; the test checks the images' statistics. Its unit-mesh tests need no display.
+add_executable(gl_shapes_render ui/gl_shapes_render.cpp support/alloc_counter.cpp)
+target_include_directories(gl_shapes_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gl_shapes_render PRIVATE motionlab_gl PkgConfig::GLFW PkgConfig::STB
+  ${CMAKE_DL_LIBS} motionlab_options)
+motionlab_test(gl_renderer_e2e_tests LABEL e2e
+  SOURCES ui/gl_renderer_e2e_test.cpp
+  LIBRARIES motionlab_gl PkgConfig::STB)
+target_compile_definitions(gl_renderer_e2e_tests PRIVATE
+  MOTIONLAB_GL_SHAPES_RENDER_PATH="$<TARGET_FILE:gl_shapes_render>")
+add_dependencies(gl_renderer_e2e_tests gl_shapes_render)
+
 # The direction of core/'s dependencies: each library reaches only the folders it depends on.
 add_subdirectory(layout)
