@@ -166,8 +166,8 @@ void fillBugShapes(const BugWorld& world, std::size_t i, const LegLayout& layout
         const glm::dvec3 bend =
             glm::dvec3(0.0, 1.0, 0.0) + 0.5 * bugToView(hx - b.x, hy - b.y, 0.0);
         const glm::dvec3 knee = kneePosition(hip, foot, legs.thigh, legs.shin, bend);
-        cylinders[2 * k] = cylinderAt(hip, knee, 0.07, rgba(60, 55, 50));
-        cylinders[2 * k + 1] = cylinderAt(knee, foot, 0.06, rgba(60, 55, 50));
+        cylinders[2 * k] = cylinderAt(hip, knee, 0.08, rgba(175, 165, 145));
+        cylinders[2 * k + 1] = cylinderAt(knee, foot, 0.07, rgba(175, 165, 145));
         const bool down = f.state == FootState::ToeDown;
         spheres[2 + k] = sphereAt(foot, 0.11, down ? rgba(90, 210, 120) : rgba(250, 150, 50));
     }

@@ -56,9 +56,8 @@ bool Editor::open(const std::filesystem::path& file) {
     motionCamera_.reset();
     bugsCamera_.reset();
     steering_ = draggingBug_ = false;
-    workspace_ = document_.preset().bugs && document_.motion().keyPoses.empty()
-                     ? Workspace::Bugs
-                     : Workspace::Motion;
+    workspace_ = document_.preset().bugs && document_.motion().keyPoses.empty() ? Workspace::Bugs
+                                                                                : Workspace::Motion;
     if (!warnings.empty()) {
         std::string text = error_ ? *error_ + "\n\n" : std::string();
         text += "The preset was opened with warnings:\n";
