@@ -13,6 +13,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "bugs/make_world.h"
+#include "bugs/step.h"
 #include "support/image.h"
 #include "support/shell.h"
 #include "ui_harness.h"
@@ -199,4 +201,90 @@ TEST_F(EditorEndToEnd, ABrokenPresetStillOpensTheEditorWithTheError) {
         << output;
     const Image shot = readPng(dir_ / "shot.png");
     EXPECT_EQ(shot.width, kWidth);
+}
+
+namespace {
+
+// Pixels within radius of center whose colour a test picks.
+template <class Pick>
+long pickedPixels(const Image& image, glm::vec2 center, int radius, Pick pick) {
+    long count = 0;
+    for (int y = std::max(0, static_cast<int>(center.y) - radius);
+         y < std::min(image.height, static_cast<int>(center.y) + radius); ++y)
+        for (int x = std::max(0, static_cast<int>(center.x) - radius);
+             x < std::min(image.width, static_cast<int>(center.x) + radius); ++x)
+            count += pick(image.at(x, y)) ? 1 : 0;
+    return count;
+}
+
+// The controlled bug's blue and the sumo bug's violet, whatever the shading.
+bool blue(const unsigned char* p) {
+    return p[2] > p[0] + 50 && p[2] > p[1] + 25;
+}
+bool violet(const unsigned char* p) {
+    return p[0] > p[1] + 35 && p[2] > p[1] + 35;
+}
+
+}  // namespace
+
+TEST_F(EditorEndToEnd, TheSumoRingPlaysWithSpaceAndTheScreenshotsShowTheBugsMoving) {
+    ASSERT_EQ(std::system("command -v xvfb-run >/dev/null 2>&1"), 0)
+        << "xvfb-run is missing: scripts/deps.sh installs it";
+    const fs::path preset = kSource / "presets" / "sumo-ring.json";
+    // Where the bugs are drawn at each step: the same editor, headless, at the same size.
+    test::HeadlessEditor h({}, glm::vec2(kWidth, kHeight));
+    ui::Editor& e = h.editor();
+    ASSERT_TRUE(e.open(preset));
+    h.frame();
+    BugWorldSpec spec = *e.document().preset().bugs;
+    BugWorld world = makeWorld(spec);
+    std::vector<glm::vec2> sumo, user;  // by step
+    for (int k = 0; k <= 40; ++k) {
+        glm::vec2 p;
+        EXPECT_TRUE(e.camera().project(ui::bugToView(world.bodies[1].x, world.bodies[1].y, 0.5),
+                                       e.viewport(), p));
+        sumo.push_back(p);
+        EXPECT_TRUE(e.camera().project(ui::bugToView(world.bodies[0].x, world.bodies[0].y, 0.5),
+                                       e.viewport(), p));
+        user.push_back(p);
+        stepWorld(world, spec.params());
+    }
+    // The sumo bug crosses the ring in the first steps: far from where it started by step 12.
+    ASSERT_GT(glm::length(sumo[12] - sumo[0]), 60.0f);
+
+    // Still: three frames, not playing. Played: Space on the third frame, then 10 frames.
+    const nlohmann::json script = {
+        {"format", "motionlab-replay"},
+        {"version", 1},
+        {"frames", {{{"repeat", 2}, {"mouse", {5, 5}}}, {{"keys", {"space"}}}, {{"repeat", 10}}}}};
+    std::ofstream(dir_ / "play.json") << script.dump(2);
+    std::string output;
+    ASSERT_EQ(
+        runEditor({preset.string(), "--screenshot", (dir_ / "still.png").string(), "--frames", "3"},
+                  &output),
+        0)
+        << output;
+    ASSERT_EQ(runEditor({preset.string(), "--replay", (dir_ / "play.json").string(), "--screenshot",
+                         (dir_ / "played.png").string()},
+                        &output),
+              0)
+        << output;
+    const Image still = readPng(dir_ / "still.png"), played = readPng(dir_ / "played.png");
+    ASSERT_EQ(still.width, kWidth);
+    ASSERT_EQ(played.width, kWidth);
+
+    // Bugs are drawn: each body's colour where the bug stands, and not on the empty floor.
+    EXPECT_GT(pickedPixels(still, user[0], 14, blue), 150);
+    EXPECT_GT(pickedPixels(still, sumo[0], 18, violet), 250);
+    const glm::vec2 empty = 0.5f * (user[0] + sumo[0]) + glm::vec2(0.0f, 90.0f);
+    EXPECT_EQ(pickedPixels(still, empty, 14, blue) + pickedPixels(still, empty, 14, violet), 0);
+
+    // They moved: the sumo bug left its start, and is drawn where about ten steps took it.
+    EXPECT_LT(pickedPixels(played, sumo[0], 18, violet), 20);
+    long nearNow = 0;
+    for (int k = 8; k <= 14; ++k)
+        nearNow =
+            std::max(nearNow, pickedPixels(played, sumo[static_cast<std::size_t>(k)], 18, violet));
+    EXPECT_GT(nearNow, 150);
+    EXPECT_GT(changedPixels(still, played, sumo[0], 18), 200);
 }
