@@ -313,6 +313,12 @@ void Editor::handleBugsKeys() {
         selectedTree_ = -1;
     }
     if (keyPressed(key::F)) follow_ = !follow_;
+    if (spec && !spec->bugs.empty() && (keyPressed(key::Right) || keyPressed(key::Left))) {
+        const int n = static_cast<int>(spec->bugs.size());
+        const int s = playground_.selected();
+        playground_.select(keyPressed(key::Right) ? (s + 1) % n : (s <= 0 ? n - 1 : s - 1));
+        selectedTree_ = -1;
+    }
     if (keyPressed(key::Home)) frameBugWorld();
     if (keyPressed(key::Keypad7) || keyPressed(key::Num0 + 7))
         camera_.setView(OrbitCamera::View::Top);
@@ -791,11 +797,15 @@ void Editor::drawBugsToolbar() {
         ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove;
     ImGui::Begin("##bugtoolbar", nullptr, flags);
     int tool = static_cast<int>(bugTool_);
-    ImGui::RadioButton("Select (Esc)", &tool, 0);
+    ImGui::RadioButton("Select", &tool, 0);
     noteItem("bugtool.select");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Click a bug to select it, drag it while paused (Esc)");
     ImGui::SameLine();
-    ImGui::RadioButton("Add bug (B)", &tool, 1);
+    ImGui::RadioButton("+ Bug", &tool, 1);
     noteItem("bugtool.bug");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("A click on the floor adds a bug of this behaviour (B)");
     ImGui::SameLine();
     if (bugTool_ == BugTool::AddBug) {
         int behavior = static_cast<int>(newBugBehavior_);
@@ -805,20 +815,21 @@ void Editor::drawBugsToolbar() {
         newBugBehavior_ = static_cast<Behavior>(behavior);
         ImGui::SameLine();
     }
-    ImGui::RadioButton("Add tree (T)", &tool, 2);
+    ImGui::RadioButton("+ Tree", &tool, 2);
     noteItem("bugtool.tree");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("A click on the floor adds a tree (T)");
     bugTool_ = static_cast<BugTool>(tool);
     ImGui::SameLine();
     ImGui::TextDisabled("|");
     ImGui::SameLine();
     SimulationControls& controls = playground_.controls();
-    if (ImGui::SmallButton(controls.playing ? "Pause (Space)" : "Play (Space)"))
+    if (ImGui::SmallButton(controls.playing ? "Pause" : "Play"))
         controls.playing = !controls.playing;
     noteItem("bugtool.play");
     ImGui::SameLine();
-    if (ImGui::SmallButton("Top (7)")) camera_.setView(OrbitCamera::View::Top);
+    if (ImGui::SmallButton("Top")) camera_.setView(OrbitCamera::View::Top);
     ImGui::SameLine();
-    if (ImGui::SmallButton("All (Home)")) frameBugWorld();
+    if (ImGui::SmallButton("All")) frameBugWorld();
     ImGui::End();
 }
 

@@ -49,6 +49,7 @@ constexpr Shortcut kBugShortcuts[] = {
     {"R", "reset to the preset's initial state"},
     {"Left drag on the floor", "steer the controlled bug: its target follows the cursor"},
     {"Left click on a bug", "select it; drag it while paused"},
+    {"Left / Right arrow", "select the previous / next bug"},
     {"B / T", "add-bug / add-tree tool (a click places one)"},
     {"Esc", "select tool, clear the selection"},
     {"Delete", "delete the selected bug or tree"},
@@ -169,14 +170,22 @@ void Editor::shutdown() {
 
 void Editor::drawMenuBar() {
     if (!ImGui::BeginMainMenuBar()) return;
-    if (ImGui::BeginMenu("File")) {
-        if (ImGui::BeginMenu("New")) {
+    const bool fileOpen = ImGui::BeginMenu("File");
+    noteItem("menu.file");
+    if (fileOpen) {
+        const bool newOpen = ImGui::BeginMenu("New");
+        noteItem("menu.new");
+        if (newOpen) {
             if (ImGui::MenuItem("Motion", "Ctrl+N")) newDocument();
+            noteItem("menu.new.motion");
             ImGui::Separator();
             ImGui::TextDisabled("Bug world");
             if (ImGui::MenuItem("Ring match")) newBugWorld(BugTemplate::RingMatch);
+            noteItem("menu.new.ringmatch");
             if (ImGui::MenuItem("Crowd")) newBugWorld(BugTemplate::Crowd);
+            noteItem("menu.new.crowd");
             if (ImGui::MenuItem("Forest")) newBugWorld(BugTemplate::Forest);
+            noteItem("menu.new.forest");
             ImGui::EndMenu();
         }
         if (ImGui::MenuItem("Open...", "Ctrl+O")) openWithBrowser();

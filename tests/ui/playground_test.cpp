@@ -419,4 +419,14 @@ TEST(BugsWorkspace, NewOffersBugWorldsFromTemplatesThatAreValid) {
     ASSERT_TRUE(h.editor().document().preset().bugs.has_value());
     EXPECT_TRUE(h.editor().document().preset().bugs->ring.has_value());
     EXPECT_FALSE(h.editor().document().dirty());
+    // As a user does it: File, New, Crowd.
+    ASSERT_TRUE(h.clickItem("menu.file"));
+    h.frame();
+    const std::optional<ui::Rect> item = h.editor().itemRect("menu.new");
+    ASSERT_TRUE(item.has_value());
+    h.hover(item->center());
+    h.frame();
+    ASSERT_TRUE(h.clickItem("menu.new.crowd"));
+    EXPECT_EQ(h.editor().document().preset().bugs->bugs.size(), 100u);
+    EXPECT_FALSE(h.editor().document().preset().bugs->ring.has_value());
 }
