@@ -430,7 +430,10 @@ void Editor::drawSelectedBugPanel() {
     Document& doc = document_;
     const BugWorldSpec& spec = *doc.preset().bugs;
     const int s = playground_.selected();
-    if (s < 0 || s >= static_cast<int>(spec.bugs.size())) {
+    // The world follows the document at the end of each frame: an undo from the menu this frame
+    // may have changed the bugs, so both must know the selection.
+    if (s < 0 || s >= static_cast<int>(spec.bugs.size()) ||
+        s >= static_cast<int>(playground_.world().bugCount())) {
         if (selectedTree_ >= 0 && selectedTree_ < static_cast<int>(spec.trees.size())) {
             const Tree& tree = spec.trees[static_cast<std::size_t>(selectedTree_)];
             ImGui::Text("Tree %d", selectedTree_);
