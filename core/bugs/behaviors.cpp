@@ -98,7 +98,14 @@ Attraction steer(const BugBody& body, double cosA, double sinA, bool isOut,
     }
     const double speed =
         body.behavior == Behavior::Controlled ? physics.guideSpeed : physics.chaseSpeed;
-    walkGuide(steering, head, *goal, speed, physics, dt);
+    if (body.behavior == Behavior::Controlled && steering.mode == SteeringMode::Spring) {
+        // The lecture's raw spring: the attractor is the target itself, and the spring breaks
+        // while the target is beyond the attraction radius.
+        steering.guideX = goal->x;
+        steering.guideY = goal->y;
+    } else {
+        walkGuide(steering, head, *goal, speed, physics, dt);
+    }
     const Vec2 spring = attractionProfile(Vec2(steering.guideX - head.x, steering.guideY - head.y),
                                           physics.attractionRadius);
     return atHead(physics.attractionGain * spring.x, physics.attractionGain * spring.y, cosA, sinA);

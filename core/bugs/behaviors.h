@@ -110,7 +110,8 @@ struct Attraction {
 // body with heading (cosA, sinA):
 // - controlled: moves on to the next waypoint once the head is within reach of the target,
 //   then walks the guide towards the target at guideSpeed; the spring A_d(guide - head) pulls
-//   the head.
+//   the head. With steering.mode Spring the guide is the target itself (no walk, no lead), so
+//   the spring A_d(target - head) breaks while the target is beyond the attraction radius.
 // - aggressive, submissive: the same with goal (the point found on the chosen bug), at
 //   chaseSpeed.
 // - sumo: a pull of mass x sumoPull towards goal, the chosen bug's centre; none once out.

@@ -1,5 +1,7 @@
 // stateHash: FNV-1a (64-bit) over the bits of a bug world's state, field by field (never the
-// raw bytes of a struct, whose padding is not state).
+// raw bytes of a struct, whose padding is not state). Fields added after version 1 are hashed
+// only when they differ from their default, so that the hashes of older worlds stay what they
+// were.
 #include <bit>
 #include <cstdint>
 
@@ -51,6 +53,9 @@ std::uint64_t stateHash(const BugWorld& world) {
         h.add(s.waypointCount);
         h.add(s.waypointIndex);
         h.add(s.hasTarget);
+        // Added after version 1: hashed only when it is not the default, so that the hashes of
+        // older worlds (every bug guided) stay what they were.
+        if (s.mode != SteeringMode::Guided) h.addByte(static_cast<std::uint8_t>(s.mode));
     }
     for (const std::int64_t out : world.outStep)
         h.add(out);

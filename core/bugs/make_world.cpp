@@ -59,6 +59,7 @@ BugWorld makeWorld(const BugWorldSpec& spec) {
         const SinCos trig = sinCos(bug.heading);
         s.guideX = bug.position.x + trig.cos;  // at the head
         s.guideY = bug.position.y + trig.sin;
+        s.mode = bug.steering;
         s.waypointBegin = static_cast<std::uint32_t>(world.waypoints.size());
         if (bug.target) {
             world.waypoints.push_back(*bug.target);

@@ -39,6 +39,10 @@ constexpr std::array<EnumName<LegCoordination>, 3> kCoordinationNames{{
     {LegCoordination::NoNeighborLift, "no-neighbour-lift"},
     {LegCoordination::Tripod, "tripod"},
 }};
+constexpr std::array<EnumName<SteeringMode>, 2> kSteeringNames{{
+    {SteeringMode::Guided, "guided"},
+    {SteeringMode::Spring, "spring"},
+}};
 template <class Enum, std::size_t N>
 std::string_view nameOf(const std::array<EnumName<Enum>, N>& names, Enum value) {
     for (const auto& entry : names)
@@ -72,6 +76,12 @@ std::string_view legCoordinationName(LegCoordination coordination) {
 }
 std::optional<LegCoordination> legCoordinationFromName(std::string_view name) {
     return valueOf(kCoordinationNames, name);
+}
+std::string_view steeringModeName(SteeringMode mode) {
+    return nameOf(kSteeringNames, mode);
+}
+std::optional<SteeringMode> steeringModeFromName(std::string_view name) {
+    return valueOf(kSteeringNames, name);
 }
 
 // [SECTION] Checks shared with validate(world)
@@ -128,6 +138,7 @@ std::optional<FieldError> checkBug(const BugSpec& bug, const std::string& path,
     if (auto e = checkMass(path + ".mass", bug.mass, params)) return e;
     if (auto e = checkPoint(path + ".position", bug.position)) return e;
     if (auto e = checkNumber(path + ".heading", bug.heading, bug_limits::kHeading)) return e;
+    if (auto e = checkSteering(path + ".steering", bug.steering)) return e;
     if (bug.target && !bug.waypoints.empty())
         return FieldError{path, "has both a target and waypoints; expected one of them"};
     if (bug.target) {
@@ -184,6 +195,10 @@ std::optional<FieldError> checkMass(const std::string& field, double mass,
 
 std::optional<FieldError> checkBehavior(const std::string& field, Behavior behavior) {
     return checkEnum(field, behavior, kBehaviorNames, "behaviour");
+}
+
+std::optional<FieldError> checkSteering(const std::string& field, SteeringMode mode) {
+    return checkEnum(field, mode, kSteeringNames, "steering mode");
 }
 
 }  // namespace bug_checks

@@ -100,14 +100,26 @@ enum class LegCoordination : std::uint8_t {
 inline constexpr LegCoordination kLegCoordinations[] = {
     LegCoordination::Independent, LegCoordination::NoNeighborLift, LegCoordination::Tripod};
 
-// The names used in presets and the UI ("idle", "controlled", ...), and back (nothing for an
-// unknown name; names are case-sensitive).
+// How a controlled bug's attractor follows its target (docs/bugs.md, "Guides"). Other
+// behaviours keep the mode unused.
+enum class SteeringMode : std::uint8_t {
+    Guided,  // a guide walks towards the target at guideSpeed and stays within guideLead of the
+             // head, so the spring never breaks
+    Spring,  // the lecture's raw spring: the attractor is the target itself, and the spring
+             // breaks (no pull at all) while the target is farther than attractionRadius
+};
+inline constexpr SteeringMode kSteeringModes[] = {SteeringMode::Guided, SteeringMode::Spring};
+
+// The names used in presets and the UI ("idle", "controlled", ..., "guided", "spring"), and back
+// (nothing for an unknown name; names are case-sensitive).
 std::string_view behaviorName(Behavior behavior);
 std::optional<Behavior> behaviorFromName(std::string_view name);
 std::string_view swingMappingName(SwingMapping mapping);
 std::optional<SwingMapping> swingMappingFromName(std::string_view name);
 std::string_view legCoordinationName(LegCoordination coordination);
 std::optional<LegCoordination> legCoordinationFromName(std::string_view name);
+std::string_view steeringModeName(SteeringMode mode);
+std::optional<SteeringMode> steeringModeFromName(std::string_view name);
 
 // The body's parameters. The lecture's R_d and A_d are unit-stiffness springs; a gain scales
 // one into a force (mass x length / frame^2), and the force is divided by the bug's mass.
@@ -212,7 +224,8 @@ struct BugSpec {
     Behavior behavior = Behavior::Idle;
     double mass = kDefaultMass;
     Vec2 position{0.0, 0.0};
-    double heading = 0.0;  // radians from +x towards +y
+    double heading = 0.0;                          // radians from +x towards +y
+    SteeringMode steering = SteeringMode::Guided;  // used by controlled bugs only
     // A controlled bug's goal: one target, or waypoints visited in turn (then from the first
     // again). At most one of the two is set; other behaviours keep them unused.
     std::optional<Vec2> target;

@@ -18,5 +18,7 @@ std::optional<FieldError> checkBugCount(std::size_t count);
 std::optional<FieldError> checkMass(const std::string& field, double mass, const BugParams& params);
 // A behaviour that is one of the enum's values.
 std::optional<FieldError> checkBehavior(const std::string& field, Behavior behavior);
+// A steering mode that is one of the enum's values.
+std::optional<FieldError> checkSteering(const std::string& field, SteeringMode mode);
 
 }  // namespace motionlab::bug_checks

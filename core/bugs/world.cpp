@@ -60,6 +60,7 @@ std::optional<FieldError> validate(const BugWorld& world, const BugParams& param
         if (!std::isfinite(s.guideX) || !std::isfinite(s.guideY) || !std::isfinite(s.targetX) ||
             !std::isfinite(s.targetY))
             return FieldError{path + ".target", "guide and target must be finite numbers"};
+        if (auto e = checkSteering(path + ".steering", s.mode)) return e;
         if (std::size_t{s.waypointBegin} + s.waypointCount > world.waypoints.size() ||
             (s.waypointCount > 0 && s.waypointIndex >= s.waypointCount))
             return FieldError{path + ".waypoints",

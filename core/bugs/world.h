@@ -33,7 +33,8 @@ struct BugBody {
 
 // Where a bug is heading for. The guide is the attractor p of controlled, aggressive and
 // submissive bugs: it walks towards the goal at guideSpeed (chaseSpeed for aggressive and
-// submissive bugs) and stays within guideLead of the head (docs/bugs.md, "Guides").
+// submissive bugs) and stays within guideLead of the head (docs/bugs.md, "Guides"), or, for a
+// controlled bug whose mode is SteeringMode::Spring, is the target itself.
 struct BugSteering {
     double guideX = 0.0, guideY = 0.0;
     double targetX = 0.0, targetY = 0.0;  // a controlled bug's current goal, if hasTarget
@@ -41,6 +42,7 @@ struct BugSteering {
     std::uint32_t waypointCount = 0;
     std::uint32_t waypointIndex = 0;  // the waypoint that is the target
     bool hasTarget = false;
+    SteeringMode mode = SteeringMode::Guided;  // used by controlled bugs only
 };
 
 enum class FootState : std::uint8_t { ToeDown, ToeUp };
@@ -129,7 +131,9 @@ std::optional<FieldError> validateShape(const BugWorld& world, const BugParams& 
 void setTarget(BugWorld& world, std::size_t bug, std::optional<Vec2> target);
 
 // FNV-1a (64-bit) over the bits of the state: step, match, and every field of the bodies,
-// steering, out steps, feet and swings, in order. Equal hashes: bit-identical worlds.
+// steering, out steps, feet and swings, in order. Equal hashes: bit-identical worlds. Fields
+// added after version 1 are hashed only when they differ from their default, so that the
+// hashes of older worlds stay what they were (BugSteering::mode, only when it is not Guided).
 std::uint64_t stateHash(const BugWorld& world);
 
 }  // namespace motionlab

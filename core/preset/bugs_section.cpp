@@ -106,8 +106,8 @@ void parseGait(const JsonValue& value, GaitParams& gait) {
     object.warnUnknownFields();
 }
 
-// A target or waypoints on a bug that is not controlled: kept (switching the behaviour to
-// "controlled" later uses them), with a warning that says so.
+// A target, waypoints or a steering mode on a bug that is not controlled: kept (switching the
+// behaviour to "controlled" later uses them), with a warning that says so.
 void warnUnused(const JsonValue& value, Behavior behavior) {
     if (behavior == Behavior::Controlled) return;
     value.warn("used only by controlled bugs; \"" + std::string(behaviorName(behavior)) +
@@ -124,6 +124,10 @@ BugSpec parseBug(const JsonValue& value) {
     bug.position = parsePoint(object.required("position", "an array of 2 numbers [x, y]"));
     if (const auto heading = object.optional("heading"))
         bug.heading = numberIn(*heading, bug_limits::kHeading);
+    if (const auto steering = object.optional("steering")) {
+        bug.steering = parseName(*steering, kSteeringModes, steeringModeFromName, steeringModeName);
+        warnUnused(*steering, bug.behavior);
+    }
     const auto target = object.optional("target");
     const auto waypoints = object.optional("waypoints");
     if (target && waypoints) value.fail("has both a target and waypoints; expected one of them");
@@ -214,6 +218,10 @@ Json writeBugs(const Preset& preset) {
         b["mass"] = bug.mass;
         b["position"] = point(bug.position);
         b["heading"] = bug.heading;
+        // Written only when it is not the default, so that files that do not use it are saved
+        // as they were before it existed.
+        if (bug.steering != SteeringMode::Guided)
+            b["steering"] = std::string(steeringModeName(bug.steering));
         if (bug.target) b["target"] = point(*bug.target);
         if (!bug.waypoints.empty()) {
             Json waypoints = Json::array();

@@ -50,11 +50,37 @@ TEST(BugDeterminism, TheHashSeesEveryPartOfTheState) {
     EXPECT_TRUE(changed([](BugWorld& w) { w.swings[40].elapsed = 0.5; }));
     EXPECT_TRUE(changed([](BugWorld& w) { w.step = 1; }));
     EXPECT_TRUE(changed([](BugWorld& w) { w.match.winner = MatchWinner::Draw; }));
+    EXPECT_TRUE(changed([](BugWorld& w) { w.steering[3].mode = SteeringMode::Spring; }));
     // Scratch is not state.
     BugWorld stepped = world;
     run(stepped, spec.params(), 1);
     BugWorld copy = stepped;
     EXPECT_EQ(stateHash(copy), stateHash(stepped));
+}
+
+TEST(BugDeterminism, GuidedWorldsHashAsBeforeTheSteeringModeWasAdded) {
+    // Hashes computed before BugSteering::mode existed: a field added after version 1 is hashed
+    // only when it differs from its default, so every guided world keeps its hash.
+    const BugWorldSpec busy = busyWorld();
+    BugWorld world = worldOf(busy);
+    run(world, busy.params(), 300);
+    EXPECT_EQ(stateHash(world), 0xce62c8bf5bba4c58ULL);
+
+    BugWorldSpec spec;
+    spec.ring = Ring{Vec2(0, 0), 20};
+    BugSpec a = bugAt(Behavior::Controlled, 0, 0, 0.3);
+    a.target = Vec2(8, 5);
+    BugSpec b = bugAt(Behavior::Controlled, -6, 2, 1.0);
+    b.waypoints = {Vec2(5, 5), Vec2(-5, 5), Vec2(0, -6)};
+    spec.bugs = {a, b, bugAt(Behavior::Sumo, 9, -3, 2.0), bugAt(Behavior::Aggressive, -9, -3, 0.0)};
+    BugWorld guided = worldOf(spec);
+    run(guided, spec.params(), 200);
+    EXPECT_EQ(stateHash(guided), 0x36756aaa6537f4dfULL);
+    // The same world with spring steering is another world, and its hash says so.
+    spec.bugs[0].steering = SteeringMode::Spring;
+    BugWorld spring = worldOf(spec);
+    run(spring, spec.params(), 200);
+    EXPECT_NE(stateHash(spring), stateHash(guided));
 }
 
 TEST(BugDeterminism, RandomWorldsAreTheSameForTheSameSeed) {

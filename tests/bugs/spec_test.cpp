@@ -94,6 +94,11 @@ TEST(BugValidation, BugsRingTreesAndSeedAreChecked) {
     spec.bugs[0].heading = std::numeric_limits<double>::infinity();
     expectError(validate(spec), "bugs[0].heading", "found inf");
     spec.bugs[0].heading = 0;
+    spec.bugs[0].steering = static_cast<SteeringMode>(7);
+    EXPECT_EQ(expectError(validate(spec), "bugs[0].steering", "value 7"),
+              "unknown steering mode (value 7); expected one of \"guided\", \"spring\"");
+    spec.bugs[0].steering = SteeringMode::Spring;  // kept by an idle bug: valid
+    EXPECT_FALSE(validate(spec).has_value());
 
     spec.ring = Ring{Vec2(0, 0), -3};
     expectError(validate(spec), "world.ring.radius", "found -3");
@@ -148,4 +153,7 @@ TEST(BugValidation, AnEditedWorldIsCheckedWithTheSameRules) {
     world.bodies[0].mass = 1.0;
     world.bodies[0].vx = std::numeric_limits<double>::quiet_NaN();
     expectError(validate(world, spec.params()), "bugs[0]", "must be finite");
+    world.bodies[0].vx = 0.0;
+    world.steering[0].mode = static_cast<SteeringMode>(2);
+    expectError(validate(world, spec.params()), "bugs[0].steering", "unknown steering mode");
 }

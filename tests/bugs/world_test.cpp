@@ -22,6 +22,7 @@ TEST(BugWorldBuild, MakeWorldLaysOutBodiesTargetsAndFeet) {
     a.waypoints = {Vec2(5, 5), Vec2(6, 6)};
     BugSpec b = bugAt(Behavior::Controlled, -1, 0);
     b.target = Vec2(-9, 0);
+    b.steering = SteeringMode::Spring;
     spec.bugs = {a, bugAt(Behavior::Sumo, 0, 4, 0.0, 3.0), b};
     const BugWorld world = worldOf(spec);
     ASSERT_EQ(world.bugCount(), 3u);
@@ -35,6 +36,8 @@ TEST(BugWorldBuild, MakeWorldLaysOutBodiesTargetsAndFeet) {
     EXPECT_FALSE(world.steering[1].hasTarget);
     EXPECT_EQ(world.steering[2].waypointBegin, 2u);
     EXPECT_EQ(world.steering[2].targetX, -9.0);
+    EXPECT_EQ(world.steering[0].mode, SteeringMode::Guided);
+    EXPECT_EQ(world.steering[2].mode, SteeringMode::Spring);
     EXPECT_EQ(world.feet.size(), 18u);
     EXPECT_EQ(world.legsPerBug, 6);
     EXPECT_EQ(world.step, 0);
@@ -49,6 +52,10 @@ TEST(BugWorldBuild, NamesRoundTrip) {
         EXPECT_EQ(swingMappingFromName(swingMappingName(m)), m);
     for (const LegCoordination c : kLegCoordinations)
         EXPECT_EQ(legCoordinationFromName(legCoordinationName(c)), c);
+    for (const SteeringMode m : kSteeringModes)
+        EXPECT_EQ(steeringModeFromName(steeringModeName(m)), m);
+    EXPECT_EQ(steeringModeName(SteeringMode::Spring), "spring");
+    EXPECT_FALSE(steeringModeFromName("Spring").has_value());
     EXPECT_FALSE(behaviorFromName("Sumo").has_value());
     EXPECT_EQ(legCoordinationName(LegCoordination::NoNeighborLift), "no-neighbour-lift");
     EXPECT_EQ(matchWinnerName(MatchWinner::Draw), "draw");

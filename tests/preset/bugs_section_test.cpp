@@ -176,6 +176,10 @@ TEST(PresetBugs, ErrorsNameTheFieldAndWhatWasExpected) {
          "bugs.bugs[0].waypoints", "expected at least 1 waypoint [x, y], found none"},
         {R"({"bugs": [{"behavior": "controlled", "position": [0, 0], "waypoints": [[0, 0], [1]]}]})",
          "bugs.bugs[0].waypoints[1]", "expected an array of 2 numbers [x, y]"},
+        {R"({"bugs": [{"behavior": "controlled", "position": [0, 0], "steering": "raw"}]})",
+         "bugs.bugs[0].steering", R"(expected one of "guided", "spring", found "raw")"},
+        {R"({"bugs": [{"behavior": "controlled", "position": [0, 0], "steering": 1}]})",
+         "bugs.bugs[0].steering", "expected a string, found the number 1"},
         {R"({"bugs": {}})", "bugs.bugs", "expected an array, found an object"},
         {R"({"seed": -1})", "bugs.seed", "expected an integer from 0 to 9007199254740991"},
         {R"({"seed": 9007199254740992})", "bugs.seed",
@@ -237,6 +241,21 @@ TEST(PresetBugs, ATargetOnABugThatIsNotControlledIsKeptWithAWarning) {
               "used only by controlled bugs; \"sumo\" ignores it (the value is kept)");
     EXPECT_EQ(r.warnings[1].path, "bugs.bugs[1].waypoints");
     EXPECT_EQ(r.preset->bugs->bugs[0].target, Vec2(4, 4));
+}
+
+TEST(PresetBugs, ASteeringModeOnABugThatIsNotControlledIsKeptWithAWarning) {
+    const PresetLoadResult r = parse(withBugs(R"({"bugs": [
+        {"behavior": "controlled", "position": [0, 0], "steering": "spring"},
+        {"behavior": "aggressive", "position": [9, 0], "steering": "spring"},
+        {"behavior": "controlled", "position": [0, 9], "steering": "guided"}]})"));
+    ASSERT_TRUE(r.ok()) << r.error->toString();
+    ASSERT_EQ(r.warnings.size(), 1u);
+    EXPECT_EQ(r.warnings[0].path, "bugs.bugs[1].steering");
+    EXPECT_EQ(r.warnings[0].message,
+              "used only by controlled bugs; \"aggressive\" ignores it (the value is kept)");
+    EXPECT_EQ(r.preset->bugs->bugs[0].steering, SteeringMode::Spring);
+    EXPECT_EQ(r.preset->bugs->bugs[1].steering, SteeringMode::Spring);
+    EXPECT_EQ(r.preset->bugs->bugs[2].steering, SteeringMode::Guided);
 }
 
 // [SECTION] Writing and round trips
@@ -302,6 +321,28 @@ TEST(PresetBugs, WritesEveryFieldInTheDocumentedOrder) {
 )")) << text;
 }
 
+TEST(PresetBugs, SteeringIsWrittenOnlyWhenItIsSpring) {
+    Preset preset;
+    preset.bugs = BugWorldSpec{};
+    BugSpec guided;
+    guided.behavior = Behavior::Controlled;
+    BugSpec spring = guided;
+    spring.steering = SteeringMode::Spring;
+    spring.target = Vec2(1, 2);
+    preset.bugs->bugs = {guided, spring};
+    const std::string text = serializePreset(preset);
+    EXPECT_TRUE(contains(text, R"(        "heading": 0.0
+      },)"))
+        << text;  // the guided bug: no steering field
+    EXPECT_TRUE(contains(text, R"(        "heading": 0.0,
+        "steering": "spring",
+        "target": [1.0, 2.0])"))
+        << text;
+    const PresetLoadResult back = parse(text);
+    ASSERT_TRUE(back.ok()) << back.error->toString();
+    EXPECT_EQ(*back.preset->bugs, *preset.bugs);
+}
+
 TEST(PresetBugs, RoundTripIsBitExactForRandomWorlds) {
     test::Random rng(99);
     const auto any = [&](ValueRange r) {
@@ -336,6 +377,7 @@ TEST(PresetBugs, RoundTripIsBitExactForRandomWorlds) {
             bug.heading = any(bug_limits::kHeading);
             if (i % 3 == 1) bug.target = Vec2(0.1 + 0.2, -1.0 / 3.0);
             if (i % 3 == 2) bug.waypoints = {Vec2(1e5 / 7, 2), Vec2(-0.0, 5e-324)};
+            if (i % 2 == 1) bug.steering = SteeringMode::Spring;
             spec.bugs.push_back(bug);
         }
         spec.seed = static_cast<std::uint64_t>(any({0, static_cast<double>(bug_limits::kMaxSeed)}));
