@@ -16,6 +16,7 @@ constexpr double kAreaPerBug = 20.0;
 BugWorldSpec randomWorldSpec(const BugWorldSpec& base, std::size_t count, std::uint64_t seed) {
     BugWorldSpec spec = base;
     spec.bugs.clear();
+    spec.recording.reset();  // it drove one of the bugs that are gone
     spec.bugs.reserve(count);
     std::mt19937_64 engine(seed);
     const auto uniform = [&](double lo, double hi) {

@@ -11,7 +11,8 @@ namespace motionlab {
 
 // base with its bugs replaced by count random ones: centres uniform in a square of area
 // 20 x count around the ring's centre (or the origin), random headings, 40 % controlled (with a
-// target in the square), 20 % aggressive, 20 % submissive, 10 % sumo, 10 % idle. Uses
+// target in the square), 20 % aggressive, 20 % submissive, 10 % sumo, 10 % idle, and no
+// recording (base's drove one of the bugs that are replaced). Uses
 // std::mt19937_64(seed) with its own mapping to doubles, so the world is the same on every
 // platform.
 BugWorldSpec randomWorldSpec(const BugWorldSpec& base, std::size_t count, std::uint64_t seed);

@@ -132,6 +132,21 @@ std::optional<FieldError> checkEnum(const std::string& field, Enum value,
                                  list};
 }
 
+std::optional<FieldError> checkPath(const BugPath& path, const std::string& field) {
+    const std::string keyPoses = field + ".keyposes";
+    if (path.keyPoses.size() < 2)
+        return FieldError{keyPoses, "expected at least 2 key poses [x, y, heading], found " +
+                                        std::to_string(path.keyPoses.size())};
+    for (std::size_t j = 0; j < path.keyPoses.size(); ++j) {
+        const std::string pose = text::elementPath(keyPoses, j);
+        if (auto e = checkPoint(pose, path.keyPoses[j].position)) return e;
+        if (auto e = checkNumber(text::elementPath(pose, 2), path.keyPoses[j].heading,
+                                 bug_limits::kHeading))
+            return e;
+    }
+    return checkNumber(field + ".speed", path.speed, bug_limits::kPathSpeed);
+}
+
 std::optional<FieldError> checkBug(const BugSpec& bug, const std::string& path,
                                    const BugParams& params) {
     if (auto e = checkEnum(path + ".behavior", bug.behavior, kBehaviorNames, "behaviour")) return e;
@@ -141,12 +156,50 @@ std::optional<FieldError> checkBug(const BugSpec& bug, const std::string& path,
     if (auto e = checkSteering(path + ".steering", bug.steering)) return e;
     if (bug.target && !bug.waypoints.empty())
         return FieldError{path, "has both a target and waypoints; expected one of them"};
+    if (bug.path && bug.target)
+        return FieldError{path, "has both a path and a target; expected one of them"};
+    if (bug.path && !bug.waypoints.empty())
+        return FieldError{path, "has both a path and waypoints; expected one of them"};
     if (bug.target) {
         if (auto e = checkPoint(path + ".target", *bug.target)) return e;
     }
     for (std::size_t j = 0; j < bug.waypoints.size(); ++j)
         if (auto e = checkPoint(text::elementPath(path + ".waypoints", j), bug.waypoints[j]))
             return e;
+    if (bug.path) return checkPath(*bug.path, path + ".path");
+    return std::nullopt;
+}
+
+std::optional<FieldError> checkRecording(const BugRecording& recording,
+                                         const std::vector<BugSpec>& bugs) {
+    const std::size_t n = bugs.size();
+    if (recording.bug >= n)
+        return FieldError{"recording.bug",
+                          n == 0 ? "expected the id of a bug, but the world has none; found " +
+                                       std::to_string(recording.bug)
+                                 : "expected the id of one of the " + std::to_string(n) +
+                                       " bugs, 0 to " + std::to_string(n - 1) + ", found " +
+                                       std::to_string(recording.bug)};
+    const BugSpec& bug = bugs[recording.bug];
+    if (bug.behavior != Behavior::Controlled)
+        return FieldError{"recording.bug", "expected a controlled bug; bug " +
+                                               std::to_string(recording.bug) + " is \"" +
+                                               std::string(behaviorName(bug.behavior)) + "\""};
+    if (bug.path)
+        return FieldError{"recording.bug",
+                          "expected a bug without a path; bug " + std::to_string(recording.bug) +
+                              " follows one, and the path and the recording would both set its "
+                              "target"};
+    if (recording.targets.size() > bug_limits::kMaxRecordingSteps)
+        return FieldError{"recording.targets",
+                          "expected at most " + std::to_string(bug_limits::kMaxRecordingSteps) +
+                              " steps, found " + std::to_string(recording.targets.size())};
+    for (std::size_t k = 0; k < recording.targets.size(); ++k)
+        if (recording.targets[k]) {
+            if (auto e =
+                    checkPoint(text::elementPath("recording.targets", k), *recording.targets[k]))
+                return e;
+        }
     return std::nullopt;
 }
 
@@ -247,7 +300,7 @@ std::optional<FieldError> validate(const BugWorldSpec& spec) {
     if (auto e = checkTrees(spec.trees)) return e;
     if (auto e = validate(params)) return e;
     if (auto e = checkBugCount(spec.bugs.size())) return e;
-    std::size_t waypoints = 0;
+    std::size_t waypoints = 0, pathKeyPoses = 0;
     for (std::size_t i = 0; i < spec.bugs.size(); ++i) {
         if (auto e = checkBug(spec.bugs[i], text::elementPath("bugs", i), params)) return e;
         waypoints += spec.bugs[i].waypoints.size();
@@ -255,6 +308,14 @@ std::optional<FieldError> validate(const BugWorldSpec& spec) {
             return FieldError{text::elementPath("bugs", i) + ".waypoints",
                               "expected at most " + std::to_string(bug_limits::kMaxWaypoints) +
                                   " waypoints in the whole world"};
+        if (spec.bugs[i].path) pathKeyPoses += spec.bugs[i].path->keyPoses.size();
+        if (pathKeyPoses > bug_limits::kMaxPathKeyPoses)
+            return FieldError{text::elementPath("bugs", i) + ".path.keyposes",
+                              "expected at most " + std::to_string(bug_limits::kMaxPathKeyPoses) +
+                                  " path key poses in the whole world"};
+    }
+    if (spec.recording) {
+        if (auto e = checkRecording(*spec.recording, spec.bugs)) return e;
     }
     if (spec.seed > static_cast<std::uint64_t>(bug_limits::kMaxSeed))
         return FieldError{"seed", "expected an integer from 0 to " +

@@ -61,7 +61,10 @@ inline constexpr ValueRange kDt{0.0001, 1.0};  // frames per step
 inline constexpr std::int64_t kMaxSeed = (std::int64_t{1} << 53) - 1;
 inline constexpr std::size_t kMaxBugs = 10'000'000;
 inline constexpr std::size_t kMaxTrees = 1'000'000;
-inline constexpr std::size_t kMaxWaypoints = 10'000'000;  // in the whole world
+inline constexpr std::size_t kMaxWaypoints = 10'000'000;     // in the whole world
+inline constexpr std::size_t kMaxPathKeyPoses = 10'000'000;  // in the whole world
+inline constexpr ValueRange kPathSpeed = kGuideSpeed;        // length per frame along a path
+inline constexpr std::size_t kMaxRecordingSteps = 10'000'000;
 }  // namespace bug_limits
 
 // The mass a bug has when its spec gives none: sumo bugs are heavier by default.
@@ -219,6 +222,27 @@ struct Tree {
     bool operator==(const Tree&) const = default;
 };
 
+// A key pose of a path: a point on the floor and a heading.
+struct PathKeyPose {
+    Vec2 position{0.0, 0.0};
+    double heading = 0.0;  // radians from +x towards +y
+
+    bool operator==(const PathKeyPose&) const = default;
+};
+
+// A path for a controlled bug to follow: key poses joined by twists, the lecture's 2D polyscrew
+// (motion/polytwist.h), open or closed. core/drive walks it: at step k the bug's target is the
+// point at arc length speed x dt x k along the path of the twists' origin from key pose 0, held
+// at the last key pose of an open path, wrapping round a closed one. Plain data: core/bugs knows
+// nothing of twists.
+struct BugPath {
+    std::vector<PathKeyPose> keyPoses;  // at least 2
+    bool closed = false;                // true joins the last key pose back to the first
+    double speed = 0.2;                 // length per frame along the path
+
+    bool operator==(const BugPath&) const = default;
+};
+
 // One bug as the user places it.
 struct BugSpec {
     Behavior behavior = Behavior::Idle;
@@ -226,12 +250,24 @@ struct BugSpec {
     Vec2 position{0.0, 0.0};
     double heading = 0.0;                          // radians from +x towards +y
     SteeringMode steering = SteeringMode::Guided;  // used by controlled bugs only
-    // A controlled bug's goal: one target, or waypoints visited in turn (then from the first
-    // again). At most one of the two is set; other behaviours keep them unused.
+    // A controlled bug's goal: one target, waypoints visited in turn (then from the first
+    // again), or a path that core/drive walks it along. At most one of the three is set; other
+    // behaviours keep them unused.
     std::optional<Vec2> target;
     std::vector<Vec2> waypoints;
+    std::optional<BugPath> path;
 
     bool operator==(const BugSpec&) const = default;
+};
+
+// A controlled bug's targets step by step, as recorded while a user steered it, for core/drive
+// to replay: before step k (k < targets.size()) the bug's target is targets[k], or none. After
+// the last entry the target stays as the last entry left it.
+struct BugRecording {
+    std::size_t bug = 0;                       // the id of the bug it drives: controlled, no path
+    std::vector<std::optional<Vec2>> targets;  // one a step; none: no target that step
+
+    bool operator==(const BugRecording&) const = default;
 };
 
 // A whole bug world as a preset's "bugs" section holds it (docs/presets.md).
@@ -240,8 +276,9 @@ struct BugWorldSpec {
     std::vector<Tree> trees;
     BugPhysics physics;
     GaitParams gait;
-    std::vector<BugSpec> bugs;  // a bug's id is its index
-    std::uint64_t seed = 0;     // places the feet (and the bugs of randomWorldSpec)
+    std::vector<BugSpec> bugs;              // a bug's id is its index
+    std::optional<BugRecording> recording;  // replayed by core/drive
+    std::uint64_t seed = 0;                 // places the feet (and the bugs of randomWorldSpec)
     double dt = 1.0;
 
     BugParams params() const { return BugParams{physics, gait, dt}; }
@@ -252,9 +289,11 @@ struct BugWorldSpec {
 
 // Checks every value against its range (and NaN), the enums, the sizes, and the stability of
 // the head's spring for each bug: dt^2 x attraction gain < 2 x mass (docs/bugs.md,
-// "Integration"). The first problem found, or nothing; its field is the path inside the
-// preset's "bugs" section. O(bugs + trees + waypoints); validate(params) allocates nothing
-// unless it finds an error.
+// "Integration"); at most one of a bug's target, waypoints and path, and at least 2 key poses
+// on a path; a recording's bug exists, is controlled and follows no path. The first problem
+// found, or nothing; its field is the path inside the preset's "bugs" section (such as
+// "bugs[2].path.keyposes[1][2]" or "recording.bug"). O(bugs + trees + waypoints + path key
+// poses + recorded steps); validate(params) allocates nothing unless it finds an error.
 std::optional<FieldError> validate(const BugPhysics& physics);
 std::optional<FieldError> validate(const GaitParams& gait);
 std::optional<FieldError> validate(const BugParams& params);

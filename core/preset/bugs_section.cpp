@@ -106,12 +106,65 @@ void parseGait(const JsonValue& value, GaitParams& gait) {
     object.warnUnknownFields();
 }
 
-// A target, waypoints or a steering mode on a bug that is not controlled: kept (switching the
-// behaviour to "controlled" later uses them), with a warning that says so.
+// A target, waypoints, a path or a steering mode on a bug that is not controlled: kept
+// (switching the behaviour to "controlled" later uses them), with a warning that says so.
 void warnUnused(const JsonValue& value, Behavior behavior) {
     if (behavior == Behavior::Controlled) return;
     value.warn("used only by controlled bugs; \"" + std::string(behaviorName(behavior)) +
                "\" ignores it (the value is kept)");
+}
+
+// [x, y, heading]: coordinates within bug_limits::kCoordinate, the heading within kHeading.
+PathKeyPose parsePathKeyPose(const JsonValue& value) {
+    value.finiteNumbers<3>("[x, y, heading]");
+    const std::vector<JsonValue> c = value.elements();
+    return PathKeyPose{
+        Vec2(numberIn(c[0], bug_limits::kCoordinate), numberIn(c[1], bug_limits::kCoordinate)),
+        numberIn(c[2], bug_limits::kHeading)};
+}
+
+BugPath parsePath(const JsonValue& value) {
+    JsonObject object = value.object();
+    BugPath path;
+    const JsonValue keyPoses =
+        object.required("keyposes", "an array of at least 2 key poses [x, y, heading]");
+    const std::vector<JsonValue> elements = keyPoses.elements();
+    if (elements.size() < 2)
+        keyPoses.fail("expected at least 2 key poses [x, y, heading], found " +
+                      std::to_string(elements.size()));
+    if (elements.size() > bug_limits::kMaxPathKeyPoses)
+        keyPoses.fail("expected at most " + std::to_string(bug_limits::kMaxPathKeyPoses) +
+                      " key poses, found " + std::to_string(elements.size()));
+    path.keyPoses.reserve(elements.size());
+    for (const JsonValue& element : elements)
+        path.keyPoses.push_back(parsePathKeyPose(element));
+    if (const auto closed = object.optional("closed")) path.closed = closed->boolean();
+    if (const auto speed = object.optional("speed"))
+        path.speed = numberIn(*speed, bug_limits::kPathSpeed);
+    object.warnUnknownFields();
+    return path;
+}
+
+// One target a step, [x, y] or null; validate() then checks that the bug exists, is controlled
+// and follows no path.
+BugRecording parseRecording(const JsonValue& value) {
+    JsonObject object = value.object();
+    BugRecording recording;
+    recording.bug = static_cast<std::size_t>(
+        object.required("bug", "the id of a controlled bug, an integer")
+            .integerInRange(0, static_cast<std::int64_t>(bug_limits::kMaxBugs) - 1));
+    const JsonValue targets =
+        object.required("targets", "an array of targets, one a step, each [x, y] or null");
+    const std::vector<JsonValue> elements = targets.elements();
+    if (elements.size() > bug_limits::kMaxRecordingSteps)
+        targets.fail("expected at most " + std::to_string(bug_limits::kMaxRecordingSteps) +
+                     " steps, found " + std::to_string(elements.size()));
+    recording.targets.reserve(elements.size());
+    for (const JsonValue& element : elements)
+        recording.targets.push_back(
+            element.json().is_null() ? std::nullopt : std::optional<Vec2>(parsePoint(element)));
+    object.warnUnknownFields();
+    return recording;
 }
 
 BugSpec parseBug(const JsonValue& value) {
@@ -130,7 +183,10 @@ BugSpec parseBug(const JsonValue& value) {
     }
     const auto target = object.optional("target");
     const auto waypoints = object.optional("waypoints");
+    const auto path = object.optional("path");
     if (target && waypoints) value.fail("has both a target and waypoints; expected one of them");
+    if (path && target) value.fail("has both a path and a target; expected one of them");
+    if (path && waypoints) value.fail("has both a path and waypoints; expected one of them");
     if (target) {
         bug.target = parsePoint(*target);
         warnUnused(*target, bug.behavior);
@@ -141,6 +197,10 @@ BugSpec parseBug(const JsonValue& value) {
         for (const JsonValue& element : elements)
             bug.waypoints.push_back(parsePoint(element));
         warnUnused(*waypoints, bug.behavior);
+    }
+    if (path) {
+        bug.path = parsePath(*path);
+        warnUnused(*path, bug.behavior);
     }
     object.warnUnknownFields();
     return bug;
@@ -166,6 +226,8 @@ void parseBugs(const JsonValue& value, Preset& preset) {
     if (const auto seed = object.optional("seed"))
         spec.seed = static_cast<std::uint64_t>(seed->integerInRange(0, bug_limits::kMaxSeed));
     if (const auto dt = object.optional("dt")) spec.dt = numberIn(*dt, bug_limits::kDt);
+    if (const auto recording = object.optional("recording"))
+        spec.recording = parseRecording(*recording);
     object.warnUnknownFields();
     // Every field is in its range; what is left are the rules that join fields.
     if (const std::optional<FieldError> error = validate(spec))
@@ -229,6 +291,16 @@ Json writeBugs(const Preset& preset) {
                 waypoints.push_back(point(w));
             b["waypoints"] = std::move(waypoints);
         }
+        if (bug.path) {
+            Json keyPoses = Json::array();
+            for (const PathKeyPose& k : bug.path->keyPoses)
+                keyPoses.push_back(Json::array({k.position.x, k.position.y, k.heading}));
+            Json path = Json::object();
+            path["keyposes"] = std::move(keyPoses);
+            path["closed"] = bug.path->closed;
+            path["speed"] = bug.path->speed;
+            b["path"] = std::move(path);
+        }
         bugs.push_back(std::move(b));
     }
 
@@ -239,6 +311,15 @@ Json writeBugs(const Preset& preset) {
     json["bugs"] = std::move(bugs);
     json["seed"] = spec.seed;
     json["dt"] = spec.dt;
+    if (spec.recording) {
+        Json targets = Json::array();
+        for (const std::optional<Vec2>& t : spec.recording->targets)
+            targets.push_back(t ? point(*t) : Json(nullptr));
+        Json recording = Json::object();
+        recording["bug"] = spec.recording->bug;
+        recording["targets"] = std::move(targets);
+        json["recording"] = std::move(recording);
+    }
     return json;
 }
 

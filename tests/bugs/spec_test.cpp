@@ -157,3 +157,74 @@ TEST(BugValidation, AnEditedWorldIsCheckedWithTheSameRules) {
     world.steering[0].mode = static_cast<SteeringMode>(2);
     expectError(validate(world, spec.params()), "bugs[0].steering", "unknown steering mode");
 }
+
+TEST(BugValidation, APathNeedsTwoKeyPosesInRangeAndIsTheBugsOnlyGoal) {
+    BugWorldSpec spec;
+    BugSpec walker = bugAt(Behavior::Controlled, 0, 0);
+    walker.path = BugPath{{PathKeyPose{Vec2(0, 0), 0.0}, PathKeyPose{Vec2(5, 0), 1.0}}, true, 0.3};
+    spec.bugs = {bugAt(Behavior::Idle, 9, 9), walker};
+    EXPECT_FALSE(validate(spec).has_value());
+    BugPath& path = *spec.bugs[1].path;
+    path.keyPoses.pop_back();
+    EXPECT_EQ(expectError(validate(spec), "bugs[1].path.keyposes", "found 1"),
+              "expected at least 2 key poses [x, y, heading], found 1");
+    path.keyPoses = {PathKeyPose{Vec2(0, 0), 0.0}, PathKeyPose{Vec2(0, 0), 2e6}};
+    expectError(validate(spec), "bugs[1].path.keyposes[1][2]",
+                "expected a number from -1e+06 to 1e+06, found 2e+06");
+    path.keyPoses[1] = PathKeyPose{Vec2(0, -2e6), 0.0};
+    expectError(validate(spec), "bugs[1].path.keyposes[1][1]", "found -2e+06");
+    path.keyPoses[1] = PathKeyPose{Vec2(std::numeric_limits<double>::quiet_NaN(), 0), 0.0};
+    expectError(validate(spec), "bugs[1].path.keyposes[1][0]", "found nan");
+    path.keyPoses[1] = PathKeyPose{Vec2(4, 4), 0.0};
+    path.speed = 0.0;
+    expectError(validate(spec), "bugs[1].path.speed",
+                "expected a number from 0.001 to 1000, found 0");
+    path.speed = 0.2;
+    EXPECT_FALSE(validate(spec).has_value());
+    spec.bugs[1].target = Vec2(1, 1);
+    expectError(validate(spec), "bugs[1]", "has both a path and a target; expected one of them");
+    spec.bugs[1].target.reset();
+    spec.bugs[1].waypoints = {Vec2(1, 1)};
+    expectError(validate(spec), "bugs[1]", "has both a path and waypoints; expected one of them");
+    spec.bugs[1].waypoints.clear();
+    // Kept by a bug that is not controlled: valid (the preset warns).
+    spec.bugs[1].behavior = Behavior::Sumo;
+    EXPECT_FALSE(validate(spec).has_value());
+}
+
+TEST(BugValidation, ARecordingDrivesAControlledBugWithoutAPath) {
+    BugWorldSpec spec;
+    BugSpec walker = bugAt(Behavior::Controlled, 0, 0);
+    walker.path = BugPath{{PathKeyPose{Vec2(0, 0), 0.0}, PathKeyPose{Vec2(5, 0), 0.0}}};
+    spec.bugs = {bugAt(Behavior::Controlled, 9, 9), bugAt(Behavior::Sumo, -9, 9), walker};
+    spec.recording = BugRecording{0, {Vec2(1, 2), std::nullopt, Vec2(1.5, 2.1)}};
+    EXPECT_FALSE(validate(spec).has_value());
+    spec.recording->bug = 3;
+    EXPECT_EQ(expectError(validate(spec), "recording.bug", "found 3"),
+              "expected the id of one of the 3 bugs, 0 to 2, found 3");
+    spec.recording->bug = 1;
+    EXPECT_EQ(expectError(validate(spec), "recording.bug", "sumo"),
+              "expected a controlled bug; bug 1 is \"sumo\"");
+    spec.recording->bug = 2;
+    expectError(validate(spec), "recording.bug",
+                "expected a bug without a path; bug 2 follows one");
+    spec.recording->bug = 0;
+    spec.recording->targets[2] = Vec2(1.5, 3e6);
+    expectError(validate(spec), "recording.targets[2][1]", "found 3e+06");
+    spec.recording->targets[2] = std::nullopt;
+    EXPECT_FALSE(validate(spec).has_value());
+    spec.recording->targets.clear();  // an empty recording replays nothing
+    EXPECT_FALSE(validate(spec).has_value());
+    spec.bugs.clear();
+    expectError(validate(spec), "recording.bug", "the world has none");
+}
+
+TEST(BugValidation, ARandomWorldHasNoRecording) {
+    BugWorldSpec base;
+    base.bugs = {bugAt(Behavior::Controlled, 0, 0)};
+    base.recording = BugRecording{0, {Vec2(1, 1)}};
+    const BugWorldSpec random = randomWorldSpec(base, 20, 3);
+    EXPECT_FALSE(random.recording.has_value());
+    EXPECT_EQ(random.bugs.size(), 20u);
+    EXPECT_FALSE(validate(random).has_value());
+}

@@ -99,6 +99,32 @@ TEST(PresetBugs, ReadsEveryFieldOfTheExample) {
     EXPECT_EQ(b.dt, 0.5);
 }
 
+TEST(PresetBugs, ReadsPathsAndRecordings) {
+    const PresetLoadResult r = parse(withBugs(R"({
+        "bugs": [
+          {"behavior": "controlled", "position": [0, 0], "steering": "spring",
+           "path": {"keyposes": [[0, 0, 0], [4, 0, 1.5707963267948966], [4, 4, 3.0]],
+                    "closed": true, "speed": 0.25}},
+          {"behavior": "controlled", "position": [9, 0]}
+        ],
+        "recording": {"bug": 1, "targets": [[1, 2], null, [1.5, 2.1]]}})"));
+    const BugWorldSpec& b = bugsOf(r);
+    EXPECT_TRUE(r.warnings.empty());
+    ASSERT_EQ(b.bugs.size(), 2u);
+    EXPECT_EQ(b.bugs[0].steering, SteeringMode::Spring);
+    ASSERT_TRUE(b.bugs[0].path.has_value());
+    const BugPath& path = *b.bugs[0].path;
+    EXPECT_EQ(path.keyPoses, (std::vector<PathKeyPose>{
+                                 {Vec2(0, 0), 0.0}, {Vec2(4, 0), kPi / 2}, {Vec2(4, 4), 3.0}}));
+    EXPECT_TRUE(path.closed);
+    EXPECT_EQ(path.speed, 0.25);
+    EXPECT_FALSE(b.bugs[1].path.has_value());
+    ASSERT_TRUE(b.recording.has_value());
+    EXPECT_EQ(b.recording->bug, 1u);
+    EXPECT_EQ(b.recording->targets,
+              (std::vector<std::optional<Vec2>>{Vec2(1, 2), std::nullopt, Vec2(1.5, 2.1)}));
+}
+
 TEST(PresetBugs, AnEmptySectionIsTheDefaultWorld) {
     const PresetLoadResult r = parse(withBugs("{}"));
     const BugWorldSpec& b = bugsOf(r);
@@ -180,6 +206,59 @@ TEST(PresetBugs, ErrorsNameTheFieldAndWhatWasExpected) {
          "bugs.bugs[0].steering", R"(expected one of "guided", "spring", found "raw")"},
         {R"({"bugs": [{"behavior": "controlled", "position": [0, 0], "steering": 1}]})",
          "bugs.bugs[0].steering", "expected a string, found the number 1"},
+        // Paths.
+        {R"({"bugs": [{"behavior": "controlled", "position": [0, 0],
+                       "path": {"keyposes": [[0, 0, 0]]}}]})",
+         "bugs.bugs[0].path.keyposes", "expected at least 2 key poses [x, y, heading], found 1"},
+        {R"({"bugs": [{"behavior": "controlled", "position": [0, 0], "path": {}}]})",
+         "bugs.bugs[0].path.keyposes",
+         "missing field; expected an array of at least 2 key poses [x, y, heading]"},
+        {R"({"bugs": [{"behavior": "controlled", "position": [0, 0],
+                       "path": {"keyposes": [[0, 0, 0], [1, 2]]}}]})",
+         "bugs.bugs[0].path.keyposes[1]",
+         "expected an array of 3 numbers [x, y, heading], found an array of 2 elements"},
+        {R"({"bugs": [{"behavior": "controlled", "position": [0, 0],
+                       "path": {"keyposes": [[0, 0, 0], [1, 2, 3e6]]}}]})",
+         "bugs.bugs[0].path.keyposes[1][2]",
+         "expected a number from -1e+06 to 1e+06, found the number 3000000"},
+        {R"({"bugs": [{"behavior": "controlled", "position": [0, 0],
+                       "path": {"keyposes": [[0, 0, 0], [1, 2, 3]], "speed": 0}}]})",
+         "bugs.bugs[0].path.speed", "expected a number from 0.001 to 1000, found the number 0"},
+        {R"({"bugs": [{"behavior": "controlled", "position": [0, 0],
+                       "path": {"keyposes": [[0, 0, 0], [1, 2, 3]], "closed": "yes"}}]})",
+         "bugs.bugs[0].path.closed", "expected a boolean (true or false)"},
+        {R"({"bugs": [{"behavior": "controlled", "position": [0, 0], "target": [1, 1],
+                       "path": {"keyposes": [[0, 0, 0], [1, 2, 3]]}}]})",
+         "bugs.bugs[0]", "has both a path and a target; expected one of them"},
+        {R"({"bugs": [{"behavior": "controlled", "position": [0, 0], "waypoints": [[1, 1]],
+                       "path": {"keyposes": [[0, 0, 0], [1, 2, 3]]}}]})",
+         "bugs.bugs[0]", "has both a path and waypoints; expected one of them"},
+        // Recordings.
+        {R"({"bugs": [{"behavior": "controlled", "position": [0, 0]},
+                      {"behavior": "sumo", "position": [5, 0]}],
+             "recording": {"bug": 1, "targets": []}})",
+         "bugs.recording.bug", R"(expected a controlled bug; bug 1 is "sumo")"},
+        {R"({"bugs": [{"behavior": "controlled", "position": [0, 0]}],
+             "recording": {"bug": 2, "targets": []}})",
+         "bugs.recording.bug", "expected the id of one of the 1 bugs, 0 to 0, found 2"},
+        {R"({"bugs": [{"behavior": "controlled", "position": [0, 0]}],
+             "recording": {"bug": -1, "targets": []}})",
+         "bugs.recording.bug", "expected an integer from 0 to 9999999, found the number -1"},
+        {R"({"bugs": [{"behavior": "controlled", "position": [0, 0],
+                       "path": {"keyposes": [[0, 0, 0], [1, 2, 3]]}}],
+             "recording": {"bug": 0, "targets": []}})",
+         "bugs.recording.bug", "expected a bug without a path; bug 0 follows one"},
+        {R"({"bugs": [{"behavior": "controlled", "position": [0, 0]}],
+             "recording": {"bug": 0}})",
+         "bugs.recording.targets",
+         "missing field; expected an array of targets, one a step, each [x, y] or null"},
+        {R"({"bugs": [{"behavior": "controlled", "position": [0, 0]}],
+             "recording": {"bug": 0, "targets": [[1, 2], "here"]}})",
+         "bugs.recording.targets[1]", "expected an array of 2 numbers [x, y], found the string"},
+        {R"({"bugs": [{"behavior": "controlled", "position": [0, 0]}],
+             "recording": {"bug": 0, "targets": [null, null, [-2e6, 0]]}})",
+         "bugs.recording.targets[2][0]", "expected a number from -1e+06 to 1e+06"},
+        {R"({"recording": []})", "bugs.recording", "expected an object, found an empty array"},
         {R"({"bugs": {}})", "bugs.bugs", "expected an array, found an object"},
         {R"({"seed": -1})", "bugs.seed", "expected an integer from 0 to 9007199254740991"},
         {R"({"seed": 9007199254740992})", "bugs.seed",
@@ -227,7 +306,8 @@ TEST(PresetBugs, UnknownFieldsAreWarningsThatListTheKnownOnes) {
     EXPECT_TRUE(contains(r.warnings[4].message, "legs, hip_radius")) << r.warnings[4].message;
     EXPECT_EQ(
         r.warnings[6].message,
-        "unknown field, ignored; the fields known here are world, physics, gait, bugs, seed, dt");
+        "unknown field, ignored; the fields known here are world, physics, gait, bugs, seed, dt, "
+        "recording");
 }
 
 TEST(PresetBugs, ATargetOnABugThatIsNotControlledIsKeptWithAWarning) {
@@ -241,6 +321,24 @@ TEST(PresetBugs, ATargetOnABugThatIsNotControlledIsKeptWithAWarning) {
               "used only by controlled bugs; \"sumo\" ignores it (the value is kept)");
     EXPECT_EQ(r.warnings[1].path, "bugs.bugs[1].waypoints");
     EXPECT_EQ(r.preset->bugs->bugs[0].target, Vec2(4, 4));
+}
+
+TEST(PresetBugs, APathOnABugThatIsNotControlledIsKeptWithAWarning) {
+    const PresetLoadResult r = parse(withBugs(R"({"bugs": [
+        {"behavior": "idle", "position": [0, 0],
+         "path": {"keyposes": [[0, 0, 0], [4, 0, 1]], "speed": 0.5, "loop": true}}]})"));
+    ASSERT_TRUE(r.ok()) << r.error->toString();
+    ASSERT_EQ(r.warnings.size(), 2u);
+    EXPECT_EQ(r.warnings[0].path, "bugs.bugs[0].path.loop");
+    EXPECT_EQ(r.warnings[0].message,
+              "unknown field, ignored; the fields known here are keyposes, closed, speed");
+    EXPECT_EQ(r.warnings[1].path, "bugs.bugs[0].path");
+    EXPECT_EQ(r.warnings[1].message,
+              "used only by controlled bugs; \"idle\" ignores it (the value is kept)");
+    const BugPath& path = r.preset->bugs->bugs[0].path.value();
+    EXPECT_EQ(path.keyPoses.size(), 2u);
+    EXPECT_FALSE(path.closed);  // the default
+    EXPECT_EQ(path.speed, 0.5);
 }
 
 TEST(PresetBugs, ASteeringModeOnABugThatIsNotControlledIsKeptWithAWarning) {
@@ -343,6 +441,85 @@ TEST(PresetBugs, SteeringIsWrittenOnlyWhenItIsSpring) {
     EXPECT_EQ(*back.preset->bugs, *preset.bugs);
 }
 
+TEST(PresetBugs, PathsAndRecordingsAreWrittenOnlyWhenSetAndRoundTripBitExact) {
+    Preset preset;
+    preset.bugs = BugWorldSpec{};
+    BugSpec walker;
+    walker.behavior = Behavior::Controlled;
+    walker.steering = SteeringMode::Spring;
+    walker.path = BugPath{{PathKeyPose{Vec2(0.1, -0.0), 1.0 / 3.0},
+                           PathKeyPose{Vec2(4, 5e-324), kPi}, PathKeyPose{Vec2(-1e6, 1e6), -1e6}},
+                          true,
+                          0.1 + 0.2};
+    BugSpec steered;
+    steered.behavior = Behavior::Controlled;
+    steered.position = Vec2(9, 0);
+    preset.bugs->bugs = {walker, steered};
+    preset.bugs->recording =
+        BugRecording{1, {Vec2(1, 2), std::nullopt, Vec2(1.0 / 7.0, -0.0), std::nullopt}};
+    const std::string text = serializePreset(preset);
+    EXPECT_TRUE(contains(text, R"(        "heading": 0.0,
+        "steering": "spring",
+        "path": {
+          "keyposes": [
+            [0.1, -0.0, 0.3333333333333333],
+            [4.0, 5e-324, 3.141592653589793],
+            [-1000000.0, 1000000.0, -1000000.0]
+          ],
+          "closed": true,
+          "speed": 0.30000000000000004
+        }
+      },)"))
+        << text;
+    EXPECT_TRUE(contains(text, R"(    "dt": 1.0,
+    "recording": {
+      "bug": 1,
+      "targets": [
+        [1.0, 2.0],
+        null,
+        [0.14285714285714285, -0.0],
+        null
+      ]
+    }
+  }
+}
+)")) << text;
+    const PresetLoadResult back = parse(text);
+    ASSERT_TRUE(back.ok()) << back.error->toString();
+    EXPECT_TRUE(back.warnings.empty());
+    EXPECT_EQ(*back.preset->bugs, *preset.bugs);
+    EXPECT_EQ(serializePreset(*back.preset), text);
+    const PathKeyPose& k = back.preset->bugs->bugs[0].path->keyPoses[0];
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(k.position.y), std::bit_cast<std::uint64_t>(-0.0));
+    // Without them, none of the three fields is written.
+    preset.bugs->bugs[0].path.reset();
+    preset.bugs->bugs[0].steering = SteeringMode::Guided;
+    preset.bugs->recording.reset();
+    const std::string plain = serializePreset(preset);
+    for (const char* field : {"\"steering\"", "\"path\"", "\"recording\"", "\"keyposes\""})
+        EXPECT_FALSE(contains(plain, field)) << field;
+}
+
+TEST(PresetBugs, ShippedPresetsWriteNoneOfTheFieldsTheyDoNotUse) {
+    for (const std::filesystem::directory_entry& e :
+         std::filesystem::directory_iterator(kPresetFolder)) {
+        if (e.path().extension() != ".json") continue;
+        const PresetLoadResult r = loadPreset(e.path());
+        ASSERT_TRUE(r.ok()) << r.error->toString();
+        if (!r.preset->bugs) continue;
+        const BugWorldSpec& b = *r.preset->bugs;
+        const std::string text = serializePreset(*r.preset);
+        const bool spring = std::any_of(b.bugs.begin(), b.bugs.end(), [](const BugSpec& bug) {
+            return bug.steering == SteeringMode::Spring;
+        });
+        const bool paths = std::any_of(b.bugs.begin(), b.bugs.end(),
+                                       [](const BugSpec& bug) { return bug.path.has_value(); });
+        EXPECT_EQ(contains(text, "\"steering\""), spring) << e.path();
+        EXPECT_EQ(contains(text, "\"path\""), paths) << e.path();
+        EXPECT_EQ(contains(text, "\"recording\""), b.recording.has_value()) << e.path();
+    }
+}
+
 TEST(PresetBugs, RoundTripIsBitExactForRandomWorlds) {
     test::Random rng(99);
     const auto any = [&](ValueRange r) {
@@ -378,8 +555,19 @@ TEST(PresetBugs, RoundTripIsBitExactForRandomWorlds) {
             if (i % 3 == 1) bug.target = Vec2(0.1 + 0.2, -1.0 / 3.0);
             if (i % 3 == 2) bug.waypoints = {Vec2(1e5 / 7, 2), Vec2(-0.0, 5e-324)};
             if (i % 2 == 1) bug.steering = SteeringMode::Spring;
+            if (i % 3 == 0 && round % 3 == 0)
+                bug.path = BugPath{{PathKeyPose{Vec2(any(bug_limits::kCoordinate), 1e-300),
+                                                any(bug_limits::kHeading)},
+                                    PathKeyPose{Vec2(-0.0, any(bug_limits::kCoordinate)), -0.0}},
+                                   round % 2 == 0,
+                                   any(bug_limits::kPathSpeed)};
             spec.bugs.push_back(bug);
         }
+        for (std::size_t i = 0; i < spec.bugs.size(); ++i)
+            if (round % 4 == 1 && spec.bugs[i].behavior == Behavior::Controlled &&
+                !spec.bugs[i].path)
+                spec.recording =
+                    BugRecording{i, {std::nullopt, Vec2(any(bug_limits::kCoordinate), 1e-310)}};
         spec.seed = static_cast<std::uint64_t>(any({0, static_cast<double>(bug_limits::kMaxSeed)}));
         spec.dt = any(bug_limits::kDt);
         ASSERT_FALSE(validate(spec).has_value()) << validate(spec)->toString();
