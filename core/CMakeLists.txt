@@ -9,6 +9,7 @@
 #   motion  key poses, screws, subdivision, analysis     <- math, text
 #   bugs    the walking-bug world                        <- math, text
 #   preset  the file format of motion and bugs           <- motion, bugs
+#   drive   paths and recordings that steer bugs         <- bugs, motion
 #
 # Later rooms: geometry (meshes, contact, sweeps, Twister) <- motion; export <- preset, geometry.
 
@@ -54,3 +55,7 @@ motionlab_core_library(preset
           file.cpp
   DEPENDS motionlab_motion motionlab_bugs
   PRIVATE_DEPENDS motionlab_text nlohmann_json::nlohmann_json)
+
+motionlab_core_library(drive
+  SOURCES drive.cpp
+  DEPENDS motionlab_bugs motionlab_motion)

@@ -74,6 +74,12 @@ motionlab_test(preset_tests LABEL core
     preset/fuzz_test.cpp
   LIBRARIES motionlab_preset)
 
+motionlab_test(drive_tests LABEL core
+  SOURCES
+    drive/drive_test.cpp
+    support/alloc_counter.cpp
+  LIBRARIES motionlab_drive motionlab_preset)
+
 # End-to-end tests of the command-line tool: they run the built binary and parse its output.
 motionlab_test(cli_tests LABEL cli
   SOURCES cli/cli_test.cpp cli/help_test.cpp

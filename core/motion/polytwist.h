@@ -43,6 +43,8 @@ class Polytwist {
 
     int segmentCount() const { return static_cast<int>(twists_.size()); }
     const Twist& twist(int k) const { return twists_[static_cast<std::size_t>(k)]; }
+    std::span<const Pose2> keyPoses() const { return keyPoses_; }
+    bool closed() const { return closed_; }
     Pose2 evaluate(double u) const;
 
   private:
