@@ -83,7 +83,7 @@ motionlab_test(drive_tests LABEL core
 # End-to-end tests of the command-line tool: they run the built binary and parse its output.
 motionlab_test(cli_tests LABEL cli
   SOURCES cli/cli_test.cpp cli/help_test.cpp
-  LIBRARIES motionlab_preset nlohmann_json::nlohmann_json)
+  LIBRARIES motionlab_preset motionlab_drive nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE MOTIONLAB_CLI_PATH="$<TARGET_FILE:motionlab-cli>")
 add_dependencies(cli_tests motionlab-cli)
 

@@ -15,6 +15,7 @@
 #include "bugs/step.h"
 #include "bugs/world.h"
 #include "cli.h"
+#include "drive/drive.h"
 #include "motion_options.h"
 #include "output.h"
 #include "preset/preset.h"
@@ -108,6 +109,9 @@ int runSimulate(const Arguments& args, std::ostream& out, std::ostream& err) {
     }
     BugWorldSpec spec = std::move(*preset->bugs);
     if (bugs) {
+        if (spec.recording)
+            err << "warning: --bugs: the preset's recording (of bug " << spec.recording->bug
+                << ") is not replayed: the bugs are replaced by random ones\n";
         spec = randomWorldSpec(spec, static_cast<std::size_t>(*bugs), spec.seed);
         if (const std::optional<FieldError> error = validate(spec)) {
             err << "error: --bugs: the random world does not fit the preset's parameters: "
@@ -117,6 +121,8 @@ int runSimulate(const Arguments& args, std::ostream& out, std::ostream& err) {
     }
     BugWorld world = makeWorld(spec);
     const BugParams params = spec.params();
+    // The paths and the recording set their targets before every step, as in the editor.
+    const Drive drive = makeDrive(spec);
     StepOptions options;
     options.threads = threads;
 
@@ -124,6 +130,7 @@ int runSimulate(const Arguments& args, std::ostream& out, std::ostream& err) {
     for (long long k = 0;; ++k) {
         if (every > 0 && k % every == 0) appendWorldState(output, world);
         if (!output.pass() || k == steps) break;
+        applyDrive(drive, world, params.dt);
         if (const std::optional<FieldError> error = stepWorld(world, params, options)) {
             err << "error: " << error->toString() << '\n';  // cannot happen for a valid preset
             return kExitFailure;
@@ -135,7 +142,9 @@ int runSimulate(const Arguments& args, std::ostream& out, std::ostream& err) {
 
 constexpr std::string_view kDetails =
     "Steps the preset's bug world (its bugs section, docs/bugs.md) N times by its dt and prints\n"
-    "JSON Lines: the state at step 0 and every K steps after, then a summary line.\n\n"
+    "JSON Lines: the state at step 0 and every K steps after, then a summary line. Paths and a\n"
+    "recording are replayed: before every step, the bugs that follow a path and the recorded\n"
+    "bug get their targets as in the editor (docs/bugs.md, \"Paths and recordings\").\n\n"
     "output: "
     "{\"step\":k,\"bugs\":[{\"id\":i,\"x\":..,\"y\":..,\"heading\":..,\"vx\":..,\"vy\":..,\n"
     "         \"omega\":..,\"out\":false,\"feet\":[{\"x\":..,\"y\":..,\"z\":..,\"down\":true}, "
@@ -146,7 +155,8 @@ constexpr std::string_view kDetails =
     "left the ring, in the order they left; winner is null while no match has ended. The state\n"
     "hash (FNV-1a over the bits of the state) is the same for every run and thread count.\n"
     "--bugs N keeps the preset's world, parameters, seed and dt and replaces its bugs by N\n"
-    "random ones (docs/bugs.md, \"Random worlds\"), for scale tests.\n";
+    "random ones (docs/bugs.md, \"Random worlds\"), for scale tests; they follow no path, and\n"
+    "a recording is dropped, with a warning.\n";
 
 }  // namespace
 

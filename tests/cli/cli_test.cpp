@@ -17,6 +17,7 @@
 #include "bugs/random_world.h"
 #include "bugs/step.h"
 #include "bugs/world.h"
+#include "drive/drive.h"
 #include "motion/analysis.h"
 #include "motion/motion.h"
 #include "motion/polyscrew.h"
@@ -799,6 +800,87 @@ TEST_F(CliTest, SimulateBugsReplacesThePresetsBugsBySeededRandomOnes) {
     EXPECT_EQ(run({"simulate", file, "--steps", "0", "--bugs", "50"}).out, r.out);
 }
 
+TEST_F(CliTest, SimulateReplaysARecordingToTheStateHashOfTheWorldItWasRecordedIn) {
+    // A user steering sumo-ring's bug (by the raw spring) for 300 steps, in-process: a target
+    // circling the ring's centre, none while the button is up (steps 100 to 139).
+    BugWorldSpec spec = bugSpecOf(preset("sumo-ring.json"));
+    spec.bugs[0].steering = SteeringMode::Spring;
+    BugWorld world = makeWorld(spec);
+    BugRecording recording;
+    for (int k = 0; k < 300; ++k) {
+        std::optional<Vec2> target;
+        if (k < 100 || k >= 140) target = Vec2(4.0 * std::cos(0.05 * k), 4.0 * std::sin(0.05 * k));
+        recording.targets.push_back(target);
+        setTarget(world, 0, target);
+        ASSERT_FALSE(stepWorld(world, spec.params()).has_value());
+    }
+    spec.recording = recording;
+    Preset file;
+    file.name = "recorded";
+    file.bugs = spec;
+    const fs::path path = dir_ / "recorded.json";
+    ASSERT_FALSE(savePreset(path, file).has_value());
+    const RunResult r = run({"simulate", path.string(), "--steps", "300", "--every", "0"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    const json summary = jsonLines(r.out).at(0).at("summary");
+    EXPECT_EQ(summary.at("state_hash").get<std::string>(), hexHash(stateHash(world)));
+    // The recording is what made the difference: without it the world is another.
+    spec.recording.reset();
+    BugWorld unsteered = makeWorld(spec);
+    for (int k = 0; k < 300; ++k)
+        ASSERT_FALSE(stepWorld(unsteered, spec.params()).has_value());
+    EXPECT_NE(hexHash(stateHash(unsteered)), hexHash(stateHash(world)));
+}
+
+TEST_F(CliTest, SimulateWalksThePathsAsTheDriveDoes) {
+    BugWorldSpec spec = bugSpecOf(preset("forest.json"));
+    BugSpec& walker = spec.bugs[0];
+    walker.waypoints.clear();
+    walker.path = BugPath{{PathKeyPose{Vec2(-6, -6), 0.0}, PathKeyPose{Vec2(6, -6), 0.8},
+                           PathKeyPose{Vec2(6, 6), 2.4}, PathKeyPose{Vec2(-6, 6), -2.4}},
+                          true,
+                          0.15};
+    ASSERT_FALSE(validate(spec).has_value());
+    Preset file;
+    file.bugs = spec;
+    const fs::path path = dir_ / "path.json";
+    ASSERT_FALSE(savePreset(path, file).has_value());
+    const RunResult r = run({"simulate", path.string(), "--steps", "400", "--every", "100"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const std::vector<json> lines = jsonLines(r.out);
+    ASSERT_EQ(lines.size(), 6u);
+    const Drive drive = makeDrive(spec);
+    BugWorld world = makeWorld(spec);
+    for (int k = 0; k < 400; ++k) {
+        applyDrive(drive, world, spec.dt);
+        ASSERT_FALSE(stepWorld(world, spec.params()).has_value());
+    }
+    EXPECT_EQ(lines[4].at("bugs")[0].at("x").get<double>(), world.bodies[0].x);
+    EXPECT_EQ(lines[5].at("summary").at("state_hash").get<std::string>(),
+              hexHash(stateHash(world)));
+}
+
+TEST_F(CliTest, SimulateBugsDropsTheRecordingWithAWarning) {
+    BugWorldSpec spec = bugSpecOf(preset("sumo-ring.json"));
+    spec.recording = BugRecording{0, {Vec2(3, 3), Vec2(3, 4)}};
+    Preset file;
+    file.bugs = spec;
+    const fs::path path = dir_ / "recorded.json";
+    ASSERT_FALSE(savePreset(path, file).has_value());
+    const RunResult r =
+        run({"simulate", path.string(), "--steps", "3", "--every", "0", "--bugs", "40"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(r.err,
+              "warning: --bugs: the preset's recording (of bug 0) is not replayed: the bugs are "
+              "replaced by random ones\n");
+    BugWorld world = makeWorld(randomWorldSpec(spec, 40, spec.seed));
+    for (int k = 0; k < 3; ++k)
+        ASSERT_FALSE(stepWorld(world, spec.params()).has_value());
+    EXPECT_EQ(jsonLines(r.out).at(0).at("summary").at("state_hash").get<std::string>(),
+              hexHash(stateHash(world)));
+}
+
 TEST_F(CliTest, SimulateRefusesBadArgumentsAndPresetsWithoutBugs) {
     const std::string bugs = preset("sumo-ring.json");
     const std::vector<std::vector<std::string>> calls = {
@@ -838,7 +920,8 @@ TEST_F(CliTest, SimulateHasHelpAndValidateDescribesBugWorlds) {
     const RunResult help = run({"simulate", "--help"});
     EXPECT_EQ(help.exitCode, 0);
     for (const char* part : {"usage: motionlab-cli simulate PRESET", "--steps N", "--every K",
-                             "--threads T", "--bugs N", "state_hash"})
+                             "--threads T", "--bugs N", "state_hash",
+                             "Paths and a\nrecording are replayed", "a recording is dropped"})
         EXPECT_NE(help.out.find(part), std::string::npos) << part;
     EXPECT_NE(run({"--help"}).out.find("simulate"), std::string::npos);
     const RunResult v = run({"validate", preset("sumo-brawl.json")});
