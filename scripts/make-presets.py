@@ -254,9 +254,11 @@ BUG_GAIT = {
 SUMO_MASS = 2.0  # the default mass of a sumo bug
 
 
-def bug(behavior, position, heading_degrees=0.0, mass=None, target=None, waypoints=None):
-    """One bug as a save writes it: behavior, mass, position, heading (radians), then a target
-    or waypoints."""
+def bug(behavior, position, heading_degrees=0.0, mass=None, target=None, waypoints=None,
+        path=None):
+    """One bug as a save writes it: behavior, mass, position, heading (radians), then a target,
+    waypoints or a path (key poses [x, y, heading in degrees], closed, speed; written with the
+    heading in radians)."""
     entry = {
         "behavior": behavior,
         "mass": float(mass if mass is not None else (SUMO_MASS if behavior == "sumo" else 1.0)),
@@ -267,6 +269,14 @@ def bug(behavior, position, heading_degrees=0.0, mass=None, target=None, waypoin
         entry["target"] = [float(c) for c in target]
     if waypoints is not None:
         entry["waypoints"] = [[float(c) for c in w] for w in waypoints]
+    if path is not None:
+        keyposes, closed, speed = path
+        entry["path"] = {
+            "keyposes": [[float(x), float(y), math.radians(h) if h else 0.0]
+                         for x, y, h in keyposes],
+            "closed": closed,
+            "speed": float(speed),
+        }
     return entry
 
 
@@ -367,6 +377,25 @@ def forest():
                            seed=11)
 
 
+def path_walk():
+    """Your bug walking a closed path of four key poses joined by a polytwist (the lecture's 2D
+    polyscrew): two straights, where the heading stays and the twist is a translation, and two
+    half-turns, each a twist about the centre of a semicircle of radius 8, so the track is a
+    stadium. The path's target moves at 0.15 a frame, slower than the guide (0.2), so the bug
+    keeps up; two followers fall in behind it (with the conga's gap and friction), and two idle
+    bugs stand by the track, one inside it and one outside, close enough to be nudged aside as
+    the line passes."""
+    track = ([[-10.0, -8.0, 0.0], [10.0, -8.0, 0.0], [10.0, 8.0, 180.0], [-10.0, 8.0, 180.0]],
+             True, 0.15)
+    walker = bug("controlled", [-11.0, -8.0], 0.0, path=track)
+    followers = [bug("submissive", [-11.0 - 5.0 * k, -8.0], 0.0) for k in (1, 2)]
+    idle = [bug("idle", [0.0, -4.5], 90.0), bug("idle", [4.0, -11.5], 200.0)]
+    return bug_preset_text("path walk", [walker] + followers + idle,
+                           physics={"follow_gap": 3.0, "linear_friction": 0.25,
+                                    "angular_friction": 0.15},
+                           gait={"mapping": "smoothstep", "coordination": "tripod"}, seed=13)
+
+
 def main():
     presets = {
         "default.json": preset_text("screws", default_motion()),
@@ -387,6 +416,7 @@ def main():
         "aggressive.json": aggressive(),
         "submissive-conga.json": submissive_conga(),
         "forest.json": forest(),
+        "path-walk.json": path_walk(),
     }
     folder = os.path.join(ROOT, "presets")
     os.makedirs(folder, exist_ok=True)

@@ -6,6 +6,7 @@
 // [SECTION] Paths
 // [SECTION] Applying the drive
 // [SECTION] Allocation
+// [SECTION] The shipped preset
 #include "drive/drive.h"
 
 #include <gtest/gtest.h>
@@ -14,12 +15,15 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "bugs/make_world.h"
 #include "bugs/step.h"
+#include "preset/preset.h"
 #include "support/alloc_counter.h"
 #include "support/bugs_support.h"
+#include "support/preset_support.h"
 
 using namespace motionlab;
 using namespace motionlab::test;
@@ -331,4 +335,53 @@ TEST(DriveAllocation, ApplyDriveAllocatesNothing) {
     }
     EXPECT_EQ(scope.count(), 0u);
     EXPECT_TRUE(world.steering[1].hasTarget);
+}
+
+// [SECTION] The shipped preset
+
+TEST(DriveShippedPreset, PathWalkYourBugWalksItsStadiumAndTheFollowersFallInBehind) {
+    const PresetLoadResult r = loadPreset(kPresetFolder / "path-walk.json");
+    ASSERT_TRUE(r.ok()) << r.error->toString();
+    ASSERT_TRUE(r.preset->bugs.has_value());
+    const BugWorldSpec& spec = *r.preset->bugs;
+    ASSERT_GE(spec.bugs.size(), 4u);
+    EXPECT_EQ(spec.bugs[0].behavior, Behavior::Controlled);
+    ASSERT_TRUE(spec.bugs[0].path.has_value());
+    EXPECT_TRUE(spec.bugs[0].path->closed);
+    const Drive drive = makeDrive(spec);
+    ASSERT_EQ(drive.paths.size(), 1u);
+    const DrivenPath& path = drive.paths[0];
+    // Straights and half-turns: twists of angle 0 and pi.
+    for (int k = 0; k < path.polytwist.segmentCount(); ++k) {
+        const double angle = path.polytwist.twist(k).angle;
+        EXPECT_TRUE(angle == 0.0 || angle == kPi) << k;
+    }
+    BugWorld world = worldOf(spec);
+    const BugParams params = spec.params();
+    const std::span<const Pose2> keys = path.polytwist.keyPoses();
+    std::vector<double> closest(keys.size(), 1e9);
+    double farthestFromTarget = 0.0, longestGap = 0.0, idleMoved = 0.0;
+    const int lap = static_cast<int>(path.length() / (path.speed * params.dt));
+    for (int k = 0; k < 2 * lap; ++k) {
+        applyDrive(drive, world, params.dt);
+        ASSERT_FALSE(stepWorld(world, params).has_value());
+        const Vec2 head = headOf(world.bodies[0]);
+        if (k > 100)
+            farthestFromTarget = std::max(
+                farthestFromTarget,
+                distance(head, Vec2(world.steering[0].targetX, world.steering[0].targetY)));
+        for (std::size_t i = 0; i < keys.size(); ++i)
+            closest[i] = std::min(closest[i], distance(head, keys[i].O));
+        for (std::size_t i = 1; i < 3; ++i)
+            longestGap = std::max(
+                longestGap, distance(centerOf(world.bodies[i - 1]), centerOf(world.bodies[i])));
+    }
+    for (std::size_t i = 3; i < spec.bugs.size(); ++i)
+        idleMoved = std::max(idleMoved, distance(centerOf(world.bodies[i]), spec.bugs[i].position));
+    EXPECT_LT(farthestFromTarget, 2.0);  // the bug keeps up with its target
+    for (std::size_t i = 0; i < keys.size(); ++i)
+        EXPECT_LT(closest[i], 1.5) << "key pose " << i;  // and passes every key pose
+    EXPECT_LT(longestGap, 6.0);                          // the followers keep in line
+    EXPECT_GT(idleMoved, 0.3);                           // the idle bugs are nudged aside
+    EXPECT_LT(idleMoved, 3.0);
 }
