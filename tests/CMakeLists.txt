@@ -97,6 +97,9 @@ motionlab_test(ui_tests LABEL ui
     ui/app_settings_test.cpp
     ui/editor_test.cpp
   LIBRARIES motionlab_ui)
+# The playground's recording is checked against motionlab-cli simulate.
+target_compile_definitions(ui_tests PRIVATE MOTIONLAB_CLI_PATH="$<TARGET_FILE:motionlab-cli>")
+add_dependencies(ui_tests motionlab-cli)
 
 # End to end: the real editor under xvfb-run (the test starts it), driven by a replay script.
 motionlab_test(editor_e2e_tests LABEL e2e

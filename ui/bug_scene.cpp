@@ -275,6 +275,38 @@ std::uint32_t behaviorColor(Behavior behavior, bool out) {
     return rgba(185, 175, 150);
 }
 
+void addPaths(SceneGeometry& scene, const Drive& drive, const BugWorldSpec& spec, int selectedBug) {
+    for (const DrivenPath& path : drive.paths) {
+        const bool selected = static_cast<int>(path.bug) == selectedBug;
+        const std::uint32_t color = selected ? rgba(255, 200, 90) : rgba(200, 160, 90, 200);
+        const Polytwist& twist = path.polytwist;
+        const int segments = twist.segmentCount();
+        constexpr int kSamples = 24;  // a segment
+        glm::dvec3 previous{};
+        for (int i = 0; i <= segments * kSamples; ++i) {
+            const Pose2 p = twist.evaluate(static_cast<double>(i) / (segments * kSamples));
+            const glm::dvec3 q = bugToView(p.O.x, p.O.y, 0.03);
+            if (i > 0) line(scene, previous, q, color);
+            previous = q;
+        }
+        for (int k = 0; k < segments; ++k) {
+            const Twist& t = twist.twist(k);
+            if (t.isTranslation()) continue;
+            const glm::dvec3 c = bugToView(t.center.x, t.center.y, 0.03);
+            line(scene, c - glm::dvec3(0.3, 0, 0), c + glm::dvec3(0.3, 0, 0), color);
+            line(scene, c - glm::dvec3(0, 0, 0.3), c + glm::dvec3(0, 0, 0.3), color);
+        }
+        if (path.bug >= spec.bugs.size() || !spec.bugs[path.bug].path) continue;
+        for (const PathKeyPose& k : spec.bugs[path.bug].path->keyPoses) {
+            const Vec2 knob = pathKnob(k);
+            line(scene, bugToView(k.position.x, k.position.y, 0.05),
+                 bugToView(knob.x, knob.y, 0.05), color);
+            floorCircle(scene, k.position.x, k.position.y, 0.3, color, 12);
+            floorCircle(scene, knob.x, knob.y, 0.18, color, 8);
+        }
+    }
+}
+
 void addBugWorld(SceneGeometry& scene, const BugWorld& world, const BugParams& params,
                  const BugSceneOptions& options) {
     if (world.ring) addRing(scene, *world.ring);

@@ -7,12 +7,14 @@
 // +Y up. The bug point (x, y, z) is drawn at (x, z, -y), a rotation, so turns keep their sense.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
 
 #include "bugs/spec.h"
 #include "bugs/world.h"
 #include "camera.h"
+#include "drive/drive.h"
 #include "math/types.h"
 #include "scene.h"
 
@@ -54,6 +56,17 @@ struct BugSceneOptions {
 
 // The colour of a bug of this behaviour (grey once out of the ring).
 std::uint32_t behaviorColor(Behavior behavior, bool out);
+
+// A path's handles as the viewport draws them: its key poses, and a knob 1.5 units along each
+// key pose's heading that turns it.
+inline constexpr double kPathKnob = 1.5;
+inline Vec2 pathKnob(const PathKeyPose& k) {
+    return k.position + kPathKnob * Vec2(std::cos(k.heading), std::sin(k.heading));
+}
+
+// Appends the paths of the drive: each polytwist sampled on the floor, its twist centres as
+// crosses, its key poses as arrows with their knobs. selectedBug's path is brighter.
+void addPaths(SceneGeometry& scene, const Drive& drive, const BugWorldSpec& spec, int selectedBug);
 
 // Appends the world (floor ring and trees, then the bugs) to scene. Allocates only when the
 // scene's buffers grow.

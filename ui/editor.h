@@ -248,6 +248,15 @@ class Editor {
     bool draggingBug_ = false;   // the left button is down on the selected bug, paused
     Vec2 dragOffset_{0.0, 0.0};  // bug centre minus the floor point where the drag began
     int selectedTree_ = -1;
+    // A path key pose being dragged: its bug, its index, and whether the knob (the heading).
+    struct PathHandle {
+        int bug = -1, key = -1;
+        bool knob = false;
+    };
+    std::optional<PathHandle> pathDrag_;
+    std::optional<PathHandle> pickPathHandle(const glm::vec2& mouse) const;
+    void drawPathPanel(std::size_t bug);
+    void drawRecordingPanel();
     std::optional<OrbitCamera> motionCamera_, bugsCamera_;  // the view each workspace left
     std::string statusHash_;  // the status line's state hash, of step statusHashStep_
     std::int64_t statusHashStep_ = -1;

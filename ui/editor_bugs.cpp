@@ -163,6 +163,7 @@ void Editor::frameBugs(double dt) {
     if (spec) {
         bugView_.selected = playground_.selected();
         bugView_.steered = playground_.steeredBug();
+        addPaths(scene_, playground_.drive(), *document_.preset().bugs, playground_.selected());
         addBugWorld(scene_, playground_.world(), document_.preset().bugs->params(), bugView_);
     }
     drawBugsOverlay(ImGui::GetBackgroundDrawList());
@@ -211,11 +212,37 @@ int Editor::pickBug(const glm::vec2& mouse) const {
     return best;
 }
 
+std::optional<Editor::PathHandle> Editor::pickPathHandle(const glm::vec2& mouse) const {
+    const std::optional<BugWorldSpec>& spec = document_.preset().bugs;
+    if (!spec) return std::nullopt;
+    // Within 12 pixels of a key pose's point or knob, the nearest.
+    std::optional<PathHandle> best;
+    float bestDistance = 12.0f;
+    for (std::size_t b = 0; b < spec->bugs.size(); ++b) {
+        if (!spec->bugs[b].path) continue;
+        const auto& keys = spec->bugs[b].path->keyPoses;
+        for (std::size_t k = 0; k < keys.size(); ++k) {
+            for (const bool knob : {false, true}) {
+                const Vec2 p = knob ? pathKnob(keys[k]) : keys[k].position;
+                glm::vec2 pixel;
+                if (!camera_.project(bugToView(p.x, p.y, 0.05), viewport_, pixel)) continue;
+                const float d = glm::length(pixel - mouse);
+                if (d < bestDistance) {
+                    bestDistance = d;
+                    best = PathHandle{static_cast<int>(b), static_cast<int>(k), knob};
+                }
+            }
+        }
+    }
+    return best;
+}
+
 void Editor::handleBugsViewport() {
     const ImGuiIO& io = ImGui::GetIO();
     const glm::vec2 mouse = toGlm(io.MousePos);
     const bool overViewport = viewport_.contains(mouse) && !io.WantCaptureMouse;
-    const bool navigating = navigateCamera(overViewport && !steering_ && !draggingBug_);
+    const bool navigating =
+        navigateCamera(overViewport && !steering_ && !draggingBug_ && !pathDrag_);
     const bool pressed =
         overViewport && ImGui::IsMouseClicked(mouse::Left) && !io.KeyAlt && !navigating;
     const std::optional<Vec2> floor = floorPoint(camera_.ray(mouse, viewport_));
@@ -234,6 +261,31 @@ void Editor::handleBugsViewport() {
         } else {
             document_.commitEdit("Move bug");
             draggingBug_ = false;
+        }
+        return;
+    }
+    // A drag of a path key pose (its point) or of its knob (its heading): one undo step.
+    if (pathDrag_) {
+        if (ImGui::IsKeyPressed(key::Escape) || ImGui::IsMouseClicked(mouse::Right)) {
+            document_.cancelEdit();
+            pathDrag_.reset();
+        } else if (io.MouseDown[mouse::Left]) {
+            const auto b = static_cast<std::size_t>(pathDrag_->bug);
+            if (floor && b < spec->bugs.size() && spec->bugs[b].path) {
+                auto& keys = spec->bugs[b].path->keyPoses;
+                const auto k = static_cast<std::size_t>(pathDrag_->key);
+                if (k < keys.size()) {
+                    if (pathDrag_->knob) {
+                        const Vec2 d = *floor - keys[k].position;
+                        if (d.x != 0.0 || d.y != 0.0) keys[k].heading = std::atan2(d.y, d.x);
+                    } else {
+                        keys[k].position = *floor;
+                    }
+                }
+            }
+        } else {
+            document_.commitEdit(pathDrag_->knob ? "Turn path key pose" : "Move path key pose");
+            pathDrag_.reset();
         }
         return;
     }
@@ -267,6 +319,12 @@ void Editor::handleBugsViewport() {
             return;
         case BugTool::Select:
             break;
+    }
+    if (const std::optional<PathHandle> handle = pickPathHandle(mouse)) {
+        pathDrag_ = handle;
+        playground_.select(handle->bug);
+        document_.beginEdit();
+        return;
     }
     const int hit = pickBug(mouse);
     if (hit >= 0) {
@@ -417,6 +475,7 @@ void Editor::drawSimulationPanel() {
     ImGui::SliderScalar("Slow motion", ImGuiDataType_Double, &controls.slowMotion, &minSlow,
                         &maxSlow, "%.2fx", ImGuiSliderFlags_Logarithmic);
     noteItem("bugs.slow");
+    drawRecordingPanel();
     if (playground_.error()) {
         ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(255, 120, 100, 255));
         ImGui::PushTextWrapPos(0.0f);
@@ -503,19 +562,158 @@ void Editor::drawSelectedBugPanel() {
     trackEdit(doc, "Move bug");
     noteItem("bug.position");
     if (bug.behavior == Behavior::Controlled) {
+        int mode = static_cast<int>(bug.steering);
+        if (ImGui::Combo("Steering", &mode, "guided target\0spring to the cursor\0")) {
+            doc.apply("Change steering", [&](Preset& p) {
+                p.bugs->bugs[i].steering = static_cast<SteeringMode>(mode);
+            });
+        }
+        noteItem("bug.steering");
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip(
+                "Guided: a guide walks to the target at the guide speed, so the spring never "
+                "breaks. Spring: the lecture's raw spring to the target itself, which breaks "
+                "(and the bug stops) when the target runs farther than the attraction radius.");
         const BugSteering& st = playground_.world().steering[i];
         if (st.hasTarget) {
             ImGui::Text("target %.2f, %.2f", st.targetX, st.targetY);
         } else {
             ImGui::TextDisabled("no target");
         }
-        ImGui::TextDisabled("Drag on the floor to steer it.");
+        if (playground_.driven(s)) {
+            ImGui::TextDisabled(bug.path ? "It follows its path." : "It follows its recording.");
+        } else {
+            ImGui::TextDisabled("Drag on the floor to steer it.");
+        }
+        drawPathPanel(i);
     }
     if (ImGui::Button("Delete bug")) {
         doc.apply("Delete bug", [&](Preset& p) { p.bugs->bugs.erase(p.bugs->bugs.begin() + s); });
         playground_.select(-1);
     }
     noteItem("bug.delete");
+}
+
+void Editor::drawPathPanel(std::size_t i) {
+    Document& doc = document_;
+    const BugSpec& bug = doc.preset().bugs->bugs[i];
+    if (!bug.path) {
+        if (ImGui::Button("Add a path")) {
+            doc.apply("Add a path", [&](Preset& p) {
+                BugSpec& b = p.bugs->bugs[i];
+                // A closed loop of four key poses ahead of the bug, turning left.
+                const Vec2 c = b.position;
+                const double a = b.heading, r = 6.0;
+                BugPath path;
+                path.closed = true;
+                for (int k = 0; k < 4; ++k) {
+                    const double t = a + 0.5 * kPi * k;
+                    path.keyPoses.push_back(PathKeyPose{
+                        c + r * Vec2(std::cos(t), std::sin(t)) - r * Vec2(std::cos(a), std::sin(a)),
+                        t + 0.5 * kPi});
+                }
+                b.path = path;
+                b.target.reset();
+                b.waypoints.clear();
+            });
+        }
+        noteItem("path.add");
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip(
+                "The bug follows a loop of 2D key poses joined by twists (the lecture's "
+                "polytwist); drag its key poses and their knobs in the viewport");
+        return;
+    }
+    const BugPath& path = *bug.path;
+    ImGui::Text("Path: %zu key poses", path.keyPoses.size());
+    bool closed = path.closed;
+    if (ImGui::Checkbox("Closed", &closed))
+        doc.apply(closed ? "Close the path" : "Open the path",
+                  [&](Preset& p) { p.bugs->bugs[i].path->closed = closed; });
+    noteItem("path.closed");
+    ImGui::SameLine();
+    double speed = path.speed;
+    const double lo = bug_limits::kPathSpeed.lo, hi = bug_limits::kPathSpeed.hi;
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.0f);
+    if (dragDouble("Speed", speed, 0.005f, "%.3f", &lo, &hi)) {
+        doc.beginEdit();
+        doc.mutablePreset().bugs->bugs[i].path->speed = speed;
+    }
+    trackEdit(doc, "Change path speed");
+    noteItem("path.speed");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Length per frame along the path (range %g to %g)", lo, hi);
+    if (ImGui::Button("Add key pose")) {
+        doc.apply("Add path key pose", [&](Preset& p) {
+            auto& keys = p.bugs->bugs[i].path->keyPoses;
+            PathKeyPose k = keys.back();
+            k.position += 3.0 * Vec2(std::cos(k.heading), std::sin(k.heading));
+            keys.push_back(k);
+        });
+    }
+    noteItem("path.addkey");
+    ImGui::SameLine();
+    ImGui::BeginDisabled(path.keyPoses.size() <= 2);
+    if (ImGui::Button("Remove last"))
+        doc.apply("Remove path key pose",
+                  [&](Preset& p) { p.bugs->bugs[i].path->keyPoses.pop_back(); });
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    if (ImGui::Button("Remove path"))
+        doc.apply("Remove path", [&](Preset& p) {
+            BugSpec& b = p.bugs->bugs[i];
+            b.target = b.position;
+            b.path.reset();
+        });
+    noteItem("path.remove");
+}
+
+void Editor::drawRecordingPanel() {
+    const BugWorldSpec& spec = *document_.preset().bugs;
+    if (playground_.recording()) {
+        const BugRecording& r = *playground_.currentRecording();
+        ImGui::PushStyleColor(ImGuiCol_Button, IM_COL32(170, 40, 40, 255));
+        const bool stop = ImGui::Button("Stop recording");
+        ImGui::PopStyleColor();
+        noteItem("bugs.record");
+        ImGui::SameLine();
+        ImGui::Text("bug %zu, %zu steps", r.bug, r.targets.size());
+        if (stop) {
+            // Paused at the recording's last step, where the status line's hash is the one
+            // motionlab-cli simulate --steps N prints for the saved preset.
+            playground_.controls().playing = false;
+            std::optional<BugRecording> done = playground_.stopRecording();
+            if (done && !done->targets.empty()) {
+                document_.apply("Record steering", [&](Preset& p) { p.bugs->recording = done; });
+                if (document_.preset().bugs) playground_.adoptRecorded(*document_.preset().bugs);
+            }
+        }
+        return;
+    }
+    if (ImGui::Button("Record")) {
+        if (playground_.startRecording(spec)) {
+            playground_.controls().playing = true;
+        } else {
+            showError(
+                "Nothing to record: recording keeps the steering of a controlled bug that "
+                "follows no path. Add one, or select one.");
+        }
+    }
+    noteItem("bugs.record");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip(
+            "Restarts from the preset and records the steered bug's target at "
+            "every step while you steer; saved with the preset, replayed here and "
+            "by motionlab-cli simulate");
+    if (spec.recording) {
+        ImGui::SameLine();
+        ImGui::Text("bug %zu replays %zu steps", spec.recording->bug,
+                    spec.recording->targets.size());
+        ImGui::SameLine();
+        if (ImGui::SmallButton("Clear"))
+            document_.apply("Clear the recording", [](Preset& p) { p.bugs->recording.reset(); });
+        noteItem("bugs.record.clear");
+    }
 }
 
 void Editor::drawParameterPanel(bool gaitFields) {

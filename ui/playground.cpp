@@ -14,7 +14,8 @@ namespace {
 // Whether the world must be rebuilt to follow the spec: the arrays' shapes or the random
 // placement change.
 bool changesShape(const BugWorldSpec& a, const BugWorldSpec& b) {
-    if (a.bugs.size() != b.bugs.size() || a.gait.legs != b.gait.legs || a.seed != b.seed)
+    if (a.bugs.size() != b.bugs.size() || a.gait.legs != b.gait.legs || a.seed != b.seed ||
+        a.recording != b.recording)
         return true;
     for (std::size_t i = 0; i < a.bugs.size(); ++i)
         if (a.bugs[i].waypoints != b.bugs[i].waypoints) return true;
@@ -63,6 +64,8 @@ void Playground::rebuild(const BugWorldSpec& spec) {
     world_ = makeWorld(spec);
     hashText_.clear();
     synced_ = spec;
+    recording_.reset();
+    drive_ = makeDrive(spec);
     built_ = true;
     accumulator_ = 0.0;
     error_.reset();
@@ -91,8 +94,11 @@ bool Playground::sync(const BugWorldSpec& spec) {
         if (now.position != before.position || now.heading != before.heading)
             placeBug(world_, i, now, spec.gait);
         if (now.target != before.target) setTarget(world_, i, now.target);
+        world_.steering[i].mode = now.steering;
     }
     synced_ = spec;
+    drive_ = makeDrive(spec);  // paths may have changed (cheap: their key poses)
+    if (recording_) drive_.recording.reset();
     return false;
 }
 
@@ -112,6 +118,19 @@ int Playground::advance(double seconds, const BugWorldSpec& spec) {
 
 bool Playground::step(const BugWorldSpec& spec) {
     if (!built_) rebuild(spec);
+    if (const std::optional<FieldError> invalid = validate(spec.params())) {
+        error_ = invalid;
+        return false;
+    }
+    applyDrive(drive_, world_, spec.dt);
+    if (recording_ && recording_->bug < world_.bugCount()) {
+        // What the replay will do before this step: set the target the bug has now.
+        const BugSteering& s = world_.steering[recording_->bug];
+        const std::optional<Vec2> target =
+            s.hasTarget ? std::optional<Vec2>(Vec2(s.targetX, s.targetY)) : std::nullopt;
+        setTarget(world_, recording_->bug, target);
+        recording_->targets.push_back(target);
+    }
     error_ = stepWorld(world_, spec.params());
     if (error_) return false;
     hashText_.clear();
@@ -130,6 +149,7 @@ const std::string& Playground::stateHashText() const {
 }
 
 int Playground::steeredBug() const {
+    if (recording_) return static_cast<int>(recording_->bug);
     const auto n = static_cast<int>(world_.bugCount());
     if (selected_ >= 0 && selected_ < n &&
         world_.bodies[static_cast<std::size_t>(selected_)].behavior == Behavior::Controlled)
@@ -139,9 +159,40 @@ int Playground::steeredBug() const {
     return -1;
 }
 
+bool Playground::driven(int bug) const {
+    if (bug < 0) return false;
+    const auto id = static_cast<std::size_t>(bug);
+    if (drive_.recording && drive_.recording->bug == id) return true;
+    for (const DrivenPath& path : drive_.paths)
+        if (path.bug == id) return true;
+    return false;
+}
+
+bool Playground::startRecording(const BugWorldSpec& spec) {
+    BugWorldSpec fresh = spec;
+    fresh.recording.reset();
+    rebuild(fresh);
+    synced_ = spec;  // the document keeps its recording until this one replaces it
+    const int bug = steeredBug();
+    if (bug < 0 || driven(bug)) return false;
+    recording_ = BugRecording{static_cast<std::size_t>(bug), {}};
+    return true;
+}
+
+std::optional<BugRecording> Playground::stopRecording() {
+    std::optional<BugRecording> done = std::move(recording_);
+    recording_.reset();
+    return done;
+}
+
+void Playground::adoptRecorded(const BugWorldSpec& spec) {
+    synced_ = spec;
+    drive_ = makeDrive(spec);
+}
+
 void Playground::steer(std::optional<Vec2> target) {
     const int bug = steeredBug();
-    if (bug < 0) return;
+    if (bug < 0 || driven(bug)) return;
     setTarget(world_, static_cast<std::size_t>(bug), target);
     hashText_.clear();
 }

@@ -1,8 +1,9 @@
 // The bug playground's simulation, as the editor's Bugs workspace runs it: the runtime world
-// built from the document's bugs section, stepped at a fixed dt by an accumulator, steered by
-// the mouse, and the histories the gait charts plot. Plain logic, no ImGui: the workspace's
-// panels (playground_panels.cpp) and the headless tests call it. A client of core/bugs, never
-// part of it (as Box2D's samples are of Box2D).
+// built from the document's bugs section, driven by its paths and recording (core/drive, as
+// motionlab-cli simulate drives it), stepped at a fixed dt by an accumulator, steered by the
+// mouse and recorded, and the histories the gait charts plot. Plain logic, no ImGui: the
+// workspace's panels (playground_panels.cpp) and the headless tests call it. A client of core/bugs,
+// never part of it (as Box2D's samples are of Box2D).
 //
 // [SECTION] Controls      play, pause, rate, slow motion
 // [SECTION] Playground    the world, syncing it with the document, stepping, steering
@@ -17,6 +18,7 @@
 #include "bugs/spec.h"
 #include "bugs/step.h"
 #include "bugs/world.h"
+#include "drive/drive.h"
 #include "math/types.h"
 
 namespace motionlab::ui {
@@ -55,11 +57,14 @@ class Playground {
     // Advances by the steps that seconds of playing time take (controls.playing, the rate and
     // slow motion), at most controls.maxStepsPerFrame. Returns the steps taken.
     int advance(double seconds, const BugWorldSpec& spec);
-    // One step at spec's parameters, now. Returns false (and leaves the world) when the
-    // parameters do not validate; error() then says why.
+    // One step at spec's parameters, now: the drive's targets (paths, the recording), then, while
+    // recording, the steered bug's target, then stepWorld. Returns false (and leaves the world)
+    // when the parameters do not validate; error() then says why.
     bool step(const BugWorldSpec& spec);
 
     const BugWorld& world() const { return world_; }
+    // The paths and recording that drive the world (its paths' polytwists are drawn).
+    const Drive& drive() const { return drive_; }
     bool hasWorld() const { return built_; }
     SimulationControls& controls() { return controls_; }
     const SimulationControls& controls() const { return controls_; }
@@ -74,8 +79,25 @@ class Playground {
     void select(int bug) { selected_ = bug; }
     int selected() const { return selected_; }
     int steeredBug() const;
-    // Sets (or with nothing, clears) the steered bug's target for the coming steps.
+    // Sets (or with nothing, clears) the steered bug's target for the coming steps. A bug that
+    // the spec's recording or a path drives is not steered (the drive sets its target).
     void steer(std::optional<Vec2> target);
+    // Whether bug is driven by the spec's recording or a path.
+    bool driven(int bug) const;
+
+    // [SECTION] Recording: the steered bug's target at every step, from step 0, so that the
+    // recording replays (in the editor and in motionlab-cli simulate) to the same world.
+    // Starts a recording of the steered bug: rebuilds the world at step 0 without spec's own
+    // recording (the new one replaces it). False when there is no controlled bug to record.
+    bool startRecording(const BugWorldSpec& spec);
+    bool recording() const { return recording_.has_value(); }
+    // The recording so far (the steered bug's target before each step since the start).
+    const std::optional<BugRecording>& currentRecording() const { return recording_; }
+    // Ends the recording and returns it.
+    std::optional<BugRecording> stopRecording();
+    // Follows spec from now on without touching the world: for the spec that holds the
+    // recording just stopped, which the world has already played step by step.
+    void adoptRecorded(const BugWorldSpec& spec);
 
     // [SECTION] Histories of the selected bug, oldest first, at most kHistorySteps entries:
     // each foot's height, and the number of its feet down, at every step since it was selected.
@@ -90,6 +112,8 @@ class Playground {
 
     BugWorld world_;
     BugWorldSpec synced_;  // the spec the world was last synced to
+    Drive drive_;          // built from synced_ (without its recording while recording)
+    std::optional<BugRecording> recording_;
     bool built_ = false;
     SimulationControls controls_;
     double accumulator_ = 0.0;

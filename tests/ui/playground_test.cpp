@@ -15,7 +15,9 @@
 #include "bug_scene.h"
 #include "bugs/make_world.h"
 #include "bugs/step.h"
+#include "drive/drive.h"
 #include "playground.h"
+#include "support/shell.h"
 #include "support/ui_support.h"
 #include "ui_harness.h"
 
@@ -429,4 +431,138 @@ TEST(BugsWorkspace, NewOffersBugWorldsFromTemplatesThatAreValid) {
     ASSERT_TRUE(h.clickItem("menu.new.crowd"));
     EXPECT_EQ(h.editor().document().preset().bugs->bugs.size(), 100u);
     EXPECT_FALSE(h.editor().document().preset().bugs->ring.has_value());
+}
+
+namespace {
+
+// The state_hash that motionlab-cli simulate prints for file after steps steps.
+std::string cliStateHash(const fs::path& file, std::int64_t steps) {
+    const std::string command = test::shellQuote(MOTIONLAB_CLI_PATH) + " simulate " +
+                                test::shellQuote(file.string()) + " --steps " +
+                                std::to_string(steps) + " --every 0 2>&1";
+    std::string output;
+    if (FILE* pipe = ::popen(command.c_str(), "r")) {
+        char buffer[512];
+        while (std::fgets(buffer, sizeof buffer, pipe))
+            output += buffer;
+        ::pclose(pipe);
+    }
+    const std::size_t at = output.find("\"state_hash\":\"");
+    return at == std::string::npos ? output : output.substr(at + 14, 16);
+}
+
+}  // namespace
+
+TEST(BugsWorkspace, ARecordingOfTheSteeringReplaysInTheEditorAndInTheCommandLineToTheSameHash) {
+    HeadlessEditor h;
+    ui::Editor& e = h.editor();
+    ASSERT_TRUE(e.open(kPresets / "sumo-ring.json"));
+    h.frame();
+    ASSERT_TRUE(h.clickItem("bugs.record"));
+    ASSERT_TRUE(e.playground().recording());
+    EXPECT_TRUE(e.playground().controls().playing);
+    // Steer: drags across the floor while the world runs, then a few frames untouched.
+    h.drag(pixelOf(e, 0.0, 6.0, 0.0), pixelOf(e, -5.0, 4.0, 0.0), {}, 12);
+    h.drag(pixelOf(e, 2.0, -6.0, 0.0), pixelOf(e, 6.0, -2.0, 0.0), {}, 12);
+    for (int i = 0; i < 10; ++i)
+        h.frame();
+    ASSERT_TRUE(h.clickItem("bugs.record"));
+    EXPECT_FALSE(e.playground().recording());
+    const std::int64_t steps = e.playground().world().step;
+    const std::string hash = e.playground().stateHashText();
+    ASSERT_TRUE(e.document().preset().bugs->recording.has_value());
+    const BugRecording& r = *e.document().preset().bugs->recording;
+    EXPECT_EQ(r.bug, 0u);
+    EXPECT_EQ(static_cast<std::int64_t>(r.targets.size()), steps);
+    EXPECT_GT(steps, 20);
+    EXPECT_EQ(e.document().undoLabel(), "Record steering");
+    // The targets were steered (not all the preset's own target).
+    std::size_t moved = 0;
+    for (const std::optional<Vec2>& t : r.targets)
+        moved += t && glm::length(*t) > 1.0 ? 1 : 0;
+    EXPECT_GT(moved, 10u);
+
+    // The command line replays the saved preset to the same state.
+    const fs::path file = scratch("recording") / "recorded.json";
+    ASSERT_TRUE(e.saveTo(file));
+    EXPECT_EQ(cliStateHash(file, steps), hash);
+    // So does the editor, from its reset, and the mouse no longer steers the recorded bug.
+    h.press({ui::key::R});
+    EXPECT_TRUE(e.playground().driven(0));
+    h.press({ui::key::Space});
+    for (int guard = 0; guard < 1000 && e.playground().world().step < steps; ++guard)
+        h.frame();
+    h.press({ui::key::Space});
+    const std::int64_t replayed = e.playground().world().step;
+    ASSERT_GE(replayed, steps);
+    EXPECT_EQ(e.playground().stateHashText(),
+              cliStateHash(file, replayed));  // at whatever step the replay paused
+}
+
+TEST(BugsWorkspace, SpringSteeringPullsTowardsTheCursorItselfAndBreaksWhenStretched) {
+    HeadlessEditor h;
+    ui::Editor& e = h.editor();
+    ASSERT_TRUE(e.open(kPresets / "sumo-ring.json"));
+    h.frame();
+    e.playground().select(0);
+    h.frame();
+    e.document().apply("Change steering",
+                       [](Preset& p) { p.bugs->bugs[0].steering = SteeringMode::Spring; });
+    h.frame();
+    ASSERT_EQ(e.playground().world().steering[0].mode, SteeringMode::Spring);
+    // A target far beyond the attraction radius: the guide is the target itself, the spring
+    // broken, so after a step the bug feels no pull at all.
+    const glm::vec2 far = pixelOf(e, -12.0, 0.0, 0.0);
+    h.frame(h.state(far));
+    h.frame(h.state(far, true));
+    h.frame(h.state(far, true));
+    h.press({ui::key::Period});
+    const BugSteering& s = e.playground().world().steering[0];
+    EXPECT_NEAR(s.guideX, s.targetX, 1e-12);
+    EXPECT_NEAR(s.guideY, s.targetY, 1e-12);
+    EXPECT_NEAR(s.targetX, -12.0, 0.2);
+    const BugBody& b = e.playground().world().bodies[0];
+    EXPECT_EQ(b.omega, 0.0);  // no torque from a broken spring
+}
+
+TEST(BugsWorkspace, APathIsAddedFollowedAndItsKeyPosesDraggedAndTurned) {
+    HeadlessEditor h;
+    ui::Editor& e = h.editor();
+    ASSERT_TRUE(e.open(kPresets / "sumo-ring.json"));
+    h.frame();
+    e.playground().select(0);
+    h.frame();
+    ASSERT_TRUE(h.clickItem("path.add"));
+    ASSERT_TRUE(e.document().preset().bugs->bugs[0].path.has_value());
+    ASSERT_EQ(e.playground().drive().paths.size(), 1u);
+    EXPECT_TRUE(e.playground().driven(0));
+    // Walking: before step k the target is the path's point at speed x dt x k.
+    for (int k = 0; k < 12; ++k)
+        h.press({ui::key::Period});
+    const BugWorldSpec& spec = *e.document().preset().bugs;
+    const std::int64_t last = e.playground().world().step - 1;
+    const Vec2 expected = pathPoint(e.playground().drive().paths[0],
+                                    spec.bugs[0].path->speed * spec.dt * static_cast<double>(last));
+    EXPECT_NEAR(e.playground().world().steering[0].targetX, expected.x, 1e-12);
+    EXPECT_NEAR(e.playground().world().steering[0].targetY, expected.y, 1e-12);
+    // Drag key pose 1 to another floor point, then turn it by its knob: two undo steps.
+    const PathKeyPose k1 = spec.bugs[0].path->keyPoses[1];
+    const Vec2 to = k1.position + Vec2(2.0, 1.0);
+    h.drag(pixelOf(e, k1.position.x, k1.position.y, 0.05), pixelOf(e, to.x, to.y, 0.0));
+    const PathKeyPose moved = e.document().preset().bugs->bugs[0].path->keyPoses[1];
+    EXPECT_NEAR(moved.position.x, to.x, 0.15);
+    EXPECT_NEAR(moved.position.y, to.y, 0.15);
+    EXPECT_EQ(moved.heading, k1.heading);
+    EXPECT_EQ(e.document().undoLabel(), "Move path key pose");
+    const Vec2 knob = ui::pathKnob(moved);
+    const Vec2 turnedTo = moved.position + 2.0 * Vec2(0.0, 1.0);  // straight along +y
+    h.drag(pixelOf(e, knob.x, knob.y, 0.05), pixelOf(e, turnedTo.x, turnedTo.y, 0.0));
+    const PathKeyPose turned = e.document().preset().bugs->bugs[0].path->keyPoses[1];
+    EXPECT_NEAR(turned.heading, 0.5 * 3.141592653589793, 0.08);
+    EXPECT_EQ(turned.position, moved.position);
+    EXPECT_EQ(e.document().undoLabel(), "Turn path key pose");
+    e.undo();
+    e.undo();
+    h.frame();
+    EXPECT_EQ(e.document().preset().bugs->bugs[0].path->keyPoses[1], k1);
 }
