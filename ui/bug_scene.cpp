@@ -147,14 +147,18 @@ void spring(SceneGeometry& scene, Vec2 a, Vec2 b, double z, bool broken) {
 
 // The shapes of bug i, into its own slots: spheres (body, head, then each foot) and cylinders
 // (thigh and shin of each leg). Touches nothing else, so bugs may be filled in parallel.
+// The shapes of bug i, into its own slots: its body (a sphere), its head and each foot (beads),
+// the thigh and shin of each leg (struts). Touches nothing else, so bugs may be filled in
+// parallel.
 void fillBugShapes(const BugWorld& world, std::size_t i, const LegLayout& layout,
-                   const LegLengths& legs, ShapeInstance* spheres, ShapeInstance* cylinders) {
+                   const LegLengths& legs, ShapeInstance* body, ShapeInstance* beads,
+                   ShapeInstance* struts) {
     const BugBody& b = world.bodies[i];
     const bool out = world.outStep[i] >= 0;
     const double c = std::cos(b.heading), s = std::sin(b.heading);
-    spheres[0] = sphereAt(bugToView(b.x, b.y, kBodyHeight), 1.0, behaviorColor(b.behavior, out));
-    spheres[1] = sphereAt(bugToView(b.x + c, b.y + s, kBodyHeight + 0.15), 0.42,
-                          out ? rgba(150, 150, 150) : rgba(245, 235, 215));
+    *body = sphereAt(bugToView(b.x, b.y, kBodyHeight), 1.0, behaviorColor(b.behavior, out));
+    beads[0] = sphereAt(bugToView(b.x + c, b.y + s, kBodyHeight + 0.15), 0.42,
+                        out ? rgba(150, 150, 150) : rgba(245, 235, 215));
     // Legs: hip on the hip ring, knee by inverse kinematics, foot where the world has it.
     const std::size_t n = static_cast<std::size_t>(world.legsPerBug);
     for (std::size_t k = 0; k < n; ++k) {
@@ -166,10 +170,10 @@ void fillBugShapes(const BugWorld& world, std::size_t i, const LegLayout& layout
         const glm::dvec3 bend =
             glm::dvec3(0.0, 1.0, 0.0) + 0.5 * bugToView(hx - b.x, hy - b.y, 0.0);
         const glm::dvec3 knee = kneePosition(hip, foot, legs.thigh, legs.shin, bend);
-        cylinders[2 * k] = cylinderAt(hip, knee, 0.08, rgba(175, 165, 145));
-        cylinders[2 * k + 1] = cylinderAt(knee, foot, 0.07, rgba(175, 165, 145));
+        struts[2 * k] = cylinderAt(hip, knee, 0.08, rgba(175, 165, 145));
+        struts[2 * k + 1] = cylinderAt(knee, foot, 0.07, rgba(175, 165, 145));
         const bool down = f.state == FootState::ToeDown;
-        spheres[2 + k] = sphereAt(foot, 0.11, down ? rgba(90, 210, 120) : rgba(250, 150, 50));
+        beads[1 + k] = sphereAt(foot, 0.11, down ? rgba(90, 210, 120) : rgba(250, 150, 50));
     }
 }
 
@@ -317,14 +321,16 @@ void addBugWorld(SceneGeometry& scene, const BugWorld& world, const BugParams& p
     const LegLengths legs = legLengths(params.gait);
     // The shapes in slots of their own, in parallel for a crowd; then the overlays in order.
     const std::size_t n = world.bugCount(), legCount = static_cast<std::size_t>(world.legsPerBug);
-    std::vector<ShapeInstance>& spheres = scene.shapes(Shape::Sphere);
-    std::vector<ShapeInstance>& cylinders = scene.shapes(Shape::Cylinder);
-    const std::size_t sphereBase = spheres.size(), cylinderBase = cylinders.size();
-    spheres.resize(sphereBase + n * (2 + legCount));
-    cylinders.resize(cylinderBase + n * 2 * legCount);
+    std::vector<ShapeInstance>& bodies = scene.shapes(Shape::Sphere);
+    std::vector<ShapeInstance>& beads = scene.shapes(Shape::Bead);
+    std::vector<ShapeInstance>& struts = scene.shapes(Shape::Strut);
+    const std::size_t bodyBase = bodies.size(), beadBase = beads.size(), strutBase = struts.size();
+    bodies.resize(bodyBase + n);
+    beads.resize(beadBase + n * (1 + legCount));
+    struts.resize(strutBase + n * 2 * legCount);
     parallelFor(n, n >= kParallelBugs ? defaultThreadCount() : 1, [&](std::size_t i) {
-        fillBugShapes(world, i, layout, legs, &spheres[sphereBase + i * (2 + legCount)],
-                      &cylinders[cylinderBase + i * 2 * legCount]);
+        fillBugShapes(world, i, layout, legs, &bodies[bodyBase + i],
+                      &beads[beadBase + i * (1 + legCount)], &struts[strutBase + i * 2 * legCount]);
     });
     for (std::size_t i = 0; i < n; ++i)
         addBugOverlays(scene, world, i, params, layout, options);

@@ -1,7 +1,8 @@
 // The bug world as the viewport draws it: bodies, heads, legs with knees (two-bone inverse
 // kinematics), feet coloured toe-down or toe-up, the floor's ring and trees, and what the
-// toggles add (springs, velocities, reach zones, repulsion radii). Bodies, heads, leg segments
-// and feet are instances of unit shapes, so thousands of bugs take a few draw calls.
+// toggles add (springs, velocities, reach zones, repulsion radii). Bodies (spheres), heads and
+// feet (beads) and leg segments (struts) are instances of unit shapes, a shape for each kind, so
+// thousands of bugs take a few draw calls.
 //
 // Coordinates: the bug world's floor is z = 0 with z up (core/bugs); the editor's world is
 // +Y up. The bug point (x, y, z) is drawn at (x, z, -y), a rotation, so turns keep their sense.

@@ -159,7 +159,22 @@ void Editor::frameBugs(double dt) {
         }
     }
     scene_.clear();
-    addGrid(scene_, 60.0, 2.0);
+    // The floor's grid covers the world: its ring, trees and bugs (lines 2 apart, 10 when wide).
+    double extent = 30.0;
+    if (spec) {
+        const BugWorld& world = playground_.world();
+        if (world.ring)
+            extent = std::max(
+                extent, std::max(std::abs(world.ring->center.x), std::abs(world.ring->center.y)) +
+                            world.ring->radius + 5.0);
+        for (const BugBody& b : world.bodies)
+            extent = std::max(extent, std::max(std::abs(b.x), std::abs(b.y)) + 5.0);
+        for (const Tree& t : world.trees)
+            extent =
+                std::max(extent, std::max(std::abs(t.position.x), std::abs(t.position.y)) + 5.0);
+    }
+    extent = std::min(extent, 5000.0);
+    addGrid(scene_, extent, extent > 150.0 ? 10.0 : 2.0);
     if (spec) {
         bugView_.selected = playground_.selected();
         bugView_.steered = playground_.steeredBug();

@@ -37,8 +37,10 @@ enum class Shape : std::uint8_t {
     Sphere,    // radius 1 about the origin
     Cylinder,  // radius 1 about the z axis, from z = 0 to z = 1, capped
     Disc,      // radius 1 in the plane z = 0, facing +z (both sides lit)
+    Bead,      // a sphere of few triangles, for what is drawn small (heads, feet)
+    Strut,     // a cylinder of six sides, for what is drawn thin (leg segments)
 };
-inline constexpr std::size_t kShapeCount = 3;
+inline constexpr std::size_t kShapeCount = 5;
 
 // One copy of a unit shape: its local point p goes to origin + p.x x + p.y y + p.z z, so the
 // axes carry the scale (a sphere of radius r has axes of length r; a cylinder from a to b of

@@ -180,37 +180,48 @@ bool indicesInRange(const ui::UnitMesh& mesh) {
 
 }  // namespace
 
-TEST(UnitMeshes, TheSphereIsAClosedUnitSphereWithRadialNormals) {
-    const ui::UnitMesh mesh = ui::unitMesh(ui::Shape::Sphere);
-    ASSERT_TRUE(indicesInRange(mesh));
-    EXPECT_EQ(mesh.indices.size(), 3u * 2 * ui::kSphereSlices * (ui::kSphereStacks - 1));
-    for (const ui::UnitVertex& v : mesh.vertices) {
-        EXPECT_NEAR(glm::length(v.position), 1.0, 1e-6);
-        EXPECT_NEAR(glm::distance(v.normal, v.position), 0.0, 1e-6);
+TEST(UnitMeshes, TheSphereAndTheBeadAreClosedUnitSpheresWithRadialNormals) {
+    struct Case {
+        ui::Shape shape;
+        int slices, stacks;
+        double fullness;  // the inscribed polyhedron's volume over the sphere's, at least
+    };
+    for (const Case c : {Case{ui::Shape::Sphere, ui::kSphereSlices, ui::kSphereStacks, 0.97},
+                         Case{ui::Shape::Bead, ui::kBeadSlices, ui::kBeadStacks, 0.7}}) {
+        const ui::UnitMesh mesh = ui::unitMesh(c.shape);
+        ASSERT_TRUE(indicesInRange(mesh));
+        EXPECT_EQ(mesh.indices.size(), 3u * 2 * c.slices * (c.stacks - 1));
+        for (const ui::UnitVertex& v : mesh.vertices) {
+            EXPECT_NEAR(glm::length(v.position), 1.0, 1e-6);
+            EXPECT_NEAR(glm::distance(v.normal, v.position), 0.0, 1e-6);
+        }
+        // Closed and wound outwards: the inscribed polyhedron's volume, just under 4/3 pi.
+        EXPECT_GT(enclosedVolume(mesh), c.fullness * 4.0 / 3.0 * kPi);
+        EXPECT_LT(enclosedVolume(mesh), 4.0 / 3.0 * kPi);
     }
-    // Closed and wound outwards: the inscribed polyhedron's volume, just under 4/3 pi.
-    EXPECT_GT(enclosedVolume(mesh), 0.97 * 4.0 / 3.0 * kPi);
-    EXPECT_LT(enclosedVolume(mesh), 4.0 / 3.0 * kPi);
 }
 
-TEST(UnitMeshes, TheCylinderHasRadiusOneFromZZeroToOneAndFlatCaps) {
-    const ui::UnitMesh mesh = ui::unitMesh(ui::Shape::Cylinder);
-    ASSERT_TRUE(indicesInRange(mesh));
-    int caps = 0;
-    for (const ui::UnitVertex& v : mesh.vertices) {
-        EXPECT_TRUE(v.position.z == 0.0f || v.position.z == 1.0f);
-        EXPECT_NEAR(glm::length(v.normal), 1.0, 1e-6);
-        if (std::abs(v.normal.z) == 1.0f) {
-            ++caps;
-            EXPECT_EQ(v.normal.z, v.position.z == 1.0f ? 1.0f : -1.0f);
-        } else {
-            EXPECT_NEAR(glm::length(glm::vec2(v.position)), 1.0, 1e-6);
-            EXPECT_EQ(v.normal.z, 0.0f);
+TEST(UnitMeshes, TheCylinderAndTheStrutHaveRadiusOneFromZZeroToOneAndFlatCaps) {
+    for (const auto& [shape, sides] : {std::pair{ui::Shape::Cylinder, ui::kCylinderSides},
+                                       std::pair{ui::Shape::Strut, ui::kStrutSides}}) {
+        const ui::UnitMesh mesh = ui::unitMesh(shape);
+        ASSERT_TRUE(indicesInRange(mesh));
+        int caps = 0;
+        for (const ui::UnitVertex& v : mesh.vertices) {
+            EXPECT_TRUE(v.position.z == 0.0f || v.position.z == 1.0f);
+            EXPECT_NEAR(glm::length(v.normal), 1.0, 1e-6);
+            if (std::abs(v.normal.z) == 1.0f) {
+                ++caps;
+                EXPECT_EQ(v.normal.z, v.position.z == 1.0f ? 1.0f : -1.0f);
+            } else {
+                EXPECT_NEAR(glm::length(glm::vec2(v.position)), 1.0, 1e-6);
+                EXPECT_EQ(v.normal.z, 0.0f);
+            }
         }
+        EXPECT_EQ(caps, 2 * (sides + 1));
+        const double polygon = 0.5 * sides * std::sin(2 * kPi / sides);
+        EXPECT_NEAR(enclosedVolume(mesh), polygon, 1e-5);
     }
-    EXPECT_EQ(caps, 2 * (ui::kCylinderSides + 1));
-    const double polygon = 0.5 * ui::kCylinderSides * std::sin(2 * kPi / ui::kCylinderSides);
-    EXPECT_NEAR(enclosedVolume(mesh), polygon, 1e-5);
 }
 
 TEST(UnitMeshes, TheDiscIsAPolygonInZZeroFacingPlusZ) {
@@ -467,10 +478,10 @@ TEST(GlShapes, FiveThousandInstancesOfEachShapeAreDrawnInTwoCallsPerShape) {
         EXPECT_NEAR(all.count, count * areas[band], 0.05 * count * areas[band]) << "band " << band;
     }
 
-    // One call for each shape's opaque instances and one for its translucent ones, beside the
-    // line and triangle passes, which still draw.
-    EXPECT_EQ(r.drawCalls, 2 * static_cast<int>(ui::kShapeCount) + 3);
-    EXPECT_EQ(r.drawCalls, ui::GlRenderer::kMaxDrawCalls);
+    // One call for each drawn shape's opaque instances and one for its translucent ones, beside
+    // the line and triangle passes, which still draw; none for the shapes left empty.
+    EXPECT_EQ(r.drawCalls, 2 * 3 + 3);
+    EXPECT_LE(r.drawCalls, ui::GlRenderer::kMaxDrawCalls);
     const float y = kManyMarginY;
     const Rgb grey = lit(ui::rgba(200, 200, 200), headOn({-195, y, 0}));
     EXPECT_TRUE(near(pixel(shot, pixelOf(kManyViewport, {-195, y - 2, 0})), grey, 4));

@@ -203,9 +203,12 @@ TEST(BugScene, EveryBugIsBodyHeadLegsAndFeetAsInstancesAndTheFloorMapsBack) {
     ui::SceneGeometry scene;
     ui::addBugWorld(scene, world, spec.params(), ui::BugSceneOptions{});
     const std::size_t bugs = world.bugCount(), legs = static_cast<std::size_t>(spec.gait.legs);
-    EXPECT_EQ(scene.shapes(ui::Shape::Sphere).size(),
-              bugs * (2 + legs) + spec.trees.size());  // bodies, heads, feet; canopies
-    EXPECT_EQ(scene.shapes(ui::Shape::Cylinder).size(), bugs * legs * 2 + spec.trees.size());
+    // A shape for each kind: bodies (and the trees' crowns), heads and feet, leg segments (and
+    // the trees' trunks).
+    EXPECT_EQ(scene.shapes(ui::Shape::Sphere).size(), bugs + spec.trees.size());
+    EXPECT_EQ(scene.shapes(ui::Shape::Bead).size(), bugs * (1 + legs));
+    EXPECT_EQ(scene.shapes(ui::Shape::Strut).size(), bugs * legs * 2);
+    EXPECT_EQ(scene.shapes(ui::Shape::Cylinder).size(), spec.trees.size());
     // The body of bug 0 is a ball of radius 1 at height 0.5 over its centre.
     const ui::ShapeInstance& body = scene.shapes(ui::Shape::Sphere)[spec.trees.size()];
     EXPECT_FLOAT_EQ(body.origin.x, static_cast<float>(world.bodies[0].x));
@@ -239,8 +242,9 @@ TEST(BugsWorkspace, ABugPresetOpensInBugsAndSpacePlaysItAsTheCommandLineWould) {
     EXPECT_LE(steps, 32);
     EXPECT_EQ(e.playground().stateHashText(),
               hex(referenceHash(*e.document().preset().bugs, steps)));
-    // Bugs are drawn: two balls and six legs of two segments each, per bug.
-    EXPECT_EQ(h.renderer().instances[static_cast<std::size_t>(ui::Shape::Cylinder)], 2u * 12u);
+    // Bugs are drawn: a body, and six legs of two segments each, per bug.
+    EXPECT_EQ(h.renderer().instances[static_cast<std::size_t>(ui::Shape::Sphere)], 2u);
+    EXPECT_EQ(h.renderer().instances[static_cast<std::size_t>(ui::Shape::Strut)], 2u * 12u);
     // Space pauses; the period key takes one step.
     h.press({ui::key::Space});
     h.frame();

@@ -29,9 +29,16 @@ inline constexpr int kSphereSlices = 24;  // around the z axis
 inline constexpr int kSphereStacks = 12;  // from pole to pole
 inline constexpr int kCylinderSides = 16;
 inline constexpr int kDiscSides = 32;
+// The small and thin shapes: a fifth of the sphere's triangles, a third of the cylinder's. A bug
+// has a body and six legs, but eight small spheres and twelve thin cylinders, so under llvmpipe
+// these set the cost of a crowd.
+inline constexpr int kBeadSlices = 8;
+inline constexpr int kBeadStacks = 5;
+inline constexpr int kStrutSides = 6;
 
-// Sphere: a UV sphere with poles on z and smooth normals. Cylinder: smooth sides and two flat
-// caps, a vertex of each ring on +x. Disc: a polygon in z = 0, normals +z, a vertex on +x.
+// Sphere (and Bead): a UV sphere with poles on z and smooth normals. Cylinder (and Strut):
+// smooth sides and two flat caps, a vertex of each ring on +x. Disc: a polygon in z = 0,
+// normals +z, a vertex on +x.
 UnitMesh unitMesh(Shape shape);
 
 }  // namespace motionlab::ui
