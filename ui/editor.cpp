@@ -260,14 +260,7 @@ void Editor::handleShortcuts() {
         if (keyPressed(key::F)) frameSelection();
         if (keyPressed(key::Home)) frameAll();
         if (keyPressed(key::Delete) && !gizmo_.dragging()) document_.remove(document_.selected());
-        if (keyPressed(key::Keypad1) || keyPressed(key::Num0 + 1))
-            camera_.setView(OrbitCamera::View::Front);
-        if (keyPressed(key::Keypad3) || keyPressed(key::Num0 + 3))
-            camera_.setView(OrbitCamera::View::Side);
-        if (keyPressed(key::Keypad7) || keyPressed(key::Num0 + 7))
-            camera_.setView(OrbitCamera::View::Top);
-        if (keyPressed(key::Keypad5) || keyPressed(key::Num0 + 5))
-            camera_.orthographic = !camera_.orthographic;
+        handleViewKeys();
         const int n = static_cast<int>(document_.motion().keyPoses.size());
         if (n > 0 && keyPressed(key::Right)) document_.select((document_.selected() + 1) % n);
         if (n > 0 && keyPressed(key::Left)) document_.select((document_.selected() + n - 1) % n);
@@ -303,6 +296,17 @@ bool Editor::navigateCamera(bool mayStart) {
     if (viewport_.contains(mouse) && !io.WantCaptureMouse && io.MouseWheel != 0.0f)
         camera_.zoom(io.MouseWheel);
     return navigating;
+}
+
+void Editor::handleViewKeys() {
+    if (keyPressed(key::Keypad1) || keyPressed(key::Num0 + 1))
+        camera_.setView(OrbitCamera::View::Front);
+    if (keyPressed(key::Keypad3) || keyPressed(key::Num0 + 3))
+        camera_.setView(OrbitCamera::View::Side);
+    if (keyPressed(key::Keypad7) || keyPressed(key::Num0 + 7))
+        camera_.setView(OrbitCamera::View::Top);
+    if (keyPressed(key::Keypad5) || keyPressed(key::Num0 + 5))
+        camera_.orthographic = !camera_.orthographic;
 }
 
 void Editor::handleViewport() {

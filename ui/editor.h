@@ -164,6 +164,8 @@ class Editor {
     void drawPlots();
     void drawViewportToolbar();
     void handleViewport();
+    // The numeric views (keypad 1 / 3 / 7, 5 for orthographic), in both workspaces.
+    void handleViewKeys();
     // Orbit, pan and zoom from the mouse; a drag may start when mayStart. Returns whether the
     // camera is being navigated (the press belongs to it).
     bool navigateCamera(bool mayStart);

@@ -393,12 +393,7 @@ void Editor::handleBugsKeys() {
         selectedTree_ = -1;
     }
     if (keyPressed(key::Home)) frameBugWorld();
-    if (keyPressed(key::Keypad7) || keyPressed(key::Num0 + 7))
-        camera_.setView(OrbitCamera::View::Top);
-    if (keyPressed(key::Keypad1) || keyPressed(key::Num0 + 1))
-        camera_.setView(OrbitCamera::View::Front);
-    if (keyPressed(key::Keypad5) || keyPressed(key::Num0 + 5))
-        camera_.orthographic = !camera_.orthographic;
+    handleViewKeys();
     if (spec && keyPressed(key::Delete) && !draggingBug_) {
         const int bug = playground_.selected();
         if (bug >= 0 && bug < static_cast<int>(spec->bugs.size())) {
@@ -417,12 +412,7 @@ void Editor::handleBugsKeys() {
 // [SECTION] Side panel
 
 void Editor::drawBugsSidePanel(const Rect& area) {
-    ImGui::SetNextWindowPos(ImVec2(area.x, area.y));
-    ImGui::SetNextWindowSize(ImVec2(area.width, area.height));
-    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
-                                   ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar |
-                                   ImGuiWindowFlags_NoBringToFrontOnFocus;
-    ImGui::Begin("##bugside", nullptr, flags);
+    beginPanel("##bugside", area);
     ImGui::PushItemWidth(-ImGui::GetFontSize() * 8.5f);  // room for the labels
     if (!document_.preset().bugs) {
         ImGui::PushTextWrapPos(0.0f);
@@ -867,12 +857,7 @@ void Editor::drawBugsViewPanel() {
 // [SECTION] Bottom panel: status, gait charts, scoreboard
 
 void Editor::drawBugsBottomPanel(const Rect& area) {
-    ImGui::SetNextWindowPos(ImVec2(area.x, area.y));
-    ImGui::SetNextWindowSize(ImVec2(area.width, area.height));
-    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
-                                   ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar |
-                                   ImGuiWindowFlags_NoBringToFrontOnFocus;
-    ImGui::Begin("##bugbottom", nullptr, flags);
+    beginPanel("##bugbottom", area);
     if (document_.preset().bugs) {
         const BugWorld& world = playground_.world();
         // Hashing a large world costs milliseconds: while it plays, the hash is taken a few
@@ -1005,13 +990,7 @@ void Editor::drawGaitCharts() {
 // [SECTION] Toolbar and overlay
 
 void Editor::drawBugsToolbar() {
-    ImGui::SetNextWindowPos(ImVec2(viewport_.x + 8.0f, viewport_.y + 8.0f));
-    ImGui::SetNextWindowBgAlpha(0.75f);
-    const ImGuiWindowFlags flags =
-        ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
-        ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
-        ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove;
-    ImGui::Begin("##bugtoolbar", nullptr, flags);
+    beginToolbar("##bugtoolbar", viewport_);
     int tool = static_cast<int>(bugTool_);
     ImGui::RadioButton("Select", &tool, 0);
     noteItem("bugtool.select");

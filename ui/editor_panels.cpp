@@ -26,12 +26,7 @@ constexpr std::array<const char*, 5> kSchemeLabels = {
 }  // namespace
 
 void Editor::drawSidePanel(const Rect& area) {
-    ImGui::SetNextWindowPos(ImVec2(area.x, area.y));
-    ImGui::SetNextWindowSize(ImVec2(area.width, area.height));
-    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
-                                   ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar |
-                                   ImGuiWindowFlags_NoBringToFrontOnFocus;
-    ImGui::Begin("##side", nullptr, flags);
+    beginPanel("##side", area);
     const bool keysOpen = ImGui::CollapsingHeader("Key poses", ImGuiTreeNodeFlags_DefaultOpen);
     noteItem("panel.keyposes");
     if (keysOpen) drawKeyPosePanel();
@@ -270,13 +265,7 @@ void Editor::drawViewPanel() {
 }
 
 void Editor::drawViewportToolbar() {
-    ImGui::SetNextWindowPos(ImVec2(viewport_.x + 8.0f, viewport_.y + 8.0f));
-    ImGui::SetNextWindowBgAlpha(0.75f);
-    const ImGuiWindowFlags flags =
-        ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
-        ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
-        ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove;
-    ImGui::Begin("##toolbar", nullptr, flags);
+    beginToolbar("##toolbar", viewport_);
     int mode = gizmoSettings_.mode == GizmoMode::Translate ? 0 : 1;
     ImGui::RadioButton("Move (G)", &mode, 0);
     noteItem("tool.move");
@@ -320,13 +309,7 @@ void Editor::drawViewportToolbar() {
 }
 
 void Editor::drawBottomPanel(const Rect& area) {
-    ImGui::SetNextWindowPos(ImVec2(area.x, area.y));
-    ImGui::SetNextWindowSize(ImVec2(area.width, area.height));
-    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
-                                   ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar |
-                                   ImGuiWindowFlags_NoScrollbar |
-                                   ImGuiWindowFlags_NoBringToFrontOnFocus;
-    ImGui::Begin("##bottom", nullptr, flags);
+    beginPanel("##bottom", area, ImGuiWindowFlags_NoScrollbar);
     if (ImGui::Button(playback_.playing ? "Pause" : "Play", ImVec2(60, 0)))
         playback_.playing = !playback_.playing;
     noteItem("play");

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "bugs/spec_checks.h"
+#include "text/enum_names.h"
 #include "text/format.h"
 
 namespace motionlab {
@@ -16,11 +17,9 @@ namespace motionlab {
 
 namespace {
 
-template <class Enum>
-struct EnumName {
-    Enum value;
-    std::string_view name;
-};
+using text::EnumName;
+using text::nameOf;
+using text::valueOf;
 
 constexpr std::array<EnumName<Behavior>, 5> kBehaviorNames{{
     {Behavior::Idle, "idle"},
@@ -43,20 +42,6 @@ constexpr std::array<EnumName<SteeringMode>, 2> kSteeringNames{{
     {SteeringMode::Guided, "guided"},
     {SteeringMode::Spring, "spring"},
 }};
-template <class Enum, std::size_t N>
-std::string_view nameOf(const std::array<EnumName<Enum>, N>& names, Enum value) {
-    for (const auto& entry : names)
-        if (entry.value == value) return entry.name;
-    return {};
-}
-
-template <class Enum, std::size_t N>
-std::optional<Enum> valueOf(const std::array<EnumName<Enum>, N>& names, std::string_view name) {
-    for (const auto& entry : names)
-        if (entry.name == name) return entry.value;
-    return std::nullopt;
-}
-
 }  // namespace
 
 std::string_view behaviorName(Behavior behavior) {

@@ -4,17 +4,17 @@
 #include <string>
 
 #include "math/quaternion.h"
+#include "text/enum_names.h"
 #include "text/format.h"
 
 namespace motionlab {
 
 namespace {
 
-template <class Enum>
-struct EnumName {
-    Enum value;
-    std::string_view name;
-};
+using text::EnumName;
+using text::known;
+using text::nameOf;
+using text::valueOf;
 
 constexpr std::array<EnumName<Interpolation>, 2> kInterpolationNames{{
     {Interpolation::Screw, "screw"},
@@ -27,29 +27,6 @@ constexpr std::array<EnumName<Scheme>, 5> kSchemeNames{{
     {Scheme::BSpline, "bspline"},
     {Scheme::JSpline, "jspline"},
 }};
-
-// The name of value; a value outside the enum (possible only through a cast) gets the first
-// entry's name, the default.
-template <class Enum, std::size_t N>
-std::string_view nameOf(const std::array<EnumName<Enum>, N>& names, Enum value) {
-    for (const auto& entry : names)
-        if (entry.value == value) return entry.name;
-    return names[0].name;
-}
-
-template <class Enum, std::size_t N>
-std::optional<Enum> valueOf(const std::array<EnumName<Enum>, N>& names, std::string_view name) {
-    for (const auto& entry : names)
-        if (entry.name == name) return entry.value;
-    return std::nullopt;
-}
-
-template <class Enum, std::size_t N>
-bool known(const std::array<EnumName<Enum>, N>& names, Enum value) {
-    for (const auto& entry : names)
-        if (entry.value == value) return true;
-    return false;
-}
 
 std::string quatText(const Quat& q) {
     std::string text = "[";
@@ -81,14 +58,15 @@ std::optional<FieldError> checkKeyPose(const KeyPose& keyPose, std::size_t index
 
 }  // namespace
 
+// A value outside the enum (possible only through a cast) is named as the default.
 std::string_view interpolationName(Interpolation interpolation) {
-    return nameOf(kInterpolationNames, interpolation);
+    return nameOf(kInterpolationNames, interpolation, kInterpolationNames[0].name);
 }
 std::optional<Interpolation> interpolationFromName(std::string_view name) {
     return valueOf(kInterpolationNames, name);
 }
 std::string_view schemeName(Scheme scheme) {
-    return nameOf(kSchemeNames, scheme);
+    return nameOf(kSchemeNames, scheme, kSchemeNames[0].name);
 }
 std::optional<Scheme> schemeFromName(std::string_view name) {
     return valueOf(kSchemeNames, name);
