@@ -509,6 +509,16 @@ void Editor::drawSelectedBugPanel() {
                     radius;
             }
             trackEdit(doc, "Change tree radius");
+            noteItem("tree.radius");
+            Vec2 position = tree.position;
+            if (ImGui::DragScalarN("Tree position", ImGuiDataType_Double, &position.x, 2, 0.05f,
+                                   nullptr, nullptr, "%.2f")) {
+                doc.beginEdit();
+                doc.mutablePreset().bugs->trees[static_cast<std::size_t>(selectedTree_)].position =
+                    position;
+            }
+            trackEdit(doc, "Move tree");
+            noteItem("tree.position");
             if (ImGui::Button("Delete tree")) {
                 const int t = selectedTree_;
                 doc.apply("Delete tree",
@@ -581,10 +591,54 @@ void Editor::drawSelectedBugPanel() {
                 "(and the bug stops) when the target runs farther than the attraction radius.");
         const BugSteering& st = playground_.world().steering[i];
         if (st.hasTarget) {
-            ImGui::Text("target %.2f, %.2f", st.targetX, st.targetY);
+            ImGui::Text("target now %.2f, %.2f", st.targetX, st.targetY);
         } else {
-            ImGui::TextDisabled("no target");
+            ImGui::TextDisabled("no target now");
         }
+        // The preset's goal: one target, or waypoints visited in turn (or the path below).
+        if (bug.target) {
+            Vec2 target = *bug.target;
+            if (ImGui::DragScalarN("Target", ImGuiDataType_Double, &target.x, 2, 0.05f, nullptr,
+                                   nullptr, "%.2f")) {
+                doc.beginEdit();
+                doc.mutablePreset().bugs->bugs[i].target = target;
+            }
+            trackEdit(doc, "Move target");
+            noteItem("bug.target");
+        }
+        for (std::size_t w = 0; w < bug.waypoints.size(); ++w) {
+            ImGui::PushID(static_cast<int>(w));
+            Vec2 point = bug.waypoints[w];
+            ImGui::SetNextItemWidth(ImGui::CalcItemWidth() - ImGui::GetFrameHeight() - 4.0f);
+            if (ImGui::DragScalarN("##waypoint", ImGuiDataType_Double, &point.x, 2, 0.05f, nullptr,
+                                   nullptr, "%.2f")) {
+                doc.beginEdit();
+                doc.mutablePreset().bugs->bugs[i].waypoints[w] = point;
+            }
+            trackEdit(doc, "Move waypoint");
+            ImGui::SameLine();
+            if (ImGui::SmallButton("x")) {
+                doc.apply("Remove waypoint", [&](Preset& p) {
+                    auto& points = p.bugs->bugs[i].waypoints;
+                    points.erase(points.begin() + static_cast<std::ptrdiff_t>(w));
+                    if (points.empty()) p.bugs->bugs[i].target = p.bugs->bugs[i].position;
+                });
+            }
+            ImGui::SameLine();
+            ImGui::Text("waypoint %zu", w);
+            ImGui::PopID();
+        }
+        if (!bug.path && ImGui::SmallButton("Add waypoint")) {
+            doc.apply("Add waypoint", [&](Preset& p) {
+                BugSpec& b = p.bugs->bugs[i];
+                const Vec2 from =
+                    b.waypoints.empty() ? (b.target ? *b.target : b.position) : b.waypoints.back();
+                if (b.waypoints.empty() && b.target) b.waypoints.push_back(*b.target);
+                b.waypoints.push_back(from + Vec2(4.0, 0.0));
+                b.target.reset();
+            });
+        }
+        noteItem("bug.addwaypoint");
         if (playground_.driven(s)) {
             ImGui::TextDisabled(bug.path ? "It follows its path." : "It follows its recording.");
         } else {

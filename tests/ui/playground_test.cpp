@@ -570,3 +570,29 @@ TEST(BugsWorkspace, APathIsAddedFollowedAndItsKeyPosesDraggedAndTurned) {
     h.frame();
     EXPECT_EQ(e.document().preset().bugs->bugs[0].path->keyPoses[1], k1);
 }
+
+TEST(BugsWorkspace, EveryFieldOfABugAndATreeIsEditableInThePanel) {
+    HeadlessEditor h;
+    ui::Editor& e = h.editor();
+    ASSERT_TRUE(e.open(kPresets / "forest.json"));
+    h.frame();
+    e.playground().select(0);
+    h.frame();
+    const std::size_t waypoints = e.document().preset().bugs->bugs[0].waypoints.size();
+    ASSERT_GT(waypoints, 0u);
+    ASSERT_TRUE(h.clickItem("bug.addwaypoint"));
+    EXPECT_EQ(e.document().preset().bugs->bugs[0].waypoints.size(), waypoints + 1);
+    EXPECT_EQ(e.document().undoLabel(), "Add waypoint");
+    EXPECT_EQ(e.playground().world().steering[0].waypointCount, waypoints + 1);
+    // A tree selected by a click on its trunk: its position and radius fields.
+    const Tree tree = e.document().preset().bugs->trees[0];
+    h.press({ui::key::Escape});
+    h.click(pixelOf(e, tree.position.x, tree.position.y, 0.0));
+    h.frame();
+    const std::optional<ui::Rect> field = e.itemRect("tree.radius");
+    ASSERT_TRUE(field.has_value());
+    h.drag(field->center(), field->center() + glm::vec2(30.0f, 0.0f));
+    EXPECT_GT(e.document().preset().bugs->trees[0].radius, tree.radius);
+    EXPECT_EQ(e.document().undoLabel(), "Change tree radius");
+    EXPECT_TRUE(e.itemRect("tree.position").has_value());
+}
