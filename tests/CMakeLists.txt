@@ -14,6 +14,10 @@ function(motionlab_test name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBRARIES} motionlab_options GTest::gtest_main)
   # Lets tests find files of the source tree, such as the shipped presets/.
   target_compile_definitions(${name} PRIVATE MOTIONLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # GoogleTest and the standard headers every test file reads, parsed once per executable.
+  target_precompile_headers(${name} PRIVATE
+    <gtest/gtest.h> <algorithm> <cmath> <filesystem> <optional> <string> <vector>
+    <glm/gtc/quaternion.hpp>)
   gtest_discover_tests(${name}
     PROPERTIES LABELS ${ARG_LABEL}
     DISCOVERY_TIMEOUT 60)

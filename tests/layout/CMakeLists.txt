@@ -25,6 +25,7 @@ foreach(library IN LISTS folders)
     set(probe layout_probe_${library}_includes_${folder})
     set(source ${CMAKE_CURRENT_BINARY_DIR}/${probe}.cpp)
     file(WRITE ${source} "#include \"${probe_header_${folder}}\"\n")
+    # Never built: it only carries the library's usage requirements to the test below.
     add_library(${probe} OBJECT EXCLUDE_FROM_ALL ${source})
     target_link_libraries(${probe} PRIVATE motionlab_${library})
     list(FIND allowed_${library} ${folder} index)
@@ -33,11 +34,15 @@ foreach(library IN LISTS folders)
     else()
       set(name layout.${library}_can_include_${folder})
     endif()
+    # The compiler, checking the syntax only, with the include folders the probe target gets
+    # from the library it links (evaluated transitively, as its own build would see them).
     add_test(NAME ${name}
-      COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target ${probe})
-    # One build of the tree at a time. A probe of a folder the library must not reach passes
-    # only when the compiler says the header is not there (not for any other failure).
-    set_tests_properties(${name} PROPERTIES LABELS layout RESOURCE_LOCK build_tree)
+      COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only
+        "-I$<JOIN:$<TARGET_PROPERTY:${probe},INCLUDE_DIRECTORIES>,;-I>" ${source}
+      COMMAND_EXPAND_LISTS)
+    # A probe of a folder the library must not reach passes only when the compiler says the
+    # header is not there (not for any other failure).
+    set_tests_properties(${name} PROPERTIES LABELS layout)
     if(index EQUAL -1)
       set_tests_properties(${name} PROPERTIES
         PASS_REGULAR_EXPRESSION "${probe_header_${folder}}: No such file or directory")

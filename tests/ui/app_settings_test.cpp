@@ -17,8 +17,13 @@ namespace fs = std::filesystem;
 TEST(AppSettings, RecentFilesRoundTripWithoutDuplicates) {
     const fs::path dir = scratch("settings");
     ui::AppSettings s;
-    for (int i = 0; i < 12; ++i)
-        s.noteRecent(dir / ("f" + std::to_string(i) + ".json"));
+    for (int i = 0; i < 12; ++i) {
+        // Appended, not "f" + ...: GCC 12 warns falsely on that at -O3 (GCC bug 105329).
+        std::string name = std::to_string(i);
+        name.insert(0, 1, 'f');
+        name += ".json";
+        s.noteRecent(dir / name);
+    }
     s.noteRecent(dir / "f5.json");
     ASSERT_EQ(s.recentFiles.size(), ui::AppSettings::kMaxRecent);
     EXPECT_EQ(s.recentFiles.front(), dir / "f5.json");
