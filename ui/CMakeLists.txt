@@ -13,9 +13,11 @@ add_library(motionlab_ui STATIC
   editor_panels.cpp
   file_browser.cpp
   gizmo.cpp
+  modal_transform.cpp
   playground.cpp
   replay.cpp
   scene.cpp
+  selection.cpp
 )
 target_include_directories(motionlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(motionlab_ui

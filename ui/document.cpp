@@ -36,8 +36,116 @@ Document::Document() {
     state_.preset = newPreset();
 }
 
-void Document::select(int keyPose) {
+bool Document::isSelected(int keyPose) const {
+    return std::binary_search(state_.selection.begin(), state_.selection.end(), keyPose);
+}
+
+void Document::setSingle(int keyPose) {
     state_.selected = validIndex(state_.preset, keyPose) ? keyPose : -1;
+    state_.selection.clear();
+    if (state_.selected >= 0) state_.selection.push_back(state_.selected);
+}
+
+void Document::select(int keyPose) {
+    setSingle(keyPose);
+}
+
+void Document::toggleSelected(int keyPose) {
+    if (!validIndex(state_.preset, keyPose)) return;
+    std::vector<int>& set = state_.selection;
+    const auto at = std::lower_bound(set.begin(), set.end(), keyPose);
+    if (at == set.end() || *at != keyPose) {
+        set.insert(at, keyPose);
+        state_.selected = keyPose;
+        return;
+    }
+    const auto next = set.erase(at);
+    if (state_.selected != keyPose) return;
+    if (set.empty()) {
+        state_.selected = -1;
+    } else {
+        state_.selected = next == set.begin() ? *next : *(next - 1);
+    }
+}
+
+void Document::selectSet(std::span<const int> keyPoses, SelectMode mode, int active) {
+    std::vector<int> chosen;
+    for (int k : keyPoses)
+        if (validIndex(state_.preset, k)) chosen.push_back(k);
+    const int last = chosen.empty() ? -1 : chosen.back();
+    std::sort(chosen.begin(), chosen.end());
+    chosen.erase(std::unique(chosen.begin(), chosen.end()), chosen.end());
+    std::vector<int> result;
+    if (mode == SelectMode::Replace) {
+        result = std::move(chosen);
+    } else if (mode == SelectMode::Add) {
+        std::set_union(state_.selection.begin(), state_.selection.end(), chosen.begin(),
+                       chosen.end(), std::back_inserter(result));
+    } else {
+        std::set_difference(state_.selection.begin(), state_.selection.end(), chosen.begin(),
+                            chosen.end(), std::back_inserter(result));
+    }
+    state_.selection = std::move(result);
+    const auto has = [&](int k) {
+        return std::binary_search(state_.selection.begin(), state_.selection.end(), k);
+    };
+    if (has(active)) {
+        state_.selected = active;
+    } else if (mode != SelectMode::Remove && has(last)) {
+        state_.selected = last;
+    } else if (!has(state_.selected)) {
+        state_.selected = state_.selection.empty() ? -1 : state_.selection.back();
+    }
+}
+
+void Document::selectRange(int keyPose) {
+    if (!validIndex(state_.preset, keyPose)) return;
+    const int from = state_.selected >= 0 ? state_.selected : keyPose;
+    std::vector<int> range;
+    for (int k = std::min(from, keyPose); k <= std::max(from, keyPose); ++k)
+        range.push_back(k);
+    selectSet(range, SelectMode::Replace, keyPose);
+}
+
+void Document::selectAll() {
+    const int n = static_cast<int>(state_.preset.motion.keyPoses.size());
+    std::vector<int> all(static_cast<std::size_t>(n));
+    for (int k = 0; k < n; ++k)
+        all[static_cast<std::size_t>(k)] = k;
+    selectSet(all, SelectMode::Replace, state_.selected >= 0 ? state_.selected : n - 1);
+}
+
+std::vector<KeyPose> Document::selectedKeyPoses() const {
+    std::vector<KeyPose> out;
+    for (int k : state_.selection)
+        out.push_back(state_.preset.motion.keyPoses[static_cast<std::size_t>(k)]);
+    return out;
+}
+
+Vec3 Document::selectionCentre() const {
+    return ui::selectionCentre(state_.preset.motion.keyPoses, state_.selection);
+}
+
+void Document::sanitizeSelection() {
+    const int n = static_cast<int>(state_.preset.motion.keyPoses.size());
+    std::vector<int>& set = state_.selection;
+    set.erase(std::remove_if(set.begin(), set.end(), [&](int k) { return k < 0 || k >= n; }),
+              set.end());
+    if (state_.selected >= n) state_.selected = set.empty() ? -1 : set.back();
+    if (state_.selected >= 0 && !isSelected(state_.selected)) {
+        set.insert(std::lower_bound(set.begin(), set.end(), state_.selected), state_.selected);
+    }
+    if (state_.selected < 0 && !set.empty()) state_.selected = set.back();
+}
+
+void Document::setSelectionTransform(const GroupTransform& t) {
+    if (!editStart_) return;
+    const auto& from = editStart_->state.preset.motion.keyPoses;
+    auto& to = state_.preset.motion.keyPoses;
+    for (int k : state_.selection) {
+        const std::size_t i = static_cast<std::size_t>(k);
+        if (i < from.size() && i < to.size()) to[i] = applyGroupTransform(t, from[i]);
+    }
 }
 
 std::string Document::title() const {
@@ -62,6 +170,7 @@ bool Document::commitEdit(std::string label) {
         rejection_ = std::move(error);
         return false;
     }
+    sanitizeSelection();
     start.label = std::move(label);
     undo_.push_back(std::move(start));
     if (undo_.size() > kMaxUndoSteps) undo_.erase(undo_.begin());
@@ -109,7 +218,7 @@ bool Document::addAfter(int index) {
         // least two).
         return apply("Add a motion", [&](Preset& p) {
             p.motion.keyPoses = newPreset().motion.keyPoses;
-            state_.selected = 0;
+            setSingle(0);
         });
     }
     if (!validIndex(state_.preset, index)) return false;
@@ -117,7 +226,7 @@ bool Document::addAfter(int index) {
         KeyPose k = p.motion.keyPoses[static_cast<std::size_t>(index)];
         k.position += rotate(k.rotation, Vec3(0.0, 0.0, 1.0));
         p.motion.keyPoses.insert(p.motion.keyPoses.begin() + index + 1, k);
-        state_.selected = index + 1;
+        setSingle(index + 1);
     });
 }
 
@@ -131,7 +240,7 @@ bool Document::insertBetween(int index) {
         const Pose b = keys[static_cast<std::size_t>((index + 1) % n)].toPose();
         const KeyPose mid = KeyPose::fromPose(screwBlend(a, 0.5, b));
         p.motion.keyPoses.insert(p.motion.keyPoses.begin() + index + 1, mid);
-        state_.selected = index + 1;
+        setSingle(index + 1);
     });
 }
 
@@ -140,7 +249,7 @@ bool Document::duplicate(int index) {
     return apply("Duplicate key pose", [&](Preset& p) {
         const KeyPose k = p.motion.keyPoses[static_cast<std::size_t>(index)];
         p.motion.keyPoses.insert(p.motion.keyPoses.begin() + index + 1, k);
-        state_.selected = index + 1;
+        setSingle(index + 1);
     });
 }
 
@@ -150,7 +259,7 @@ bool Document::remove(int index) {
     return apply("Delete key pose", [&](Preset& p) {
         p.motion.keyPoses.erase(p.motion.keyPoses.begin() + index);
         const int n = static_cast<int>(p.motion.keyPoses.size());
-        state_.selected = std::min(index, n - 1);
+        setSingle(std::min(index, n - 1));
     });
 }
 
@@ -163,7 +272,55 @@ bool Document::move(int index, int offset) {
         const KeyPose k = keys[static_cast<std::size_t>(index)];
         keys.erase(keys.begin() + index);
         keys.insert(keys.begin() + target, k);
-        state_.selected = target;
+        setSingle(target);
+    });
+}
+
+bool Document::transformSelection(const GroupTransform& t, std::string label) {
+    if (state_.selection.empty()) return false;
+    beginEdit();
+    setSelectionTransform(t);
+    return commitEdit(std::move(label));
+}
+
+bool Document::duplicateSelection() {
+    if (state_.selection.empty()) return false;
+    const std::vector<KeyPose> copies = selectedKeyPoses();
+    return insertCopies(state_.selection.back() + 1, copies,
+                        copies.size() == 1 ? "Duplicate key pose" : "Duplicate key poses");
+}
+
+bool Document::removeSelection() {
+    const std::size_t n = state_.preset.motion.keyPoses.size();
+    if (state_.selection.empty() ||
+        n - state_.selection.size() < static_cast<std::size_t>(kMinKeyPoses))
+        return false;
+    const std::vector<int> gone = state_.selection;
+    return apply(gone.size() == 1 ? "Delete key pose" : "Delete key poses", [&](Preset& p) {
+        auto& keys = p.motion.keyPoses;
+        for (auto k = gone.rbegin(); k != gone.rend(); ++k)
+            keys.erase(keys.begin() + *k);
+        // The key pose that took the first deleted one's place (or the last) is selected.
+        setSingle(std::min(gone.front(), static_cast<int>(keys.size()) - 1));
+    });
+}
+
+bool Document::pasteAfter(int index, std::span<const KeyPose> keyPoses) {
+    const int n = static_cast<int>(state_.preset.motion.keyPoses.size());
+    const int at = validIndex(state_.preset, index) ? index + 1 : n;
+    return insertCopies(at, keyPoses, keyPoses.size() == 1 ? "Paste key pose" : "Paste key poses");
+}
+
+bool Document::insertCopies(int at, std::span<const KeyPose> keyPoses, std::string label) {
+    if (keyPoses.empty()) return false;
+    // A copy first: keyPoses may be a view of the document's own key poses.
+    const std::vector<KeyPose> copies(keyPoses.begin(), keyPoses.end());
+    return apply(std::move(label), [&](Preset& p) {
+        p.motion.keyPoses.insert(p.motion.keyPoses.begin() + at, copies.begin(), copies.end());
+        std::vector<int> pasted;
+        for (int k = 0; k < static_cast<int>(copies.size()); ++k)
+            pasted.push_back(at + k);
+        selectSet(pasted, SelectMode::Replace, pasted.back());
     });
 }
 
@@ -187,8 +344,8 @@ std::optional<PresetDiagnostic> Document::saveAs(const std::filesystem::path& fi
 }
 
 void Document::reset(Preset preset, std::filesystem::path path) {
-    state_ = DocumentState{std::move(preset), 0};
-    if (state_.preset.motion.keyPoses.empty()) state_.selected = -1;
+    state_ = DocumentState{std::move(preset), 0, {}};
+    setSingle(0);
     editStart_.reset();
     undo_.clear();
     redo_.clear();

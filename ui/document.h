@@ -4,18 +4,21 @@
 
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "preset/preset.h"
+#include "selection.h"
 
 namespace motionlab::ui {
 
 // What an undo step restores: the preset and the selection at that time.
 struct DocumentState {
     Preset preset;
-    int selected = -1;  // selected key pose, or -1
+    int selected = -1;           // the active key pose (the one the panel edits), or -1
+    std::vector<int> selection;  // every selected key pose, ascending; holds selected if >= 0
 };
 
 // Undo history of whole-document snapshots (documents are small: key poses and settings).
@@ -27,9 +30,32 @@ class Document {
 
     const Preset& preset() const { return state_.preset; }
     const MotionSpec& motion() const { return state_.preset.motion; }
+    // The active key pose, or -1: the one the panel edits and Add, Insert and the arrows use.
     int selected() const { return state_.selected; }
-    // Selecting is not an edit: it changes no revision and is not undone on its own.
+    // Every selected key pose, ascending (empty exactly when selected() is -1).
+    const std::vector<int>& selection() const { return state_.selection; }
+    bool isSelected(int keyPose) const;
+    // [SECTION] Selecting is not an edit: it changes no revision and is not undone on its own
+    // (an undo step restores the selection of its time). Invalid indices are ignored.
+    // Selects keyPose alone (-1: nothing).
     void select(int keyPose);
+    // Adds keyPose to the selection as the active one, or removes it when it is selected (the
+    // active one then becomes the nearest selected before it, else after it).
+    void toggleSelected(int keyPose);
+    // Replace selects these alone (any order, duplicates ignored); Add adds them to the
+    // selection; Remove takes them out of it. The active key pose becomes active when it is
+    // selected afterwards, else (Replace, Add) the last of keyPoses, else it stays if it is
+    // still selected, else the highest selected.
+    enum class SelectMode { Replace, Add, Remove };
+    void selectSet(std::span<const int> keyPoses, SelectMode mode = SelectMode::Replace,
+                   int active = -1);
+    // Selects the key poses from the active one to keyPose (a Shift+click in the list).
+    void selectRange(int keyPose);
+    void selectAll();
+    // The selected key poses, in order: what Copy puts on the clipboard.
+    std::vector<KeyPose> selectedKeyPoses() const;
+    // The centroid of the selected origins: the pivot of group moves and turns.
+    Vec3 selectionCentre() const;
 
     const std::filesystem::path& path() const { return path_; }
     bool hasPath() const { return !path_.empty(); }
@@ -44,7 +70,10 @@ class Document {
     // apply() does all three for a single change.
     void beginEdit();
     Preset& mutablePreset() { return state_.preset; }
-    void setSelectedDuringEdit(int keyPose) { state_.selected = keyPose; }
+    void setSelectedDuringEdit(int keyPose) { setSingle(keyPose); }
+    // During an open edit: sets every selected key pose to t applied to its pose at beginEdit()
+    // (so a drag passes the whole change so far, every frame). Nothing outside an edit.
+    void setSelectionTransform(const GroupTransform& t);
     // Returns whether the edit changed the document. An edit that would leave the preset
     // invalid (validate(Preset): a NaN typed into a field, a level out of range) is undone
     // instead, as cancelEdit() does, and takeRejection() then says why.
@@ -78,6 +107,19 @@ class Document {
     bool remove(int index);  // refused below two key poses
     bool move(int index, int offset);
 
+    // [SECTION] Operations on the whole selection, each one undo step; false when nothing is
+    // selected (or nothing would change).
+    // Moves and turns the selected key poses by t ("Move key poses", "Rotate key poses").
+    bool transformSelection(const GroupTransform& t, std::string label);
+    // Copies of the selected key poses, in order, inserted after the last selected one and
+    // selected (the last copy active).
+    bool duplicateSelection();
+    // Deletes the selected key poses; refused when fewer than two would be left.
+    bool removeSelection();
+    // Inserts keyPoses after key pose index (-1 or an invalid index: at the end), selected,
+    // the last of them active.
+    bool pasteAfter(int index, std::span<const KeyPose> keyPoses);
+
     // [SECTION] Files. The document and the file are never damaged: a load replaces the
     // document only on success; a save writes atomically (savePreset).
     // Replaces the document with the file's preset, or returns the error and leaves it as is.
@@ -92,6 +134,12 @@ class Document {
     void markRecovered();
 
   private:
+    void setSingle(int keyPose);
+    // Inserts copies of keyPoses before index at (0 to the count), selected, the last active.
+    bool insertCopies(int at, std::span<const KeyPose> keyPoses, std::string label);
+    // Drops indices that are no longer valid (after an edit that removed key poses).
+    void sanitizeSelection();
+
     struct Step {
         DocumentState state;
         long revision;

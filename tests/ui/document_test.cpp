@@ -2,12 +2,17 @@
 // state, key-pose operations, loading and saving.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <limits>
 #include <optional>
 #include <string>
+#include <vector>
+
+#include <glm/gtc/quaternion.hpp>
 
 #include "document.h"
+#include "support/test_support.h"
 #include "support/ui_support.h"
 
 using namespace motionlab;
@@ -118,4 +123,185 @@ TEST(Document, AnEditThatWouldMakeThePresetInvalidIsUndoneAndSaysWhy) {
     // A valid edit goes through and leaves no rejection.
     EXPECT_TRUE(doc.apply("Move", [](Preset& p) { p.motion.keyPoses[1].position.y = 2.0; }));
     EXPECT_FALSE(doc.takeRejection().has_value());
+}
+
+namespace {
+
+// Five key poses on a slanted line, each turned differently.
+ui::Document fivePoses() {
+    ui::Document doc;
+    Preset p = ui::newPreset();
+    p.motion.keyPoses.clear();
+    for (int i = 0; i < 5; ++i) {
+        const double a = 0.3 * i, s = std::sin(0.5 * a), c = std::cos(0.5 * a);
+        p.motion.keyPoses.push_back(KeyPose{Vec3(1.5 * i - 2.0, 0.25 * i * i, 0.5 - 0.75 * i),
+                                            Quat(c, s * 0.6, 0.0, s * 0.8)});
+    }
+    doc.reset(p);
+    return doc;
+}
+
+std::vector<int> ints(std::initializer_list<int> v) {
+    return std::vector<int>(v);
+}
+
+}  // namespace
+
+TEST(DocumentSelection, ToggleAddRemoveAndRangeKeepTheActiveKeyPoseInTheSet) {
+    ui::Document doc = fivePoses();
+    EXPECT_EQ(doc.selection(), ints({0}));  // a loaded document selects its first key pose
+    doc.toggleSelected(3);
+    EXPECT_EQ(doc.selection(), ints({0, 3}));
+    EXPECT_EQ(doc.selected(), 3);
+    doc.toggleSelected(3);  // the active one out: the nearest selected before it is active
+    EXPECT_EQ(doc.selection(), ints({0}));
+    EXPECT_EQ(doc.selected(), 0);
+    const std::vector<int> box = {4, 2};
+    doc.selectSet(box, ui::Document::SelectMode::Add);
+    EXPECT_EQ(doc.selection(), ints({0, 2, 4}));
+    EXPECT_EQ(doc.selected(), 2);  // the last of those given
+    const std::vector<int> out = {2, 9};
+    doc.selectSet(out, ui::Document::SelectMode::Remove);
+    EXPECT_EQ(doc.selection(), ints({0, 4}));
+    EXPECT_EQ(doc.selected(), 4);
+    doc.select(1);
+    doc.selectRange(3);
+    EXPECT_EQ(doc.selection(), ints({1, 2, 3}));
+    EXPECT_EQ(doc.selected(), 3);
+    doc.selectAll();
+    EXPECT_EQ(doc.selection(), ints({0, 1, 2, 3, 4}));
+    doc.select(-1);
+    EXPECT_TRUE(doc.selection().empty());
+    EXPECT_EQ(doc.selected(), -1);
+    EXPECT_FALSE(doc.dirty());  // selecting is not an edit
+}
+
+TEST(DocumentSelection, AGroupMoveAndTurnIsEachPosesRigidMotionAboutTheCentre) {
+    ui::Document doc = fivePoses();
+    const std::vector<KeyPose> before = doc.motion().keyPoses;
+    const std::vector<int> chosen = {1, 2, 4};
+    doc.selectSet(chosen);
+    const Vec3 centre = (before[1].position + before[2].position + before[4].position) / 3.0;
+    EXPECT_LT(glm::length(doc.selectionCentre() - centre), 1e-15);
+
+    const Vec3 axis = glm::normalize(Vec3(1.0, 2.0, -0.5));
+    const double angle = 1.1;
+    const Quat turn = glm::angleAxis(angle, axis);  // glm's, not the editor's
+    const Vec3 shift(0.5, -1.0, 2.0);
+    EXPECT_TRUE(
+        doc.transformSelection(ui::GroupTransform{centre, turn, shift}, "Rotate key poses"));
+    const auto& after = doc.motion().keyPoses;
+    for (int k : chosen) {
+        const KeyPose& b = before[static_cast<std::size_t>(k)];
+        const KeyPose& a = after[static_cast<std::size_t>(k)];
+        // The rigid motion x -> turn (x - centre) + centre + shift, applied to the pose.
+        const Vec3 expected = turn * (b.position - centre) + centre + shift;
+        EXPECT_LT(glm::length(a.position - expected), 1e-12) << k;
+        const Pose got = a.toPose(), want = Pose::fromPositionRotation(expected, turn * b.rotation);
+        EXPECT_LT(test::poseDistance(got, want), 1e-12) << k;
+    }
+    for (int k : {0, 3})  // the others are untouched, bit for bit
+        EXPECT_EQ(after[static_cast<std::size_t>(k)].position,
+                  before[static_cast<std::size_t>(k)].position);
+    EXPECT_EQ(doc.undoLabel(), "Rotate key poses");
+    EXPECT_TRUE(doc.undo());
+    for (std::size_t k = 0; k < before.size(); ++k) {
+        EXPECT_EQ(doc.motion().keyPoses[k].position, before[k].position);
+        EXPECT_EQ(doc.motion().keyPoses[k].rotation, before[k].rotation);
+    }
+    EXPECT_EQ(doc.selection(), ints({1, 2, 4}));  // undo restores the set of its time
+
+    // A pure translation adds exactly and leaves the rotations' bits alone.
+    EXPECT_TRUE(doc.transformSelection(ui::GroupTransform{centre, Quat(1, 0, 0, 0), Vec3(2, 0, 0)},
+                                       "Move key poses"));
+    for (int k : chosen) {
+        const KeyPose& b = before[static_cast<std::size_t>(k)];
+        const KeyPose& a = doc.motion().keyPoses[static_cast<std::size_t>(k)];
+        EXPECT_EQ(a.position, Vec3(b.position.x + 2.0, b.position.y, b.position.z));
+        EXPECT_EQ(a.rotation, b.rotation);
+    }
+}
+
+TEST(DocumentSelection, SetSelectionTransformRestartsFromTheEditsStartEachTime) {
+    ui::Document doc = fivePoses();
+    const std::vector<KeyPose> before = doc.motion().keyPoses;
+    doc.selectAll();
+    doc.beginEdit();
+    for (int frame = 1; frame <= 10; ++frame)  // a drag: the total change so far, each frame
+        doc.setSelectionTransform(
+            ui::GroupTransform{Vec3(0), Quat(1, 0, 0, 0), Vec3(0, 0.1 * frame, 0)});
+    EXPECT_TRUE(doc.commitEdit("Move key poses"));
+    for (std::size_t k = 0; k < before.size(); ++k)
+        EXPECT_EQ(doc.motion().keyPoses[k].position.y, before[k].position.y + 1.0);
+    EXPECT_TRUE(doc.undo());
+    EXPECT_FALSE(doc.canUndo());  // one step
+}
+
+TEST(DocumentSelection, DeleteRemovesTheWholeSelectionAndRefusesBelowTwoLeft) {
+    ui::Document doc = fivePoses();
+    const std::vector<KeyPose> before = doc.motion().keyPoses;
+    const std::vector<int> four = {0, 1, 2, 3};
+    doc.selectSet(four);
+    EXPECT_FALSE(doc.removeSelection());  // one would be left
+    EXPECT_EQ(doc.motion().keyPoses.size(), 5u);
+    EXPECT_FALSE(doc.canUndo());
+    const std::vector<int> two = {3, 1};
+    doc.selectSet(two);
+    EXPECT_TRUE(doc.removeSelection());
+    ASSERT_EQ(doc.motion().keyPoses.size(), 3u);
+    EXPECT_EQ(doc.motion().keyPoses[0].position, before[0].position);
+    EXPECT_EQ(doc.motion().keyPoses[1].position, before[2].position);
+    EXPECT_EQ(doc.motion().keyPoses[2].position, before[4].position);
+    EXPECT_EQ(doc.selection(), ints({1}));  // the one that took the first deleted one's place
+    EXPECT_EQ(doc.undoLabel(), "Delete key poses");
+    EXPECT_TRUE(doc.undo());
+    EXPECT_EQ(doc.motion().keyPoses.size(), 5u);
+    EXPECT_EQ(doc.selection(), ints({1, 3}));
+    EXPECT_EQ(doc.selected(), 1);
+}
+
+TEST(DocumentSelection, PasteInsertsCopiesAfterTheActiveKeyPoseSelectedAsOneStep) {
+    ui::Document doc = fivePoses();
+    const std::vector<KeyPose> before = doc.motion().keyPoses;
+    const std::vector<int> two = {0, 3};
+    doc.selectSet(two);
+    const std::vector<KeyPose> copied = doc.selectedKeyPoses();
+    ASSERT_EQ(copied.size(), 2u);
+    doc.select(1);
+    EXPECT_TRUE(doc.pasteAfter(doc.selected(), copied));
+    const auto& keys = doc.motion().keyPoses;
+    ASSERT_EQ(keys.size(), 7u);
+    EXPECT_EQ(keys[2].position, before[0].position);
+    EXPECT_EQ(keys[3].position, before[3].position);
+    EXPECT_EQ(keys[3].rotation, before[3].rotation);
+    EXPECT_EQ(keys[4].position, before[2].position);
+    EXPECT_EQ(doc.selection(), ints({2, 3}));
+    EXPECT_EQ(doc.selected(), 3);
+    EXPECT_EQ(doc.undoLabel(), "Paste key poses");
+    // Nothing selected: at the end.
+    doc.select(-1);
+    EXPECT_TRUE(doc.pasteAfter(doc.selected(), copied));
+    EXPECT_EQ(doc.motion().keyPoses.size(), 9u);
+    EXPECT_EQ(doc.selection(), ints({7, 8}));
+    EXPECT_TRUE(doc.undo());
+    EXPECT_TRUE(doc.undo());
+    EXPECT_EQ(doc.motion().keyPoses.size(), 5u);
+    EXPECT_FALSE(doc.pasteAfter(0, std::vector<KeyPose>{}));
+}
+
+TEST(DocumentSelection, DuplicateCopiesTheSelectionAfterItsLastKeyPose) {
+    ui::Document doc = fivePoses();
+    const std::vector<KeyPose> before = doc.motion().keyPoses;
+    const std::vector<int> two = {1, 2};
+    doc.selectSet(two);
+    EXPECT_TRUE(doc.duplicateSelection());
+    const auto& keys = doc.motion().keyPoses;
+    ASSERT_EQ(keys.size(), 7u);
+    EXPECT_EQ(keys[3].position, before[1].position);
+    EXPECT_EQ(keys[4].position, before[2].position);
+    EXPECT_EQ(keys[5].position, before[3].position);
+    EXPECT_EQ(doc.selection(), ints({3, 4}));
+    EXPECT_EQ(doc.undoLabel(), "Duplicate key poses");
+    doc.select(-1);
+    EXPECT_FALSE(doc.duplicateSelection());
 }
