@@ -8,6 +8,7 @@
 
 #include "keys.h"
 #include "math/quaternion.h"
+#include "selection.h"
 
 namespace motionlab::ui {
 
@@ -137,14 +138,57 @@ void Editor::frameAll() {
 }
 
 void Editor::frameSelection() {
-    const int s = document_.selected();
-    if (s < 0) {
+    if (document_.selection().empty()) {
         frameAll();
         return;
     }
-    const glm::dvec3 p = document_.motion().keyPoses[static_cast<std::size_t>(s)].position;
-    camera_.frame(p - glm::dvec3(2.0), p + glm::dvec3(2.0),
+    glm::dvec3 lo(1e300), hi(-1e300);
+    for (int k : document_.selection()) {
+        const glm::dvec3 p = document_.motion().keyPoses[static_cast<std::size_t>(k)].position;
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    camera_.frame(lo - glm::dvec3(2.0), hi + glm::dvec3(2.0),
                   viewport_.width / std::max(viewport_.height, 1.0f));
+}
+
+void Editor::showNotice(std::string message) {
+    notice_ = std::move(message);
+    noticeSeconds_ = 4.0;
+}
+
+void Editor::copySelection() {
+    if (document_.selection().empty()) return;
+    clipboard_ = document_.selectedKeyPoses();
+    // The system clipboard gets them as a preset's JSON, to paste into a file.
+    Preset copied;
+    copied.name = "copied key poses";
+    copied.motion.keyPoses = clipboard_;
+    ImGui::SetClipboardText(serializePreset(copied).c_str());
+}
+
+void Editor::paste() {
+    if (clipboard_.empty() || gizmo_.dragging() || modal_.active()) return;
+    document_.pasteAfter(document_.selected(), clipboard_);
+}
+
+void Editor::duplicateSelection() {
+    if (gizmo_.dragging() || modal_.active()) return;
+    document_.duplicateSelection();
+}
+
+void Editor::deleteSelection() {
+    if (gizmo_.dragging() || modal_.active() || document_.selection().empty()) return;
+    if (!document_.removeSelection()) {
+        const std::size_t n = document_.motion().keyPoses.size();
+        const std::size_t k = document_.selection().size();
+        char text[160];
+        std::snprintf(text, sizeof text,
+                      "Not deleted: a motion keeps at least %d key poses (deleting %zu of %zu "
+                      "would leave %zu).",
+                      kMinKeyPoses, k, n, n - k);
+        showNotice(text);
+    }
 }
 
 void Editor::frame(double dt) {
@@ -153,6 +197,8 @@ void Editor::frame(double dt) {
     framebufferScale_ = toGlm(io.DisplayFramebufferScale);
     const float scale = ImGui::GetFontSize() / 13.0f;
     items_.clear();
+    noticeSeconds_ -= dt;
+    if (noticeSeconds_ <= 0.0) notice_.clear();
 
     drawMenuBar();
     const float top = ImGui::GetFrameHeight();
@@ -220,6 +266,8 @@ void Editor::render(Renderer& renderer) const {
 void Editor::handleShortcuts() {
     const ImGuiIO& io = ImGui::GetIO();
     const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
+    // A typed transform takes every key until it is applied or cancelled (handleViewport).
+    if (modal_.active()) return;
     // File and history shortcuts work even while a text field has the keyboard, except that
     // Ctrl+Z inside a text field is the field's own undo.
     if (ctrl && keyPressed(key::S)) {
@@ -250,8 +298,26 @@ void Editor::handleShortcuts() {
         return;
     }
     if (!ctrl) {
-        if (keyPressed(key::G)) gizmoSettings_.mode = GizmoMode::Translate;
-        if (keyPressed(key::R)) gizmoSettings_.mode = GizmoMode::Rotate;
+        // G and R set the gizmo's mode; over the viewport with a selection they also start a
+        // typed transform.
+        const bool overViewport = viewport_.contains(toGlm(io.MousePos)) && !io.WantCaptureMouse;
+        const bool canStart = overViewport && !document_.selection().empty() && !gizmo_.dragging();
+        if (keyPressed(key::G)) {
+            gizmoSettings_.mode = GizmoMode::Translate;
+            if (canStart) startModalTransform(ModalKind::Move);
+        }
+        if (keyPressed(key::R)) {
+            gizmoSettings_.mode = GizmoMode::Rotate;
+            if (canStart) startModalTransform(ModalKind::Rotate);
+        }
+        if (modal_.active()) return;
+        if (keyPressed(key::A)) {
+            if (io.KeyAlt) {
+                document_.select(-1);
+            } else {
+                document_.selectAll();
+            }
+        }
         if (keyPressed(key::L)) {
             gizmoSettings_.space =
                 gizmoSettings_.space == GizmoSpace::World ? GizmoSpace::Local : GizmoSpace::World;
@@ -259,14 +325,84 @@ void Editor::handleShortcuts() {
         if (keyPressed(key::Space)) playback_.playing = !playback_.playing;
         if (keyPressed(key::F)) frameSelection();
         if (keyPressed(key::Home)) frameAll();
-        if (keyPressed(key::Delete) && !gizmo_.dragging()) document_.remove(document_.selected());
+        if (keyPressed(key::Delete)) deleteSelection();
         handleViewKeys();
         const int n = static_cast<int>(document_.motion().keyPoses.size());
         if (n > 0 && keyPressed(key::Right)) document_.select((document_.selected() + 1) % n);
         if (n > 0 && keyPressed(key::Left)) document_.select((document_.selected() + n - 1) % n);
-    } else if (keyPressed(key::D) && !gizmo_.dragging()) {
-        document_.duplicate(document_.selected());
+    } else {
+        if (keyPressed(key::D)) duplicateSelection();
+        if (keyPressed(key::C)) copySelection();
+        if (keyPressed(key::V)) paste();
     }
+}
+
+KeyPose Editor::gizmoPivot() const {
+    const auto& keys = document_.motion().keyPoses;
+    KeyPose pivot = keys[static_cast<std::size_t>(document_.selected())];
+    pivot.position = document_.selectionCentre();
+    return pivot;
+}
+
+void Editor::startModalTransform(ModalKind kind) {
+    if (document_.selected() < 0) return;
+    const KeyPose pivot = gizmoPivot();
+    document_.beginEdit();
+    modal_.begin(kind, pivot.position, pivot.rotation, toGlm(ImGui::GetIO().MousePos));
+}
+
+bool Editor::updateModalTransform() {
+    if (!modal_.active()) return false;
+    const ImGuiIO& io = ImGui::GetIO();
+    if (keyPressed(key::G)) modal_.switchKind(ModalKind::Move);
+    if (keyPressed(key::R)) modal_.switchKind(ModalKind::Rotate);
+    for (int a = 0; a < 3; ++a)
+        if (keyPressed(key::X + a)) modal_.constrain(a);
+    for (int d = 0; d <= 9; ++d)
+        if (keyPressed(key::Num0 + d) || keyPressed(key::Keypad0 + d))
+            modal_.type(static_cast<char>('0' + d));
+    if (keyPressed(key::Period) || keyPressed(key::KeypadDecimal)) modal_.type('.');
+    if (keyPressed(key::Minus) || keyPressed(key::KeypadSubtract)) modal_.type('-');
+    if (keyPressed(key::Backspace)) modal_.type('\b');
+    const GroupTransform t = modal_.update(toGlm(io.MousePos), io.KeyCtrl || gizmoSettings_.snap,
+                                           camera_, viewport_, gizmoSettings_);
+    document_.setSelectionTransform(t);
+    if (keyPressed(key::Escape) || ImGui::IsMouseClicked(mouse::Right)) {
+        document_.cancelEdit();
+        modal_.end();
+    } else if (keyPressed(key::Enter) || keyPressed(key::KeypadEnter) ||
+               ImGui::IsMouseClicked(mouse::Left)) {
+        const bool many = document_.selection().size() > 1;
+        const char* label = modal_.kind() == ModalKind::Move
+                                ? (many ? "Move key poses" : "Move key pose")
+                                : (many ? "Rotate key poses" : "Rotate key pose");
+        document_.commitEdit(label);
+        modal_.end();
+    }
+    // The click that applied it belongs to it: it neither selects nor grabs the gizmo.
+    leftPressedInViewport_ = boxSelecting_ = false;
+    return true;
+}
+
+int Editor::pickKeyPose(const glm::vec2& mouse) const {
+    int best = -1;
+    float bestDistance = 14.0f;
+    const auto& keys = document_.motion().keyPoses;
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+        glm::vec2 p;
+        if (!camera_.project(keys[i].position, viewport_, p)) continue;
+        const float d = glm::length(p - mouse);
+        if (d < bestDistance) {
+            bestDistance = d;
+            best = static_cast<int>(i);
+        }
+    }
+    return best;
+}
+
+std::optional<std::pair<glm::vec2, glm::vec2>> Editor::selectionBox() const {
+    if (!boxSelecting_) return std::nullopt;
+    return std::pair{pressPosition_, toGlm(ImGui::GetIO().MousePos)};
 }
 
 bool Editor::navigateCamera(bool mayStart) {
@@ -314,9 +450,10 @@ void Editor::handleViewport() {
     const glm::vec2 mouse = toGlm(io.MousePos);
     const bool overViewport = viewport_.contains(mouse) && !io.WantCaptureMouse;
     const bool alt = io.KeyAlt;
-    const bool navigating = navigateCamera(overViewport && !gizmo_.dragging());
+    const bool navigating = navigateCamera(overViewport && !gizmo_.dragging() && !modal_.active());
+    if (updateModalTransform()) return;
 
-    // The gizmo on the selected key pose.
+    // The gizmo on the selection: on its centre, turned as the active key pose.
     const int selected = document_.selected();
     GizmoInput input;
     input.mouse = mouse;
@@ -327,42 +464,56 @@ void Editor::handleViewport() {
     input.cancel = ImGui::IsKeyPressed(key::Escape) || ImGui::IsMouseClicked(mouse::Right);
     bool gizmoTookPress = false;
     if (selected >= 0) {
-        KeyPose& keyPose =
-            document_.mutablePreset().motion.keyPoses[static_cast<std::size_t>(selected)];
-        const GizmoResult r = gizmo_.update(input, keyPose, camera_, viewport_, gizmoSettings_);
+        const GizmoResult r =
+            gizmo_.update(input, gizmoPivot(), camera_, viewport_, gizmoSettings_);
         if (r.started) {
             document_.beginEdit();
             gizmoTookPress = true;
+            dragCentre_ = gizmoPivot().position;
         }
-        if (r.dragging || r.finished) keyPose = r.pose;
+        if (r.dragging || r.finished)
+            document_.setSelectionTransform(GroupTransform{dragCentre_, r.turned, r.moved});
         if (r.finished) {
-            document_.commitEdit(gizmoSettings_.mode == GizmoMode::Rotate ? "Rotate key pose"
-                                                                          : "Move key pose");
+            const bool many = document_.selection().size() > 1;
+            document_.commitEdit(gizmoSettings_.mode == GizmoMode::Rotate
+                                     ? (many ? "Rotate key poses" : "Rotate key pose")
+                                     : (many ? "Move key poses" : "Move key pose"));
         }
         if (r.cancelled) document_.cancelEdit();
     }
 
-    // Click to select a key pose: a press and release within a few pixels, not on the gizmo.
+    // A press not on the gizmo: a click (press and release within a few pixels) selects the
+    // key pose under the mouse, Shift toggles it; a drag from empty space draws a box that
+    // selects the key poses whose origins are inside (Shift adds them, Ctrl removes them).
     if (input.pressed && overViewport && !gizmoTookPress && gizmo_.hovered() == GizmoHandle::None) {
         leftPressedInViewport_ = true;
+        boxSelecting_ = false;
         pressPosition_ = mouse;
     }
-    if (leftPressedInViewport_ && ImGui::IsMouseReleased(mouse::Left)) {
-        leftPressedInViewport_ = false;
-        if (glm::length(mouse - pressPosition_) < 4.0f) {
-            int best = -1;
-            float bestDistance = 14.0f;
-            const auto& keys = document_.motion().keyPoses;
-            for (std::size_t i = 0; i < keys.size(); ++i) {
-                glm::vec2 p;
-                if (!camera_.project(keys[i].position, viewport_, p)) continue;
-                const float d = glm::length(p - mouse);
-                if (d < bestDistance) {
-                    bestDistance = d;
-                    best = static_cast<int>(i);
-                }
-            }
-            if (best >= 0) document_.select(best);
+    if (!leftPressedInViewport_) return;
+    if (!boxSelecting_ && glm::length(mouse - pressPosition_) >= 4.0f &&
+        pickKeyPose(pressPosition_) < 0)
+        boxSelecting_ = true;
+    if (boxSelecting_ && ImGui::IsKeyPressed(key::Escape)) {
+        leftPressedInViewport_ = boxSelecting_ = false;
+        return;
+    }
+    if (!ImGui::IsMouseReleased(mouse::Left)) return;
+    leftPressedInViewport_ = false;
+    if (boxSelecting_) {
+        boxSelecting_ = false;
+        const std::vector<int> inside =
+            keyPosesInRect(document_.motion().keyPoses, camera_, viewport_, pressPosition_, mouse);
+        using Mode = Document::SelectMode;
+        document_.selectSet(inside, io.KeyShift  ? Mode::Add
+                                    : io.KeyCtrl ? Mode::Remove
+                                                 : Mode::Replace);
+    } else if (glm::length(mouse - pressPosition_) < 4.0f) {
+        const int hit = pickKeyPose(mouse);
+        if (hit >= 0 && io.KeyShift) {
+            document_.toggleSelected(hit);
+        } else if (hit >= 0) {
+            document_.select(hit);
         }
     }
 }
@@ -377,7 +528,7 @@ void Editor::buildScene() {
     if (view_.frames) {
         for (std::size_t i = 0; i < keys.size(); ++i) {
             addFrame(scene_, keys[i], 0.7 * view_.objectScale,
-                     static_cast<int>(i) == document_.selected());
+                     document_.isSelected(static_cast<int>(i)));
         }
     }
     // Paths of the origin.
@@ -481,12 +632,60 @@ void Editor::drawOverlay(ImDrawList* list) {
             list->AddText(ImVec2(p.x + 6, p.y - 16), IM_COL32(240, 220, 90, 255), text);
         }
     }
-    const int selected = document_.selected();
-    if (selected >= 0) {
-        gizmo_.draw(list, document_.motion().keyPoses[static_cast<std::size_t>(selected)], camera_,
-                    viewport_, gizmoSettings_);
-    }
+    if (document_.selected() >= 0 && !modal_.active())
+        gizmo_.draw(list, gizmoPivot(), camera_, viewport_, gizmoSettings_);
+    drawSelectionOverlay(list);
     list->PopClipRect();
+}
+
+void Editor::drawSelectionOverlay(ImDrawList* list) {
+    const auto& keys = document_.motion().keyPoses;
+    // A ring on every selected origin, brighter on the active one.
+    for (int k : document_.selection()) {
+        glm::vec2 p;
+        if (!camera_.project(keys[static_cast<std::size_t>(k)].position, viewport_, p)) continue;
+        const bool active = k == document_.selected();
+        list->AddCircle(ImVec2(p.x, p.y), active ? 9.0f : 7.0f,
+                        active ? IM_COL32(255, 230, 120, 255) : IM_COL32(255, 170, 60, 220), 0,
+                        2.0f);
+    }
+    if (const auto box = selectionBox()) {
+        const ImVec2 a(std::min(box->first.x, box->second.x),
+                       std::min(box->first.y, box->second.y));
+        const ImVec2 b(std::max(box->first.x, box->second.x),
+                       std::max(box->first.y, box->second.y));
+        list->AddRectFilled(a, b, IM_COL32(120, 170, 255, 40));
+        list->AddRect(a, b, IM_COL32(150, 190, 255, 220));
+    }
+    const ImVec2 corner(viewport_.x + 10.0f, viewport_.y + viewport_.height - 28.0f);
+    if (modal_.active()) {
+        // The constraint as a long line through the centre, in its axis colour.
+        if (modal_.axis() >= 0) {
+            const Vec3 c = document_.selectionCentre();
+            const double reach = 2000.0 * camera_.pixelSize(c, viewport_);
+            const Vec3 a = modal_.axisDirection();
+            glm::vec2 p, q;
+            if (camera_.project(c - reach * a, viewport_, p) &&
+                camera_.project(c + reach * a, viewport_, q)) {
+                const ImU32 colors[3] = {IM_COL32(230, 70, 60, 255), IM_COL32(90, 200, 70, 255),
+                                         IM_COL32(70, 120, 240, 255)};
+                list->AddLine(ImVec2(p.x, p.y), ImVec2(q.x, q.y), colors[modal_.axis()], 1.5f);
+            }
+        }
+        char text[160];
+        modal_.readout(text, sizeof text);
+        const ImVec2 size = ImGui::CalcTextSize(text);
+        list->AddRectFilled(ImVec2(corner.x - 4, corner.y - 3),
+                            ImVec2(corner.x + size.x + 4, corner.y + size.y + 3),
+                            IM_COL32(20, 20, 24, 210), 3.0f);
+        list->AddText(corner, IM_COL32(255, 230, 120, 255), text);
+    } else if (!notice_.empty()) {
+        const ImVec2 size = ImGui::CalcTextSize(notice_.c_str());
+        list->AddRectFilled(ImVec2(corner.x - 4, corner.y - 3),
+                            ImVec2(corner.x + size.x + 4, corner.y + size.y + 3),
+                            IM_COL32(60, 20, 20, 220), 3.0f);
+        list->AddText(corner, IM_COL32(255, 200, 190, 255), notice_.c_str());
+    }
 }
 
 }  // namespace motionlab::ui

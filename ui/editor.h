@@ -19,6 +19,7 @@
 #include "document.h"
 #include "file_browser.h"
 #include "gizmo.h"
+#include "modal_transform.h"
 #include "motion/analysis.h"
 #include "motion/motion.h"
 #include "playground.h"
@@ -131,6 +132,15 @@ class Editor {
     bool confirmationPending() const { return pending_ != Pending::None; }
     bool recoveryPending() const { return recoveryPrompt_; }
     bool helpVisible() const { return help_; }
+    // The typed transform (G or R over the viewport) while it runs.
+    const ModalTransform& modalTransform() const { return modal_; }
+    // The box being dragged to select key poses, as two corners, while it is.
+    std::optional<std::pair<glm::vec2, glm::vec2>> selectionBox() const;
+    // A short message the viewport shows for a few seconds ("" when none): why a command was
+    // refused.
+    const std::string& notice() const { return notice_; }
+    // The key poses Ctrl+C copied (the in-editor clipboard).
+    const std::vector<KeyPose>& clipboard() const { return clipboard_; }
     // Where a widget was drawn in the last frame, by its probe id ("key.add", "motion.scheme",
     // "key.list.2", "modal.ok", ...; docs/editor.md lists them), so that tests and replay
     // scripts can click it. Nothing when it was not drawn.
@@ -147,6 +157,11 @@ class Editor {
     void redo();
     void frameSelection();
     void frameAll();
+    // The selection's commands (Ctrl+C, Ctrl+V, Ctrl+D, Delete).
+    void copySelection();
+    void paste();
+    void duplicateSelection();
+    void deleteSelection();
 
   private:
     enum class Pending { None, New, NewBugs, Open, Quit };
@@ -164,6 +179,15 @@ class Editor {
     void drawPlots();
     void drawViewportToolbar();
     void handleViewport();
+    // The key pose under the mouse (for click selection), or -1.
+    int pickKeyPose(const glm::vec2& mouse) const;
+    // Where the gizmo sits: the selection's centre, turned as the active key pose.
+    KeyPose gizmoPivot() const;
+    void startModalTransform(ModalKind kind);
+    // The typed transform's keys and mouse for this frame; true while it runs.
+    bool updateModalTransform();
+    void drawSelectionOverlay(ImDrawList* list);
+    void showNotice(std::string message);
     // The numeric views (keypad 1 / 3 / 7, 5 for orthographic), in both workspaces.
     void handleViewKeys();
     // Orbit, pan and zoom from the mouse; a drag may start when mayStart. Returns whether the
@@ -232,6 +256,12 @@ class Editor {
     glm::vec2 pressPosition_{0.0f};
     bool leftPressedInViewport_ = false;
     bool navigating_ = false;
+    bool boxSelecting_ = false;  // the left drag from pressPosition_ draws a selection box
+    Vec3 dragCentre_{0.0};       // the gizmo drag's pivot at its start
+    ModalTransform modal_;
+    std::vector<KeyPose> clipboard_;
+    std::string notice_;
+    double noticeSeconds_ = 0.0;  // how long notice_ still shows
     struct ItemProbe {
         std::string id;
         Rect rect;

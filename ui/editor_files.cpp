@@ -18,16 +18,23 @@ struct Shortcut {
 };
 
 constexpr Shortcut kShortcuts[] = {
-    {"G / R", "move / rotate gizmo"},
+    {"G / R", "move / rotate gizmo; over the viewport, also move / rotate the selection"},
+    {"  then X / Y / Z", "constrain to a world axis (twice: the active pose's own axis)"},
+    {"  then 0-9 . -", "type the distance or angle (degrees); - flips the sign"},
+    {"  then Enter, left click", "apply (Esc or right click: cancel)"},
     {"L", "gizmo in the key pose's local frame / the world frame"},
     {"Ctrl (while dragging)", "snap to the grid step / angle step"},
     {"Esc or right click", "cancel a gizmo drag"},
     {"Left click", "select a key pose (on its origin) or grab a gizmo handle"},
+    {"Shift+click", "add a key pose to the selection, or take it out"},
+    {"Left drag on empty space", "box select (Shift: add, Ctrl: remove)"},
+    {"A / Alt+A", "select all / none"},
     {"Left / Right arrow", "select the previous / next key pose"},
-    {"Delete", "delete the selected key pose"},
-    {"Ctrl+D", "duplicate the selected key pose"},
+    {"Delete", "delete the selected key poses"},
+    {"Ctrl+C / Ctrl+V", "copy / paste key poses (after the active one)"},
+    {"Ctrl+D", "duplicate the selected key poses"},
     {"Space", "play / pause"},
-    {"F", "frame the selected key pose"},
+    {"F", "frame the selected key poses"},
     {"Home", "frame everything"},
     {"Middle drag, Alt+left drag", "orbit"},
     {"Shift+middle drag, Alt+middle drag", "pan"},
@@ -218,12 +225,18 @@ void Editor::drawMenuBar() {
         if (ImGui::MenuItem(redoText.c_str(), "Ctrl+Shift+Z", false, document_.canRedo())) redo();
         ImGui::Separator();
         if (workspace_ == Workspace::Motion) {
-            const int s = document_.selected();
-            if (ImGui::MenuItem("Duplicate key pose", "Ctrl+D", false, s >= 0))
-                document_.duplicate(s);
-            if (ImGui::MenuItem("Delete key pose", "Delete", false,
-                                s >= 0 && document_.motion().keyPoses.size() > 2))
-                document_.remove(s);
+            const std::size_t count = document_.selection().size();
+            const std::size_t n = document_.motion().keyPoses.size();
+            if (ImGui::MenuItem("Copy key poses", "Ctrl+C", false, count > 0)) copySelection();
+            if (ImGui::MenuItem("Paste key poses", "Ctrl+V", false, !clipboard_.empty())) paste();
+            if (ImGui::MenuItem("Duplicate key poses", "Ctrl+D", false, count > 0))
+                duplicateSelection();
+            if (ImGui::MenuItem("Delete key poses", "Delete", false,
+                                count > 0 && n - count >= static_cast<std::size_t>(kMinKeyPoses)))
+                deleteSelection();
+            ImGui::Separator();
+            if (ImGui::MenuItem("Select all", "A", false, n > 0)) document_.selectAll();
+            if (ImGui::MenuItem("Select none", "Alt+A", false, count > 0)) document_.select(-1);
         } else {
             const int s = playground_.selected();
             if (ImGui::MenuItem("Delete bug", "Delete", false, s >= 0 && document_.preset().bugs))

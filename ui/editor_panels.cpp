@@ -45,16 +45,30 @@ void Editor::drawKeyPosePanel() {
     const int n = static_cast<int>(keys.size());
     const int selected = doc.selected();
 
+    // Click selects one row, Ctrl+click toggles a row, Shift+click selects from the active row;
+    // the active row's text is yellow, as its label in the viewport.
     ImGui::BeginChild("##keylist", ImVec2(0, ImGui::GetTextLineHeightWithSpacing() * 7.5f), true);
+    const ImGuiIO& io = ImGui::GetIO();
     for (int i = 0; i < n; ++i) {
         const Vec3& p = keys[static_cast<std::size_t>(i)].position;
         char label[96];
         std::snprintf(label, sizeof label, "%2d   %8.3f %8.3f %8.3f##key%d", i, p.x, p.y, p.z, i);
-        if (ImGui::Selectable(label, i == selected)) doc.select(i);
+        if (i == selected) ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(255, 230, 120, 255));
+        if (ImGui::Selectable(label, doc.isSelected(i))) {
+            if (io.KeyCtrl) {
+                doc.toggleSelected(i);
+            } else if (io.KeyShift) {
+                doc.selectRange(i);
+            } else {
+                doc.select(i);
+            }
+        }
+        if (i == selected) ImGui::PopStyleColor();
         noteItem("key.list." + std::to_string(i));
         if (i == selected && ImGui::IsWindowAppearing()) ImGui::SetScrollHereY();
     }
     ImGui::EndChild();
+    const int count = static_cast<int>(doc.selection().size());
 
     const bool has = selected >= 0;
     if (n == 0) {
@@ -76,12 +90,19 @@ void Editor::drawKeyPosePanel() {
             "Insert a key pose at the screw midpoint between the selected one and the next");
     ImGui::EndDisabled();
     ImGui::SameLine();
-    if (ImGui::Button("Duplicate")) doc.duplicate(selected);
+    ImGui::BeginDisabled(!has);
+    if (ImGui::Button("Duplicate")) duplicateSelection();
     noteItem("key.duplicate");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Copies of the selected key poses, after the last of them (Ctrl+D)");
+    ImGui::EndDisabled();
     ImGui::SameLine();
-    ImGui::BeginDisabled(!has || n <= 2);
-    if (ImGui::Button("Delete")) doc.remove(selected);
+    ImGui::BeginDisabled(!has || n - count < kMinKeyPoses);
+    if (ImGui::Button("Delete")) deleteSelection();
     noteItem("key.delete");
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+        ImGui::SetTooltip("Delete the selected key poses (a motion keeps at least %d)",
+                          kMinKeyPoses);
     ImGui::EndDisabled();
     ImGui::SameLine();
     ImGui::BeginDisabled(!has || selected == 0);
@@ -107,7 +128,11 @@ void Editor::drawKeyPosePanel() {
     }
 
     const KeyPose current = keys[static_cast<std::size_t>(selected)];
-    ImGui::Text("Key pose %d", selected);
+    if (count > 1) {
+        ImGui::Text("%d key poses selected; editing the active one, %d", count, selected);
+    } else {
+        ImGui::Text("Key pose %d", selected);
+    }
     ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x / 3.0f - 4.0f);
     static constexpr std::array<const char*, 3> kPositionIds = {"##px", "##py", "##pz"};
     for (int c = 0; c < 3; ++c) {
@@ -358,8 +383,9 @@ void Editor::drawTimeline(float height) {
     for (int j = 0; j < n; ++j) {
         const float x = p0.x + width * static_cast<float>(motion_.keyPoseParameter(j));
         const float y = p0.y + 9.0f;
-        const ImU32 c =
-            j == document_.selected() ? IM_COL32(255, 220, 90, 255) : IM_COL32(200, 200, 210, 255);
+        const ImU32 c = j == document_.selected() ? IM_COL32(255, 220, 90, 255)
+                        : document_.isSelected(j) ? IM_COL32(255, 170, 60, 255)
+                                                  : IM_COL32(200, 200, 210, 255);
         list->AddQuadFilled(ImVec2(x, y - 5), ImVec2(x + 5, y), ImVec2(x, y + 5), ImVec2(x - 5, y),
                             c);
     }

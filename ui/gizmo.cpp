@@ -221,21 +221,23 @@ GizmoResult Gizmo::update(const GizmoInput& input, const KeyPose& current,
             const glm::dvec3 delta = hit - startHit_;
             const int i = axisOf(active_);
             KeyPose pose = start_;
+            Vec3 moved(0.0);
+            Quat turned(1.0, 0.0, 0.0, 0.0);
             if (isAxis(active_)) {
                 double d = glm::dot(delta, axes_[i]);
                 if (input.snap) d = snapTo(d, settings.gridStep);
-                pose.position = start_.position + d * axes_[i];
+                moved = d * axes_[i];
             } else if (isPlane(active_)) {
                 for (int j : {(i + 1) % 3, (i + 2) % 3}) {
                     double d = glm::dot(delta, axes_[j]);
                     if (input.snap) d = snapTo(d, settings.gridStep);
-                    pose.position += d * axes_[j];
+                    moved += d * axes_[j];
                 }
             } else if (active_ == GizmoHandle::Screen) {
                 for (int j = 0; j < 3; ++j) {
                     double d = glm::dot(delta, axes_[j]);
                     if (input.snap) d = snapTo(d, settings.gridStep);
-                    pose.position += d * axes_[j];
+                    moved += d * axes_[j];
                 }
             } else if (isRotate(active_)) {
                 const glm::dvec3 v0 = startHit_ - pivot, v1 = hit - pivot;
@@ -246,11 +248,17 @@ GizmoResult Gizmo::update(const GizmoInput& input, const KeyPose& current,
                 lastAngle_ = angle;
                 const double step = settings.angleStepDegrees * kPi / 180.0;
                 const double applied = input.snap ? snapTo(totalAngle_, step) : totalAngle_;
-                pose.rotation = normalized(axisAngle(a, applied) * start_.rotation);
+                turned = axisAngle(a, applied);
+                pose.rotation = normalized(turned * start_.rotation);
             }
+            pose.position = start_.position + moved;
             last_ = pose;
+            lastMoved_ = moved;
+            lastTurned_ = turned;
         }
         r.pose = last_;
+        r.moved = lastMoved_;
+        r.turned = lastTurned_;
         if (!input.down) {
             r.finished = true;
             active_ = GizmoHandle::None;
@@ -282,6 +290,8 @@ GizmoResult Gizmo::update(const GizmoInput& input, const KeyPose& current,
     if (!intersectPlane(camera.ray(input.mouse, viewport), p, n, hit)) return r;
     start_ = current;
     last_ = current;
+    lastMoved_ = Vec3(0.0);
+    lastTurned_ = Quat(1.0, 0.0, 0.0, 0.0);
     planeNormal_ = n;
     startHit_ = hit;
     lastAngle_ = totalAngle_ = 0.0;

@@ -54,6 +54,10 @@ struct GizmoResult {
     bool finished = false;   // the drag ended this frame (commit the undo step)
     bool cancelled = false;  // the drag was abandoned (restore the key pose)
     KeyPose pose;
+    // The change since the drag began: pose is the start turned by turned about its origin,
+    // then moved by moved (the editor applies the same change to a multi-selection).
+    Vec3 moved{0.0, 0.0, 0.0};
+    Quat turned{1.0, 0.0, 0.0, 0.0};
 };
 
 class Gizmo {
@@ -84,6 +88,8 @@ class Gizmo {
     GizmoHandle active_ = GizmoHandle::None;
     GizmoMode activeMode_ = GizmoMode::Translate;
     KeyPose start_, last_;
+    Vec3 lastMoved_{0.0};
+    Quat lastTurned_{1.0, 0.0, 0.0, 0.0};
     glm::dvec3 planeNormal_{0.0}, startHit_{0.0};
     glm::dvec3 axes_[3];  // the frame at the start of the drag
     double lastAngle_ = 0.0, totalAngle_ = 0.0;

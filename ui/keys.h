@@ -7,10 +7,12 @@
 namespace motionlab::ui::key {
 
 inline constexpr int Space = 32;
+inline constexpr int Minus = 45;
 inline constexpr int Period = 46;
 inline constexpr int Num0 = 48;  // '0' .. '9' are 48 .. 57
 inline constexpr int A = 65;     // 'A' .. 'Z' are 65 .. 90
 inline constexpr int B = 66;
+inline constexpr int C = 67;
 inline constexpr int D = 68;
 inline constexpr int F = 70;
 inline constexpr int G = 71;
@@ -20,6 +22,7 @@ inline constexpr int O = 79;
 inline constexpr int R = 82;
 inline constexpr int S = 83;
 inline constexpr int T = 84;
+inline constexpr int V = 86;
 inline constexpr int X = 88;
 inline constexpr int Y = 89;
 inline constexpr int Z = 90;
@@ -41,6 +44,8 @@ inline constexpr int Keypad3 = 323;
 inline constexpr int Keypad5 = 325;
 inline constexpr int Keypad7 = 327;
 inline constexpr int KeypadDecimal = 330;
+inline constexpr int KeypadSubtract = 333;
+inline constexpr int KeypadEnter = 335;
 inline constexpr int LeftShift = 340;
 inline constexpr int LeftControl = 341;
 inline constexpr int LeftAlt = 342;

@@ -50,7 +50,7 @@ int keyFromName(const std::string& raw) {
         {"end", key::End},          {"left", key::Left},
         {"right", key::Right},      {"up", key::Up},
         {"down", key::Down},        {"f1", key::F1},
-        {"period", key::Period},
+        {"period", key::Period},    {"minus", key::Minus},
     };
     for (const auto& [n, code] : kNames)
         if (name == n) return code;

@@ -40,6 +40,9 @@ static_assert(ui::key::LeftControl == GLFW_KEY_LEFT_CONTROL &&
               ui::key::RightAlt == GLFW_KEY_RIGHT_ALT);
 static_assert(ui::key::Right == GLFW_KEY_RIGHT && ui::key::Up == GLFW_KEY_UP &&
               ui::key::Num0 == GLFW_KEY_0);
+static_assert(ui::key::Minus == GLFW_KEY_MINUS && ui::key::KeypadSubtract == GLFW_KEY_KP_SUBTRACT &&
+              ui::key::KeypadEnter == GLFW_KEY_KP_ENTER &&
+              ui::key::KeypadDecimal == GLFW_KEY_KP_DECIMAL);
 
 namespace {
 

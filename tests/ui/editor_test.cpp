@@ -132,7 +132,12 @@ TEST_F(EditorTest, RotateDragTurnsAboutTheChosenAxisByTheRayAngle) {
     ASSERT_TRUE(h.editor().open(copyOf("two-poses.json")));
     ui::Editor& e = h.editor();
     e.document().select(1);
+    // R over the viewport starts a typed turn too (its own tests are below); Esc cancels it and
+    // leaves the gizmo in Rotate mode.
     h.press({ui::key::R});
+    EXPECT_TRUE(e.modalTransform().active());
+    h.press({ui::key::Escape});
+    EXPECT_FALSE(e.modalTransform().active());
     EXPECT_EQ(e.gizmoSettings().mode, ui::GizmoMode::Rotate);
     const KeyPose before = e.document().motion().keyPoses[1];
     // Grab the Y ring where it is well in view and drag along it.
@@ -171,6 +176,7 @@ TEST_F(EditorTest, CtrlSnapsMovesToTheGridAndTurnsToTheAngleStep) {
     EXPECT_NEAR(std::remainder(moved, 0.25), 0.0, 1e-12);
 
     h.press({ui::key::R});
+    h.press({ui::key::Escape});
     e.gizmoSettings().angleStepDegrees = 15.0;
     h.frame();
     const Quat q0 = e.document().motion().keyPoses[0].rotation;
@@ -579,4 +585,322 @@ TEST_F(EditorTest, AnEditTheRulesRefuseIsUndoneAndTheErrorModalSaysWhich) {
     EXPECT_NE(h.editor().errorMessage()->find("motion.keyposes[0].position[0]"), std::string::npos)
         << *h.editor().errorMessage();
     EXPECT_TRUE(std::isfinite(h.editor().motion().evaluate(0.0).O.x));
+}
+
+// [SECTION] Multiple selection and typed transforms
+
+namespace {
+
+// A point of the viewport away from the key poses of default.json and the toolbar, for keys
+// that act where the mouse is.
+glm::vec2 emptySpot(ui::Editor& e) {
+    const glm::vec2 spot =
+        glm::floor(e.viewport().center() + glm::vec2(0.0f, 0.35f * e.viewport().height));
+    for (const KeyPose& k : e.document().motion().keyPoses) {
+        glm::vec2 p;
+        if (e.camera().project(k.position, e.viewport(), p)) {
+            EXPECT_GT(glm::length(p - spot), 20.0f);
+        }
+    }
+    return spot;
+}
+
+void typeKeys(HeadlessEditor& h, std::initializer_list<int> keys) {
+    for (int k : keys)
+        h.press({k});
+}
+
+}  // namespace
+
+TEST_F(EditorTest, TypedGrabAlongXMovesTheSelectionByExactlyTheTypedDistance) {
+    HeadlessEditor h;
+    ASSERT_TRUE(h.editor().open(copyOf("default.json")));
+    ui::Editor& e = h.editor();
+    const std::vector<int> chosen = {1, 3};
+    e.document().selectSet(chosen);
+    const std::vector<KeyPose> before = e.document().motion().keyPoses;
+    h.hover(emptySpot(e));
+    h.press({ui::key::G});
+    ASSERT_TRUE(e.modalTransform().active());
+    EXPECT_EQ(e.modalTransform().kind(), ui::ModalKind::Move);
+    h.hover(emptySpot(e) + glm::vec2(-60.0f, -25.0f));  // the mouse moves it meanwhile...
+    EXPECT_NE(e.document().motion().keyPoses[1].position, before[1].position);
+    typeKeys(h, {ui::key::X, ui::key::Num0 + 2});  // ... until a value is typed
+    EXPECT_EQ(e.modalTransform().axis(), 0);
+    EXPECT_EQ(e.modalTransform().typedValue(), 2.0);
+    h.press({ui::key::Enter});
+    EXPECT_FALSE(e.modalTransform().active());
+    const auto& keys = e.document().motion().keyPoses;
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+        const bool moved = k == 1 || k == 3;
+        EXPECT_EQ(keys[k].position, before[k].position + (moved ? Vec3(2.0, 0.0, 0.0) : Vec3(0.0)))
+            << k;
+        EXPECT_EQ(keys[k].rotation, before[k].rotation) << k;
+    }
+    EXPECT_EQ(e.document().undoLabel(), "Move key poses");
+    h.press({ui::key::LeftControl, ui::key::Z});
+    EXPECT_TRUE(
+        ui::samePreset(e.document().preset(), *loadPreset(kPresets / "default.json").preset));
+    EXPECT_FALSE(e.document().canUndo());  // the whole transform was one step
+}
+
+TEST_F(EditorTest, TypedRotateAboutZTurnsTheSelectionAboutItsCentreByExactlyTheTypedAngle) {
+    HeadlessEditor h;
+    ASSERT_TRUE(h.editor().open(copyOf("default.json")));
+    ui::Editor& e = h.editor();
+    h.hover(emptySpot(e));
+    h.press({ui::key::A});  // all
+    ASSERT_EQ(e.document().selection().size(), 5u);
+    const std::vector<KeyPose> before = e.document().motion().keyPoses;
+    Vec3 centre(0.0);
+    for (const KeyPose& k : before)
+        centre += k.position;
+    centre /= 5.0;
+    h.press({ui::key::R});
+    typeKeys(h, {ui::key::Z, ui::key::Num0 + 9, ui::key::Keypad0});
+    EXPECT_EQ(e.modalTransform().typedValue(), 90.0);
+    h.press({ui::key::Enter});
+    const Quat quarter(std::sqrt(0.5), 0.0, 0.0, std::sqrt(0.5));  // 90 degrees about +Z
+    for (std::size_t k = 0; k < before.size(); ++k) {
+        const KeyPose& a = e.document().motion().keyPoses[k];
+        const Vec3 arm = before[k].position - centre;
+        // Written out: (x, y) -> (-y, x) about the centre, z unchanged.
+        const Vec3 expected = centre + Vec3(-arm.y, arm.x, arm.z);
+        EXPECT_LT(glm::length(a.position - expected), 1e-12) << k;
+        EXPECT_NEAR(std::abs(glm::dot(a.rotation, quarter * before[k].rotation)), 1.0, 1e-12) << k;
+    }
+    EXPECT_EQ(e.document().undoLabel(), "Rotate key poses");
+}
+
+TEST_F(EditorTest, EscapeOrARightClickCancelsATypedTransformBitExactly) {
+    HeadlessEditor h;
+    ASSERT_TRUE(h.editor().open(copyOf("default.json")));
+    ui::Editor& e = h.editor();
+    const std::vector<int> chosen = {0, 2, 4};
+    e.document().selectSet(chosen);
+    const Preset original = e.document().preset();
+    const glm::vec2 spot = emptySpot(e);
+    h.hover(spot);
+    h.press({ui::key::R});
+    h.hover(spot + glm::vec2(80.0f, -70.0f));
+    EXPECT_FALSE(ui::samePreset(e.document().preset(), original));
+    h.press({ui::key::Escape});
+    EXPECT_FALSE(e.modalTransform().active());
+    EXPECT_TRUE(ui::samePreset(e.document().preset(), original));
+    h.press({ui::key::G});
+    typeKeys(h, {ui::key::Y, ui::key::Y, ui::key::Minus, ui::key::Num0 + 3});
+    EXPECT_TRUE(e.modalTransform().local());
+    EXPECT_EQ(e.modalTransform().typedValue(), -3.0);
+    EXPECT_FALSE(ui::samePreset(e.document().preset(), original));
+    ui::ReplayFrame right = h.state(spot);
+    right.buttons[1] = true;
+    h.frame(right);
+    h.frame(h.state(spot));
+    EXPECT_FALSE(e.modalTransform().active());
+    EXPECT_TRUE(ui::samePreset(e.document().preset(), original));
+    EXPECT_FALSE(e.document().canUndo());
+    EXPECT_EQ(e.document().selection(), chosen);
+}
+
+TEST_F(EditorTest, AMouseDrivenGrabFollowsTheMouseInTheScreenPlaneAndAClickAppliesIt) {
+    HeadlessEditor h;
+    ASSERT_TRUE(h.editor().open(copyOf("two-poses.json")));
+    ui::Editor& e = h.editor();
+    e.document().selectAll();
+    const std::vector<KeyPose> before = e.document().motion().keyPoses;
+    const Vec3 centre = 0.5 * (before[0].position + before[1].position);
+    const glm::vec2 from = glm::floor(project(e, centre) + glm::vec2(0.0f, 60.0f));
+    const glm::vec2 to = from + glm::vec2(50.0f, -20.0f);
+    h.hover(from);
+    h.press({ui::key::G});
+    h.hover(to);
+    // What the rays imply: the plane through the centre facing the camera.
+    const glm::dvec3 n = e.camera().forward();
+    const glm::dvec3 expected = hitPlane(e.camera().ray(to, e.viewport()), centre, n) -
+                                hitPlane(e.camera().ray(from, e.viewport()), centre, n);
+    h.click(to);
+    EXPECT_FALSE(e.modalTransform().active());
+    for (std::size_t k = 0; k < 2; ++k) {
+        const Vec3 moved = e.document().motion().keyPoses[k].position - before[k].position;
+        EXPECT_LT(glm::length(moved - expected), 1e-9) << k;
+    }
+    EXPECT_GT(glm::length(expected), 0.3);
+    EXPECT_EQ(e.document().undoLabel(), "Move key poses");
+    EXPECT_EQ(e.document().selection().size(), 2u);  // the applying click selected nothing
+}
+
+TEST_F(EditorTest, ShiftClickTogglesAndABoxSelectsTheKeyPosesWhoseOriginsAreInside) {
+    HeadlessEditor h;
+    ASSERT_TRUE(h.editor().open(kPresets / "default.json"));
+    ui::Editor& e = h.editor();
+    const auto& keys = e.document().motion().keyPoses;
+    std::vector<glm::vec2> at;
+    for (const KeyPose& k : keys)
+        at.push_back(project(e, k.position));
+    const auto shiftClick = [&](glm::vec2 p) {
+        h.frame(h.state(p, false, {ui::key::LeftShift}));
+        h.frame(h.state(p, true, {ui::key::LeftShift}));
+        h.frame(h.state(p, false, {ui::key::LeftShift}));
+    };
+    h.click(at[0]);
+    shiftClick(at[2]);
+    EXPECT_EQ(e.document().selection(), std::vector<int>({0, 2}));
+    EXPECT_EQ(e.document().selected(), 2);
+    shiftClick(at[0]);
+    EXPECT_EQ(e.document().selection(), std::vector<int>({2}));
+    h.press({ui::key::LeftAlt, ui::key::A});
+    EXPECT_TRUE(e.document().selection().empty());
+
+    // A box around key poses 1 and 2 alone (found from the projections), dragged from an empty
+    // corner; then Shift adds the box around 4, Ctrl takes 1 out again.
+    const auto boxAround = [&](std::initializer_list<int> inside) {
+        glm::vec2 lo(1e9f), hi(-1e9f);
+        for (int k : inside) {
+            lo = glm::min(lo, at[static_cast<std::size_t>(k)]);
+            hi = glm::max(hi, at[static_cast<std::size_t>(k)]);
+        }
+        lo = glm::floor(lo - 15.0f);
+        hi = glm::floor(hi + 15.0f);
+        std::vector<int> expected;  // which origins that box holds, computed here
+        for (std::size_t k = 0; k < at.size(); ++k) {
+            if (at[k].x >= lo.x && at[k].x <= hi.x && at[k].y >= lo.y && at[k].y <= hi.y)
+                expected.push_back(static_cast<int>(k));
+            EXPECT_GT(glm::length(at[k] - lo), 14.0f);  // the press is on empty space
+        }
+        return std::tuple{lo, hi, expected};
+    };
+    const auto [lo12, hi12, in12] = boxAround({1, 2});
+    ASSERT_EQ(in12, std::vector<int>({1, 2}));
+    h.drag(lo12, hi12);
+    EXPECT_EQ(e.document().selection(), std::vector<int>({1, 2}));
+    EXPECT_FALSE(e.selectionBox());
+    const auto [lo4, hi4, in4] = boxAround({4});
+    ASSERT_EQ(in4, std::vector<int>({4}));
+    h.drag(lo4, hi4, {ui::key::LeftShift});
+    EXPECT_EQ(e.document().selection(), std::vector<int>({1, 2, 4}));
+    const auto [lo1, hi1, in1] = boxAround({1});
+    ASSERT_EQ(in1, std::vector<int>({1}));
+    h.drag(lo1, hi1, {ui::key::LeftControl});
+    EXPECT_EQ(e.document().selection(), std::vector<int>({2, 4}));
+    EXPECT_FALSE(e.document().dirty());
+}
+
+TEST_F(EditorTest, TheGizmoMovesAndTurnsAMultiSelectionAboutItsCentre) {
+    HeadlessEditor h;
+    ASSERT_TRUE(h.editor().open(copyOf("default.json")));
+    ui::Editor& e = h.editor();
+    const std::vector<int> chosen = {1, 3};
+    e.document().selectSet(chosen);
+    h.frame();
+    std::vector<KeyPose> before = e.document().motion().keyPoses;
+    Vec3 centre = 0.5 * (before[1].position + before[3].position);
+    // The gizmo sits on the centre: its X arrow there.
+    const double length = ui::Gizmo::handleLength(KeyPose{centre, Quat(1, 0, 0, 0)}, e.camera(),
+                                                  e.viewport(), e.gizmoSettings());
+    const glm::vec2 from = glm::floor(project(e, centre + 0.7 * length * Vec3(1, 0, 0)));
+    h.hover(from);
+    ASSERT_EQ(e.gizmo().hovered(), GizmoHandle::AxisX);
+    h.drag(from, from + glm::vec2(90.0f, 10.0f));
+    const Vec3 d1 = e.document().motion().keyPoses[1].position - before[1].position;
+    const Vec3 d3 = e.document().motion().keyPoses[3].position - before[3].position;
+    EXPECT_GT(d1.x, 0.3);
+    EXPECT_EQ(d1, d3);
+    EXPECT_EQ(d1.y, 0.0);
+    EXPECT_EQ(d1.z, 0.0);
+    EXPECT_EQ(e.document().motion().keyPoses[2].position, before[2].position);
+    EXPECT_EQ(e.document().undoLabel(), "Move key poses");
+
+    // Rotate: grab the Y ring about the centre; both turn rigidly about it.
+    e.gizmoSettings().mode = ui::GizmoMode::Rotate;
+    h.frame();
+    before = e.document().motion().keyPoses;
+    centre = 0.5 * (before[1].position + before[3].position);
+    const auto ring = [&](double a) {
+        const glm::dvec3 u = glm::normalize(glm::cross(Vec3(0, 1, 0), Vec3(1, 0, 0)));
+        const glm::dvec3 v = glm::cross(Vec3(0, 1, 0), u);
+        return glm::floor(project(e, centre + length * (std::cos(a) * u + std::sin(a) * v)));
+    };
+    h.hover(ring(0.3));
+    ASSERT_EQ(e.gizmo().hovered(), GizmoHandle::RotateY);
+    h.drag(ring(0.3), ring(1.0));
+    const Quat turn1 =
+        e.document().motion().keyPoses[1].rotation * glm::conjugate(before[1].rotation);
+    const Quat turn3 =
+        e.document().motion().keyPoses[3].rotation * glm::conjugate(before[3].rotation);
+    EXPECT_NEAR(std::abs(glm::dot(turn1, turn3)), 1.0, 1e-12);
+    EXPECT_GT(rotationAngle(turn1), 0.3);
+    for (int k : chosen) {
+        const Vec3 expected =
+            centre + turn1 * (before[static_cast<std::size_t>(k)].position - centre);
+        EXPECT_LT(glm::length(e.document().motion().keyPoses[static_cast<std::size_t>(k)].position -
+                              expected),
+                  1e-12)
+            << k;
+    }
+    EXPECT_EQ(e.document().undoLabel(), "Rotate key poses");
+}
+
+TEST_F(EditorTest, CopyPasteDuplicateAndDeleteWorkOnTheWholeSelection) {
+    HeadlessEditor h;
+    ASSERT_TRUE(h.editor().open(copyOf("default.json")));
+    ui::Editor& e = h.editor();
+    const auto keys = [&] { return e.document().motion().keyPoses; };
+    const std::vector<KeyPose> start = keys();
+    ASSERT_TRUE(h.clickItem("key.list.1"));
+    // Ctrl+click in the list toggles a row, Shift+click selects from the active row.
+    h.frame();
+    const glm::vec2 row2 = e.itemRect("key.list.2")->center();
+    h.frame(h.state(row2, false, {ui::key::LeftControl}));
+    h.frame(h.state(row2, true, {ui::key::LeftControl}));
+    h.frame(h.state(row2, false, {ui::key::LeftControl}));
+    EXPECT_EQ(e.document().selection(), std::vector<int>({1, 2}));
+    h.press({ui::key::LeftControl, ui::key::C});
+    ASSERT_EQ(e.clipboard().size(), 2u);
+    EXPECT_NE(std::string(ImGui::GetClipboardText()).find("\"keyposes\""), std::string::npos);
+
+    e.document().select(4);
+    h.press({ui::key::LeftControl, ui::key::V});
+    ASSERT_EQ(keys().size(), 7u);
+    EXPECT_EQ(keys()[5].position, start[1].position);
+    EXPECT_EQ(keys()[6].position, start[2].position);
+    EXPECT_EQ(e.document().selection(), std::vector<int>({5, 6}));
+
+    ASSERT_TRUE(h.clickItem("key.duplicate"));  // copies of 5 and 6 after 6
+    ASSERT_EQ(keys().size(), 9u);
+    EXPECT_EQ(keys()[8].position, start[2].position);
+    EXPECT_EQ(e.document().selection(), std::vector<int>({7, 8}));
+
+    h.press({ui::key::Delete});
+    ASSERT_EQ(keys().size(), 7u);
+    EXPECT_EQ(e.document().undoLabel(), "Delete key poses");
+
+    // All selected: Delete is refused, and the viewport says why.
+    h.press({ui::key::A});
+    h.press({ui::key::Delete});
+    EXPECT_EQ(keys().size(), 7u);
+    EXPECT_NE(e.notice().find("at least 2 key poses"), std::string::npos) << e.notice();
+
+    int steps = 0;
+    while (e.document().undo())
+        ++steps;
+    EXPECT_EQ(steps, 3);  // paste, duplicate, delete
+    EXPECT_TRUE(
+        ui::samePreset(e.document().preset(), *loadPreset(kPresets / "default.json").preset));
+}
+
+TEST_F(EditorTest, WithoutKeyPosesTheSelectionCommandsDoNothing) {
+    HeadlessEditor h;
+    ui::Editor& e = h.editor();
+    Preset empty;
+    empty.name = "bugs only";
+    e.document().reset(empty);
+    h.frame();
+    ASSERT_TRUE(h.clickItem("key.duplicate"));
+    ASSERT_TRUE(h.clickItem("key.delete"));
+    h.press({ui::key::LeftControl, ui::key::D});
+    h.press({ui::key::LeftControl, ui::key::V});
+    h.press({ui::key::G});
+    EXPECT_FALSE(e.modalTransform().active());
+    EXPECT_TRUE(e.document().motion().keyPoses.empty());
+    EXPECT_FALSE(e.document().canUndo());
 }
