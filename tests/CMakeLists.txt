@@ -95,6 +95,7 @@ add_dependencies(cli_tests motionlab-cli)
 motionlab_test(ui_tests LABEL ui
   SOURCES
     ui/document_test.cpp
+    ui/selection_test.cpp
     ui/playground_test.cpp
     ui/replay_test.cpp
     ui/file_browser_test.cpp

@@ -142,7 +142,7 @@ void Document::setSelectionTransform(const GroupTransform& t) {
     if (!editStart_) return;
     const auto& from = editStart_->state.preset.motion.keyPoses;
     auto& to = state_.preset.motion.keyPoses;
-    for (int k : state_.selection) {
+    for (int k : editStart_->state.selection) {
         const std::size_t i = static_cast<std::size_t>(k);
         if (i < from.size() && i < to.size()) to[i] = applyGroupTransform(t, from[i]);
     }

@@ -71,8 +71,9 @@ class Document {
     void beginEdit();
     Preset& mutablePreset() { return state_.preset; }
     void setSelectedDuringEdit(int keyPose) { setSingle(keyPose); }
-    // During an open edit: sets every selected key pose to t applied to its pose at beginEdit()
-    // (so a drag passes the whole change so far, every frame). Nothing outside an edit.
+    // During an open edit: sets every key pose selected at beginEdit() to t applied to its pose
+    // then (so a drag passes the whole change so far, every frame, and a click that changes the
+    // selection meanwhile changes nothing of it). Nothing outside an edit.
     void setSelectionTransform(const GroupTransform& t);
     // Returns whether the edit changed the document. An edit that would leave the preset
     // invalid (validate(Preset): a NaN typed into a field, a level out of range) is undone

@@ -266,7 +266,13 @@ void Editor::render(Renderer& renderer) const {
 void Editor::handleShortcuts() {
     const ImGuiIO& io = ImGui::GetIO();
     const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
-    // A typed transform takes every key until it is applied or cancelled (handleViewport).
+    // A typed transform takes every key until it is applied or cancelled (handleViewport). It
+    // ends if something else ended its edit (a file opened from the menu) or the workspace
+    // changed under it (the Bugs tab).
+    if (modal_.active() && (workspace_ != Workspace::Motion || !document_.editing())) {
+        document_.cancelEdit();
+        modal_.end();
+    }
     if (modal_.active()) return;
     // File and history shortcuts work even while a text field has the keyboard, except that
     // Ctrl+Z inside a text field is the field's own undo.

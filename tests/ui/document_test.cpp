@@ -227,6 +227,7 @@ TEST(DocumentSelection, SetSelectionTransformRestartsFromTheEditsStartEachTime) 
     const std::vector<KeyPose> before = doc.motion().keyPoses;
     doc.selectAll();
     doc.beginEdit();
+    doc.select(2);  // selecting meanwhile changes nothing of what the edit moves
     for (int frame = 1; frame <= 10; ++frame)  // a drag: the total change so far, each frame
         doc.setSelectionTransform(
             ui::GroupTransform{Vec3(0), Quat(1, 0, 0, 0), Vec3(0, 0.1 * frame, 0)});
