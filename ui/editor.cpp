@@ -668,11 +668,16 @@ void Editor::drawSelectionOverlay(ImDrawList* list) {
         // The constraint as a long line through the centre, in its axis colour.
         if (modal_.axis() >= 0) {
             const Vec3 c = document_.selectionCentre();
-            const double reach = 2000.0 * camera_.pixelSize(c, viewport_);
             const Vec3 a = modal_.axisDirection();
+            // As long as both ends are in front of the camera (an axis towards the viewer
+            // gets a shorter line).
+            double reach = 2000.0 * camera_.pixelSize(c, viewport_);
             glm::vec2 p, q;
-            if (camera_.project(c - reach * a, viewport_, p) &&
-                camera_.project(c + reach * a, viewport_, q)) {
+            bool seen = false;
+            for (int tries = 0; tries < 8 && !seen; ++tries, reach *= 0.5)
+                seen = camera_.project(c - reach * a, viewport_, p) &&
+                       camera_.project(c + reach * a, viewport_, q);
+            if (seen) {
                 const ImU32 colors[3] = {IM_COL32(230, 70, 60, 255), IM_COL32(90, 200, 70, 255),
                                          IM_COL32(70, 120, 240, 255)};
                 list->AddLine(ImVec2(p.x, p.y), ImVec2(q.x, q.y), colors[modal_.axis()], 1.5f);

@@ -179,6 +179,66 @@ TEST_F(EditorEndToEnd, ReplayDragsAKeyPoseSavesItAndTheScreenshotShowsIt) {
     EXPECT_EQ(changedPixels(after, still, corner.center(), 20), 0);
 }
 
+TEST_F(EditorEndToEnd, ATypedGrabOfEveryKeyPoseMovesThemExactlyAndShowsItsReadout) {
+    const fs::path preset = dir_ / "motion.json";
+    fs::copy_file(kSource / "presets" / "default.json", preset);
+    test::HeadlessEditor h({}, glm::vec2(kWidth, kHeight));
+    ui::Editor& e = h.editor();
+    ASSERT_TRUE(e.open(preset));
+    h.frame();
+    // A spot of the viewport below the key poses, for G to start there.
+    const glm::vec2 spot =
+        glm::floor(e.viewport().center() + glm::vec2(0.0f, 0.35f * e.viewport().height));
+    const std::vector<KeyPose> before = e.document().motion().keyPoses;
+
+    // A, then G X -1.5 (the typed value), Enter, Ctrl+S.
+    nlohmann::json frames = nlohmann::json::array();
+    frames.push_back({{"repeat", 2}, {"mouse", {spot.x, spot.y}}});
+    for (const char* k : {"a", "g", "x", "minus", "1", "period", "5"}) {
+        frames.push_back({{"keys", {k}}});
+        frames.push_back({{"repeat", 1}});
+    }
+    const int typed = 2 + 14;  // frames until the value is typed, before Enter
+    frames.push_back({{"keys", {"enter"}}});
+    frames.push_back({{"repeat", 2}});
+    frames.push_back({{"keys", {"ctrl", "s"}}});
+    frames.push_back({{"repeat", 2}});
+    const nlohmann::json script = {
+        {"format", "motionlab-replay"}, {"version", 1}, {"frames", frames}};
+    std::ofstream(dir_ / "grab.json") << script.dump(2);
+
+    std::string output;
+    ASSERT_EQ(runEditor({preset.string(), "--replay", (dir_ / "grab.json").string(), "--screenshot",
+                         (dir_ / "after.png").string()},
+                        &output),
+              0)
+        << output;
+    const PresetLoadResult saved = loadPreset(preset);
+    ASSERT_TRUE(saved.ok()) << saved.error->toString();
+    ASSERT_EQ(saved.preset->motion.keyPoses.size(), before.size());
+    for (std::size_t k = 0; k < before.size(); ++k) {
+        const KeyPose& got = saved.preset->motion.keyPoses[k];
+        EXPECT_EQ(got.position, before[k].position + Vec3(-1.5, 0.0, 0.0)) << k;
+        EXPECT_EQ(got.rotation, before[k].rotation) << k;
+    }
+
+    // Stopped while the value is typed, the viewport's lower left corner holds the readout; the
+    // same corner without the transform is plain background.
+    const fs::path source = kSource / "presets" / "default.json";
+    ASSERT_EQ(runEditor({source.string(), "--replay", (dir_ / "grab.json").string(), "--frames",
+                         std::to_string(typed), "--screenshot", (dir_ / "typing.png").string()},
+                        &output),
+              0)
+        << output;
+    ASSERT_EQ(runEditor({source.string(), "--screenshot", (dir_ / "still.png").string()}, &output),
+              0)
+        << output;
+    const Image typing = readPng(dir_ / "typing.png"), still = readPng(dir_ / "still.png");
+    const ui::Rect readout{e.viewport().x + 6.0f, e.viewport().y + e.viewport().height - 32.0f,
+                           300.0f, 26.0f};
+    EXPECT_GT(contrast(typing, readout), 2.0 * contrast(still, readout) + 10.0);
+}
+
 TEST_F(EditorEndToEnd, HelpAndBadArguments) {
     std::string output;
     EXPECT_EQ(runEditor({"--help"}, &output), 0);
