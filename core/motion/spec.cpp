@@ -42,9 +42,11 @@ std::optional<FieldError> checkKeyPose(const KeyPose& keyPose, std::size_t index
     const std::string path = text::elementPath("keyposes", index);
     const Vec3& p = keyPose.position;
     for (int c = 0; c < 3; ++c)
-        if (!std::isfinite(p[c]))
+        if (!(std::abs(p[c]) <= kMaxCoordinate))  // false for NaN
             return FieldError{text::elementPath(path + ".position", static_cast<std::size_t>(c)),
-                              "must be a finite number, found " + text::formatNumber(p[c])};
+                              "expected a number from " + text::formatNumber(-kMaxCoordinate) +
+                                  " to " + text::formatNumber(kMaxCoordinate) + ", found " +
+                                  text::formatNumber(p[c])};
     const Quat& q = keyPose.rotation;
     if (q.w == 0.0 && q.x == 0.0 && q.y == 0.0 && q.z == 0.0)
         return FieldError{

@@ -40,6 +40,10 @@ inline constexpr int kMinKeyPoses = 2;
 inline constexpr int kMaxLevels = 8;
 inline constexpr double kMinJSplineS = -1.5;
 inline constexpr double kMaxJSplineS = 4.0;
+// Every coordinate of a key pose's position is within [-kMaxCoordinate, kMaxCoordinate], as
+// the bug world's positions are, so that every figure derived from a valid spec (path length,
+// speeds and their jumps at 8 levels, helices, the editor's framing) stays finite.
+inline constexpr double kMaxCoordinate = 1e6;
 // A key pose's rotation is a unit quaternion when its norm is within this of 1.
 inline constexpr double kUnitQuaternionTolerance = 1e-9;
 
@@ -76,11 +80,12 @@ struct MotionSpec {
     SubdivisionSettings subdivision;
 };
 
-// The rules of a valid spec: at least kMinKeyPoses key poses, each with a finite position and a
-// unit rotation (within kUnitQuaternionTolerance); a known interpolation and scheme; levels from
-// 0 to kMaxLevels; s from kMinJSplineS to kMaxJSplineS (kept with every scheme, used by
-// "jspline"). The first problem found, or nothing; its field is the path inside the preset's
-// "motion" section ("keyposes[2].rotation", "levels"). O(key poses); allocates only for an error.
+// The rules of a valid spec: at least kMinKeyPoses key poses, each with a position within
+// +-kMaxCoordinate (NaN is outside) and a unit rotation (within kUnitQuaternionTolerance); a known
+// interpolation and scheme; levels from 0 to kMaxLevels; s from kMinJSplineS to kMaxJSplineS (kept
+// with every scheme, used by "jspline"). The first problem found, or nothing; its field is the path
+// inside the preset's "motion" section ("keyposes[2].rotation", "levels"). O(key poses); allocates
+// only for an error.
 std::optional<FieldError> validate(const MotionSpec& spec);
 
 }  // namespace motionlab

@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iterator>
+#include <string>
 #include <vector>
 
 #include "motion/analysis.h"
+#include "motion/motion.h"
 #include "motion/polyscrew.h"
 #include "support/test_support.h"
 
@@ -81,4 +84,54 @@ TEST(Analysis, SpeedProfileSamplesTheExactSpeeds) {
     EXPECT_DOUBLE_EQ(angular[3], 2.0 * path.screw(1).angle);
     // Screw speed is constant along each helix.
     EXPECT_NEAR(linear[1], linear[0], 1e-12 * linear[0]);
+}
+
+// Key poses on the corners of the coordinate bound (motion/spec.h), turned far from one another:
+// at every scheme, 8 levels, open and closed, screw and decoupled, the path, its analysis, the
+// speed profile and the key-pose screws stay finite (issue 10: 1e308 made the path inf).
+TEST(Analysis, KeyPosesAtTheCoordinateBoundGiveFiniteFigures) {
+    const double b = kMaxCoordinate;
+    MotionSpec spec;
+    const Vec3 corners[] = {Vec3(-b, -b, -b), Vec3(b, b, -b), Vec3(-b, b, b), Vec3(b, -b, b)};
+    for (std::size_t i = 0; i < std::size(corners); ++i) {
+        const double a = 2.5 * static_cast<double>(i);
+        const Quat q = glm::normalize(Quat(std::cos(a), std::sin(a), 0.5, -0.25 * a));
+        spec.keyPoses.push_back(KeyPose{corners[i], q});
+    }
+    ASSERT_FALSE(validate(spec).has_value());
+    const auto finite = [](const Vec3& v) {
+        return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+    };
+    std::vector<double> linear(257), angular(257);
+    for (const Scheme scheme : kSchemes) {
+        for (const bool closed : {false, true}) {
+            for (const Interpolation mode : {Interpolation::Screw, Interpolation::Decoupled}) {
+                SCOPED_TRACE(std::string(schemeName(scheme)) + (closed ? " closed " : " open ") +
+                             std::string(interpolationName(mode)));
+                spec.closed = closed;
+                spec.interpolation = mode;
+                spec.subdivision = SubdivisionSettings{scheme, kMaxLevels, kMaxJSplineS};
+                Motion motion;
+                motion.update(spec);
+                for (int i = 0; i <= 64; ++i) {
+                    const Pose p = motion.evaluate(i / 64.0);
+                    ASSERT_TRUE(finite(p.O) && finite(p.I) && finite(p.J) && finite(p.K));
+                }
+                const MotionAnalysis a = analyzeMotion(motion.path());
+                for (const double figure : {a.pathLength, a.totalRotation, a.maxSpeed,
+                                            a.maxAngularSpeed, a.maxLinearVelocityJump,
+                                            a.maxAngularVelocityJump, a.maxLinearAccelerationJump})
+                    EXPECT_TRUE(std::isfinite(figure)) << figure;
+                EXPECT_GT(a.pathLength, 0.0);
+                speedProfile(motion.path(), linear, angular);
+                for (std::size_t i = 0; i < linear.size(); ++i)
+                    ASSERT_TRUE(std::isfinite(linear[i]) && std::isfinite(angular[i])) << i;
+                for (int k = 0; k < motion.path().segmentCount(); ++k) {
+                    const Screw& s = motion.path().screw(k);
+                    ASSERT_TRUE(finite(s.axisPoint) && finite(s.axisDirection) &&
+                                std::isfinite(s.distance) && std::isfinite(s.angle));
+                }
+            }
+        }
+    }
 }

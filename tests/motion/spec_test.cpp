@@ -44,14 +44,31 @@ TEST(MotionSpec, FewerThanTwoKeyPosesAreAnError) {
     expectError(spec, "keyposes", "found 0");
 }
 
-TEST(MotionSpec, APositionThatIsNotFiniteNamesItsComponent) {
+TEST(MotionSpec, APositionOutsideTheCoordinateBoundNamesItsComponentAndTheBound) {
+    EXPECT_EQ(kMaxCoordinate, 1e6);
     for (const double bad :
          {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
-          -std::numeric_limits<double>::infinity()}) {
+          -std::numeric_limits<double>::infinity(), 1e308, -1e308,
+          std::nextafter(kMaxCoordinate, 2e6), -std::nextafter(kMaxCoordinate, 2e6)}) {
         MotionSpec spec = twoPoses();
         spec.keyPoses[1].position.z = bad;
-        expectError(spec, "keyposes[1].position[2]", "must be a finite number");
+        expectError(spec, "keyposes[1].position[2]", "expected a number from -1e+06 to 1e+06");
     }
+    MotionSpec spec = twoPoses();
+    spec.keyPoses[1].position.x = 1e308;
+    const std::optional<FieldError> error = validate(spec);
+    ASSERT_TRUE(error.has_value());
+    EXPECT_EQ(error->toString(),
+              "keyposes[1].position[0]: expected a number from -1e+06 to 1e+06, found 1e+308");
+    spec.keyPoses[1].position.x = std::nan("");
+    expectError(spec, "keyposes[1].position[0]", "found nan");
+}
+
+TEST(MotionSpec, PositionsOnTheCoordinateBoundAreValid) {
+    MotionSpec spec = twoPoses();
+    spec.keyPoses[0].position = Vec3(kMaxCoordinate, -kMaxCoordinate, kMaxCoordinate);
+    spec.keyPoses[1].position = Vec3(-kMaxCoordinate, kMaxCoordinate, -kMaxCoordinate);
+    EXPECT_FALSE(validate(spec).has_value());
 }
 
 TEST(MotionSpec, RotationsMustBeUnitAndNotZero) {

@@ -109,6 +109,20 @@ TEST(PresetParse, WrongArrayLengthsAreErrors) {
                 "motion.keyposes[0].rotation", {"found an array of 5 elements"});
 }
 
+TEST(PresetParse, APositionOutsideTheCoordinateBoundIsAnErrorThatGivesTheBound) {
+    EXPECT_EQ(parse(withKeyPoses(R"([{"position": [0, 0, 0], "rotation": [0, 0, 0, 1]},
+                                     {"position": [1e308, 0, 0], "rotation": [0, 0, 0, 1]}])"))
+                  .error->toString(),
+              "test.json: motion.keyposes[1].position[0]: expected a number from -1e+06 to "
+              "1e+06, found 1e+308");
+    expectError(parse(withFirstKeyPose("[0, -1000000.0000000001, 0]", "[0, 0, 0, 1]")),
+                "motion.keyposes[0].position[1]", {"found -1000000.0000000001"});
+    // The bound itself is valid, and kept exactly.
+    const PresetLoadResult r = parse(withFirstKeyPose("[1e6, -1e6, 1000000]", "[0, 0, 0, 1]"));
+    ASSERT_TRUE(r.ok()) << r.error->toString();
+    EXPECT_EQ(r.preset->motion.keyPoses[0].position, Vec3(1e6, -1e6, 1e6));
+}
+
 TEST(PresetParse, UnknownInterpolationIsAnError) {
     const std::string twoPoses = R"([{"position": [0, 0, 0], "rotation": [0, 0, 0, 1]},
                                      {"position": [1, 0, 0], "rotation": [0, 0, 0, 1]}])";

@@ -186,7 +186,8 @@ TEST(PresetSerialize, NameThatIsNotUtf8IsWrittenWithReplacementCharacters) {
 TEST(PresetSerialize, RoundTripIsBitExactForRandomKeyPoses) {
     std::mt19937_64 rng(20240607);
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
-    std::uniform_int_distribution<int> exponent(-30, 30);
+    // Positions up to 2^19 = 524288, inside the coordinate bound (kMaxCoordinate, 1e6).
+    std::uniform_int_distribution<int> exponent(-30, 19);
     std::uniform_int_distribution<int> count(2, 12);
     for (int round = 0; round < 50; ++round) {
         Preset preset;
@@ -224,16 +225,18 @@ TEST(PresetSerialize, RoundTripIsBitExactForRandomKeyPoses) {
 }
 
 TEST(PresetSerialize, RoundTripKeepsExtremeDoublesBitExact) {
+    // The extremes a position may take: the coordinate bound itself and the double next to it,
+    // the smallest doubles, and values whose shortest form has 17 digits.
     const double extremes[] = {-0.0,
                                std::numeric_limits<double>::denorm_min(),
                                -std::numeric_limits<double>::min(),
-                               std::numeric_limits<double>::max(),
-                               std::numeric_limits<double>::lowest(),
+                               kMaxCoordinate,
+                               -kMaxCoordinate,
+                               std::nextafter(kMaxCoordinate, 0.0),
                                0.1,
                                1.0 / 3.0,
-                               9007199254740993.0,
-                               1e22,
-                               123456789.12345679};
+                               0.30000000000000004,
+                               123456.78912345679};
     Preset preset;
     for (std::size_t i = 0; i + 2 < std::size(extremes); ++i)
         preset.motion.keyPoses.push_back(
