@@ -51,8 +51,8 @@ motionlab_core_library(bugs
   DEPENDS motionlab_math motionlab_text)
 
 motionlab_core_library(preset
-  SOURCES diagnostic.cpp preset.cpp motion_section.cpp bugs_section.cpp json.cpp json_reader.cpp
-          file.cpp
+  SOURCES diagnostic.cpp preset.cpp motion_section.cpp bugs_section.cpp view.cpp view_section.cpp
+          json.cpp json_reader.cpp file.cpp
   DEPENDS motionlab_motion motionlab_bugs
   PRIVATE_DEPENDS motionlab_text nlohmann_json::nlohmann_json)
 

@@ -73,6 +73,7 @@ motionlab_test(preset_tests LABEL core
     preset/preset_test.cpp
     preset/motion_section_test.cpp
     preset/bugs_section_test.cpp
+    preset/view_section_test.cpp
     preset/file_test.cpp
     preset/shipped_presets_test.cpp
     preset/fuzz_test.cpp

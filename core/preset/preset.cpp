@@ -14,6 +14,7 @@
 #include "preset/bugs_section.h"
 #include "preset/json_reader.h"
 #include "preset/motion_section.h"
+#include "preset/view_section.h"
 #include "text/format.h"
 
 namespace motionlab {
@@ -37,19 +38,26 @@ bool hasBugs(const Preset& preset) {
     return preset.bugs.has_value();
 }
 
+bool hasView(const Preset& preset) {
+    return preset.view.has_value();
+}
+
 // A top-level section of the document: its key, how it is read into and written from a Preset,
 // and whether a Preset has it (a section it does not have is not written). To add a section,
 // write its functions and add a row here; the header and the other sections do not change.
-// Sections are written in the order of this table. A document needs at least one of them.
+// Sections are written in the order of this table. A document needs at least one section of
+// content; the view only says how the content is shown.
 struct PresetSection {
     const char* key;
     void (*parse)(const JsonValue& value, Preset& preset);
     Json (*write)(const Preset& preset);
     bool (*present)(const Preset& preset);
+    bool content = true;
 };
-constexpr std::array<PresetSection, 2> kSections{{
+constexpr std::array<PresetSection, 3> kSections{{
     {"motion", preset_sections::parseMotion, preset_sections::writeMotion, hasMotion},
     {"bugs", preset_sections::parseBugs, preset_sections::writeBugs, hasBugs},
+    {"view", preset_sections::parseView, preset_sections::writeView, hasView, false},
 }};
 
 void checkFormat(const JsonValue& value) {
@@ -82,7 +90,7 @@ Preset parseDocument(const JsonValue& root) {
     for (const PresetSection& section : kSections) {
         if (const auto value = document.optional(section.key)) {
             section.parse(*value, preset);
-            anySection = true;
+            anySection = anySection || section.content;
         }
     }
     if (!anySection)
@@ -148,6 +156,10 @@ std::optional<PresetDiagnostic> validate(const Preset& preset, const std::string
     if (preset.bugs) {
         if (const std::optional<FieldError> error = validate(*preset.bugs))
             return diagnostic("bugs", *error);
+    }
+    if (preset.view) {
+        if (const std::optional<FieldError> error = validate(*preset.view))
+            return diagnostic("view", *error);
     }
     return std::nullopt;
 }

@@ -10,14 +10,16 @@
 #include "bugs/spec.h"
 #include "motion/spec.h"
 #include "preset/diagnostic.h"
+#include "preset/view.h"
 
 namespace motionlab {
 
 // The preset format version this build reads and writes.
 inline constexpr int kPresetVersion = 1;
 
-// The whole document a preset file holds: a motion, a bug world, or both. Each section is
-// parsed and written by its own section functions; later ones (contact) are added the same way.
+// The whole document a preset file holds: a motion, a bug world, or both, and optionally how
+// the editor shows it. Each section is parsed and written by its own section functions; later
+// ones (contact) are added the same way.
 struct Preset {
     std::string name;
     // The "motion" section. A preset without one has no key poses here (a motion section always
@@ -25,6 +27,10 @@ struct Preset {
     MotionSpec motion;
     // The "bugs" section: the walking-bug world (docs/bugs.md), if the preset has one.
     std::optional<BugWorldSpec> bugs;
+    // The "view" section (preset/view.h): traced points, ghosts, helices, axes and the camera,
+    // if the preset has one. It describes how the rest is shown, so a preset of only a view is
+    // not a document. motionlab-cli reads and ignores it; the editor writes it when it saves.
+    std::optional<ViewSpec> view;
 
     bool hasMotion() const { return !motion.keyPoses.empty(); }
 };
@@ -42,10 +48,12 @@ PresetLoadResult parsePreset(std::string_view text, const std::string& fileLabel
 PresetLoadResult loadPreset(const std::filesystem::path& file);
 
 // The rules of a valid preset, section by section: a motion (if it has one) passes
-// validate(MotionSpec), a bug world validate(BugWorldSpec), and it has at least one of the two.
+// validate(MotionSpec), a bug world validate(BugWorldSpec), a view validate(ViewSpec), and it
+// has at least a motion or a bug world.
 // The first problem as a diagnostic that names fileLabel and the field's full path
-// ("motion.keyposes[2].rotation", "bugs.physics.repulsion_radius"), or nothing. What the reader
-// checks after reading each section, and what an editor checks before it accepts an edit.
+// ("motion.keyposes[2].rotation", "bugs.physics.repulsion_radius", "view.ghosts"), or nothing. What
+// the reader checks after reading each section, and what an editor checks before it accepts an
+// edit.
 std::optional<PresetDiagnostic> validate(const Preset& preset, const std::string& fileLabel);
 
 // The preset as JSON text (2-space indent, shortest round-trip form of every double).
