@@ -50,7 +50,7 @@ class Headless {
         editor_.document().reset(flight(64));
         ui::ViewOptions& v = editor_.view();
         v.ghosts = 32;
-        v.helixPoints = ui::ObjectModel::corners();  // 8 points
+        // The traced points are the default: the object's 8 corners.
         v.rawHelices = true;
         v.smoothHelices = true;
         v.rawPath = true;

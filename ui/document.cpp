@@ -177,10 +177,17 @@ std::optional<PresetDiagnostic> Document::load(const std::filesystem::path& file
 }
 
 std::optional<PresetDiagnostic> Document::saveAs(const std::filesystem::path& file) {
+    return saveAs(file, state_.preset.view);
+}
+
+std::optional<PresetDiagnostic> Document::saveAs(const std::filesystem::path& file,
+                                                 const std::optional<ViewSpec>& view) {
     if (file.empty()) {
         return PresetDiagnostic{"", "", "no file name: use Save As to choose where to save"};
     }
-    if (std::optional<PresetDiagnostic> error = savePreset(file, state_.preset)) return error;
+    Preset written = state_.preset;
+    written.view = view;
+    if (std::optional<PresetDiagnostic> error = savePreset(file, written)) return error;
     path_ = file;
     savedRevision_ = revision_;
     return std::nullopt;

@@ -86,6 +86,11 @@ class Document {
     // Saves to file (becoming the document's path) or returns the error.
     std::optional<PresetDiagnostic> saveAs(const std::filesystem::path& file);
     std::optional<PresetDiagnostic> save() { return saveAs(path_); }
+    // The same with the preset's view section replaced by view: the editor's view settings,
+    // which are not edits (the document's own view section holds only what was edited in it,
+    // the traced points).
+    std::optional<PresetDiagnostic> saveAs(const std::filesystem::path& file,
+                                           const std::optional<ViewSpec>& view);
     // A new untitled document with the given preset (no history, not dirty).
     void reset(Preset preset, std::filesystem::path path = {});
     // Marks the current state as unsaved without a file (a recovered autosave).

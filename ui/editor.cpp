@@ -42,10 +42,6 @@ bool Editor::open(const std::filesystem::path& file) {
     settings_.noteRecent(file);
     playback_.u = 0.0;
     rebuildMotion();
-    view_.objectScale = suggestedObjectScale();
-    // Frame the new motion now when the viewport is known, else on the first frame.
-    framedOnce_ = viewport_.width > 1.0f;
-    if (framedOnce_) frameAll();
     // A bug world without a motion opens in Bugs; a preset with both opens in Motion, Bugs one
     // click away. Either way the playground starts at the preset's initial state.
     playground_.select(-1);
@@ -58,6 +54,7 @@ bool Editor::open(const std::filesystem::path& file) {
     steering_ = draggingBug_ = false;
     workspace_ = document_.preset().bugs && document_.motion().keyPoses.empty() ? Workspace::Bugs
                                                                                 : Workspace::Motion;
+    restoreView();
     if (!warnings.empty()) {
         std::string text = error_ ? *error_ + "\n\n" : std::string();
         text += "The preset was opened with warnings:\n";
@@ -97,6 +94,108 @@ void Editor::rebuildMotion() {
     const std::vector<Pose> keys = toPoses(spec.keyPoses);
     raw_.update(keys, spec.closed, spec.interpolation,
                 SubdivisionSettings{Scheme::Polyscrew, 0, 0.5});
+}
+
+void Editor::restoreView() {
+    rebuildMotion();
+    const std::optional<ViewSpec>& saved = document_.preset().view;
+    const ViewSpec view = saved.value_or(ViewSpec{});
+    view_.ghosts = view.ghosts;
+    view_.screwAxes = view.screwAxes;
+    view_.rawHelices = view.rawHelices;
+    view_.smoothHelices = view.smoothHelices;
+    view_.grid = view.grid;
+    view_.frames = view.frames;
+    view_.labels = view.labels;
+    view_.object = view.object;
+    view_.smoothPath = view.smoothPath;
+    view_.rawPath = view.rawPath;
+    view_.objectScale = view.objectScale.value_or(suggestedObjectScale());
+    if (view.camera) {
+        OrbitCamera camera = camera_;
+        camera.target = view.camera->target;
+        camera.distance = view.camera->distance;
+        camera.yaw = view.camera->yaw;
+        camera.pitch = view.camera->pitch;
+        camera.orthographic = view.camera->orthographic;
+        if (workspace_ == Workspace::Motion) {
+            camera_ = camera;
+            framedOnce_ = true;
+        } else {
+            motionCamera_ = camera;
+        }
+    } else if (workspace_ == Workspace::Motion) {
+        // The default orientation, framing the new motion now when the viewport is known, else
+        // on the first frame.
+        camera_ = OrbitCamera{};
+        framedOnce_ = viewport_.width > 1.0f;
+        if (framedOnce_) frameAll();
+    }
+    viewAtOpen_.reset();
+    viewAtOpenPending_ = true;
+}
+
+const std::vector<Vec3>& Editor::tracedPoints() const {
+    static const std::vector<Vec3> corners = ObjectModel::corners();
+    const std::optional<ViewSpec>& view = document_.preset().view;
+    return view && view->tracedPoints ? *view->tracedPoints : corners;
+}
+
+std::vector<Vec3>& Editor::editTracedPoints() {
+    std::vector<Vec3> current = tracedPoints();
+    std::optional<ViewSpec>& view = document_.mutablePreset().view;
+    if (!view) view.emplace();
+    if (!view->tracedPoints) view->tracedPoints = std::move(current);
+    return *view->tracedPoints;
+}
+
+ViewSpec Editor::currentView() const {
+    using namespace view_limits;
+    // A value the panels let through out of range (typed with Ctrl+click) is saved clamped.
+    const auto clampTo = [](double v, double lo, double hi) {
+        return std::isnan(v) ? lo : std::clamp(v, lo, hi);
+    };
+    ViewSpec view;
+    const std::optional<ViewSpec>& own = document_.preset().view;
+    if (own) view.tracedPoints = own->tracedPoints;
+    view.ghosts = std::clamp(view_.ghosts, 0, kMaxGhosts);
+    view.screwAxes = view_.screwAxes;
+    view.rawHelices = view_.rawHelices;
+    view.smoothHelices = view_.smoothHelices;
+    view.grid = view_.grid;
+    view.frames = view_.frames;
+    view.labels = view_.labels;
+    view.object = view_.object;
+    view.smoothPath = view_.smoothPath;
+    view.rawPath = view_.rawPath;
+    view.objectScale = clampTo(view_.objectScale, kMinObjectScale, kMaxObjectScale);
+    // The Motion workspace's camera, once it has one; else the one the document was opened with.
+    const OrbitCamera* camera = nullptr;
+    if (workspace_ == Workspace::Motion) {
+        if (framedOnce_) camera = &camera_;
+    } else if (motionCamera_) {
+        camera = &*motionCamera_;
+    }
+    if (camera) {
+        ViewCamera c;
+        for (int i = 0; i < 3; ++i)
+            c.target[i] = clampTo(camera->target[i], -kMaxCameraCoordinate, kMaxCameraCoordinate);
+        c.distance = clampTo(camera->distance, kMinCameraDistance, kMaxCameraDistance);
+        // Orbiting adds up turns; the same view within one turn either way.
+        c.yaw = clampTo(std::remainder(camera->yaw, 2.0 * kPi), -kPi, kPi);
+        c.pitch = clampTo(camera->pitch, -kMaxCameraPitch, kMaxCameraPitch);
+        c.orthographic = camera->orthographic;
+        view.camera = c;
+    } else if (own) {
+        view.camera = own->camera;
+    }
+    return view;
+}
+
+std::optional<ViewSpec> Editor::viewToSave() const {
+    ViewSpec view = currentView();
+    if (document_.preset().view || (viewAtOpen_ && view != *viewAtOpen_)) return view;
+    return std::nullopt;
 }
 
 void Editor::undo() {
@@ -179,6 +278,10 @@ void Editor::frame(double dt) {
         rebuildMotion();
         frameAll();
         framedOnce_ = true;
+    }
+    if (viewAtOpenPending_ && framedOnce_) {
+        viewAtOpen_ = currentView();
+        viewAtOpenPending_ = false;
     }
     handleViewport();
     if (std::optional<PresetDiagnostic> refused = document_.takeRejection()) {
@@ -419,7 +522,7 @@ void Editor::buildScene() {
             if (!show) continue;
             const Screw& s = rawPath.screw(k);
             samples_.resize(static_cast<std::size_t>(perSegment));
-            for (const Vec3& local : view_.helixPoints) {
+            for (const Vec3& local : tracedPoints()) {
                 sampleHelix(s, s.start.transformPoint(view_.objectScale * local), 0.0, 1.0,
                             samples_);
                 addPolyline(scene_, samples_, rgba(120, 200, 255, 200));
@@ -428,7 +531,7 @@ void Editor::buildScene() {
     }
     if (view_.smoothHelices) {
         samples_.resize(static_cast<std::size_t>(smoothCount));
-        for (const Vec3& local : view_.helixPoints) {
+        for (const Vec3& local : tracedPoints()) {
             for (std::size_t i = 0; i < samples_.size(); ++i) {
                 const double u = static_cast<double>(i) / static_cast<double>(samples_.size() - 1);
                 samples_[i] = motion_.evaluate(u).transformPoint(view_.objectScale * local);

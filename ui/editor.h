@@ -31,9 +31,13 @@ namespace motionlab::ui {
 
 // [SECTION] Options and state
 
-enum class ScrewAxes { None, Selected, All };
+// None, Selected (the selected key pose's segment), All: the preset's view names them.
+using ScrewAxes = ScrewAxesShown;
 
-// Display options of the viewport (not part of the document, not undone).
+// Display options of the viewport. Changing them is not an edit (not undone, the document stays
+// saved, as Blender's view); a save writes them with the camera into the preset's view section
+// (preset/view.h) and opening a preset restores them. The traced points are the document's:
+// Editor::tracedPoints().
 struct ViewOptions {
     bool grid = true;
     bool frames = true;
@@ -46,11 +50,10 @@ struct ViewOptions {
     // suit the motion's extent.
     double objectScale = 1.0;
     ScrewAxes screwAxes = ScrewAxes::Selected;
-    bool rawHelices = true;                                  // helices of the key poses' polyscrew
-    bool smoothHelices = false;                              // helices of the smoothed motion
-    std::vector<Vec3> helixPoints = ObjectModel::corners();  // object-local points traced
-    int helixSamplesPerSegment = 24;                         // raw polyscrew helices
-    int smoothSamples = 1024;  // samples of the smoothed motion (paths, helices)
+    bool rawHelices = true;           // helices of the key poses' polyscrew
+    bool smoothHelices = false;       // helices of the smoothed motion
+    int helixSamplesPerSegment = 24;  // raw polyscrew helices
+    int smoothSamples = 1024;         // samples of the smoothed motion (paths, helices)
 };
 
 // The two workspaces: key-pose motions, and the bug playground. Each keeps its own state.
@@ -109,6 +112,12 @@ class Editor {
     const Motion& motion() const { return motion_; }
     const Motion& rawMotion() const { return raw_; }
     OrbitCamera& camera() { return camera_; }
+    // The object-local points whose helices are traced: the document's (its view section), or
+    // the object's corners when it has none. Changing them is an edit (undone, saved).
+    const std::vector<Vec3>& tracedPoints() const;
+    // The view as the preset's view section holds it: the view options, the Motion workspace's
+    // camera (once known) and the document's traced points, each clamped into view_limits.
+    ViewSpec currentView() const;
     Gizmo& gizmo() { return gizmo_; }
     GizmoSettings& gizmoSettings() { return gizmoSettings_; }
     ViewOptions& view() { return view_; }
@@ -153,6 +162,14 @@ class Editor {
 
     void rebuildMotion();
     double suggestedObjectScale() const;
+    // After the document is replaced (open, New, recovery): its view section's options and
+    // camera, or the defaults and auto-framing when it has none.
+    void restoreView();
+    // The traced points inside an open edit, made the document's own (from the default) first.
+    std::vector<Vec3>& editTracedPoints();
+    // The view section a save writes: the current view when the document has one or the view
+    // differs from what opening it showed; otherwise none, so an untouched file keeps its bytes.
+    std::optional<ViewSpec> viewToSave() const;
     void handleShortcuts();
     void drawMenuBar();
     void drawSidePanel(const Rect& area);
@@ -226,6 +243,10 @@ class Editor {
     bool help_ = false;
     bool quit_ = false;
     bool framedOnce_ = false;
+    // The view right after the document was opened and framed (taken on the first Motion frame),
+    // against which viewToSave() tells whether the user changed it.
+    std::optional<ViewSpec> viewAtOpen_;
+    bool viewAtOpenPending_ = true;
     // Euler angles shown while a rotation field is being dragged, so they do not jump.
     std::optional<Vec3> editingEuler_;
     // Viewport mouse state.

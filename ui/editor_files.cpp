@@ -101,7 +101,7 @@ void Editor::save() {
 }
 
 bool Editor::saveTo(const fs::path& file) {
-    if (std::optional<PresetDiagnostic> error = document_.saveAs(file)) {
+    if (std::optional<PresetDiagnostic> error = document_.saveAs(file, viewToSave())) {
         showError("Could not save the preset; the file on disk is unchanged.\n\n" +
                   error->toString());
         return false;
@@ -136,6 +136,7 @@ void Editor::afterDiscardConfirmed(Pending what) {
             framedOnce_ = false;  // a new document: neither workspace's old view applies
             motionCamera_.reset();
             bugsCamera_.reset();
+            restoreView();
             break;
         case Pending::NewBugs: {
             Preset preset;
@@ -149,6 +150,7 @@ void Editor::afterDiscardConfirmed(Pending what) {
             bugsFramed_ = false;  // a new document: neither workspace's old view applies
             motionCamera_.reset();
             bugsCamera_.reset();
+            restoreView();
             break;
         }
         case Pending::Open:
@@ -332,6 +334,7 @@ void Editor::drawModals() {
                 document_.reset(std::move(*r.preset), original);
                 document_.markRecovered();
                 framedOnce_ = false;
+                restoreView();
             } else {
                 showError("The autosave could not be read.\n\n" + r.error->toString());
             }
@@ -356,8 +359,11 @@ void Editor::drawModals() {
         ImGui::PopTextWrapPos();
         const bool okClicked = ImGui::Button("OK", ImVec2(100, 0));
         noteItem("modal.ok");
-        if (okClicked || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter)) ||
-            ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+        // Not the Enter that opened it: the Enter that commits a typed value the preset's rules
+        // refuse would close the message in the frame it appears.
+        const bool appearing = ImGui::IsWindowAppearing();
+        if (okClicked || (!appearing && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter))) ||
+            (!appearing && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))) {
             error_.reset();
             ImGui::CloseCurrentPopup();
         }
@@ -403,7 +409,9 @@ void Editor::maybeAutosave(double dt) {
         document_.revision() == autosavedRevisionMarker_)
         return;
     autosaveClock_ = 0.0;
-    if (!autosave_.write(serializePreset(document_.preset()), document_.path())) {
+    Preset preset = document_.preset();
+    preset.view = viewToSave();
+    if (!autosave_.write(serializePreset(preset), document_.path())) {
         autosavedRevisionMarker_ = document_.revision();
     }
 }

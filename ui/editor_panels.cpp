@@ -245,23 +245,50 @@ void Editor::drawViewPanel() {
     view_.screwAxes = static_cast<ScrewAxes>(axes);
     check("Helices (polyscrew)", view_.rawHelices, "view.rawHelices", false);
     check("Helices (smoothed)", view_.smoothHelices, "view.smoothHelices", true);
+    // The traced points are the document's: each change is an undo step.
     ImGui::TextUnformatted("Traced points (object coordinates)");
+    Document& doc = document_;
     int remove = -1;
-    for (std::size_t i = 0; i < view_.helixPoints.size(); ++i) {
+    for (std::size_t i = 0; i < tracedPoints().size(); ++i) {
         ImGui::PushID(static_cast<int>(i));
         ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 30.0f);
-        ImGui::DragScalarN("##point", ImGuiDataType_Double, &view_.helixPoints[i].x, 3, 0.01f,
-                           nullptr, nullptr, "%.2f");
+        Vec3 point = tracedPoints()[i];
+        if (ImGui::DragScalarN("##point", ImGuiDataType_Double, &point.x, 3, 0.01f, nullptr,
+                               nullptr, "%.2f")) {
+            doc.beginEdit();
+            editTracedPoints()[i] = point;
+        }
+        trackEdit(doc, "Edit traced point");
+        noteItem("view.point." + std::to_string(i));
         ImGui::SameLine();
         if (ImGui::SmallButton("x")) remove = static_cast<int>(i);
+        noteItem("view.point." + std::to_string(i) + ".remove");
         ImGui::PopID();
     }
-    if (remove >= 0) view_.helixPoints.erase(view_.helixPoints.begin() + remove);
-    if (ImGui::Button("Add point")) view_.helixPoints.emplace_back(0.0, 0.0, 0.8);
+    if (remove >= 0) {
+        doc.apply("Remove traced point", [&](Preset&) {
+            std::vector<Vec3>& points = editTracedPoints();
+            points.erase(points.begin() + remove);
+        });
+    }
+    ImGui::BeginDisabled(tracedPoints().size() >= view_limits::kMaxTracedPoints);
+    if (ImGui::Button("Add point"))
+        doc.apply("Add traced point",
+                  [&](Preset&) { editTracedPoints().emplace_back(0.0, 0.0, 0.8); });
+    noteItem("view.point.add");
+    ImGui::EndDisabled();
     ImGui::SameLine();
-    if (ImGui::Button("Corners")) view_.helixPoints = ObjectModel::corners();
+    if (ImGui::Button("Corners")) {
+        // The default (no traced_points in the file): the object's corners.
+        doc.apply("Trace the corners", [](Preset& p) {
+            if (p.view) p.view->tracedPoints.reset();
+        });
+    }
+    noteItem("view.point.corners");
     ImGui::SameLine();
-    if (ImGui::Button("None")) view_.helixPoints.clear();
+    if (ImGui::Button("None"))
+        doc.apply("Trace no points", [&](Preset&) { editTracedPoints().clear(); });
+    noteItem("view.point.none");
 }
 
 void Editor::drawViewportToolbar() {

@@ -102,7 +102,7 @@ TEST(Document, AnEditThatWouldMakeThePresetInvalidIsUndoneAndSaysWhy) {
     const std::optional<PresetDiagnostic> why = doc.takeRejection();
     ASSERT_TRUE(why.has_value());
     EXPECT_EQ(why->path, "motion.keyposes[1].position[1]");
-    EXPECT_NE(why->message.find("finite"), std::string::npos) << why->message;
+    EXPECT_EQ(why->message, "expected a number from -1e+06 to 1e+06, found nan");
     EXPECT_FALSE(doc.takeRejection().has_value());  // said once
 
     // A level out of range, and a bug world's parameter out of range, the same way.

@@ -513,7 +513,7 @@ TEST_F(EditorTest, ViewportGeometryFollowsTheViewOptions) {
     e.view().smoothHelices = true;
     h.frame();
     EXPECT_EQ(h.renderer().lineVertices,
-              lines + e.view().helixPoints.size() * 2 *
+              lines + e.tracedPoints().size() * 2 *
                           (static_cast<std::size_t>(e.view().smoothSamples) - 1));
 }
 
@@ -579,4 +579,264 @@ TEST_F(EditorTest, AnEditTheRulesRefuseIsUndoneAndTheErrorModalSaysWhich) {
     EXPECT_NE(h.editor().errorMessage()->find("motion.keyposes[0].position[0]"), std::string::npos)
         << *h.editor().errorMessage();
     EXPECT_TRUE(std::isfinite(h.editor().motion().evaluate(0.0).O.x));
+}
+
+// [SECTION] The view section: traced points, view options and the camera saved and restored
+
+namespace {
+
+std::string readAll(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// A tall window, so that the View panel below Key poses and Motion is on screen.
+constexpr glm::vec2 kTall{1280.0f, 1500.0f};
+
+}  // namespace
+
+TEST_F(EditorTest, TracedPointsAreUndoableEditsOfTheDocumentAndSaved) {
+    const fs::path file = copyOf("default.json");
+    HeadlessEditor h({}, kTall);
+    ui::Editor& e = h.editor();
+    ASSERT_TRUE(e.open(file));
+    h.frame();
+    ASSERT_TRUE(h.clickItem("panel.view"));
+    EXPECT_EQ(e.tracedPoints(), ui::ObjectModel::corners());
+    EXPECT_FALSE(e.document().preset().view.has_value());
+
+    ASSERT_TRUE(h.clickItem("view.point.add"));
+    ASSERT_EQ(e.tracedPoints().size(), 9u);
+    EXPECT_EQ(e.tracedPoints()[8], Vec3(0.0, 0.0, 0.8));
+    EXPECT_EQ(e.document().undoLabel(), "Add traced point");
+    EXPECT_TRUE(e.document().dirty());
+    ASSERT_TRUE(h.clickItem("view.point.0.remove"));
+    ASSERT_EQ(e.tracedPoints().size(), 8u);
+    EXPECT_EQ(e.tracedPoints()[0], ui::ObjectModel::corners()[1]);
+    EXPECT_EQ(e.document().undoLabel(), "Remove traced point");
+
+    // Ctrl+click the first field of point 0 and type a number: one undo step.
+    const std::optional<ui::Rect> field = e.itemRect("view.point.0");
+    ASSERT_TRUE(field);
+    const glm::vec2 p(field->x + field->width / 6.0f, field->y + field->height / 2.0f);
+    h.frame(h.state(p, false, {ui::key::LeftControl}));
+    h.frame(h.state(p, true, {ui::key::LeftControl}));
+    h.frame(h.state(p, false, {ui::key::LeftControl}));
+    h.press({ui::key::LeftControl, ui::key::A});
+    ui::ReplayFrame typing = h.state(p);
+    typing.text = "0.125";
+    h.frame(typing);
+    h.press({ui::key::Enter});
+    h.frame();
+    EXPECT_EQ(e.tracedPoints()[0].x, 0.125);
+    EXPECT_EQ(e.document().undoLabel(), "Edit traced point");
+
+    // Undo walks back through the three steps to the preset without a view section.
+    ASSERT_TRUE(e.document().undo());
+    EXPECT_EQ(e.tracedPoints()[0], ui::ObjectModel::corners()[1]);
+    ASSERT_TRUE(e.document().undo());
+    EXPECT_EQ(e.tracedPoints().size(), 9u);
+    ASSERT_TRUE(e.document().undo());
+    EXPECT_EQ(e.tracedPoints(), ui::ObjectModel::corners());
+    EXPECT_FALSE(e.document().preset().view.has_value());
+    EXPECT_FALSE(e.document().dirty());
+    ASSERT_TRUE(e.document().redo());
+    EXPECT_EQ(e.tracedPoints().size(), 9u);
+
+    // The helices follow the document: none traced, no helix lines.
+    const std::size_t lines = h.renderer().lineVertices;
+    ASSERT_TRUE(h.clickItem("view.point.none"));
+    EXPECT_TRUE(e.tracedPoints().empty());
+    EXPECT_LT(h.renderer().lineVertices, lines);
+    EXPECT_EQ(e.document().undoLabel(), "Trace no points");
+
+    // Saved, and opened again: the same points; "None" is kept as no points, not the default.
+    ASSERT_TRUE(h.clickItem("view.point.add"));
+    h.press({ui::key::LeftControl, ui::key::S});
+    EXPECT_FALSE(e.document().dirty());
+    const PresetLoadResult saved = loadPreset(file);
+    ASSERT_TRUE(saved.ok()) << saved.error->toString();
+    ASSERT_TRUE(saved.preset->view.has_value());
+    EXPECT_EQ(saved.preset->view->tracedPoints, std::vector<Vec3>{Vec3(0.0, 0.0, 0.8)});
+    EXPECT_TRUE(readAll(file).find("\"traced_points\": [\n      [0.0, 0.0, 0.8]\n    ]") !=
+                std::string::npos)
+        << readAll(file);
+    // Corners brings the default back (no traced_points in the file).
+    ASSERT_TRUE(h.clickItem("view.point.corners"));
+    EXPECT_EQ(e.tracedPoints(), ui::ObjectModel::corners());
+    h.press({ui::key::LeftControl, ui::key::S});
+    EXPECT_EQ(readAll(file).find("traced_points"), std::string::npos);
+}
+
+TEST_F(EditorTest, MoreThanTheMostTracedPointsCannotBeAdded) {
+    HeadlessEditor h({}, kTall);
+    ui::Editor& e = h.editor();
+    ASSERT_TRUE(e.open(kPresets / "two-poses.json"));
+    ASSERT_TRUE(h.clickItem("panel.view"));
+    e.document().apply("Many points", [](Preset& p) {
+        p.view.emplace();
+        p.view->tracedPoints = std::vector<Vec3>(view_limits::kMaxTracedPoints, Vec3(0.5));
+    });
+    ASSERT_TRUE(h.clickItem("view.point.add"));
+    EXPECT_EQ(e.tracedPoints().size(), view_limits::kMaxTracedPoints);
+    EXPECT_EQ(e.document().undoLabel(), "Many points");
+    // One more through the document is refused by the preset's rules, with the field.
+    e.document().apply("Too many", [](Preset& p) { p.view->tracedPoints->push_back(Vec3(0.0)); });
+    h.frame();
+    EXPECT_EQ(e.tracedPoints().size(), view_limits::kMaxTracedPoints);
+    ASSERT_TRUE(e.errorMessage().has_value());
+    EXPECT_NE(e.errorMessage()->find("view.traced_points: expected at most 64 traced points"),
+              std::string::npos)
+        << *e.errorMessage();
+}
+
+TEST_F(EditorTest, OpeningAPresetRestoresItsViewOptionsAndCamera) {
+    const PresetLoadResult r = loadPreset(kPresets / "screwbender.json");
+    ASSERT_TRUE(r.ok());
+    Preset preset = *r.preset;
+    ViewSpec view;
+    view.ghosts = 3;
+    view.screwAxes = ScrewAxesShown::All;
+    view.rawHelices = false;
+    view.smoothHelices = true;
+    view.grid = false;
+    view.labels = false;
+    view.rawPath = true;
+    view.objectScale = 0.5;
+    view.camera = ViewCamera{Vec3(1.0, -2.0, 3.0), 7.5, -1.25, 0.3, true};
+    preset.view = view;
+    const fs::path file = dir_ / "with-view.json";
+    ASSERT_FALSE(savePreset(file, preset).has_value());
+
+    HeadlessEditor h;
+    ui::Editor& e = h.editor();
+    ASSERT_TRUE(e.open(file));
+    for (int i = 0; i < 3; ++i)
+        h.frame();
+    EXPECT_EQ(e.view().ghosts, 3);
+    EXPECT_EQ(e.view().screwAxes, ui::ScrewAxes::All);
+    EXPECT_FALSE(e.view().rawHelices);
+    EXPECT_TRUE(e.view().smoothHelices);
+    EXPECT_FALSE(e.view().grid);
+    EXPECT_TRUE(e.view().frames);
+    EXPECT_FALSE(e.view().labels);
+    EXPECT_TRUE(e.view().rawPath);
+    EXPECT_EQ(e.view().objectScale, 0.5);
+    // The camera as saved, not framed over on the first frames.
+    EXPECT_EQ(e.camera().target, glm::dvec3(1.0, -2.0, 3.0));
+    EXPECT_EQ(e.camera().distance, 7.5);
+    EXPECT_EQ(e.camera().yaw, -1.25);
+    EXPECT_EQ(e.camera().pitch, 0.3);
+    EXPECT_TRUE(e.camera().orthographic);
+    EXPECT_EQ(e.currentView(), view);
+    EXPECT_FALSE(e.document().dirty());
+
+    // A preset without a view section opens with the defaults and frames its motion.
+    ASSERT_TRUE(e.open(kPresets / "screwbender.json"));
+    h.frame();
+    EXPECT_EQ(e.view().ghosts, ViewSpec{}.ghosts);
+    EXPECT_EQ(e.view().screwAxes, ui::ScrewAxes::Selected);
+    EXPECT_TRUE(e.view().grid);
+    EXPECT_FALSE(e.camera().orthographic);
+    EXPECT_EQ(e.camera().yaw, ui::OrbitCamera{}.yaw);
+    EXPECT_GT(glm::length(e.camera().target - glm::dvec3(1.0, -2.0, 3.0)), 0.1);
+}
+
+TEST_F(EditorTest, ViewChangesAreNotEditsButSavedAndAnUntouchedPresetKeepsItsBytes) {
+    const fs::path file = copyOf("default.json");
+    const std::string original = readAll(file);
+    HeadlessEditor h;
+    ui::Editor& e = h.editor();
+    ASSERT_TRUE(e.open(file));
+    h.frame();
+    // Saved without touching the view: the file is what it was.
+    ASSERT_TRUE(e.saveTo(file));
+    EXPECT_EQ(readAll(file), original);
+
+    // Orbiting, zooming and a toggle are not edits: nothing to undo, nothing unsaved.
+    e.camera().orbit(glm::vec2(4000.0f, 30.0f));  // more than a whole turn of yaw
+    e.camera().zoom(1.0);
+    e.view().ghosts = 5;
+    e.view().smoothHelices = true;
+    h.frame();
+    EXPECT_FALSE(e.document().canUndo());
+    EXPECT_FALSE(e.document().dirty());
+    ASSERT_TRUE(e.saveTo(file));
+    const std::string saved = readAll(file);
+    EXPECT_NE(saved.find("\"view\": {"), std::string::npos) << saved;
+    EXPECT_NE(saved.find("\"ghosts\": 5"), std::string::npos) << saved;
+    EXPECT_EQ(saved.find("traced_points"), std::string::npos) << saved;  // still the default
+
+    HeadlessEditor other;
+    ui::Editor& o = other.editor();
+    ASSERT_TRUE(o.open(file));
+    other.frame();
+    EXPECT_EQ(o.view().ghosts, 5);
+    EXPECT_TRUE(o.view().smoothHelices);
+    EXPECT_EQ(o.camera().target, e.camera().target);
+    EXPECT_EQ(o.camera().distance, e.camera().distance);
+    EXPECT_EQ(o.camera().pitch, e.camera().pitch);
+    // The yaw within one turn: the same view.
+    EXPECT_LE(std::abs(o.camera().yaw), kPi);
+    EXPECT_NEAR(std::remainder(o.camera().yaw - e.camera().yaw, 2.0 * kPi), 0.0, 1e-12);
+    EXPECT_LT(glm::length(o.camera().eye() - e.camera().eye()), 1e-9);
+    // Once a file has a view section, every save writes it, even with the view unchanged.
+    ASSERT_TRUE(o.saveTo(file));
+    EXPECT_EQ(readAll(file), saved);
+}
+
+TEST_F(EditorTest, ThePlaygroundKeepsTheMotionCameraOfTheViewSection) {
+    const PresetLoadResult r = loadPreset(kPresets / "sumo-ring.json");
+    ASSERT_TRUE(r.ok());
+    Preset preset = *r.preset;
+    preset.view = ViewSpec{};
+    preset.view->camera = ViewCamera{Vec3(0.5), 9.0, 0.25, -0.5, false};
+    const fs::path file = dir_ / "bugs-view.json";
+    ASSERT_FALSE(savePreset(file, preset).has_value());
+    HeadlessEditor h;
+    ui::Editor& e = h.editor();
+    ASSERT_TRUE(e.open(file));
+    h.frame();
+    ASSERT_EQ(e.workspace(), ui::Workspace::Bugs);
+    // Saved from the Bugs workspace: the motion camera of the file, not the bugs' camera.
+    ASSERT_EQ(e.currentView().camera, preset.view->camera);
+    ASSERT_TRUE(e.saveTo(file));
+    const PresetLoadResult back = loadPreset(file);
+    ASSERT_TRUE(back.ok()) << back.error->toString();
+    ASSERT_TRUE(back.preset->view.has_value());
+    EXPECT_EQ(back.preset->view->camera, preset.view->camera);
+}
+
+TEST_F(EditorTest, TypingAPositionBeyondTheCoordinateBoundIsRefusedWithTheBound) {
+    HeadlessEditor h;
+    ASSERT_TRUE(h.editor().open(copyOf("default.json")));
+    ui::Editor& e = h.editor();
+    e.document().select(1);
+    h.frame();
+    const Preset before = e.document().preset();
+    const std::optional<ui::Rect> field = e.itemRect("key.y");
+    ASSERT_TRUE(field);
+    const glm::vec2 p = field->center();
+    h.frame(h.state(p, false, {ui::key::LeftControl}));
+    h.frame(h.state(p, true, {ui::key::LeftControl}));
+    h.frame(h.state(p, false, {ui::key::LeftControl}));
+    h.press({ui::key::LeftControl, ui::key::A});
+    ui::ReplayFrame typing = h.state(p);
+    typing.text = "1e308";
+    h.frame(typing);
+    // The Enter that commits the field: the edit is refused, and the message stays up.
+    h.press({ui::key::Enter});
+    h.frame();
+    EXPECT_TRUE(ui::samePreset(e.document().preset(), before));
+    EXPECT_FALSE(e.document().canUndo());
+    ASSERT_TRUE(e.errorMessage().has_value());
+    EXPECT_NE(e.errorMessage()->find("motion.keyposes[1].position[1]: expected a number from "
+                                     "-1e+06 to 1e+06, found 1e+308"),
+              std::string::npos)
+        << *e.errorMessage();
+    EXPECT_TRUE(std::isfinite(analyzeMotion(e.motion().path()).pathLength));
+    // A second Enter closes it.
+    h.press({ui::key::Enter});
+    h.frame();
+    EXPECT_FALSE(e.errorMessage().has_value());
 }
