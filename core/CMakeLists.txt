@@ -8,7 +8,7 @@
 #   math    types, quaternions, poses, SE(3), parallel   (GLM, OpenMP)
 #   motion  key poses, screws, subdivision, analysis     <- math, text
 #   bugs    the walking-bug world                        <- math, text
-#   preset  the file format of motion and bugs           <- motion, bugs
+#   preset  the file format of motion, bugs and the view <- motion, bugs
 #   drive   paths and recordings that steer bugs         <- bugs, motion
 #
 # Later rooms: geometry (meshes, contact, sweeps, Twister) <- motion; export <- preset, geometry.
