@@ -8,6 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
 #include <system_error>
 
 namespace motionlab::ui {
@@ -39,6 +40,40 @@ fs::path configFolder() {
 }
 fs::path stateFolder() {
     return xdgFolder("XDG_STATE_HOME", ".local/state");
+}
+
+fs::path documentsFolder() {
+    const char* homeVariable = std::getenv("HOME");
+    const fs::path home = (homeVariable && *homeVariable) ? fs::path(homeVariable) : fs::path("/");
+    const char* config = std::getenv("XDG_CONFIG_HOME");
+    const fs::path configBase =
+        config && *config && fs::path(config).is_absolute() ? fs::path(config) : home / ".config";
+    // user-dirs.dirs lines read XDG_DOCUMENTS_DIR="$HOME/Documents" or an absolute path; a value
+    // that is the home folder itself means the folder is disabled.
+    if (std::ifstream in(configBase / "user-dirs.dirs"); in) {
+        std::string line;
+        while (std::getline(in, line)) {
+            const std::string key = "XDG_DOCUMENTS_DIR=\"";
+            if (line.rfind(key, 0) != 0) continue;
+            const std::size_t end = line.find('"', key.size());
+            if (end == std::string::npos) break;
+            std::string value = line.substr(key.size(), end - key.size());
+            fs::path folder;
+            if (value.rfind("$HOME", 0) == 0) {
+                value.erase(0, 5);
+                while (!value.empty() && value.front() == '/')
+                    value.erase(0, 1);
+                folder = value.empty() ? home : home / value;
+            } else if (fs::path(value).is_absolute()) {
+                folder = value;
+            }
+            if (!folder.empty()) return folder.lexically_normal();
+            break;
+        }
+    }
+    std::error_code ec;
+    if (fs::is_directory(home / "Documents", ec)) return home / "Documents";
+    return home;
 }
 
 std::optional<std::string> writeFileAtomically(const fs::path& file, const std::string& text) {
@@ -91,6 +126,14 @@ AppSettings AppSettings::load(const fs::path& file) {
                 settings.recentFiles.emplace_back(entry.get<std::string>());
         }
     }
+    if (const auto it = j.find("browser_folder"); it != j.end() && it->is_string()) {
+        const fs::path folder = it->get<std::string>();
+        if (folder.is_absolute()) settings.browserFolder = folder;
+    }
+    if (const auto it = j.find("side_panel_width"); it != j.end() && it->is_number()) {
+        const double width = it->get<double>();
+        if (width >= 0.0 && width <= 16384.0) settings.sidePanelWidth = static_cast<float>(width);
+    }
     return settings;
 }
 
@@ -99,6 +142,8 @@ std::optional<std::string> AppSettings::save(const fs::path& file) const {
     j["recent_files"] = nlohmann::json::array();
     for (const fs::path& p : recentFiles)
         j["recent_files"].push_back(p.string());
+    if (!browserFolder.empty()) j["browser_folder"] = browserFolder.string();
+    if (sidePanelWidth > 0.0f) j["side_panel_width"] = sidePanelWidth;
     return writeFileAtomically(file, j.dump(2) + "\n");
 }
 

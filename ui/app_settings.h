@@ -13,12 +13,19 @@ namespace motionlab::ui {
 std::filesystem::path configFolder();
 // $XDG_STATE_HOME/motionlab (default ~/.local/state/motionlab): the autosave.
 std::filesystem::path stateFolder();
+// The user's documents folder, as `xdg-user-dir DOCUMENTS` finds it: XDG_DOCUMENTS_DIR in
+// $XDG_CONFIG_HOME/user-dirs.dirs (~/.config/user-dirs.dirs), else ~/Documents when it exists,
+// else the home folder. Where Save As starts for a document never saved.
+std::filesystem::path documentsFolder();
 
-// The settings file: recent files, most recent first. Unknown or broken content is ignored
-// (settings are a convenience: a bad file never stops the editor), and saves are atomic.
+// The settings file: recent files, most recent first, the file browser's last folder and the
+// side panel's width. Unknown or broken content is ignored (settings are a convenience: a bad
+// file never stops the editor), and saves are atomic. The editor saves them when they change.
 struct AppSettings {
     static constexpr std::size_t kMaxRecent = 8;
     std::vector<std::filesystem::path> recentFiles;
+    std::filesystem::path browserFolder;  // where the file browser was last; empty: never used
+    float sidePanelWidth = 0.0f;          // at scale 1, in pixels; 0: the default width
 
     // Moves file to the front of the recent list (absolute, without duplicates).
     void noteRecent(const std::filesystem::path& file);
