@@ -21,6 +21,7 @@
 
 #include "app_settings.h"
 #include "editor.h"
+#include "frame_pacing.h"
 #include "gl/gl_renderer.h"
 #include "keys.h"
 #include "replay.h"
@@ -49,11 +50,12 @@ struct Arguments {
     std::optional<fs::path> replay;
     long frames = -1;
     int width = 1280, height = 720;
+    float scale = 0.0f;  // 0: the content scale GLFW reports
 };
 
 const char* kUsage =
-    "usage: motionlab [PRESET] [--screenshot FILE.png] [--frames N] [--size WxH] [--replay "
-    "SCRIPT.json]\n"
+    "usage: motionlab [PRESET] [--screenshot FILE.png] [--frames N] [--size WxH] [--scale S]\n"
+    "                 [--replay SCRIPT.json]\n"
     "\n"
     "The key-pose motion editor. With no PRESET it opens presets/default.json.\n"
     "\n"
@@ -61,12 +63,15 @@ const char* kUsage =
     "  --frames N             run N frames, then exit (default with --screenshot: the replay's\n"
     "                         length plus 2, or 3)\n"
     "  --size WxH             window size in pixels (default 1280x720)\n"
+    "  --scale S              user interface scale from 1 to 4 (default: the monitor's content\n"
+    "                         scale, as GLFW reports it)\n"
     "  --replay SCRIPT.json   feed scripted mouse and keyboard input frame by frame\n"
     "                         (format: docs/editor.md)\n"
     "  --help                 this text\n"
     "\n"
     "Scripted runs (--screenshot, --replay, --frames) use a fixed 1/60 s step and leave the\n"
-    "window layout, settings and autosave alone. Otherwise: layout, settings and recent files\n"
+    "window layout, settings and autosave alone, and draw every frame. Otherwise the editor\n"
+    "waits for input while nothing moves. Layout, settings and recent files\n"
     "in $XDG_CONFIG_HOME/motionlab (~/.config/motionlab), the autosave in\n"
     "$XDG_STATE_HOME/motionlab (~/.local/state/motionlab). Press F1 in the editor for the\n"
     "shortcuts.\n";
@@ -117,6 +122,17 @@ std::optional<Arguments> parseArguments(int argc, char** argv) {
             }
             a.width = static_cast<int>(w);
             a.height = static_cast<int>(h);
+        } else if (arg == "--scale") {
+            const auto v = value("--scale");
+            float scale = 0.0f;
+            const char* end = v ? v->data() + v->size() : nullptr;
+            const auto [ptr, ec] =
+                v ? std::from_chars(v->data(), end, scale) : std::from_chars_result{};
+            if (!v || ec != std::errc() || ptr != end || !(scale >= 1.0f && scale <= 4.0f)) {
+                std::cerr << "motionlab: --scale must be a number from 1 to 4, e.g. 2\n";
+                return std::nullopt;
+            }
+            a.scale = scale;
         } else if (!arg.empty() && arg[0] == '-') {
             std::cerr << "motionlab: unknown option " << arg << "\n\n" << kUsage;
             return std::nullopt;
@@ -145,6 +161,47 @@ bool writePng(const fs::path& file, int width, int height) {
 
 void onGlfwError(int code, const char* message) {
     std::cerr << "motionlab: GLFW error " << code << ": " << message << "\n";
+}
+
+// Set by every GLFW event callback: the frame pacer draws at once after an event. The input
+// callbacks are installed before ImGui's backend, which chains to them.
+bool gEvent = true;
+float gContentScale = 0.0f;  // set when the window moves to a monitor of another scale
+
+void installEventCallbacks(GLFWwindow* window) {
+    glfwSetMouseButtonCallback(window, [](GLFWwindow*, int, int, int) { gEvent = true; });
+    glfwSetScrollCallback(window, [](GLFWwindow*, double, double) { gEvent = true; });
+    glfwSetKeyCallback(window, [](GLFWwindow*, int, int, int, int) { gEvent = true; });
+    glfwSetCharCallback(window, [](GLFWwindow*, unsigned int) { gEvent = true; });
+    glfwSetWindowFocusCallback(window, [](GLFWwindow*, int) { gEvent = true; });
+    glfwSetCursorEnterCallback(window, [](GLFWwindow*, int) { gEvent = true; });
+    // ImGui's backend does not install these.
+    glfwSetCursorPosCallback(window, [](GLFWwindow*, double, double) { gEvent = true; });
+    glfwSetFramebufferSizeCallback(window, [](GLFWwindow*, int, int) { gEvent = true; });
+    glfwSetWindowRefreshCallback(window, [](GLFWwindow*) { gEvent = true; });
+    glfwSetWindowCloseCallback(window, [](GLFWwindow*) { gEvent = true; });
+    glfwSetWindowContentScaleCallback(window, [](GLFWwindow*, float x, float y) {
+        gContentScale = std::max(x, y);
+        gEvent = true;
+    });
+}
+
+// The font built at 13 px times scale and every ImGui style size scaled with it: the editor
+// reads its scale back as GetFontSize() / 13. With the backend running, the font texture is
+// made again.
+void applyScale(float scale, bool rebuildTexture) {
+    ImGuiIO& io = ImGui::GetIO();
+    if (rebuildTexture) ImGui_ImplOpenGL3_DestroyFontsTexture();
+    io.Fonts->Clear();
+    ImFontConfig font;
+    font.SizePixels = 13.0f * scale;
+    io.Fonts->AddFontDefault(&font);
+    ImGuiStyle& style = ImGui::GetStyle();
+    style = ImGuiStyle();
+    ImGui::StyleColorsDark(&style);
+    style.ScaleAllSizes(scale);
+    style.WindowRounding = 0.0f;
+    if (rebuildTexture) ImGui_ImplOpenGL3_CreateFontsTexture();
 }
 
 }  // namespace
@@ -199,16 +256,13 @@ int main(int argc, char** argv) {
         fs::create_directories(config, ec);
         io.IniFilename = iniFile.c_str();
     }
-    // High DPI: the font at the scaled size and every style size scaled with it.
+    // High DPI: the font at the scaled size and every style size scaled with it, made again
+    // when the window moves to a monitor of another content scale (unless --scale fixed it).
     float scaleX = 1.0f, scaleY = 1.0f;
     glfwGetWindowContentScale(window, &scaleX, &scaleY);
-    const float scale = std::max(1.0f, std::max(scaleX, scaleY));
-    ImFontConfig font;
-    font.SizePixels = 13.0f * scale;
-    io.Fonts->AddFontDefault(&font);
-    ImGui::StyleColorsDark();
-    ImGui::GetStyle().ScaleAllSizes(scale);
-    ImGui::GetStyle().WindowRounding = 0.0f;
+    float scale = args->scale > 0.0f ? args->scale : std::max(1.0f, std::max(scaleX, scaleY));
+    applyScale(scale, false);
+    installEventCallbacks(window);
     ImGui_ImplGlfw_InitForOpenGL(window, true);
     ImGui_ImplOpenGL3_Init("#version 330 core");
 
@@ -231,15 +285,38 @@ int main(int argc, char** argv) {
 
         std::string title;
         double last = glfwGetTime();
+        // Idle when still: interactive runs wait for events while the editor needs no frames
+        // (up to half a second, or until the autosave is due); scripted runs draw every frame.
+        ui::FramePacer pacer;
         for (long frame = 0; frames < 0 || frame < frames; ++frame) {
-            glfwPollEvents();
+            const double wait =
+                scripted ? 0.0
+                         : pacer.waitSeconds(glfwGetTime(), editor.needsContinuousFrames(),
+                                             editor.secondsUntilDue());
+            if (wait > 0.0) {
+                glfwWaitEventsTimeout(wait);
+            } else {
+                glfwPollEvents();
+            }
+            if (gEvent) {
+                pacer.noteEvent(glfwGetTime());
+                gEvent = false;
+            }
+            if (gContentScale > 0.0f && args->scale <= 0.0f &&
+                std::max(1.0f, gContentScale) != scale) {
+                scale = std::max(1.0f, gContentScale);
+                applyScale(scale, true);
+            }
+            gContentScale = 0.0f;
             if (glfwWindowShouldClose(window)) {
                 glfwSetWindowShouldClose(window, GLFW_FALSE);
                 editor.requestQuit();
             }
             if (editor.shouldQuit()) break;
             const double now = glfwGetTime();
-            const double dt = scripted ? 1.0 / 60.0 : std::clamp(now - last, 1e-4, 0.25);
+            // The whole time since the last frame, an idle wait included: the editor takes at
+            // most Editor::kMaxFrameStep of it for playback, and all of it for the autosave.
+            const double dt = scripted ? 1.0 / 60.0 : std::max(now - last, 1e-4);
             last = now;
 
             ImGui_ImplOpenGL3_NewFrame();
@@ -283,6 +360,7 @@ int main(int argc, char** argv) {
                 }
             }
             glfwSwapBuffers(window);
+            pacer.noteFrame();
         }
         editor.shutdown();
     }
