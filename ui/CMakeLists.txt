@@ -11,6 +11,7 @@ add_library(motionlab_ui STATIC
   editor_bugs.cpp
   editor_files.cpp
   editor_panels.cpp
+  editor_window.cpp
   file_browser.cpp
   gizmo.cpp
   playground.cpp

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "frame_pacing.h"
 #include "keys.h"
 #include "math/quaternion.h"
 
@@ -37,9 +38,11 @@ bool Editor::open(const std::filesystem::path& file) {
     if (std::optional<PresetDiagnostic> error = document_.load(file, &warnings)) {
         showError("Could not open the preset.\n\n" + error->toString());
         settings_.forgetRecent(file);
+        saveSettings();
         return false;
     }
     settings_.noteRecent(file);
+    saveSettings();
     playback_.u = 0.0;
     rebuildMotion();
     view_.objectScale = suggestedObjectScale();
@@ -148,6 +151,10 @@ void Editor::frameSelection() {
 }
 
 void Editor::frame(double dt) {
+    const ScopedSeconds timing(editorSeconds_);
+    noteFrameTime(dt);
+    const double elapsed = dt;  // the timers' share; the motion takes at most kMaxFrameStep
+    dt = std::min(dt, kMaxFrameStep);
     ImGuiIO& io = ImGui::GetIO();
     displaySize_ = toGlm(io.DisplaySize);
     framebufferScale_ = toGlm(io.DisplayFramebufferScale);
@@ -156,22 +163,25 @@ void Editor::frame(double dt) {
 
     drawMenuBar();
     const float top = ImGui::GetFrameHeight();
-    const float sideWidth = std::min(340.0f * scale, 0.4f * displaySize_.x);
+    const float sideWidth = sideWidth_ = layoutSidePanelWidth(scale);
     const float bottomHeight = std::min(230.0f * scale, 0.4f * (displaySize_.y - top));
     viewport_ = Rect{sideWidth, top, std::max(displaySize_.x - sideWidth, 1.0f),
                      std::max(displaySize_.y - top - bottomHeight, 1.0f)};
+    drawFrameTime(ImGui::GetBackgroundDrawList());
     if (workspace_ == Workspace::Bugs) {
         drawBugsSidePanel(Rect{0.0f, top, sideWidth, displaySize_.y - top});
+        drawSplitter(Rect{0.0f, top, sideWidth, displaySize_.y - top});
         drawBugsBottomPanel(Rect{sideWidth, top + viewport_.height, viewport_.width, bottomHeight});
         drawBugsToolbar();
         handleShortcuts();
         frameBugs(dt);
         drawModals();
         drawHelp();
-        maybeAutosave(dt);
+        maybeAutosave(elapsed);
         return;
     }
     drawSidePanel(Rect{0.0f, top, sideWidth, displaySize_.y - top});
+    drawSplitter(Rect{0.0f, top, sideWidth, displaySize_.y - top});
     drawBottomPanel(Rect{sideWidth, top + viewport_.height, viewport_.width, bottomHeight});
     drawViewportToolbar();
     handleShortcuts();
@@ -203,7 +213,7 @@ void Editor::frame(double dt) {
     drawOverlay(ImGui::GetBackgroundDrawList());
     drawModals();
     drawHelp();
-    maybeAutosave(dt);
+    maybeAutosave(elapsed);
 }
 
 void Editor::render(Renderer& renderer) const {
@@ -231,6 +241,7 @@ void Editor::handleShortcuts() {
     }
     if (ctrl && keyPressed(key::O)) openWithBrowser();
     if (ctrl && keyPressed(key::N)) newDocument();
+    if (ctrl && keyPressed(key::Q)) requestQuit();
     if (ctrl && keyPressed(key::Num0 + 1)) setWorkspace(Workspace::Motion);
     if (ctrl && keyPressed(key::Num0 + 2)) setWorkspace(Workspace::Bugs);
     if (io.WantTextInput) return;

@@ -7,6 +7,7 @@
 // [SECTION] Editor                frame(), render(), files, quitting
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -89,8 +90,11 @@ class Editor {
     // loader's message and the current document stays.
     bool open(const std::filesystem::path& file);
 
-    // One frame of UI, between ImGui::NewFrame() and ImGui::Render(); dt in seconds.
+    // One frame of UI, between ImGui::NewFrame() and ImGui::Render(); dt in seconds since the
+    // last frame, of any length (after an idle wait too): playback and the simulation take at
+    // most kMaxFrameStep of it, timers such as the autosave all of it.
     void frame(double dt);
+    static constexpr double kMaxFrameStep = 0.25;
     // Draws the viewport's scene with renderer: after frame(), before ImGui's draw data.
     void render(Renderer& renderer) const;
 
@@ -102,6 +106,22 @@ class Editor {
     bool shouldQuit() const { return quit_; }
     // A clean exit: removes the autosave and saves the settings. Call once, when closing.
     void shutdown();
+
+    // [SECTION] Frame pacing (editor_window.cpp), for the app's idle wait
+    // True while something changes without input: playback or the simulation running, a drag
+    // or camera navigation under way, a timer due. When false the app may wait for events.
+    bool needsContinuousFrames() const;
+    // Seconds until a timer (the autosave) wants a frame; infinity when none is running.
+    double secondsUntilDue() const;
+    // The frame-time readout in the viewport's bottom left corner (View menu).
+    bool& showFrameTime() { return showFrameTime_; }
+    // Where the workspace's toolbar was drawn in the last frame (also the item probe "toolbar"),
+    // for overlays to keep clear of.
+    const Rect& toolbarRect() const { return toolbar_; }
+    // The side panel's width in pixels in the last frame (resizable by its splitter, kept in
+    // the settings, clamped so that the viewport keeps at least kMinViewportWidth).
+    float sidePanelWidth() const { return sideWidth_; }
+    static constexpr float kMinSidePanelWidth = 220.0f, kMinViewportWidth = 320.0f;  // at scale 1
 
     // [SECTION] State, for the app and for tests
     Document& document() { return document_; }
@@ -174,11 +194,23 @@ class Editor {
     void drawModals();
     void drawHelp();
     void maybeAutosave(double dt);
+    // The window (editor_window.cpp): the side panel's splitter, the frame-time readout, Esc
+    // closing menus, the settings written when they change.
+    float layoutSidePanelWidth(float scale) const;
+    void drawSplitter(const Rect& sidePanel);
+    void noteFrameTime(double dt);
+    void drawFrameTime(ImDrawList* list) const;
+    void noteToolbar(const Rect& rect);
+    void closeMenusOnEscape();
+    void saveSettings();
+    void rememberBrowserFolder(const std::optional<std::filesystem::path>& chosen);
     void showError(std::string message);
     void noteItem(std::string id);
     void openNow(const std::filesystem::path& file);
     void afterDiscardConfirmed(Pending what);
-    std::filesystem::path browserFolder() const;
+    // Where the file browser starts: the document's folder, else the folder the browser was
+    // last in, else presets/ to open and the documents folder to save.
+    std::filesystem::path browserFolder(FileBrowser::Mode mode) const;
     // The Bugs workspace (editor_bugs.cpp).
     void frameBugs(double dt);
     void drawBugsSidePanel(const Rect& area);
@@ -262,6 +294,15 @@ class Editor {
     std::optional<OrbitCamera> motionCamera_, bugsCamera_;  // the view each workspace left
     std::string statusHash_;  // the status line's state hash, of step statusHashStep_
     std::int64_t statusHashStep_ = -1;
+    // The window (editor_window.cpp).
+    Rect toolbar_;
+    float sideWidth_ = 0.0f;
+    bool splitterDragging_ = false;
+    float splitterGrab_ = 0.0f;  // mouse x minus the panel's edge when the drag began
+    bool showFrameTime_ = false;
+    std::array<float, 60> frameSeconds_{};  // the last frames' dt, a ring
+    std::size_t frameCount_ = 0;
+    double editorSeconds_ = 0.0;  // the CPU time of the last frame()
 };
 
 }  // namespace motionlab::ui

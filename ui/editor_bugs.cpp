@@ -511,8 +511,7 @@ void Editor::drawSelectedBugPanel() {
             trackEdit(doc, "Change tree radius");
             noteItem("tree.radius");
             Vec2 position = tree.position;
-            if (ImGui::DragScalarN("Tree position", ImGuiDataType_Double, &position.x, 2, 0.05f,
-                                   nullptr, nullptr, "%.2f")) {
+            if (dragDoubles("Tree position", &position.x, 2, 0.05f, "%.2f")) {
                 doc.beginEdit();
                 doc.mutablePreset().bugs->trees[static_cast<std::size_t>(selectedTree_)].position =
                     position;
@@ -569,8 +568,7 @@ void Editor::drawSelectedBugPanel() {
     trackEdit(doc, "Turn bug");
     noteItem("bug.heading");
     Vec2 position = bug.position;
-    if (ImGui::DragScalarN("Position", ImGuiDataType_Double, &position.x, 2, 0.05f, nullptr,
-                           nullptr, "%.2f")) {
+    if (dragDoubles("Position", &position.x, 2, 0.05f, "%.2f")) {
         doc.beginEdit();
         doc.mutablePreset().bugs->bugs[i].position = position;
     }
@@ -591,15 +589,15 @@ void Editor::drawSelectedBugPanel() {
                 "(and the bug stops) when the target runs farther than the attraction radius.");
         const BugSteering& st = playground_.world().steering[i];
         if (st.hasTarget) {
-            ImGui::Text("target now %.2f, %.2f", st.targetX, st.targetY);
+            ImGui::Text("target now %.2f, %.2f", shownValue(st.targetX, 2),
+                        shownValue(st.targetY, 2));
         } else {
             ImGui::TextDisabled("no target now");
         }
         // The preset's goal: one target, or waypoints visited in turn (or the path below).
         if (bug.target) {
             Vec2 target = *bug.target;
-            if (ImGui::DragScalarN("Target", ImGuiDataType_Double, &target.x, 2, 0.05f, nullptr,
-                                   nullptr, "%.2f")) {
+            if (dragDoubles("Target", &target.x, 2, 0.05f, "%.2f")) {
                 doc.beginEdit();
                 doc.mutablePreset().bugs->bugs[i].target = target;
             }
@@ -610,8 +608,7 @@ void Editor::drawSelectedBugPanel() {
             ImGui::PushID(static_cast<int>(w));
             Vec2 point = bug.waypoints[w];
             ImGui::SetNextItemWidth(ImGui::CalcItemWidth() - ImGui::GetFrameHeight() - 4.0f);
-            if (ImGui::DragScalarN("##waypoint", ImGuiDataType_Double, &point.x, 2, 0.05f, nullptr,
-                                   nullptr, "%.2f")) {
+            if (dragDoubles("##waypoint", &point.x, 2, 0.05f, "%.2f")) {
                 doc.beginEdit();
                 doc.mutablePreset().bugs->bugs[i].waypoints[w] = point;
             }
@@ -862,8 +859,7 @@ void Editor::drawWorldPanel() {
         trackEdit(doc, "Change ring radius");
         noteItem("bugs.world.ring.radius");
         Vec2 center = spec.ring->center;
-        if (ImGui::DragScalarN("Ring centre", ImGuiDataType_Double, &center.x, 2, 0.05f, nullptr,
-                               nullptr, "%.2f")) {
+        if (dragDoubles("Ring centre", &center.x, 2, 0.05f, "%.2f")) {
             doc.beginEdit();
             doc.mutablePreset().bugs->ring->center = center;
         }
@@ -1045,41 +1041,46 @@ void Editor::drawGaitCharts() {
 
 void Editor::drawBugsToolbar() {
     beginToolbar("##bugtoolbar", viewport_);
+    ToolbarRows row(viewport_.width);
     int tool = static_cast<int>(bugTool_);
+    row.item(checkWidth("Select"));
     ImGui::RadioButton("Select", &tool, 0);
     noteItem("bugtool.select");
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("Click a bug to select it, drag it while paused (Esc)");
-    ImGui::SameLine();
+    row.item(checkWidth("+ Bug"));
     ImGui::RadioButton("+ Bug", &tool, 1);
     noteItem("bugtool.bug");
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("A click on the floor adds a bug of this behaviour (B)");
-    ImGui::SameLine();
     if (bugTool_ == BugTool::AddBug) {
         int behavior = static_cast<int>(newBugBehavior_);
-        ImGui::SetNextItemWidth(100.0f);
+        const float width = 100.0f * ImGui::GetFontSize() / 13.0f;
+        row.item(width);
+        ImGui::SetNextItemWidth(width);
         ImGui::Combo("##newbehavior", &behavior,
                      "idle\0controlled\0aggressive\0submissive\0sumo\0");
+        noteItem("bugtool.behavior");
         newBugBehavior_ = static_cast<Behavior>(behavior);
-        ImGui::SameLine();
     }
+    row.item(checkWidth("+ Tree"));
     ImGui::RadioButton("+ Tree", &tool, 2);
     noteItem("bugtool.tree");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("A click on the floor adds a tree (T)");
     bugTool_ = static_cast<BugTool>(tool);
-    ImGui::SameLine();
-    ImGui::TextDisabled("|");
-    ImGui::SameLine();
     SimulationControls& controls = playground_.controls();
-    if (ImGui::SmallButton(controls.playing ? "Pause" : "Play"))
-        controls.playing = !controls.playing;
+    const char* play = controls.playing ? "Pause" : "Play";
+    row.separator(buttonWidth(play));
+    row.item(buttonWidth(play));
+    if (ImGui::SmallButton(play)) controls.playing = !controls.playing;
     noteItem("bugtool.play");
-    ImGui::SameLine();
+    row.item(buttonWidth("Top"));
     if (ImGui::SmallButton("Top")) camera_.setView(OrbitCamera::View::Top);
-    ImGui::SameLine();
+    noteItem("bugtool.top");
+    row.item(buttonWidth("All"));
     if (ImGui::SmallButton("All")) frameBugWorld();
-    ImGui::End();
+    noteItem("bugtool.all");
+    noteToolbar(endToolbar());
 }
 
 void Editor::drawBugsOverlay(ImDrawList* list) {

@@ -2,6 +2,8 @@
 // window and the autosave.
 #include <imgui.h>
 
+#include <algorithm>
+#include <string>
 #include <system_error>
 
 #include "editor.h"
@@ -38,6 +40,8 @@ constexpr Shortcut kShortcuts[] = {
     {"Ctrl+Shift+Z, Ctrl+Y", "redo"},
     {"Ctrl+N / Ctrl+O", "new / open"},
     {"Ctrl+S / Ctrl+Shift+S", "save / save as"},
+    {"Ctrl+Q", "quit (asks first when there are unsaved changes)"},
+    {"Esc", "close an open menu"},
     {"Ctrl+1 / Ctrl+2", "the Motion / the Bugs workspace"},
     {"F1", "this help"},
 };
@@ -60,9 +64,12 @@ constexpr Shortcut kBugShortcuts[] = {
 
 }  // namespace
 
-fs::path Editor::browserFolder() const {
+fs::path Editor::browserFolder(FileBrowser::Mode mode) const {
     if (document_.hasPath()) return document_.path().parent_path();
-    return options_.presetsFolder;
+    if (!settings_.browserFolder.empty()) return settings_.browserFolder;
+    // Never saved and the browser never used: the shipped presets to open, the user's
+    // documents to save (not the presets folder, which belongs to the program).
+    return mode == FileBrowser::Mode::Open ? options_.presetsFolder : documentsFolder();
 }
 
 void Editor::newDocument() {
@@ -83,13 +90,13 @@ void Editor::newBugWorld(BugTemplate which) {
 }
 
 void Editor::openWithBrowser() {
-    browser_.show(FileBrowser::Mode::Open, browserFolder());
+    browser_.show(FileBrowser::Mode::Open, browserFolder(FileBrowser::Mode::Open));
 }
 
 void Editor::saveAsWithBrowser() {
     const std::string name =
         document_.hasPath() ? document_.path().filename().string() : "untitled.json";
-    browser_.show(FileBrowser::Mode::Save, browserFolder(), name);
+    browser_.show(FileBrowser::Mode::Save, browserFolder(FileBrowser::Mode::Save), name);
 }
 
 void Editor::save() {
@@ -107,6 +114,7 @@ bool Editor::saveTo(const fs::path& file) {
         return false;
     }
     settings_.noteRecent(file);
+    saveSettings();
     if (!options_.autosaveFolder.empty()) autosave_.remove();
     // A "save first" that needed a file name finishes what it was asked before.
     const Pending after = afterSave_;
@@ -208,7 +216,8 @@ void Editor::drawMenuBar() {
         if (ImGui::MenuItem("Save", "Ctrl+S")) save();
         if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) saveAsWithBrowser();
         ImGui::Separator();
-        if (ImGui::MenuItem("Quit")) requestQuit();
+        if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestQuit();
+        noteItem("menu.quit");
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("Edit")) {
@@ -234,13 +243,18 @@ void Editor::drawMenuBar() {
         }
         ImGui::EndMenu();
     }
-    if (ImGui::BeginMenu("View")) {
+    const bool viewOpen = ImGui::BeginMenu("View");
+    noteItem("menu.view");
+    if (viewOpen) {
         if (ImGui::MenuItem("Frame selection", "F")) frameSelection();
         if (ImGui::MenuItem("Frame all", "Home")) frameAll();
         if (ImGui::MenuItem("Front", "1")) camera_.setView(OrbitCamera::View::Front);
         if (ImGui::MenuItem("Side", "3")) camera_.setView(OrbitCamera::View::Side);
         if (ImGui::MenuItem("Top", "7")) camera_.setView(OrbitCamera::View::Top);
         ImGui::MenuItem("Orthographic", "5", &camera_.orthographic);
+        ImGui::Separator();
+        ImGui::MenuItem("Frame time", nullptr, &showFrameTime_);
+        noteItem("menu.frametime");
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("Help")) {
@@ -262,8 +276,13 @@ void Editor::drawMenuBar() {
 }
 
 void Editor::drawModals() {
-    // The file browser, then what it chose.
-    if (std::optional<fs::path> chosen = browser_.draw()) {
+    closeMenusOnEscape();
+    const float em = ImGui::GetFontSize() / 13.0f;  // the buttons' widths follow the font
+    // The file browser, then what it chose; it remembers the folder it closed in.
+    const bool browsing = browser_.visible();
+    std::optional<fs::path> chosen = browser_.draw();
+    if (browsing && !browser_.visible()) rememberBrowserFolder(chosen);
+    if (chosen) {
         if (browser_.mode() == FileBrowser::Mode::Open) {
             if (document_.dirty()) {
                 pendingOpen_ = *chosen;
@@ -284,7 +303,7 @@ void Editor::drawModals() {
                                                    : "The untitled document");
         ImGui::TextUnformatted("Save them first?");
         const Pending what = pending_;
-        const bool saveClicked = ImGui::Button("Save", ImVec2(100, 0));
+        const bool saveClicked = ImGui::Button("Save", ImVec2(100.0f * em, 0.0f));
         noteItem("modal.save");
         if (saveClicked) {
             pending_ = Pending::None;
@@ -297,7 +316,7 @@ void Editor::drawModals() {
             }
         }
         ImGui::SameLine();
-        const bool discardClicked = ImGui::Button("Discard", ImVec2(100, 0));
+        const bool discardClicked = ImGui::Button("Discard", ImVec2(100.0f * em, 0.0f));
         noteItem("modal.discard");
         if (discardClicked) {
             pending_ = Pending::None;
@@ -305,7 +324,7 @@ void Editor::drawModals() {
             afterDiscardConfirmed(what);
         }
         ImGui::SameLine();
-        const bool cancelClicked = ImGui::Button("Cancel", ImVec2(100, 0));
+        const bool cancelClicked = ImGui::Button("Cancel", ImVec2(100.0f * em, 0.0f));
         noteItem("modal.cancel");
         if (cancelClicked || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
             pending_ = Pending::None;
@@ -324,7 +343,7 @@ void Editor::drawModals() {
         ImGui::Text("Unsaved changes to %s were kept (autosaved %s).",
                     original.empty() ? "an untitled document" : original.string().c_str(),
                     autosave_.writtenAt().c_str());
-        const bool recoverClicked = ImGui::Button("Recover", ImVec2(110, 0));
+        const bool recoverClicked = ImGui::Button("Recover", ImVec2(110.0f * em, 0.0f));
         noteItem("modal.recover");
         if (recoverClicked) {
             PresetLoadResult r = loadPreset(autosave_.presetFile());
@@ -339,7 +358,7 @@ void Editor::drawModals() {
             ImGui::CloseCurrentPopup();
         }
         ImGui::SameLine();
-        const bool dropClicked = ImGui::Button("Discard", ImVec2(110, 0));
+        const bool dropClicked = ImGui::Button("Discard", ImVec2(110.0f * em, 0.0f));
         noteItem("modal.discard-autosave");
         if (dropClicked) {
             autosave_.remove();
@@ -354,10 +373,14 @@ void Editor::drawModals() {
         ImGui::PushTextWrapPos(ImGui::GetFontSize() * 40.0f);
         ImGui::TextUnformatted(error_ ? error_->c_str() : "");
         ImGui::PopTextWrapPos();
-        const bool okClicked = ImGui::Button("OK", ImVec2(100, 0));
+        const bool okClicked = ImGui::Button("OK", ImVec2(100.0f * em, 0.0f));
         noteItem("modal.ok");
-        if (okClicked || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter)) ||
-            ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+        // Keys pressed on the frame the error appears belong to what caused it (Enter in the
+        // file browser's name field): only a fresh press closes it.
+        const bool keyClosed = !ImGui::IsWindowAppearing() &&
+                               (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter), false) ||
+                                ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false));
+        if (okClicked || keyClosed) {
             error_.reset();
             ImGui::CloseCurrentPopup();
         }
@@ -367,19 +390,30 @@ void Editor::drawModals() {
 
 void Editor::drawHelp() {
     if (!help_) return;
-    ImGui::SetNextWindowSize(ImVec2(ImGui::GetFontSize() * 48.0f, 0), ImGuiCond_Appearing);
-    ImGui::SetNextWindowPos(ImVec2(viewport_.x + viewport_.width * 0.5f, viewport_.y + 60.0f),
-                            ImGuiCond_Appearing, ImVec2(0.5f, 0.0f));
-    if (ImGui::Begin("Shortcuts", &help_)) {
+    // As wide as its widest row (both columns whole), as tall as the window allows (it scrolls
+    // beyond), and where it fits in the window.
+    const float scale = ImGui::GetFontSize() / 13.0f;
+    const float top = viewport_.y + 8.0f * scale;
+    ImGui::SetNextWindowSizeConstraints(
+        ImVec2(0.0f, 0.0f), ImVec2(std::max(displaySize_.x - 16.0f, 64.0f),
+                                   std::max(displaySize_.y - top - 8.0f * scale, 64.0f)));
+    ImGui::SetNextWindowPos(ImVec2(0.5f * displaySize_.x, top), ImGuiCond_Appearing,
+                            ImVec2(0.5f, 0.0f));
+    if (ImGui::Begin("Shortcuts", &help_, ImGuiWindowFlags_AlwaysAutoResize)) {
+        const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+        items_.push_back({"help.window", Rect{pos.x, pos.y, size.x, size.y}});
         if (ImGui::BeginTable("##shortcuts", 2,
-                              ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
-            const auto rows = [](const auto& shortcuts) {
+                              ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
+                                  ImGuiTableFlags_SizingFixedFit)) {
+            int row = 0;
+            const auto rows = [&](const auto& shortcuts) {
                 for (const Shortcut& s : shortcuts) {
                     ImGui::TableNextRow();
                     ImGui::TableNextColumn();
                     ImGui::TextUnformatted(s.keys);
                     ImGui::TableNextColumn();
                     ImGui::TextUnformatted(s.action);
+                    noteItem("help.action." + std::to_string(row++));
                 }
             };
             if (workspace_ == Workspace::Bugs) {

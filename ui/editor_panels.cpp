@@ -49,7 +49,8 @@ void Editor::drawKeyPosePanel() {
     for (int i = 0; i < n; ++i) {
         const Vec3& p = keys[static_cast<std::size_t>(i)].position;
         char label[96];
-        std::snprintf(label, sizeof label, "%2d   %8.3f %8.3f %8.3f##key%d", i, p.x, p.y, p.z, i);
+        std::snprintf(label, sizeof label, "%2d   %8.3f %8.3f %8.3f##key%d", i, shownValue(p.x, 3),
+                      shownValue(p.y, 3), shownValue(p.z, 3), i);
         if (ImGui::Selectable(label, i == selected)) doc.select(i);
         noteItem("key.list." + std::to_string(i));
         if (i == selected && ImGui::IsWindowAppearing()) ImGui::SetScrollHereY();
@@ -178,7 +179,7 @@ void Editor::drawMotionPanel() {
     if (spec.subdivision.scheme == Scheme::JSpline) {
         double s = spec.subdivision.s;
         const double lo = kMinJSplineS, hi = kMaxJSplineS;
-        if (ImGui::SliderScalar("s", ImGuiDataType_Double, &s, &lo, &hi, "%.3f")) {
+        if (sliderDouble("s", s, lo, hi, "%.3f")) {
             doc.beginEdit();
             doc.mutablePreset().motion.subdivision.s = std::clamp(s, lo, hi);
         }
@@ -211,14 +212,14 @@ void Editor::drawMotionPanel() {
         ImGui::Text("key pose %d -> %d", k, (k + 1) % std::max(path.keyPoseCount(), 1));
         ImGui::Text("angle %.3f deg, distance %.4f", s.angle * kDegrees, s.distance);
         if (s.angle > 0.0) {
-            ImGui::Text("pitch %.4f per radian", s.pitch());
+            ImGui::Text("pitch %.4f per radian", shownValue(s.pitch(), 4));
         } else {
             ImGui::TextUnformatted("pure translation");
         }
-        ImGui::Text("axis point     %8.3f %8.3f %8.3f", s.axisPoint.x, s.axisPoint.y,
-                    s.axisPoint.z);
-        ImGui::Text("axis direction %8.4f %8.4f %8.4f", s.axisDirection.x, s.axisDirection.y,
-                    s.axisDirection.z);
+        ImGui::Text("axis point     %8.3f %8.3f %8.3f", shownValue(s.axisPoint.x, 3),
+                    shownValue(s.axisPoint.y, 3), shownValue(s.axisPoint.z, 3));
+        ImGui::Text("axis direction %8.4f %8.4f %8.4f", shownValue(s.axisDirection.x, 4),
+                    shownValue(s.axisDirection.y, 4), shownValue(s.axisDirection.z, 4));
     }
 }
 
@@ -266,46 +267,55 @@ void Editor::drawViewPanel() {
 
 void Editor::drawViewportToolbar() {
     beginToolbar("##toolbar", viewport_);
+    ToolbarRows row(viewport_.width);
+    const float scale = ImGui::GetFontSize() / 13.0f;
     int mode = gizmoSettings_.mode == GizmoMode::Translate ? 0 : 1;
+    row.item(checkWidth("Move (G)"));
     ImGui::RadioButton("Move (G)", &mode, 0);
     noteItem("tool.move");
-    ImGui::SameLine();
+    row.item(checkWidth("Rotate (R)"));
     ImGui::RadioButton("Rotate (R)", &mode, 1);
     noteItem("tool.rotate");
     if (!gizmo_.dragging())
         gizmoSettings_.mode = mode == 0 ? GizmoMode::Translate : GizmoMode::Rotate;
-    ImGui::SameLine();
     bool local = gizmoSettings_.space == GizmoSpace::Local;
+    row.item(checkWidth("Local (L)"));
     if (ImGui::Checkbox("Local (L)", &local) && !gizmo_.dragging())
         gizmoSettings_.space = local ? GizmoSpace::Local : GizmoSpace::World;
     noteItem("tool.local");
-    ImGui::SameLine();
+    row.item(checkWidth("Snap"));
     ImGui::Checkbox("Snap", &gizmoSettings_.snap);
     noteItem("tool.snap");
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("Snap moves to the grid step and turns to the angle step (or hold Ctrl)");
-    ImGui::SameLine();
-    ImGui::SetNextItemWidth(60.0f);
+    row.item(60.0f * scale);
+    ImGui::SetNextItemWidth(60.0f * scale);
     dragDouble("##grid", gizmoSettings_.gridStep, 0.01f, "%.2f");
+    noteItem("tool.grid");
     gizmoSettings_.gridStep = std::clamp(gizmoSettings_.gridStep, 0.001, 100.0);
-    ImGui::SameLine();
-    ImGui::SetNextItemWidth(56.0f);
+    row.item(56.0f * scale);
+    ImGui::SetNextItemWidth(56.0f * scale);
     dragDouble("##angle", gizmoSettings_.angleStepDegrees, 0.5f, "%.0f deg");
+    noteItem("tool.angle");
     gizmoSettings_.angleStepDegrees = std::clamp(gizmoSettings_.angleStepDegrees, 0.1, 180.0);
-    ImGui::SameLine();
-    ImGui::TextDisabled("|");
-    ImGui::SameLine();
-    if (ImGui::SmallButton(camera_.orthographic ? "Ortho" : "Persp"))
-        camera_.orthographic = !camera_.orthographic;
-    ImGui::SameLine();
+    const char* projection = camera_.orthographic ? "Ortho" : "Persp";
+    row.separator(buttonWidth(projection));
+    row.item(buttonWidth(projection));
+    if (ImGui::SmallButton(projection)) camera_.orthographic = !camera_.orthographic;
+    noteItem("tool.projection");
+    row.item(buttonWidth("Front"));
     if (ImGui::SmallButton("Front")) camera_.setView(OrbitCamera::View::Front);
-    ImGui::SameLine();
+    noteItem("tool.front");
+    row.item(buttonWidth("Side"));
     if (ImGui::SmallButton("Side")) camera_.setView(OrbitCamera::View::Side);
-    ImGui::SameLine();
+    noteItem("tool.side");
+    row.item(buttonWidth("Top"));
     if (ImGui::SmallButton("Top")) camera_.setView(OrbitCamera::View::Top);
-    ImGui::SameLine();
+    noteItem("tool.top");
+    row.item(buttonWidth("All (Home)"));
     if (ImGui::SmallButton("All (Home)")) frameAll();
-    ImGui::End();
+    noteItem("tool.all");
+    noteToolbar(endToolbar());
 }
 
 void Editor::drawBottomPanel(const Rect& area) {

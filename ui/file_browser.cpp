@@ -90,7 +90,12 @@ std::optional<fs::path> FileBrowser::draw() {
         visible_ = true;
     }
     std::optional<fs::path> chosen;
-    ImGui::SetNextWindowSize(ImVec2(620, 440), ImGuiCond_Appearing);
+    // Sizes in units of the font (13 px at scale 1), kept inside the window.
+    const float em = ImGui::GetFontSize() / 13.0f;
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    ImGui::SetNextWindowSize(
+        ImVec2(std::min(620.0f * em, display.x - 16.0f), std::min(440.0f * em, display.y - 16.0f)),
+        ImGuiCond_Appearing);
     bool open = true;
     if (!ImGui::BeginPopupModal(title(mode_), &open)) {
         visible_ = false;
@@ -120,15 +125,15 @@ std::optional<fs::path> FileBrowser::draw() {
     ImGui::EndChild();
     if (enterFolder) enter(*enterFolder);
 
-    ImGui::SetNextItemWidth(-200);
+    ImGui::SetNextItemWidth(-200.0f * em);
     if (ImGui::InputText("##name", &fileName_, ImGuiInputTextFlags_EnterReturnsTrue))
         confirm = true;
     if (ImGui::IsItemEdited()) confirmReplace_ = false;
     ImGui::SameLine();
     const char* action = mode_ == Mode::Open ? "Open" : (confirmReplace_ ? "Replace" : "Save");
-    if (ImGui::Button(action, ImVec2(90, 0))) confirm = true;
+    if (ImGui::Button(action, ImVec2(90.0f * em, 0.0f))) confirm = true;
     ImGui::SameLine();
-    if (ImGui::Button("Cancel", ImVec2(90, 0)) ||
+    if (ImGui::Button("Cancel", ImVec2(90.0f * em, 0.0f)) ||
         ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
         open = false;
     }

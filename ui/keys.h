@@ -17,6 +17,7 @@ inline constexpr int G = 71;
 inline constexpr int L = 76;
 inline constexpr int N = 78;
 inline constexpr int O = 79;
+inline constexpr int Q = 81;
 inline constexpr int R = 82;
 inline constexpr int S = 83;
 inline constexpr int T = 84;

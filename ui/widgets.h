@@ -3,6 +3,9 @@
 
 #include <imgui.h>
 
+#include <cmath>
+#include <cstring>
+
 #include "camera.h"
 #include "document.h"
 
@@ -15,11 +18,74 @@ inline void trackEdit(Document& document, const char* label) {
     if (ImGui::IsItemDeactivated()) document.commitEdit(label);
 }
 
+// The decimals a printf format shows of its first number ("%.3f", "x %8.2f deg": 3, 2), or -1
+// when it has no fixed-point conversion ("%g", "%.3g", "%d").
+inline int formatDecimals(const char* format) {
+    for (const char* c = format; *c; ++c) {
+        if (*c != '%') continue;
+        if (c[1] == '%') {
+            ++c;
+            continue;
+        }
+        int decimals = 6;
+        ++c;
+        while (*c && std::strchr("-+ #0123456789", *c))
+            ++c;
+        if (*c == '.') {
+            decimals = 0;
+            for (++c; *c >= '0' && *c <= '9'; ++c)
+                decimals = 10 * decimals + (*c - '0');
+        }
+        while (*c == 'l' || *c == 'L' || *c == 'h')
+            ++c;
+        return *c == 'f' || *c == 'F' ? decimals : -1;
+    }
+    return -1;
+}
+
+// value as it should be shown with decimals digits (-1: any format): +0 where printf would
+// print "-0.000" (a negative zero, or a negative value that rounds to zero). Allocates nothing.
+inline double shownValue(double value, int decimals) {
+    if (value == 0.0) return 0.0;  // -0.0 too
+    if (decimals < 0 || value > 0.0) return value;
+    return -value < 0.5 * std::pow(10.0, -decimals) ? 0.0 : value;
+}
+
 // A drag field for a double; min and max bound the drag (a typed value may go beyond them,
-// for the document's rules to refuse with the range).
+// for the document's rules to refuse with the range). A value that would read "-0.0" is shown
+// as 0 (a drag rounds to the format's digits anyway), and is left alone unless edited.
 inline bool dragDouble(const char* label, double& value, float speed, const char* format,
                        const double* min = nullptr, const double* max = nullptr) {
-    return ImGui::DragScalar(label, ImGuiDataType_Double, &value, speed, min, max, format);
+    double shown = shownValue(value, formatDecimals(format));
+    if (!ImGui::DragScalar(label, ImGuiDataType_Double, &shown, speed, min, max, format))
+        return false;
+    value = shown;
+    return true;
+}
+
+// A row of count drag fields for doubles (count at most 4), shown as dragDouble shows them.
+inline bool dragDoubles(const char* label, double* values, int count, float speed,
+                        const char* format) {
+    double shown[4];
+    const int n = count < 4 ? count : 4;
+    const int decimals = formatDecimals(format);
+    for (int i = 0; i < n; ++i)
+        shown[i] = shownValue(values[i], decimals);
+    if (!ImGui::DragScalarN(label, ImGuiDataType_Double, shown, n, speed, nullptr, nullptr, format))
+        return false;
+    for (int i = 0; i < n; ++i)
+        if (shown[i] != shownValue(values[i], decimals)) values[i] = shown[i];
+    return true;
+}
+
+// A slider for a double, shown as dragDouble shows it.
+inline bool sliderDouble(const char* label, double& value, double min, double max,
+                         const char* format, ImGuiSliderFlags flags = 0) {
+    double shown = shownValue(value, formatDecimals(format));
+    if (!ImGui::SliderScalar(label, ImGuiDataType_Double, &shown, &min, &max, format, flags))
+        return false;
+    value = shown;
+    return true;
 }
 
 // Begins a panel window that fills area and stays put (the side and bottom panels); end it with
@@ -33,7 +99,8 @@ inline void beginPanel(const char* id, const Rect& area, ImGuiWindowFlags extraF
     ImGui::Begin(id, nullptr, flags);
 }
 
-// Begins the toolbar that floats in the viewport's top left corner; end it with ImGui::End().
+// Begins the toolbar that floats in the viewport's top left corner; end it with endToolbar().
+// Lay its items out with a ToolbarRows so that it wraps instead of running off the viewport.
 inline void beginToolbar(const char* id, const Rect& viewport) {
     ImGui::SetNextWindowPos(ImVec2(viewport.x + 8.0f, viewport.y + 8.0f));
     ImGui::SetNextWindowBgAlpha(0.75f);
@@ -43,5 +110,56 @@ inline void beginToolbar(const char* id, const Rect& viewport) {
         ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove;
     ImGui::Begin(id, nullptr, flags);
 }
+
+// Ends the toolbar; returns the rectangle it covers (what overlays keep clear of).
+inline Rect endToolbar() {
+    const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+    ImGui::End();
+    return Rect{pos.x, pos.y, size.x, size.y};
+}
+
+// Widths of toolbar items before they are drawn, at the current font and style.
+inline float labelWidth(const char* label) {
+    return ImGui::CalcTextSize(label, nullptr, true).x;
+}
+inline float checkWidth(const char* label) {  // a checkbox or a radio button
+    const float text = labelWidth(label);
+    return ImGui::GetFrameHeight() + (text > 0.0f ? ImGui::GetStyle().ItemInnerSpacing.x : 0.0f) +
+           text;
+}
+inline float buttonWidth(const char* label) {  // Button and SmallButton
+    return labelWidth(label) + 2.0f * ImGui::GetStyle().FramePadding.x;
+}
+
+// Rows of toolbar items no wider than the viewport allows: call item() with each item's width
+// before drawing it, and it stays on the current row when it fits, else starts the next row.
+// A separator ("|") is drawn only between items of one row.
+class ToolbarRows {
+  public:
+    // viewportWidth: the viewport the toolbar floats in (beginToolbar's margin and the window
+    // padding are taken off).
+    explicit ToolbarRows(float viewportWidth)
+        : right_(ImGui::GetCursorScreenPos().x + viewportWidth - 16.0f -
+                 2.0f * ImGui::GetStyle().WindowPadding.x) {}
+
+    void item(float width) {
+        if (!first_ && fits(width)) ImGui::SameLine();
+        first_ = false;
+    }
+    // A "|" before an item of width next, when both fit on the current row.
+    void separator(float next) {
+        if (first_ || !fits(labelWidth("|") + ImGui::GetStyle().ItemSpacing.x + next)) return;
+        ImGui::SameLine();
+        ImGui::TextDisabled("|");
+    }
+
+  private:
+    bool fits(float width) const {
+        return ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + width <= right_;
+    }
+
+    float right_;
+    bool first_ = true;
+};
 
 }  // namespace motionlab::ui
