@@ -88,7 +88,7 @@ void Editor::noteItem(std::string id) {
 std::optional<Rect> Editor::itemRect(std::string_view id) const {
     for (const ItemProbe& item : items_)
         if (item.id == id) return item.rect;
-    return std::nullopt;
+    return browser_.itemRect(id);
 }
 
 void Editor::rebuildMotion() {

@@ -199,7 +199,7 @@ class Editor {
     float layoutSidePanelWidth(float scale) const;
     void drawSplitter(const Rect& sidePanel);
     void noteFrameTime(double dt);
-    void drawFrameTime(ImDrawList* list) const;
+    void drawFrameTime(ImDrawList* list);
     void noteToolbar(const Rect& rect);
     void closeMenusOnEscape();
     void saveSettings();

@@ -95,7 +95,7 @@ void Editor::noteFrameTime(double dt) {
     ++frameCount_;
 }
 
-void Editor::drawFrameTime(ImDrawList* list) const {
+void Editor::drawFrameTime(ImDrawList* list) {
     if (!showFrameTime_ || frameCount_ == 0) return;
     const std::size_t n = std::min(frameCount_, frameSeconds_.size());
     double sum = 0.0;
@@ -113,6 +113,8 @@ void Editor::drawFrameTime(ImDrawList* list) const {
                         ImVec2(at.x + size.x + pad, at.y + size.y + pad), IM_COL32(20, 20, 24, 190),
                         3.0f);
     list->AddText(at, IM_COL32(200, 200, 205, 255), text);
+    items_.push_back(
+        {"frametime", Rect{at.x - pad, at.y - pad, size.x + 2.0f * pad, size.y + 2.0f * pad}});
 }
 
 // [SECTION] Menus, toolbar probe, settings

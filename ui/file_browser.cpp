@@ -83,7 +83,19 @@ std::optional<fs::path> FileBrowser::chosenPath() const {
     return p.lexically_normal();
 }
 
+void FileBrowser::noteItem(std::size_t which) {
+    const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+    items_[which] = Rect{lo.x, lo.y, hi.x - lo.x, hi.y - lo.y};
+}
+
+std::optional<Rect> FileBrowser::itemRect(std::string_view id) const {
+    for (std::size_t i = 0; i < kItemIds.size(); ++i)
+        if (kItemIds[i] == id) return items_[i];
+    return std::nullopt;
+}
+
 std::optional<fs::path> FileBrowser::draw() {
+    items_.fill(std::nullopt);
     if (requested_) {
         ImGui::OpenPopup(title(mode_));
         requested_ = false;
@@ -102,6 +114,7 @@ std::optional<fs::path> FileBrowser::draw() {
         return chosen;
     }
     if (ImGui::Button("Up")) up();
+    noteItem(0);
     ImGui::SameLine();
     ImGui::TextUnformatted(folder_.string().c_str());
     const float footer = ImGui::GetFrameHeightWithSpacing() * 2.2f;
@@ -128,15 +141,16 @@ std::optional<fs::path> FileBrowser::draw() {
     ImGui::SetNextItemWidth(-200.0f * em);
     if (ImGui::InputText("##name", &fileName_, ImGuiInputTextFlags_EnterReturnsTrue))
         confirm = true;
+    noteItem(1);
     if (ImGui::IsItemEdited()) confirmReplace_ = false;
     ImGui::SameLine();
     const char* action = mode_ == Mode::Open ? "Open" : (confirmReplace_ ? "Replace" : "Save");
     if (ImGui::Button(action, ImVec2(90.0f * em, 0.0f))) confirm = true;
+    noteItem(2);
     ImGui::SameLine();
-    if (ImGui::Button("Cancel", ImVec2(90.0f * em, 0.0f)) ||
-        ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
-        open = false;
-    }
+    const bool cancelled = ImGui::Button("Cancel", ImVec2(90.0f * em, 0.0f));
+    noteItem(3);
+    if (cancelled || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) open = false;
     if (confirmReplace_)
         ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1),
                            "The file exists: press Replace to overwrite it.");

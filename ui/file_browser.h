@@ -2,10 +2,14 @@
 // and preset files under std::filesystem, for Open and Save As.
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
+
+#include "camera.h"  // Rect
 
 namespace motionlab::ui {
 
@@ -37,9 +41,13 @@ class FileBrowser {
     void setFileName(const std::string& name);
     // The file the current name stands for, or nothing when the name is empty.
     std::optional<std::filesystem::path> chosenPath() const;
+    // Where a widget was drawn in the last frame while visible, by probe id: "browser.up",
+    // "browser.name", "browser.confirm" (Open / Save / Replace), "browser.cancel".
+    std::optional<Rect> itemRect(std::string_view id) const;
 
   private:
     void refresh();
+    void noteItem(std::size_t which);
 
     Mode mode_ = Mode::Open;
     std::filesystem::path folder_;
@@ -49,6 +57,9 @@ class FileBrowser {
     bool requested_ = false;
     bool visible_ = false;
     bool confirmReplace_ = false;
+    static constexpr std::array<std::string_view, 4> kItemIds = {
+        "browser.up", "browser.name", "browser.confirm", "browser.cancel"};
+    std::array<std::optional<Rect>, 4> items_;
 };
 
 }  // namespace motionlab::ui
