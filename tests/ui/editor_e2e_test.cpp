@@ -76,12 +76,14 @@ class EditorEndToEnd : public ::testing::Test {
     }
     void TearDown() override { fs::remove_all(dir_); }
 
-    // Runs the editor under its own X server; returns the exit status and captures the output.
-    int runEditor(const std::vector<std::string>& args, std::string* output = nullptr) {
+    // Runs the editor under its own X server (of screen WxHxD); returns the exit status and
+    // captures the output.
+    int runEditor(const std::vector<std::string>& args, std::string* output = nullptr,
+                  const std::string& screen = "1280x720x24") {
         std::string command =
             "env XDG_CONFIG_HOME=" + test::shellQuote((dir_ / "config").string()) +
             " XDG_STATE_HOME=" + test::shellQuote((dir_ / "state").string()) +
-            " xvfb-run -a -s '-screen 0 1280x720x24' " + test::shellQuote(kEditor);
+            " xvfb-run -a -s '-screen 0 " + screen + "' " + test::shellQuote(kEditor);
         for (const std::string& a : args)
             command.append(" ").append(test::shellQuote(a));
         command.append(" >").append(test::shellQuote((dir_ / "out.txt").string())).append(" 2>&1");
@@ -287,4 +289,67 @@ TEST_F(EditorEndToEnd, TheSumoRingPlaysWithSpaceAndTheScreenshotsShowTheBugsMovi
             std::max(nearNow, pickedPixels(played, sumo[static_cast<std::size_t>(k)], 18, violet));
     EXPECT_GT(nearNow, 150);
     EXPECT_GT(changedPixels(still, played, sumo[0], 18), 200);
+}
+
+namespace {
+
+// A toolbar button's face: ImGui's button colour (a translucent blue) over the dark toolbar.
+bool buttonBlue(const unsigned char* p) {
+    return p[2] > p[0] + 40 && p[2] > 70;
+}
+
+long pickedInRect(const Image& image, const ui::Rect& r, bool (*pick)(const unsigned char*)) {
+    long count = 0;
+    for (int y = static_cast<int>(r.y); y < static_cast<int>(r.y + r.height); ++y)
+        for (int x = static_cast<int>(r.x); x < static_cast<int>(r.x + r.width); ++x)
+            count += pick(image.at(x, y)) ? 1 : 0;
+    return count;
+}
+
+}  // namespace
+
+TEST_F(EditorEndToEnd, TheToolbarsLastButtonIsDrawnInsideTheWindowAtEverySize) {
+    ASSERT_EQ(std::system("command -v xvfb-run >/dev/null 2>&1"), 0)
+        << "xvfb-run is missing: scripts/deps.sh installs it";
+    for (const glm::ivec2 size :
+         {glm::ivec2(800, 600), glm::ivec2(1000, 700), glm::ivec2(1600, 900)}) {
+        const std::string text = std::to_string(size.x) + "x" + std::to_string(size.y);
+        SCOPED_TRACE(text);
+        for (const char* preset : {"default.json", "sumo-ring.json"}) {
+            SCOPED_TRACE(preset);
+            const bool bugs = std::string(preset) == "sumo-ring.json";
+            // Where the toolbar and its last button are: the same editor, headless.
+            test::HeadlessEditor h({}, glm::vec2(size));
+            ui::Editor& e = h.editor();
+            ASSERT_TRUE(e.open(kSource / "presets" / preset));
+            for (int i = 0; i < 3; ++i)
+                h.frame();
+            const std::optional<ui::Rect> last = e.itemRect(bugs ? "bugtool.all" : "tool.all");
+            const std::optional<ui::Rect> toolbar = e.itemRect("toolbar");
+            ASSERT_TRUE(last && toolbar);
+            ASSERT_LE(last->x + last->width, static_cast<float>(size.x));
+            ASSERT_LE(toolbar->x + toolbar->width, e.viewport().x + e.viewport().width);
+
+            const fs::path shot = dir_ / (text + "-" + preset + ".png");
+            std::string output;
+            ASSERT_EQ(runEditor({(kSource / "presets" / preset).string(), "--size", text,
+                                 "--screenshot", shot.string()},
+                                &output, "1600x900x24"),
+                      0)
+                << output;
+            const Image image = readPng(shot);
+            ASSERT_EQ(image.width, size.x);
+            ASSERT_EQ(image.height, size.y);
+            // The button's face is drawn where the headless editor put it, with its label.
+            const long area = static_cast<long>(last->width) * static_cast<long>(last->height);
+            EXPECT_GT(pickedInRect(image, *last, buttonBlue), area / 2);
+            EXPECT_GT(contrast(image, *last), 20.0);
+            // Just right of the toolbar there is no button face.
+            const ui::Rect beyond{toolbar->x + toolbar->width + 2.0f, last->y, 12.0f, last->height};
+            if (beyond.x + beyond.width < static_cast<float>(size.x)) {
+                EXPECT_LT(pickedInRect(image, beyond, buttonBlue),
+                          beyond.width * beyond.height / 4);
+            }
+        }
+    }
 }
