@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "math/quaternion.h"
+#include "widgets.h"  // shownValue
 
 namespace motionlab::ui {
 
@@ -322,7 +323,7 @@ void Gizmo::draw(ImDrawList* list, const KeyPose& current, const OrbitCamera& ca
         list->AddCircleFilled(toIm(center), 3.0f, IM_COL32(240, 240, 240, 255));
         if (active_ != GizmoHandle::None && isRotate(active_)) {
             char text[48];
-            std::snprintf(text, sizeof text, "%.1f deg", totalAngle_ * 180.0 / kPi);
+            std::snprintf(text, sizeof text, "%.1f deg", shownValue(totalAngle_ * 180.0 / kPi, 1));
             list->AddText(ImVec2(center.x + 12, center.y - 24), highlight, text);
         }
         return;
@@ -367,7 +368,8 @@ void Gizmo::draw(ImDrawList* list, const KeyPose& current, const OrbitCamera& ca
     if (active_ != GizmoHandle::None) {
         char text[64];
         const glm::dvec3 d = last_.position - start_.position;
-        std::snprintf(text, sizeof text, "%+.3f %+.3f %+.3f", d.x, d.y, d.z);
+        std::snprintf(text, sizeof text, "%+.3f %+.3f %+.3f", shownValue(d.x, 3),
+                      shownValue(d.y, 3), shownValue(d.z, 3));
         list->AddText(ImVec2(center.x + 12, center.y - 24), highlight, text);
     }
 }
