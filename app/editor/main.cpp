@@ -69,10 +69,10 @@ const char* kUsage =
     "                         (format: docs/editor.md)\n"
     "  --help                 this text\n"
     "\n"
-    "Scripted runs (--screenshot, --replay, --frames) use a fixed 1/60 s step and leave the\n"
-    "window layout, settings and autosave alone, and draw every frame. Otherwise the editor\n"
-    "waits for input while nothing moves. Layout, settings and recent files\n"
-    "in $XDG_CONFIG_HOME/motionlab (~/.config/motionlab), the autosave in\n"
+    "Scripted runs (--screenshot, --replay, --frames) use a fixed 1/60 s step, draw every\n"
+    "frame and leave the window layout, settings and autosave alone. Otherwise the editor\n"
+    "waits for input while nothing moves, and keeps the layout, settings and recent files in\n"
+    "$XDG_CONFIG_HOME/motionlab (~/.config/motionlab), the autosave in\n"
     "$XDG_STATE_HOME/motionlab (~/.local/state/motionlab). Press F1 in the editor for the\n"
     "shortcuts.\n";
 

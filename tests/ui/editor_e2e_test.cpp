@@ -187,6 +187,8 @@ TEST_F(EditorEndToEnd, HelpAndBadArguments) {
     EXPECT_NE(output.find("--screenshot FILE.png"), std::string::npos);
     EXPECT_EQ(runEditor({"--frames", "zero"}, &output), 2);
     EXPECT_NE(output.find("--frames"), std::string::npos);
+    EXPECT_EQ(runEditor({"--scale", "9"}, &output), 2);
+    EXPECT_NE(output.find("--scale must be a number from 1 to 4"), std::string::npos);
     std::ofstream(dir_ / "bad.json")
         << R"({"format":"motionlab-replay","version":1,"frames":[{"keys":["nope"]}]})";
     EXPECT_EQ(runEditor({"--replay", (dir_ / "bad.json").string()}, &output), 2);
