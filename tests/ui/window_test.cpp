@@ -75,7 +75,7 @@ constexpr const char* kBugTools[] = {"bugtool.select", "bugtool.bug", "bugtool.t
 
 // [SECTION] Toolbars and the side panel
 
-TEST(WindowLayout, EveryToolbarButtonIsInsideTheViewportAtEverySizeAndScale) {
+TEST(WindowSizes, EveryToolbarButtonIsInsideTheViewportAtEverySizeAndScale) {
     struct Case {
         glm::vec2 size;
         float scale;
@@ -117,7 +117,7 @@ TEST(WindowLayout, EveryToolbarButtonIsInsideTheViewportAtEverySizeAndScale) {
     }
 }
 
-TEST(WindowLayout, TheToolbarWrapsOnlyWhenTheViewportIsNarrow) {
+TEST(WindowSizes, TheToolbarWrapsOnlyWhenTheViewportIsNarrow) {
     HeadlessEditor wide({}, {1600, 900});
     ASSERT_TRUE(wide.editor().open(kPresets / "default.json"));
     wide.frame();
@@ -137,7 +137,7 @@ TEST(WindowLayout, TheToolbarWrapsOnlyWhenTheViewportIsNarrow) {
               1.8f * narrow.editor().itemRect("tool.move")->height);
 }
 
-TEST(WindowLayout, TheSplitterResizesTheSidePanelWithinBoundsAndTheSettingsKeepIt) {
+TEST(WindowSizes, TheSplitterResizesTheSidePanelWithinBoundsAndTheSettingsKeepIt) {
     const fs::path dir = scratch("window-splitter");
     ui::EditorOptions options;
     options.settingsFile = dir / "settings.json";
