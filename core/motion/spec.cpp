@@ -56,6 +56,32 @@ std::optional<FieldError> checkKeyPose(const KeyPose& keyPose, std::size_t index
     return std::nullopt;
 }
 
+// Either every key pose has a time or none has; times are in [0, kMaxKeyTime] and strictly
+// increasing.
+std::optional<FieldError> checkTimes(const std::vector<KeyPose>& keyPoses) {
+    const bool timed = keyPoses.front().time.has_value();
+    for (std::size_t i = 0; i < keyPoses.size(); ++i) {
+        const std::optional<double>& time = keyPoses[i].time;
+        const std::string path = text::elementPath("keyposes", i) + ".time";
+        if (time.has_value() != timed)
+            return FieldError{path, std::string(timed ? "missing" : "unexpected") +
+                                        ": either every key pose has a time or none has "
+                                        "(keyposes[0] has " +
+                                        (timed ? "one)" : "none)")};
+        if (!timed) continue;
+        if (!(*time >= 0.0 && *time <= kMaxKeyTime))
+            return FieldError{path, "expected a time in seconds from 0 to " +
+                                        text::formatNumber(kMaxKeyTime) + ", found " +
+                                        text::formatNumber(*time)};
+        if (i > 0 && !(*time > *keyPoses[i - 1].time))
+            return FieldError{
+                path, "expected a time greater than keyposes[" + std::to_string(i - 1) +
+                          "].time (" + text::formatNumber(*keyPoses[i - 1].time) + "), found " +
+                          text::formatNumber(*time) + "; times must strictly increase"};
+    }
+    return std::nullopt;
+}
+
 }  // namespace
 
 // A value outside the enum (possible only through a cast) is named as the default.
@@ -79,6 +105,7 @@ std::optional<FieldError> validate(const MotionSpec& spec) {
                                           std::to_string(spec.keyPoses.size())};
     for (std::size_t i = 0; i < spec.keyPoses.size(); ++i)
         if (auto e = checkKeyPose(spec.keyPoses[i], i)) return e;
+    if (auto e = checkTimes(spec.keyPoses)) return e;
     if (!known(kInterpolationNames, spec.interpolation))
         return FieldError{"interpolation",
                           "unknown interpolation (value " +

@@ -42,6 +42,8 @@ inline constexpr double kMinJSplineS = -1.5;
 inline constexpr double kMaxJSplineS = 4.0;
 // A key pose's rotation is a unit quaternion when its norm is within this of 1.
 inline constexpr double kUnitQuaternionTolerance = 1e-9;
+// A key pose's time, in seconds, is at most this (about 11.6 days).
+inline constexpr double kMaxKeyTime = 1e6;
 
 // The preset / UI names: "screw", "decoupled"; "polyscrew", "fourpoint", "jarek", "bspline",
 // "jspline". And back: nothing for an unknown name (names are case-sensitive).
@@ -58,11 +60,17 @@ struct SubdivisionSettings {
     bool operator==(const SubdivisionSettings&) const = default;
 };
 
-// A key pose exactly as stored in a preset: a position and a unit quaternion. Kept apart from
-// the runtime Pose so that load -> save -> load is bit-exact (no frame <-> quaternion round trip).
+// A key pose exactly as stored in a preset: a position, a unit quaternion and, optionally, the
+// time at which the motion reaches it (motion/timing.h). Kept apart from the runtime Pose so that
+// load -> save -> load is bit-exact (no frame <-> quaternion round trip).
 struct KeyPose {
     Vec3 position{0.0, 0.0, 0.0};
     Quat rotation{1.0, 0.0, 0.0, 0.0};  // (w, x, y, z); unit
+    std::optional<double> time;         // seconds; none: evenly spaced over the duration
+
+    KeyPose() = default;
+    KeyPose(const Vec3& position, const Quat& rotation, std::optional<double> time = {})
+        : position(position), rotation(rotation), time(time) {}
 
     Pose toPose() const { return Pose::fromPositionRotation(position, rotation); }
     static KeyPose fromPose(const Pose& pose) { return KeyPose{pose.O, pose.rotation()}; }
@@ -77,7 +85,9 @@ struct MotionSpec {
 };
 
 // The rules of a valid spec: at least kMinKeyPoses key poses, each with a finite position and a
-// unit rotation (within kUnitQuaternionTolerance); a known interpolation and scheme; levels from
+// unit rotation (within kUnitQuaternionTolerance); either every key pose has a time or none has,
+// and times are finite, from 0 to kMaxKeyTime and strictly increasing; a known interpolation and
+// scheme; levels from
 // 0 to kMaxLevels; s from kMinJSplineS to kMaxJSplineS (kept with every scheme, used by
 // "jspline"). The first problem found, or nothing; its field is the path inside the preset's
 // "motion" section ("keyposes[2].rotation", "levels"). O(key poses); allocates only for an error.

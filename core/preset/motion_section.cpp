@@ -84,6 +84,8 @@ KeyPose parseKeyPose(const JsonValue& value) {
                                         .finiteNumbers<3>("[x, y, z]");
     keyPose.position = Vec3(p[0], p[1], p[2]);
     keyPose.rotation = parseRotation(object.required("rotation", "a unit quaternion [x, y, z, w]"));
+    if (const auto time = object.optional("time"))
+        keyPose.time = time->numberInRange(0.0, kMaxKeyTime);
     object.warnUnknownFields();
     return keyPose;
 }
@@ -163,6 +165,7 @@ Json writeKeyPose(const KeyPose& keyPose) {
     Json json = Json::object();
     json["position"] = Json::array({p.x, p.y, p.z});
     json["rotation"] = Json::array({q.x, q.y, q.z, q.w});
+    if (keyPose.time) json["time"] = *keyPose.time;
     return json;
 }
 
