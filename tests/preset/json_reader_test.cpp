@@ -106,7 +106,7 @@ TEST(PresetParse, UnknownFieldsAreWarningsWithTheirPaths) {
     ASSERT_EQ(r.warnings.size(), 4u);
     EXPECT_EQ(r.warnings[0].path, "motion.keyposes[1].speed");
     EXPECT_EQ(r.warnings[0].message,
-              "unknown field, ignored; the fields known here are position, rotation");
+              "unknown field, ignored; the fields known here are position, rotation, time");
     EXPECT_EQ(r.warnings[1].path, "motion.smoothing");
     EXPECT_EQ(r.warnings[1].message,
               "unknown field, ignored; the fields known here are keyposes, closed, "

@@ -5,6 +5,7 @@
 // [SECTION] Bad input
 // [SECTION] Warnings
 // [SECTION] Subdivision settings
+// [SECTION] Key pose times
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -154,6 +155,7 @@ TEST(PresetParse, TinyAndHugeQuaternionsNormalizeWithoutUnderOrOverflow) {
 }
 
 // [SECTION] Subdivision settings
+// [SECTION] Key pose times
 
 namespace {
 
@@ -293,4 +295,86 @@ TEST(PresetSubdivision, SchemeAfterSIsStillKnownWhenSIsRead) {
     ASSERT_TRUE(r.ok()) << r.error->toString();
     EXPECT_TRUE(r.warnings.empty());
     EXPECT_EQ(r.preset->motion.subdivision.s, 1.5);
+}
+
+// [SECTION] Key pose times
+
+namespace {
+
+std::string timedKeyPoses(const std::string& t0, const std::string& t1, const std::string& t2) {
+    // Built by appending: GCC 12 warns falsely (-Wstringop-overflow) on chains of +.
+    const auto key = [](const char* x, const std::string& time) {
+        std::string text = R"({"position": [)";
+        text += x;
+        text += R"(, 0, 0], "rotation": [0, 0, 0, 1])";
+        if (!time.empty()) {
+            text += R"(, "time": )";
+            text += time;
+        }
+        text += '}';
+        return text;
+    };
+    std::string keys = "[";
+    keys += key("0", t0);
+    keys += ", ";
+    keys += key("1", t1);
+    keys += ", ";
+    keys += key("2", t2);
+    keys += ']';
+    return withKeyPoses(keys);
+}
+
+}  // namespace
+
+TEST(PresetTimes, ReadsTheTimeOfEveryKeyPose) {
+    const PresetLoadResult r = parse(timedKeyPoses("0", "0.25", "3.5"));
+    ASSERT_TRUE(r.ok()) << r.error->toString();
+    EXPECT_TRUE(r.warnings.empty());
+    const auto& keys = r.preset->motion.keyPoses;
+    EXPECT_EQ(keys[0].time, 0.0);
+    EXPECT_EQ(keys[1].time, 0.25);
+    EXPECT_EQ(keys[2].time, 3.5);
+    const PresetLoadResult none = parse(timedKeyPoses("", "", ""));
+    ASSERT_TRUE(none.ok()) << none.error->toString();
+    for (const KeyPose& key : none.preset->motion.keyPoses)
+        EXPECT_FALSE(key.time);
+}
+
+TEST(PresetTimes, TimesThatDoNotStrictlyIncreaseAreAnErrorAtTheirField) {
+    expectError(parse(timedKeyPoses("0", "1", "1")), "motion.keyposes[2].time",
+                {"expected a time greater than keyposes[1].time (1)", "found 1"});
+    expectError(parse(timedKeyPoses("0", "2", "1.5")), "motion.keyposes[2].time",
+                {"greater than keyposes[1].time (2)", "found 1.5"});
+}
+
+TEST(PresetTimes, SomeKeyPosesWithoutATimeIsAnError) {
+    expectError(parse(timedKeyPoses("0", "", "1")), "motion.keyposes[1].time",
+                {"missing", "either every key pose has a time or none has"});
+    expectError(parse(timedKeyPoses("", "1", "")), "motion.keyposes[1].time",
+                {"unexpected", "either every key pose has a time or none has"});
+}
+
+TEST(PresetTimes, NegativeHugeOrNonNumericTimesAreErrors) {
+    expectError(parse(timedKeyPoses("-1", "1", "2")), "motion.keyposes[0].time", {"-1"});
+    expectError(parse(timedKeyPoses("0", "1", "2e7")), "motion.keyposes[2].time",
+                {"from 0 to 1e+06", "20000000.0"});
+    expectError(parse(timedKeyPoses("0", "\"1\"", "2")), "motion.keyposes[1].time",
+                {"expected a number"});
+}
+
+TEST(PresetTimes, RoundTripIsBitExactAndPresetsWithoutTimesWriteNone) {
+    Preset preset;
+    preset.motion.keyPoses = {KeyPose{Vec3(0, 0, 0), Quat(1, 0, 0, 0), 0.1},
+                              KeyPose{Vec3(1, 0, 0), Quat(1, 0, 0, 0), 1.0 / 3.0},
+                              KeyPose{Vec3(2, 0, 0), Quat(1, 0, 0, 0), 5e-324 + 1e5}};
+    const std::string text = serializePreset(preset);
+    EXPECT_TRUE(contains(text, "\"rotation\": [0.0, 0.0, 0.0, 1.0],\n        \"time\": 0.1\n"))
+        << text;
+    const PresetLoadResult r = parse(text);
+    ASSERT_TRUE(r.ok()) << r.error->toString();
+    expectBitExact(preset, *r.preset);
+    EXPECT_EQ(serializePreset(*r.preset), text);
+    for (KeyPose& key : preset.motion.keyPoses)
+        key.time.reset();
+    EXPECT_FALSE(contains(serializePreset(preset), "time"));
 }

@@ -81,6 +81,10 @@ inline void expectBitExact(const Preset& a, const Preset& b) {
                 << "key pose " << i << " [" << c << "]";
         for (int c = 0; c < 4; ++c)
             EXPECT_TRUE(sameBits(p.rotation[c], q.rotation[c])) << "key pose " << i << " q" << c;
+        EXPECT_EQ(p.time.has_value(), q.time.has_value()) << "key pose " << i << " time";
+        if (p.time && q.time) {
+            EXPECT_TRUE(sameBits(*p.time, *q.time)) << "key pose " << i << " time";
+        }
     }
 }
 
