@@ -22,6 +22,7 @@
 #include "motion/motion.h"
 #include "motion/polyscrew.h"
 #include "motion/subdivision.h"
+#include "motion/timing.h"
 #include "preset/preset.h"
 #include "support/shell.h"
 #include "support/test_support.h"
@@ -177,6 +178,78 @@ TEST_F(CliTest, EvalStartsAndEndsAtTheKeyPoses) {
     }
 }
 
+TEST_F(CliTest, EvalWithoutTimesPrintsTodaysOutputByteForByte) {
+    // The output README.md shows, from before key times existed.
+    const RunResult r = run({"eval", preset("two-poses.json"), "--samples", "3"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(r.out,
+              "{\"samples\":[\n"
+              "{\"u\":0,\"position\":[-2.5,0,0],\"rotation\":[0,0,0,1]},\n"
+              "{\"u\":0.5,\"position\":[0.4009734648356482,0.23967013566372075,0.7393725276738217],"
+              "\"rotation\":[0.24247072825491253,0.48494145650982506,0.12123536412745622,"
+              "0.8314696123025452]},\n"
+              "{\"u\":1,\"position\":[2.5,1.5,-1],\"rotation\":[0.40321408483365584,"
+              "0.8064281696673117,0.2016070424168279,0.38268343236508984]}\n"
+              "]}\n");
+    const RunResult csv = run({"eval", preset("two-poses.json"), "--samples", "2", "--format=csv"});
+    EXPECT_EQ(csv.out,
+              "u,px,py,pz,qx,qy,qz,qw\n0,-2.5,0,0,0,0,0,1\n1,2.5,1.5,-1,0.40321408483365584,"
+              "0.8064281696673117,0.2016070424168279,0.38268343236508984\n");
+}
+
+TEST_F(CliTest, EvalAtTimesWithoutKeyTimesIsTimeOverTheDuration) {
+    const std::string file = preset("screwbender.json");
+    const json bySamples = json::parse(run({"eval", file, "--samples", "5"}).out).at("samples");
+    const RunResult r = run({"eval", file, "--times", "0,1,2,3,4"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const json byTimes = json::parse(r.out).at("samples");
+    ASSERT_EQ(byTimes.size(), 5u);
+    for (std::size_t i = 0; i < 5; ++i) {
+        EXPECT_EQ(byTimes[i].at("time").get<double>(), static_cast<double>(i));
+        EXPECT_EQ(byTimes[i].at("u"), bySamples[i].at("u"));
+        EXPECT_EQ(byTimes[i].at("position"), bySamples[i].at("position"));
+        EXPECT_EQ(byTimes[i].at("rotation"), bySamples[i].at("rotation"));
+    }
+    const json slow =
+        json::parse(run({"eval", file, "--times", "4", "--duration", "8"}).out).at("samples");
+    EXPECT_EQ(slow[0].at("u").get<double>(), 0.5);
+    const RunResult csv = run({"eval", file, "--times", "2", "--format", "csv"});
+    EXPECT_EQ(csv.out.substr(0, csv.out.find('\n')), "time,u,px,py,pz,qx,qy,qz,qw");
+    EXPECT_EQ(csv.out.substr(csv.out.find('\n') + 1, 6), "2,0.5,");
+}
+
+TEST_F(CliTest, EvalAtTimesFollowsTheKeyPosesTimes) {
+    const fs::path file = writePreset("timed.json", R"({"format":"motionlab-preset","version":1,
+        "motion":{"keyposes":[{"position":[0,0,0],"rotation":[0,0,0,1],"time":0.5},
+                              {"position":[1,0,0],"rotation":[0,0,0,1],"time":1},
+                              {"position":[1,2,0],"rotation":[0,0,0,1],"time":4}]}})");
+    const RunResult r = run({"eval", file.string(), "--times", "0,0.5,1,2.5,4,9"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const json samples = json::parse(r.out).at("samples");
+    ASSERT_EQ(samples.size(), 6u);
+    // Held at key 0 before its time, the keys at their times, held at the end after it.
+    const std::vector<double> expectedU = {0.0, 0.0, 0.5, -1.0, 1.0, 1.0};
+    TimingMap map;
+    map.assign(specOf(file.string()), 4.0);
+    const Motion motion = motionOf(file.string());
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+        const double t = samples[i].at("time").get<double>();
+        const double u = samples[i].at("u").get<double>();
+        EXPECT_EQ(u, map.parameter(t));
+        if (expectedU[i] >= 0.0) {
+            EXPECT_EQ(u, expectedU[i]) << t;
+        }
+    }
+    EXPECT_GT(samples[3].at("u").get<double>(), 0.5);
+    EXPECT_LT(samples[3].at("u").get<double>(), 1.0);
+    expectSamplesOf(samples, motion);
+    EXPECT_EQ(vec3(samples[2].at("position")), Vec3(1, 0, 0));
+    // --duration matters only without key times, and says so.
+    const RunResult ignored = run({"eval", file.string(), "--times", "1", "--duration", "9"});
+    EXPECT_EQ(ignored.exitCode, 0);
+    EXPECT_NE(ignored.err.find("--duration is ignored"), std::string::npos) << ignored.err;
+}
+
 TEST_F(CliTest, EvalCsvHasAHeaderAndTheSameNumbers) {
     const std::string file = preset("two-poses.json");
     const RunResult csv = run({"eval", file, "--samples=7", "--format", "csv"});
@@ -286,6 +359,12 @@ TEST_F(CliTest, BadArgumentsExitWithTwoAndPrintNothingOnStdout) {
         {"eval", file, "--samples"},
         {"eval", file, "--format", "xml"},
         {"eval", file, "--colour", "red"},
+        {"eval", file, "--times", ""},
+        {"eval", file, "--times", "1,,2"},
+        {"eval", file, "--times", "-1"},
+        {"eval", file, "--times", "1,2", "--samples", "3"},
+        {"eval", file, "--duration", "3"},
+        {"eval", file, "--times", "1", "--duration", "0"},
         {"screws", file, "--samples", "3"},
         {"validate", "-x"},
         {"refine"},
