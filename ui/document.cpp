@@ -103,6 +103,23 @@ bool Document::redo() {
     return true;
 }
 
+namespace {
+
+// The time of a key pose inserted after key pose index of a motion whose key poses have times:
+// halfway to the next key; after the last, one mean key spacing later for an open motion and
+// half of one (halfway to the loop's end) for a closed loop. Nothing without times.
+std::optional<double> insertedTime(const MotionSpec& motion, int index) {
+    const auto& keys = motion.keyPoses;
+    const std::size_t i = static_cast<std::size_t>(index);
+    if (keys.empty() || !keys.front().time || !keys[i].time) return std::nullopt;
+    if (i + 1 < keys.size() && keys[i + 1].time) return 0.5 * (*keys[i].time + *keys[i + 1].time);
+    const double n = static_cast<double>(keys.size());
+    const double mean = keys.size() < 2 ? 1.0 : (*keys.back().time - *keys.front().time) / (n - 1);
+    return *keys[i].time + (motion.closed ? 0.5 : 1.0) * mean;
+}
+
+}  // namespace
+
 bool Document::addAfter(int index) {
     if (state_.preset.motion.keyPoses.empty()) {
         // A preset without a motion gets the two key poses of a new document (a motion has at
@@ -116,6 +133,7 @@ bool Document::addAfter(int index) {
     return apply("Add key pose", [&](Preset& p) {
         KeyPose k = p.motion.keyPoses[static_cast<std::size_t>(index)];
         k.position += rotate(k.rotation, Vec3(0.0, 0.0, 1.0));
+        k.time = insertedTime(p.motion, index);
         p.motion.keyPoses.insert(p.motion.keyPoses.begin() + index + 1, k);
         state_.selected = index + 1;
     });
@@ -129,7 +147,8 @@ bool Document::insertBetween(int index) {
         const auto& keys = p.motion.keyPoses;
         const Pose a = keys[static_cast<std::size_t>(index)].toPose();
         const Pose b = keys[static_cast<std::size_t>((index + 1) % n)].toPose();
-        const KeyPose mid = KeyPose::fromPose(screwBlend(a, 0.5, b));
+        KeyPose mid = KeyPose::fromPose(screwBlend(a, 0.5, b));
+        mid.time = insertedTime(p.motion, index);
         p.motion.keyPoses.insert(p.motion.keyPoses.begin() + index + 1, mid);
         state_.selected = index + 1;
     });
@@ -138,7 +157,8 @@ bool Document::insertBetween(int index) {
 bool Document::duplicate(int index) {
     if (!validIndex(state_.preset, index)) return false;
     return apply("Duplicate key pose", [&](Preset& p) {
-        const KeyPose k = p.motion.keyPoses[static_cast<std::size_t>(index)];
+        KeyPose k = p.motion.keyPoses[static_cast<std::size_t>(index)];
+        k.time = insertedTime(p.motion, index);
         p.motion.keyPoses.insert(p.motion.keyPoses.begin() + index + 1, k);
         state_.selected = index + 1;
     });
@@ -160,9 +180,15 @@ bool Document::move(int index, int offset) {
         return false;
     return apply("Reorder key poses", [&](Preset& p) {
         auto& keys = p.motion.keyPoses;
+        // The poses change places; the times stay in their slots, so they still increase.
+        std::vector<std::optional<double>> times;
+        for (const KeyPose& key : keys)
+            times.push_back(key.time);
         const KeyPose k = keys[static_cast<std::size_t>(index)];
         keys.erase(keys.begin() + index);
         keys.insert(keys.begin() + target, k);
+        for (std::size_t i = 0; i < keys.size(); ++i)
+            keys[i].time = times[i];
         state_.selected = target;
     });
 }

@@ -40,7 +40,7 @@ bool Editor::open(const std::filesystem::path& file) {
         return false;
     }
     settings_.noteRecent(file);
-    playback_.u = 0.0;
+    playback_.time = playback_.u = 0.0;
     rebuildMotion();
     view_.objectScale = suggestedObjectScale();
     // Frame the new motion now when the viewport is known, else on the first frame.
@@ -97,6 +97,7 @@ void Editor::rebuildMotion() {
     const std::vector<Pose> keys = toPoses(spec.keyPoses);
     raw_.update(keys, spec.closed, spec.interpolation,
                 SubdivisionSettings{Scheme::Polyscrew, 0, 0.5});
+    timing_.assign(spec, playback_.duration);
 }
 
 void Editor::undo() {
@@ -186,18 +187,22 @@ void Editor::frame(double dt) {
                   ": " + refused->message);
     }
 
-    // Playback.
+    // Playback advances time; the timing map gives u.
+    timing_.assign(document_.motion(), playback_.duration);
+    const double end = timing_.endTime();
     if (playback_.playing) {
-        playback_.u += dt * playback_.speed / std::max(playback_.duration, 1e-3);
-        if (playback_.u > 1.0) {
+        playback_.time += dt * playback_.speed;
+        if (playback_.time > end) {
             if (playback_.loop) {
-                playback_.u -= std::floor(playback_.u);
+                playback_.time -= std::floor(playback_.time / end) * end;
             } else {
-                playback_.u = 1.0;
+                playback_.time = end;
                 playback_.playing = false;
             }
         }
     }
+    playback_.time = std::clamp(playback_.time, 0.0, end);
+    playback_.u = timing_.parameter(playback_.time);
     rebuildMotion();
     buildScene();
     drawOverlay(ImGui::GetBackgroundDrawList());

@@ -21,6 +21,7 @@
 #include "gizmo.h"
 #include "motion/analysis.h"
 #include "motion/motion.h"
+#include "motion/timing.h"
 #include "playground.h"
 #include "renderer.h"
 #include "scene.h"
@@ -65,11 +66,17 @@ enum class BugTemplate { RingMatch, Crowd, Forest };
 BugWorldSpec bugWorldTemplate(BugTemplate which);
 
 struct Playback {
-    double u = 0.0;  // the playhead, in [0, 1]
+    double time = 0.0;  // the playhead, in seconds from 0 to the motion's end time
+    double u = 0.0;     // the motion parameter at time (the timing map's), in [0, 1]; derived
     bool playing = false;
     bool loop = true;
-    double speed = 1.0;     // 0.1 to 4
-    double duration = 4.0;  // seconds for the whole motion at speed 1
+    double speed = 1.0;  // 0.1 to 4
+    // Seconds for the whole motion at speed 1 when the key poses have no times (with times, the
+    // motion ends at its timing map's end time).
+    double duration = 4.0;
+    bool overTime = false;  // the plots show speeds per second (over time), not per unit u
+    // Key times dragged on the timeline snap to frames at this rate.
+    static constexpr double kFramesPerSecond = 60.0;
 };
 
 struct EditorOptions {
@@ -108,6 +115,8 @@ class Editor {
     const Document& document() const { return document_; }
     const Motion& motion() const { return motion_; }
     const Motion& rawMotion() const { return raw_; }
+    // The time -> u map of the document's key poses over the playback duration.
+    const TimingMap& timing() const { return timing_; }
     OrbitCamera& camera() { return camera_; }
     Gizmo& gizmo() { return gizmo_; }
     GizmoSettings& gizmoSettings() { return gizmoSettings_; }
@@ -158,6 +167,7 @@ class Editor {
     void drawSidePanel(const Rect& area);
     void drawKeyPosePanel();
     void drawMotionPanel();
+    void drawTimingPanel();
     void drawViewPanel();
     void drawBottomPanel(const Rect& area);
     void drawTimeline(float height);
@@ -200,6 +210,11 @@ class Editor {
     EditorOptions options_;
     Document document_;
     Motion motion_, raw_;
+    TimingMap timing_;
+    int keyTimeDrag_ = -1;         // the key pose whose time marker is pressed on the timeline
+    bool keyTimeEditing_ = false;  // that marker has moved: an edit is open
+    std::vector<double> plottedKeyTimes_;  // the key times the speed plots were sampled with
+    bool plottedOverTime_ = false;
     MotionAnalysis analysis_;
     std::vector<double> linearSpeed_, angularSpeed_;
     bool speedsDirty_ = true;

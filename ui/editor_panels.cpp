@@ -23,6 +23,28 @@ constexpr double kMinSpeed = 0.1, kMaxSpeed = 4.0;
 constexpr std::array<const char*, 5> kSchemeLabels = {
     "Polyscrew (no smoothing)", "4-point (J0)", "Jarek (J1/2)", "B-spline (J1)", "J-spline (Js)"};
 
+// Key times typed or dragged stay at least this far from their neighbours (seconds).
+constexpr double kMinKeyGap = 1e-3;
+
+double snapToFrame(double t) {
+    return std::round(t * Playback::kFramesPerSecond) / Playback::kFramesPerSecond;
+}
+
+// A tick step of 1, 2 or 5 times a power of ten, so that about `count` ticks span `range`.
+double niceStep(double range, double count) {
+    const double raw = std::max(range, 1e-9) / count;
+    const double power = std::pow(10.0, std::floor(std::log10(raw)));
+    for (const double m : {1.0, 2.0, 5.0})
+        if (m * power >= raw) return m * power;
+    return 10.0 * power;
+}
+
+// The times of the key poses for a motion without them: the even spacing the timing map gives.
+void writeEvenTimes(MotionSpec& motion, const TimingMap& timing) {
+    for (std::size_t j = 0; j < motion.keyPoses.size(); ++j)
+        motion.keyPoses[j].time = timing.keyTime(static_cast<int>(j));
+}
+
 }  // namespace
 
 void Editor::drawSidePanel(const Rect& area) {
@@ -33,6 +55,9 @@ void Editor::drawSidePanel(const Rect& area) {
     const bool motionOpen = ImGui::CollapsingHeader("Motion", ImGuiTreeNodeFlags_DefaultOpen);
     noteItem("panel.motion");
     if (motionOpen) drawMotionPanel();
+    const bool timingOpen = ImGui::CollapsingHeader("Timing", ImGuiTreeNodeFlags_DefaultOpen);
+    noteItem("panel.timing");
+    if (timingOpen) drawTimingPanel();
     const bool viewOpen = ImGui::CollapsingHeader("View");
     noteItem("panel.view");
     if (viewOpen) drawViewPanel();
@@ -145,6 +170,103 @@ void Editor::drawKeyPosePanel() {
     ImGui::PopItemWidth();
     ImGui::PushTextWrapPos(0.0f);
     ImGui::TextDisabled("Rotation in degrees about world X, then Y, then Z.");
+    ImGui::PopTextWrapPos();
+
+    // The key pose's time: typed when the key poses have times, else the even spacing shown.
+    timing_.assign(doc.motion(), playback_.duration);
+    const std::size_t k = static_cast<std::size_t>(selected);
+    if (current.time) {
+        double t = *current.time;
+        const double lo = k == 0 ? 0.0 : *keys[k - 1].time + kMinKeyGap;
+        const double hi = k + 1 < keys.size() ? *keys[k + 1].time - kMinKeyGap : kMaxKeyTime;
+        ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x / 2.0f);
+        if (dragDouble("##time", t, 0.01f, "time %.3f s", &lo, &hi)) {
+            doc.beginEdit();
+            doc.mutablePreset().motion.keyPoses[k].time = lo <= hi ? std::clamp(t, lo, hi) : t;
+        }
+        trackEdit(doc, "Edit key time");
+        noteItem("key.time");
+    } else {
+        ImGui::TextDisabled("time %.3f s (even spacing)", timing_.keyTime(selected));
+    }
+}
+
+void Editor::drawTimingPanel() {
+    Document& doc = document_;
+    const MotionSpec& spec = doc.motion();
+    timing_.assign(spec, playback_.duration);
+    const int n = static_cast<int>(spec.keyPoses.size());
+    ImGui::BeginDisabled(n < 2);
+    if (ImGui::Button("Set times")) {
+        const TimingMap& timing = timing_;
+        doc.apply("Set key times", [&](Preset& p) { writeEvenTimes(p.motion, timing); });
+    }
+    noteItem("timing.set");
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+        ImGui::SetTooltip(
+            "Give every key pose a time: the even spacing over the duration (or, "
+            "with times, spaced evenly again over the same span)");
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!timing_.timed());
+    if (ImGui::Button("Clear times")) {
+        doc.apply("Clear key times", [&](Preset& p) {
+            for (KeyPose& key : p.motion.keyPoses)
+                key.time.reset();
+        });
+    }
+    noteItem("timing.clear");
+    ImGui::EndDisabled();
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    if (timing_.timed()) {
+        ImGui::Text("ends at %.2f s", timing_.endTime());
+    } else {
+        ImGui::TextDisabled("even over %.2f s", timing_.endTime());
+    }
+
+    // The map time -> u as a small curve: time to the right, u up, the keys as dots.
+    ImDrawList* list = ImGui::GetWindowDrawList();
+    const float width = std::max(ImGui::GetContentRegionAvail().x, 40.0f);
+    const float height = std::min(110.0f, 0.5f * width);
+    const ImVec2 p0 = ImGui::GetCursorScreenPos();
+    ImGui::InvisibleButton("##timingcurve", ImVec2(width, height));
+    noteItem("timing.curve");
+    const float left = p0.x + 22.0f, right = p0.x + width - 6.0f;
+    const float top = p0.y + 6.0f, bottom = p0.y + height - 16.0f;
+    const double end = timing_.endTime();
+    const auto at = [&](double t, double u) {
+        return ImVec2(left + (right - left) * static_cast<float>(t / end),
+                      bottom - (bottom - top) * static_cast<float>(u));
+    };
+    list->AddRectFilled(p0, ImVec2(p0.x + width, p0.y + height), IM_COL32(30, 31, 35, 255), 3.0f);
+    const ImU32 axis = IM_COL32(120, 120, 130, 255);
+    list->AddLine(ImVec2(left, top), ImVec2(left, bottom), axis);
+    list->AddLine(ImVec2(left, bottom), ImVec2(right, bottom), axis);
+    list->AddText(ImVec2(p0.x + 4.0f, top - 2.0f), axis, "u");
+    list->AddText(ImVec2(p0.x + 4.0f, bottom - 12.0f), axis, "0");
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f s", end);
+    list->AddText(ImVec2(right - ImGui::CalcTextSize(text).x, bottom + 2.0f), axis, text);
+    list->AddText(ImVec2(left + 2.0f, bottom + 2.0f), axis, "t");
+    if (n >= 2) {
+        std::array<ImVec2, 128> points;
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            const double t = end * static_cast<double>(i) / static_cast<double>(points.size() - 1);
+            points[i] = at(t, timing_.parameter(t));
+        }
+        list->AddPolyline(points.data(), static_cast<int>(points.size()),
+                          IM_COL32(150, 220, 140, 255), ImDrawFlags_None, 1.5f);
+        for (int j = 0; j < n; ++j) {
+            const double t = timing_.keyTime(j);
+            list->AddCircleFilled(
+                at(t, timing_.parameter(t)), 3.0f,
+                j == doc.selected() ? IM_COL32(255, 220, 90, 255) : IM_COL32(200, 200, 210, 255));
+        }
+        list->AddCircleFilled(at(playback_.time, playback_.u), 3.5f, IM_COL32(255, 90, 70, 255));
+    }
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextDisabled("Drag the key markers on the timeline to retime them (frames at %.0f fps).",
+                        Playback::kFramesPerSecond);
     ImGui::PopTextWrapPos();
 }
 
@@ -310,6 +432,7 @@ void Editor::drawViewportToolbar() {
 
 void Editor::drawBottomPanel(const Rect& area) {
     beginPanel("##bottom", area, ImGuiWindowFlags_NoScrollbar);
+    timing_.assign(document_.motion(), playback_.duration);
     if (ImGui::Button(playback_.playing ? "Pause" : "Play", ImVec2(60, 0)))
         playback_.playing = !playback_.playing;
     noteItem("play");
@@ -317,53 +440,131 @@ void Editor::drawBottomPanel(const Rect& area) {
     ImGui::Checkbox("Loop", &playback_.loop);
     ImGui::SameLine();
     ImGui::SetNextItemWidth(120);
-    ImGui::SliderScalar("Speed", ImGuiDataType_Double, &playback_.speed, &kMinSpeed, &kMaxSpeed,
-                        "%.2fx");
+    ImGui::SliderScalar("##speed", ImGuiDataType_Double, &playback_.speed, &kMinSpeed, &kMaxSpeed,
+                        "Speed %.2fx");
+    noteItem("playback.speed");
     ImGui::SameLine();
-    ImGui::SetNextItemWidth(100);
-    dragDouble("Duration", playback_.duration, 0.05f, "%.2f s");
-    playback_.duration = std::clamp(playback_.duration, 0.1, 3600.0);
+    ImGui::SetNextItemWidth(130);
+    if (timing_.timed()) {
+        // With key times the motion ends at the timing map's end; the field shows it.
+        double end = timing_.endTime();
+        ImGui::BeginDisabled();
+        dragDouble("##duration", end, 0.05f, "Duration %.2f s");
+        ImGui::EndDisabled();
+        noteItem("playback.duration");
+        if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+            ImGui::SetTooltip("Set by the key poses' times (Timing > Clear times to edit it)");
+    } else {
+        dragDouble("##duration", playback_.duration, 0.05f, "Duration %.2f s");
+        noteItem("playback.duration");
+        playback_.duration = std::clamp(playback_.duration, 0.1, 3600.0);
+    }
     ImGui::SameLine();
-    ImGui::Text("u %.4f   t %.2f s", playback_.u, playback_.u * playback_.duration);
+    ImGui::Checkbox("Over time", &playback_.overTime);
+    noteItem("plots.overTime");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Plot the speeds per second (times du/dt) instead of per unit of u");
+    ImGui::SameLine();
+    ImGui::Text("t %.2f s  u %.4f  frame %d", playback_.time, playback_.u,
+                static_cast<int>(std::floor(playback_.time * Playback::kFramesPerSecond + 1e-6)));
     drawTimeline(34.0f);
     drawPlots();
     ImGui::End();
 }
 
 void Editor::drawTimeline(float height) {
+    Document& doc = document_;
     ImDrawList* list = ImGui::GetWindowDrawList();
     const ImVec2 p0 = ImGui::GetCursorScreenPos();
     const float width = std::max(ImGui::GetContentRegionAvail().x, 10.0f);
+    const double end = timing_.endTime();
+    const auto timeX = [&](double t) { return p0.x + width * static_cast<float>(t / end); };
+    const auto mouseTime = [&] {
+        return std::clamp(static_cast<double>(ImGui::GetIO().MousePos.x - p0.x) / width, 0.0, 1.0) *
+               end;
+    };
+    const int n = static_cast<int>(doc.motion().keyPoses.size());
+    const float markerY = p0.y + 9.0f;
     ImGui::InvisibleButton("##timeline", ImVec2(width, height));
     noteItem("timeline");
-    if (ImGui::IsItemActive()) {
-        playback_.u = std::clamp((ImGui::GetIO().MousePos.x - p0.x) / width, 0.0f, 1.0f);
-        playback_.playing = false;
-    }
-    const ImVec2 p1(p0.x + width, p0.y + height);
-    list->AddRectFilled(p0, p1, IM_COL32(35, 36, 40, 255), 3.0f);
-    for (int i = 0; i <= 20; ++i) {
-        const float x = p0.x + width * static_cast<float>(i) / 20.0f;
-        const bool major = i % 2 == 0;
-        list->AddLine(ImVec2(x, p1.y - (major ? 10.0f : 5.0f)), ImVec2(x, p1.y),
-                      IM_COL32(120, 120, 130, 255));
-        if (major && i < 20) {
-            char text[8];
-            std::snprintf(text, sizeof text, "%.1f", i / 20.0);
-            list->AddText(ImVec2(x + 2, p1.y - 24), IM_COL32(120, 120, 130, 255), text);
+
+    // A press on a key marker selects it, puts the playhead there and drags its time (one undo
+    // step, snapped to frames, kept between its neighbours); a press elsewhere scrubs.
+    if (ImGui::IsItemActivated()) {
+        keyTimeDrag_ = -1;
+        keyTimeEditing_ = false;
+        const ImVec2 mouse = ImGui::GetIO().MousePos;
+        float best = 7.0f;
+        for (int j = 0; j < n; ++j) {
+            const float d = std::abs(mouse.x - timeX(timing_.keyTime(j)));
+            if (d <= best && std::abs(mouse.y - markerY) <= 6.0f) {
+                best = d;
+                keyTimeDrag_ = j;
+            }
+        }
+        if (keyTimeDrag_ >= 0) {
+            doc.select(keyTimeDrag_);
+            playback_.time = timing_.keyTime(keyTimeDrag_);
+            playback_.playing = false;
         }
     }
-    // Key poses as diamonds at u = j/m.
-    const int n = static_cast<int>(document_.motion().keyPoses.size());
-    for (int j = 0; j < n; ++j) {
-        const float x = p0.x + width * static_cast<float>(motion_.keyPoseParameter(j));
-        const float y = p0.y + 9.0f;
-        const ImU32 c =
-            j == document_.selected() ? IM_COL32(255, 220, 90, 255) : IM_COL32(200, 200, 210, 255);
-        list->AddQuadFilled(ImVec2(x, y - 5), ImVec2(x + 5, y), ImVec2(x, y + 5), ImVec2(x - 5, y),
-                            c);
+    if (ImGui::IsItemActive() && keyTimeDrag_ >= 0 && keyTimeDrag_ < n) {
+        if (!keyTimeEditing_ && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 2.0f)) {
+            doc.beginEdit();
+            // A motion without times gets today's even spacing first, in the same step.
+            if (!timing_.timed()) writeEvenTimes(doc.mutablePreset().motion, timing_);
+            keyTimeEditing_ = true;
+        }
+        if (keyTimeEditing_) {
+            auto& keys = doc.mutablePreset().motion.keyPoses;
+            const std::size_t j = static_cast<std::size_t>(keyTimeDrag_);
+            const double frame = 1.0 / Playback::kFramesPerSecond;
+            const double lo = j == 0 ? 0.0 : *keys[j - 1].time + frame;
+            const double hi = j + 1 < keys.size() ? *keys[j + 1].time - frame : kMaxKeyTime;
+            if (lo <= hi) keys[j].time = std::clamp(snapToFrame(mouseTime()), lo, hi);
+        }
+    } else if (ImGui::IsItemActive()) {
+        playback_.time = mouseTime();
+        playback_.playing = false;
     }
-    const float x = p0.x + width * static_cast<float>(playback_.u);
+    if (ImGui::IsItemDeactivated()) {
+        if (keyTimeEditing_) doc.commitEdit("Move key time");
+        keyTimeDrag_ = -1;
+        keyTimeEditing_ = false;
+    }
+
+    const ImVec2 p1(p0.x + width, p0.y + height);
+    list->AddRectFilled(p0, p1, IM_COL32(35, 36, 40, 255), 3.0f);
+    // Ticks in seconds: labelled major ticks, a minor tick between.
+    const double step = niceStep(end, std::max(2.0, width / 70.0));
+    const ImU32 tick = IM_COL32(120, 120, 130, 255);
+    for (int i = 0; i <= 2 * static_cast<int>(end / step + 1e-9); ++i) {
+        const double t = 0.5 * step * i;
+        const float x = timeX(t);
+        const bool major = i % 2 == 0;
+        list->AddLine(ImVec2(x, p1.y - (major ? 10.0f : 5.0f)), ImVec2(x, p1.y), tick);
+        if (major && x + 30.0f < p1.x) {
+            char text[16];
+            std::snprintf(text, sizeof text, step < 1.0 ? "%.1f s" : "%.0f s", t);
+            list->AddText(ImVec2(x + 2, p1.y - 24), tick, text);
+        }
+    }
+    // Key poses as diamonds at their times (filled: the key poses have times).
+    for (int j = 0; j < n; ++j) {
+        const float x = timeX(timing_.keyTime(j));
+        const ImU32 c =
+            j == doc.selected() ? IM_COL32(255, 220, 90, 255) : IM_COL32(200, 200, 210, 255);
+        const ImVec2 q[4] = {ImVec2(x, markerY - 5), ImVec2(x + 5, markerY), ImVec2(x, markerY + 5),
+                             ImVec2(x - 5, markerY)};
+        if (timing_.timed()) {
+            list->AddQuadFilled(q[0], q[1], q[2], q[3], c);
+        } else {
+            list->AddQuad(q[0], q[1], q[2], q[3], c, 1.5f);
+        }
+        items_.push_back(
+            {"timeline.key." + std::to_string(j), Rect{x - 5.0f, markerY - 5.0f, 10.0f, 10.0f}});
+    }
+    const float x = timeX(playback_.time);
     list->AddLine(ImVec2(x, p0.y), ImVec2(x, p1.y), IM_COL32(255, 90, 70, 255), 2.0f);
     list->AddTriangleFilled(ImVec2(x - 5, p0.y), ImVec2(x + 5, p0.y), ImVec2(x, p0.y + 7),
                             IM_COL32(255, 90, 70, 255));
@@ -371,53 +572,77 @@ void Editor::drawTimeline(float height) {
 
 void Editor::drawPlots() {
     const float width = std::max(ImGui::GetContentRegionAvail().x, 10.0f);
-    const float height = std::max(ImGui::GetContentRegionAvail().y - 4.0f, 20.0f);
+    const float gap = ImGui::GetStyle().ItemSpacing.y;  // between the rows
+    const float rowHeight = std::max((ImGui::GetContentRegionAvail().y - 4.0f - gap) / 2.0f, 16.0f);
     const std::size_t samples = static_cast<std::size_t>(std::clamp(width / 2.0f, 16.0f, 1024.0f));
-    if (speedsDirty_ || linearSpeed_.size() != samples) {
+    const int n = static_cast<int>(document_.motion().keyPoses.size());
+    // Resampled when the motion, the key times, the mode or the width changed.
+    bool timesChanged = plottedKeyTimes_.size() != static_cast<std::size_t>(n) + 1 ||
+                        plottedOverTime_ != playback_.overTime;
+    plottedKeyTimes_.resize(static_cast<std::size_t>(n) + 1);
+    for (int j = 0; j <= n; ++j) {
+        const double t = j < n ? timing_.keyTime(j) : timing_.endTime();
+        timesChanged = timesChanged || plottedKeyTimes_[static_cast<std::size_t>(j)] != t;
+        plottedKeyTimes_[static_cast<std::size_t>(j)] = t;
+    }
+    if (speedsDirty_ || timesChanged || linearSpeed_.size() != samples) {
         linearSpeed_.resize(samples);
         angularSpeed_.resize(samples);
-        speedProfile(motion_.path(), linearSpeed_, angularSpeed_);
+        timedSpeedProfile(motion_.path(), timing_, playback_.overTime, linearSpeed_, angularSpeed_);
         speedsDirty_ = false;
+        plottedOverTime_ = playback_.overTime;
     }
-    const float half = (width - 8.0f) / 2.0f;
-    const auto plot = [&](const char* id, const char* title, const std::vector<double>& values,
-                          ImU32 color) {
+    // Every row spans the timeline's width and time range: a vertical line is one time in all.
+    const double end = timing_.endTime();
+    const auto plot = [&](const char* id, const char* probe, const char* title,
+                          const std::vector<double>& values, ImU32 color) {
         ImDrawList* list = ImGui::GetWindowDrawList();
         const ImVec2 p0 = ImGui::GetCursorScreenPos();
-        ImGui::InvisibleButton(id, ImVec2(half, height));
+        const auto timeX = [&](double t) { return p0.x + width * static_cast<float>(t / end); };
+        ImGui::InvisibleButton(id, ImVec2(width, rowHeight));
+        noteItem(probe);
         if (ImGui::IsItemActive()) {
-            playback_.u = std::clamp((ImGui::GetIO().MousePos.x - p0.x) / half, 0.0f, 1.0f);
+            playback_.time =
+                std::clamp(static_cast<double>(ImGui::GetIO().MousePos.x - p0.x) / width, 0.0,
+                           1.0) *
+                end;
             playback_.playing = false;
         }
-        const ImVec2 p1(p0.x + half, p0.y + height);
+        const ImVec2 p1(p0.x + width, p0.y + rowHeight);
         list->AddRectFilled(p0, p1, IM_COL32(30, 31, 35, 255), 3.0f);
+        char text[96];
+        if (n < 2) {
+            // No motion: nothing to plot, and no maximum to claim.
+            list->AddText(ImVec2(p0.x + 6, p0.y + 3), IM_COL32(200, 200, 205, 255), title);
+            return;
+        }
         double top = 0.0;
         for (double v : values)
             top = std::max(top, v);
         top = top > 0.0 ? top * 1.1 : 1.0;
-        const int n = static_cast<int>(document_.motion().keyPoses.size());
         for (int j = 0; j < n; ++j) {
-            const float x = p0.x + half * static_cast<float>(motion_.keyPoseParameter(j));
+            const float x = timeX(timing_.keyTime(j));
             list->AddLine(ImVec2(x, p0.y), ImVec2(x, p1.y), IM_COL32(80, 80, 90, 255));
         }
         std::array<ImVec2, 1024> points;
         const std::size_t count = std::min(values.size(), points.size());
         for (std::size_t i = 0; i < count; ++i) {
-            const float x = p0.x + half * static_cast<float>(i) /
+            const float x = p0.x + width * static_cast<float>(i) /
                                        static_cast<float>(std::max<std::size_t>(count - 1, 1));
-            const float y = p1.y - 3.0f - (height - 18.0f) * static_cast<float>(values[i] / top);
+            const float y = p1.y - 3.0f - (rowHeight - 18.0f) * static_cast<float>(values[i] / top);
             points[i] = ImVec2(x, y);
         }
         list->AddPolyline(points.data(), static_cast<int>(count), color, ImDrawFlags_None, 1.5f);
-        const float xu = p0.x + half * static_cast<float>(playback_.u);
-        list->AddLine(ImVec2(xu, p0.y), ImVec2(xu, p1.y), IM_COL32(255, 90, 70, 200), 1.0f);
-        char text[96];
+        const float xt = timeX(playback_.time);
+        list->AddLine(ImVec2(xt, p0.y), ImVec2(xt, p1.y), IM_COL32(255, 90, 70, 200), 1.0f);
         std::snprintf(text, sizeof text, "%s (max %.3g)", title, top / 1.1);
         list->AddText(ImVec2(p0.x + 6, p0.y + 3), IM_COL32(200, 200, 205, 255), text);
     };
-    plot("##linear", "speed |dO/du|", linearSpeed_, IM_COL32(255, 170, 60, 255));
-    ImGui::SameLine(0, 8);
-    plot("##angular", "angular speed (rad/u)", angularSpeed_, IM_COL32(120, 200, 255, 255));
+    const bool perSecond = playback_.overTime;
+    plot("##linear", "plot.linear", perSecond ? "speed |dO/dt| (per s)" : "speed |dO/du|",
+         linearSpeed_, IM_COL32(255, 170, 60, 255));
+    plot("##angular", "plot.angular", perSecond ? "angular speed (rad/s)" : "angular speed (rad/u)",
+         angularSpeed_, IM_COL32(120, 200, 255, 255));
 }
 
 }  // namespace motionlab::ui

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "motion/analysis.h"
+
 namespace motionlab {
 
 namespace {
@@ -130,6 +132,25 @@ double TimingMap::time(double u) const {
         }
     }
     return hi;
+}
+
+void timedSpeedProfile(const Polyscrew& path, const TimingMap& timing, bool perSecond,
+                       std::span<double> linear, std::span<double> angular) {
+    const std::size_t n = std::min(linear.size(), angular.size());
+    const double end = timing.endTime();
+    for (std::size_t i = 0; i < n; ++i) {
+        const double f = n == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(n - 1);
+        // Without times u = f exactly (t / duration of t = f x duration may round).
+        const double t = f * end;
+        const double u = timing.timed() ? timing.parameter(t) : f;
+        int segment = 0;
+        double local = 0.0;
+        path.locate(u, segment, local);
+        const MotionDerivatives d = segmentDerivatives(path, segment, local);
+        const double scale = perSecond ? timing.rate(t) : 1.0;
+        linear[i] = glm::length(d.velocity) * scale;
+        angular[i] = glm::length(d.angularVelocity) * scale;
+    }
 }
 
 }  // namespace motionlab

@@ -6,11 +6,13 @@
 // continuous across the keys as smoothing intends.
 // [SECTION] Rules
 // [SECTION] TimingMap
+// [SECTION] Speeds over time
 #pragma once
 
 #include <span>
 #include <vector>
 
+#include "motion/polyscrew.h"
 #include "motion/spec.h"
 
 namespace motionlab {
@@ -75,5 +77,14 @@ class TimingMap {
     std::vector<double> times_, parameters_, slopes_;
     std::vector<double> scratch_;  // assign(spec) gathers the times here
 };
+
+// [SECTION] Speeds over time
+
+// The speed profile over time, for plots: sample i at t_i = endTime x i / (size - 1) (one sample:
+// t = 0), at u = timing.parameter(t_i): linear[i] = |dO/du| and angular[i] = |angular velocity|
+// per u, or per second when perSecond (multiplied by du/dt). Without times and per u this is
+// speedProfile() (motion/analysis.h) exactly. No allocation.
+void timedSpeedProfile(const Polyscrew& path, const TimingMap& timing, bool perSecond,
+                       std::span<double> linear, std::span<double> angular);
 
 }  // namespace motionlab
