@@ -101,6 +101,7 @@ motionlab_test(ui_tests LABEL ui
     ui/file_browser_test.cpp
     ui/app_settings_test.cpp
     ui/editor_test.cpp
+    ui/timing_test.cpp
   LIBRARIES motionlab_ui)
 # The playground's recording is checked against motionlab-cli simulate.
 target_compile_definitions(ui_tests PRIVATE MOTIONLAB_CLI_PATH="$<TARGET_FILE:motionlab-cli>")

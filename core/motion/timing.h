@@ -80,7 +80,7 @@ class TimingMap {
 
 // [SECTION] Speeds over time
 
-// The speed profile over time, for plots: sample i at t_i = endTime x i / (size - 1) (one sample:
+// The speed profile over time, for plots: sample i at t_i = i / (size - 1) x endTime (one sample:
 // t = 0), at u = timing.parameter(t_i): linear[i] = |dO/du| and angular[i] = |angular velocity|
 // per u, or per second when perSecond (multiplied by du/dt). Without times and per u this is
 // speedProfile() (motion/analysis.h) exactly. No allocation.

@@ -4,11 +4,14 @@
 // [SECTION] Without times
 // [SECTION] With times
 // [SECTION] From a spec
+// [SECTION] Speeds over time
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
+#include "motion/analysis.h"
+#include "motion/motion.h"
 #include "motion/spec.h"
 #include "motion/timing.h"
 #include "support/alloc_counter.h"
@@ -272,4 +275,62 @@ TEST(MotionSpecValidate, TimesAreAllOrNoneFiniteAndStrictlyIncreasing) {
     ASSERT_TRUE(validate(spec));
     EXPECT_EQ(validate(spec)->field, "keyposes[1].time");
     EXPECT_NE(validate(spec)->message.find("unexpected"), std::string::npos);
+}
+
+// [SECTION] Speeds over time
+
+namespace {
+
+MotionSpec wavySpec() {
+    MotionSpec spec;
+    spec.keyPoses = {
+        KeyPose{Vec3(0, 0, 0), Quat(1, 0, 0, 0)}, KeyPose{Vec3(2, 1, 0), Quat(0.8, 0, 0.6, 0)},
+        KeyPose{Vec3(3, 0, 1), Quat(0.6, 0.8, 0, 0)}, KeyPose{Vec3(5, 0, 0), Quat(1, 0, 0, 0)}};
+    spec.subdivision = {Scheme::Jarek, 3, 0.5};
+    return spec;
+}
+
+}  // namespace
+
+TEST(TimedSpeedProfile, WithoutTimesPerUIsTheSpeedProfileExactly) {
+    Motion motion;
+    const MotionSpec spec = wavySpec();
+    motion.update(spec);
+    TimingMap map;
+    map.assign(spec, 4.0);
+    std::vector<double> linear(257), angular(257), refLinear(257), refAngular(257);
+    speedProfile(motion.path(), refLinear, refAngular);
+    timedSpeedProfile(motion.path(), map, false, linear, angular);
+    EXPECT_EQ(linear, refLinear);
+    EXPECT_EQ(angular, refAngular);
+    timedSpeedProfile(motion.path(), map, true, linear, angular);
+    for (std::size_t i = 0; i < linear.size(); ++i) {
+        EXPECT_DOUBLE_EQ(linear[i], refLinear[i] / 4.0);
+        EXPECT_DOUBLE_EQ(angular[i], refAngular[i] / 4.0);
+    }
+}
+
+TEST(TimedSpeedProfile, WithTimesSamplesEvenlyInTimeAndScalesByDuDtPerSecond) {
+    Motion motion;
+    MotionSpec spec = wavySpec();
+    const double times[] = {0.0, 0.4, 2.0, 3.0};
+    for (std::size_t j = 0; j < 4; ++j)
+        spec.keyPoses[j].time = times[j];
+    motion.update(spec);
+    TimingMap map;
+    map.assign(spec, 4.0);
+    std::vector<double> perU(31), perUAngular(31), perSecond(31), perSecondAngular(31);
+    timedSpeedProfile(motion.path(), map, false, perU, perUAngular);
+    timedSpeedProfile(motion.path(), map, true, perSecond, perSecondAngular);
+    for (std::size_t i = 0; i < perU.size(); ++i) {
+        const double t = static_cast<double>(i) / 30.0 * map.endTime();
+        const double u = map.parameter(t);
+        int segment = 0;
+        double local = 0.0;
+        motion.path().locate(u, segment, local);
+        const double speed =
+            glm::length(segmentDerivatives(motion.path(), segment, local).velocity);
+        EXPECT_EQ(perU[i], speed) << i;
+        EXPECT_EQ(perSecond[i], speed * map.rate(t)) << i;
+    }
 }
