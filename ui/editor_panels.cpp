@@ -459,14 +459,26 @@ void Editor::drawBottomPanel(const Rect& area) {
         noteItem("playback.duration");
         playback_.duration = std::clamp(playback_.duration, 0.1, 3600.0);
     }
-    ImGui::SameLine();
+    // The rest of the row wraps to a second line in a narrow window.
+    const auto sameLineIfFits = [](float width) {
+        const float right = ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + width;
+        if (right <= ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x)
+            ImGui::SameLine();
+    };
+    sameLineIfFits(ImGui::GetFrameHeight() + ImGui::CalcTextSize("Over time").x + 8.0f);
     ImGui::Checkbox("Over time", &playback_.overTime);
     noteItem("plots.overTime");
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("Plot the speeds per second (times du/dt) instead of per unit of u");
-    ImGui::SameLine();
-    ImGui::Text("t %.2f s  u %.4f  frame %d", playback_.time, playback_.u,
-                static_cast<int>(std::floor(playback_.time * Playback::kFramesPerSecond + 1e-6)));
+    char readout[64];
+    std::snprintf(readout, sizeof readout, "t %.2f s  u %.4f  frame %d", playback_.time,
+                  playback_.u,
+                  static_cast<int>(std::floor(playback_.time * Playback::kFramesPerSecond + 1e-6)));
+    sameLineIfFits(ImGui::CalcTextSize(readout).x + 12.0f);
+    ImGui::Dummy(ImVec2(4.0f, 0.0f));
+    ImGui::SameLine(0.0f, 0.0f);
+    ImGui::TextUnformatted(readout);
+    noteItem("playback.readout");
     drawTimeline(34.0f);
     drawPlots();
     ImGui::End();

@@ -81,7 +81,7 @@ class EditorEndToEnd : public ::testing::Test {
         std::string command =
             "env XDG_CONFIG_HOME=" + test::shellQuote((dir_ / "config").string()) +
             " XDG_STATE_HOME=" + test::shellQuote((dir_ / "state").string()) +
-            " xvfb-run -a -s '-screen 0 1280x720x24' " + test::shellQuote(kEditor);
+            " xvfb-run -a -s '-screen 0 1920x1080x24' " + test::shellQuote(kEditor);
         for (const std::string& a : args)
             command.append(" ").append(test::shellQuote(a));
         command.append(" >").append(test::shellQuote((dir_ / "out.txt").string())).append(" 2>&1");
@@ -287,4 +287,72 @@ TEST_F(EditorEndToEnd, TheSumoRingPlaysWithSpaceAndTheScreenshotsShowTheBugsMovi
             std::max(nearNow, pickedPixels(played, sumo[static_cast<std::size_t>(k)], 18, violet));
     EXPECT_GT(nearNow, 150);
     EXPECT_GT(changedPixels(still, played, sumo[0], 18), 200);
+}
+
+namespace {
+
+// The speed plots' curve colours: the linear speed's orange, the angular speed's light blue.
+bool orange(const unsigned char* p) {
+    return p[0] > 200 && p[1] > 120 && p[1] < 215 && p[2] < 120;
+}
+bool lightBlue(const unsigned char* p) {
+    return p[2] > 200 && p[1] > 150 && p[0] < 180;
+}
+
+// Pixels in a rectangle (clipped to the image) whose colour pick picks.
+template <class Pick>
+long pickedIn(const Image& image, const ui::Rect& r, Pick pick) {
+    long count = 0;
+    for (int y = std::max(0, static_cast<int>(r.y));
+         y < std::min(image.height, static_cast<int>(r.y + r.height)); ++y)
+        for (int x = std::max(0, static_cast<int>(r.x));
+             x < std::min(image.width, static_cast<int>(r.x + r.width)); ++x)
+            count += pick(image.at(x, y)) ? 1 : 0;
+    return count;
+}
+
+}  // namespace
+
+TEST_F(EditorEndToEnd, ThePlotsRightEdgesAreInsideTheWindowAt800x600And1600x900) {
+    ASSERT_EQ(std::system("command -v xvfb-run >/dev/null 2>&1"), 0)
+        << "xvfb-run is missing: scripts/deps.sh installs it";
+    const fs::path preset = kSource / "presets" / "screwbender.json";
+    for (const glm::ivec2 size : {glm::ivec2(800, 600), glm::ivec2(1600, 900)}) {
+        SCOPED_TRACE(std::to_string(size.x) + "x" + std::to_string(size.y));
+        // Where the plots are: the same editor, headless, at the same size.
+        test::HeadlessEditor h({}, glm::vec2(size));
+        ASSERT_TRUE(h.editor().open(preset));
+        h.frame();
+        const ui::Rect timeline = *h.editor().itemRect("timeline");
+        const ui::Rect linear = *h.editor().itemRect("plot.linear");
+        const ui::Rect angular = *h.editor().itemRect("plot.angular");
+
+        const fs::path shot = dir_ / ("plots-" + std::to_string(size.x) + ".png");
+        std::string output;
+        ASSERT_EQ(runEditor({preset.string(), "--size",
+                             std::to_string(size.x) + "x" + std::to_string(size.y), "--screenshot",
+                             shot.string()},
+                            &output),
+                  0)
+            << output;
+        const Image image = readPng(shot);
+        ASSERT_EQ(image.width, size.x);
+        ASSERT_EQ(image.height, size.y);
+        for (const auto& [plot, pick] :
+             {std::pair{linear, &orange}, std::pair{angular, &lightBlue}}) {
+            // Inside the window, on the timeline's axis.
+            EXPECT_EQ(plot.x, timeline.x);
+            EXPECT_EQ(plot.width, timeline.width);
+            EXPECT_LE(plot.x + plot.width, static_cast<float>(size.x));
+            EXPECT_LE(plot.y + plot.height, static_cast<float>(size.y));
+            // The curve reaches the plot's right edge, drawn in the window: its colour in the
+            // last 12 columns, and in the first 12 too.
+            const float right = plot.x + plot.width;
+            EXPECT_GT(pickedIn(image, ui::Rect{right - 12.0f, plot.y, 12.0f, plot.height}, pick),
+                      4);
+            EXPECT_GT(pickedIn(image, ui::Rect{plot.x, plot.y, 12.0f, plot.height}, pick), 4);
+            // Nothing of it beyond the edge.
+            EXPECT_EQ(pickedIn(image, ui::Rect{right + 2.0f, plot.y, 40.0f, plot.height}, pick), 0);
+        }
+    }
 }
