@@ -101,12 +101,12 @@ void Editor::rebuildMotion() {
 }
 
 void Editor::undo() {
-    if (gizmo_.dragging()) return;
+    if (gizmo_.dragging() || keyTimeEditing_) return;
     document_.undo();
 }
 
 void Editor::redo() {
-    if (gizmo_.dragging()) return;
+    if (gizmo_.dragging() || keyTimeEditing_) return;
     document_.redo();
 }
 

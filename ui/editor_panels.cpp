@@ -531,9 +531,11 @@ void Editor::drawTimeline(float height) {
             auto& keys = doc.mutablePreset().motion.keyPoses;
             const std::size_t j = static_cast<std::size_t>(keyTimeDrag_);
             const double frame = 1.0 / Playback::kFramesPerSecond;
-            const double lo = j == 0 ? 0.0 : *keys[j - 1].time + frame;
-            const double hi = j + 1 < keys.size() ? *keys[j + 1].time - frame : kMaxKeyTime;
-            if (lo <= hi) keys[j].time = std::clamp(snapToFrame(mouseTime()), lo, hi);
+            const double lo = j == 0 ? 0.0 : keys[j - 1].time.value_or(0.0) + frame;
+            const double hi =
+                j + 1 < keys.size() ? keys[j + 1].time.value_or(kMaxKeyTime) - frame : kMaxKeyTime;
+            if (lo <= hi && keys[j].time)
+                keys[j].time = std::clamp(snapToFrame(mouseTime()), lo, hi);
         }
     } else if (ImGui::IsItemActive()) {
         playback_.time = mouseTime();
