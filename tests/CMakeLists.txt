@@ -47,6 +47,7 @@ motionlab_test(motion_tests LABEL core
     motion/subdivision_test.cpp
     motion/motion_test.cpp
     motion/analysis_test.cpp
+    motion/timing_test.cpp
     support/alloc_counter.cpp
   LIBRARIES motionlab_motion OpenMP::OpenMP_CXX)
 
@@ -101,6 +102,7 @@ motionlab_test(ui_tests LABEL ui
     ui/file_browser_test.cpp
     ui/app_settings_test.cpp
     ui/editor_test.cpp
+    ui/timing_test.cpp
     ui/window_test.cpp
   LIBRARIES motionlab_ui)
 # The playground's recording is checked against motionlab-cli simulate.
