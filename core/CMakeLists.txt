@@ -8,7 +8,7 @@
 #   math    types, quaternions, poses, SE(3), parallel   (GLM, OpenMP)
 #   motion  key poses, screws, subdivision, analysis     <- math, text
 #   bugs    the walking-bug world                        <- math, text
-#   preset  the file format of motion and bugs           <- motion, bugs
+#   preset  the file format of motion, bugs and the view <- motion, bugs
 #   drive   paths and recordings that steer bugs         <- bugs, motion
 #
 # Later rooms: geometry (meshes, contact, sweeps, Twister) <- motion; export <- preset, geometry.
@@ -42,7 +42,7 @@ motionlab_core_library(math
 
 motionlab_core_library(motion
   SOURCES spec.cpp screw.cpp decoupled.cpp polyscrew.cpp polytwist.cpp subdivision.cpp motion.cpp
-          analysis.cpp
+          timing.cpp analysis.cpp
   DEPENDS motionlab_math motionlab_text)
 
 motionlab_core_library(bugs
@@ -51,8 +51,8 @@ motionlab_core_library(bugs
   DEPENDS motionlab_math motionlab_text)
 
 motionlab_core_library(preset
-  SOURCES diagnostic.cpp preset.cpp motion_section.cpp bugs_section.cpp json.cpp json_reader.cpp
-          file.cpp
+  SOURCES diagnostic.cpp preset.cpp motion_section.cpp bugs_section.cpp view.cpp view_section.cpp
+          json.cpp json_reader.cpp file.cpp
   DEPENDS motionlab_motion motionlab_bugs
   PRIVATE_DEPENDS motionlab_text nlohmann_json::nlohmann_json)
 

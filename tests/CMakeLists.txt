@@ -47,6 +47,7 @@ motionlab_test(motion_tests LABEL core
     motion/subdivision_test.cpp
     motion/motion_test.cpp
     motion/analysis_test.cpp
+    motion/timing_test.cpp
     support/alloc_counter.cpp
   LIBRARIES motionlab_motion OpenMP::OpenMP_CXX)
 
@@ -73,6 +74,7 @@ motionlab_test(preset_tests LABEL core
     preset/preset_test.cpp
     preset/motion_section_test.cpp
     preset/bugs_section_test.cpp
+    preset/view_section_test.cpp
     preset/file_test.cpp
     preset/shipped_presets_test.cpp
     preset/fuzz_test.cpp
@@ -101,6 +103,8 @@ motionlab_test(ui_tests LABEL ui
     ui/file_browser_test.cpp
     ui/app_settings_test.cpp
     ui/editor_test.cpp
+    ui/timing_test.cpp
+    ui/window_test.cpp
   LIBRARIES motionlab_ui)
 # The playground's recording is checked against motionlab-cli simulate.
 target_compile_definitions(ui_tests PRIVATE MOTIONLAB_CLI_PATH="$<TARGET_FILE:motionlab-cli>")

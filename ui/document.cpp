@@ -212,6 +212,23 @@ bool Document::redo() {
     return true;
 }
 
+namespace {
+
+// The time of a key pose inserted after key pose index of a motion whose key poses have times:
+// halfway to the next key; after the last, one mean key spacing later for an open motion and
+// half of one (halfway to the loop's end) for a closed loop. Nothing without times.
+std::optional<double> insertedTime(const MotionSpec& motion, int index) {
+    const auto& keys = motion.keyPoses;
+    const std::size_t i = static_cast<std::size_t>(index);
+    if (keys.empty() || !keys.front().time || !keys[i].time) return std::nullopt;
+    if (i + 1 < keys.size() && keys[i + 1].time) return 0.5 * (*keys[i].time + *keys[i + 1].time);
+    const double n = static_cast<double>(keys.size());
+    const double mean = keys.size() < 2 ? 1.0 : (*keys.back().time - *keys.front().time) / (n - 1);
+    return *keys[i].time + (motion.closed ? 0.5 : 1.0) * mean;
+}
+
+}  // namespace
+
 bool Document::addAfter(int index) {
     if (state_.preset.motion.keyPoses.empty()) {
         // A preset without a motion gets the two key poses of a new document (a motion has at
@@ -225,6 +242,7 @@ bool Document::addAfter(int index) {
     return apply("Add key pose", [&](Preset& p) {
         KeyPose k = p.motion.keyPoses[static_cast<std::size_t>(index)];
         k.position += rotate(k.rotation, Vec3(0.0, 0.0, 1.0));
+        k.time = insertedTime(p.motion, index);
         p.motion.keyPoses.insert(p.motion.keyPoses.begin() + index + 1, k);
         setSingle(index + 1);
     });
@@ -238,7 +256,8 @@ bool Document::insertBetween(int index) {
         const auto& keys = p.motion.keyPoses;
         const Pose a = keys[static_cast<std::size_t>(index)].toPose();
         const Pose b = keys[static_cast<std::size_t>((index + 1) % n)].toPose();
-        const KeyPose mid = KeyPose::fromPose(screwBlend(a, 0.5, b));
+        KeyPose mid = KeyPose::fromPose(screwBlend(a, 0.5, b));
+        mid.time = insertedTime(p.motion, index);
         p.motion.keyPoses.insert(p.motion.keyPoses.begin() + index + 1, mid);
         setSingle(index + 1);
     });
@@ -247,7 +266,8 @@ bool Document::insertBetween(int index) {
 bool Document::duplicate(int index) {
     if (!validIndex(state_.preset, index)) return false;
     return apply("Duplicate key pose", [&](Preset& p) {
-        const KeyPose k = p.motion.keyPoses[static_cast<std::size_t>(index)];
+        KeyPose k = p.motion.keyPoses[static_cast<std::size_t>(index)];
+        k.time = insertedTime(p.motion, index);
         p.motion.keyPoses.insert(p.motion.keyPoses.begin() + index + 1, k);
         setSingle(index + 1);
     });
@@ -269,9 +289,15 @@ bool Document::move(int index, int offset) {
         return false;
     return apply("Reorder key poses", [&](Preset& p) {
         auto& keys = p.motion.keyPoses;
+        // The poses change places; the times stay in their slots, so they still increase.
+        std::vector<std::optional<double>> times;
+        for (const KeyPose& key : keys)
+            times.push_back(key.time);
         const KeyPose k = keys[static_cast<std::size_t>(index)];
         keys.erase(keys.begin() + index);
         keys.insert(keys.begin() + target, k);
+        for (std::size_t i = 0; i < keys.size(); ++i)
+            keys[i].time = times[i];
         setSingle(target);
     });
 }
@@ -314,7 +340,28 @@ bool Document::pasteAfter(int index, std::span<const KeyPose> keyPoses) {
 bool Document::insertCopies(int at, std::span<const KeyPose> keyPoses, std::string label) {
     if (keyPoses.empty()) return false;
     // A copy first: keyPoses may be a view of the document's own key poses.
-    const std::vector<KeyPose> copies(keyPoses.begin(), keyPoses.end());
+    std::vector<KeyPose> copies(keyPoses.begin(), keyPoses.end());
+    // Times stay strictly increasing: in a timed motion the copies share out the time from the
+    // key pose before them to the next one evenly (after the last: one mean spacing each, or
+    // the loop's last spacing shared); in a motion without times they have none.
+    const MotionSpec& motion = state_.preset.motion;
+    const std::optional<double> before =
+        at > 0 ? motion.keyPoses[static_cast<std::size_t>(at - 1)].time : std::nullopt;
+    for (std::size_t k = 0; k < copies.size(); ++k)
+        copies[k].time.reset();
+    if (before) {
+        const auto& keys = motion.keyPoses;
+        const double m = static_cast<double>(copies.size());
+        const double n = static_cast<double>(keys.size());
+        const double mean =
+            keys.size() < 2 ? 1.0 : (*keys.back().time - *keys.front().time) / (n - 1);
+        const std::size_t next = static_cast<std::size_t>(at);
+        const double after = next < keys.size() && keys[next].time ? *keys[next].time
+                             : motion.closed                       ? *before + mean
+                                                                   : *before + (m + 1.0) * mean;
+        for (std::size_t k = 0; k < copies.size(); ++k)
+            copies[k].time = *before + (after - *before) * static_cast<double>(k + 1) / (m + 1.0);
+    }
     return apply(std::move(label), [&](Preset& p) {
         p.motion.keyPoses.insert(p.motion.keyPoses.begin() + at, copies.begin(), copies.end());
         std::vector<int> pasted;
@@ -334,10 +381,17 @@ std::optional<PresetDiagnostic> Document::load(const std::filesystem::path& file
 }
 
 std::optional<PresetDiagnostic> Document::saveAs(const std::filesystem::path& file) {
+    return saveAs(file, state_.preset.view);
+}
+
+std::optional<PresetDiagnostic> Document::saveAs(const std::filesystem::path& file,
+                                                 const std::optional<ViewSpec>& view) {
     if (file.empty()) {
         return PresetDiagnostic{"", "", "no file name: use Save As to choose where to save"};
     }
-    if (std::optional<PresetDiagnostic> error = savePreset(file, state_.preset)) return error;
+    Preset written = state_.preset;
+    written.view = view;
+    if (std::optional<PresetDiagnostic> error = savePreset(file, written)) return error;
     path_ = file;
     savedRevision_ = revision_;
     return std::nullopt;

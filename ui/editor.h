@@ -7,6 +7,7 @@
 // [SECTION] Editor                frame(), render(), files, quitting
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -22,6 +23,7 @@
 #include "modal_transform.h"
 #include "motion/analysis.h"
 #include "motion/motion.h"
+#include "motion/timing.h"
 #include "playground.h"
 #include "renderer.h"
 #include "scene.h"
@@ -32,9 +34,13 @@ namespace motionlab::ui {
 
 // [SECTION] Options and state
 
-enum class ScrewAxes { None, Selected, All };
+// None, Selected (the selected key pose's segment), All: the preset's view names them.
+using ScrewAxes = ScrewAxesShown;
 
-// Display options of the viewport (not part of the document, not undone).
+// Display options of the viewport. Changing them is not an edit (not undone, the document stays
+// saved, as Blender's view); a save writes them with the camera into the preset's view section
+// (preset/view.h) and opening a preset restores them. The traced points are the document's:
+// Editor::tracedPoints().
 struct ViewOptions {
     bool grid = true;
     bool frames = true;
@@ -47,11 +53,10 @@ struct ViewOptions {
     // suit the motion's extent.
     double objectScale = 1.0;
     ScrewAxes screwAxes = ScrewAxes::Selected;
-    bool rawHelices = true;                                  // helices of the key poses' polyscrew
-    bool smoothHelices = false;                              // helices of the smoothed motion
-    std::vector<Vec3> helixPoints = ObjectModel::corners();  // object-local points traced
-    int helixSamplesPerSegment = 24;                         // raw polyscrew helices
-    int smoothSamples = 1024;  // samples of the smoothed motion (paths, helices)
+    bool rawHelices = true;           // helices of the key poses' polyscrew
+    bool smoothHelices = false;       // helices of the smoothed motion
+    int helixSamplesPerSegment = 24;  // raw polyscrew helices
+    int smoothSamples = 1024;         // samples of the smoothed motion (paths, helices)
 };
 
 // The two workspaces: key-pose motions, and the bug playground. Each keeps its own state.
@@ -66,11 +71,17 @@ enum class BugTemplate { RingMatch, Crowd, Forest };
 BugWorldSpec bugWorldTemplate(BugTemplate which);
 
 struct Playback {
-    double u = 0.0;  // the playhead, in [0, 1]
+    double time = 0.0;  // the playhead, in seconds from 0 to the motion's end time
+    double u = 0.0;     // the motion parameter at time (the timing map's), in [0, 1]; derived
     bool playing = false;
     bool loop = true;
-    double speed = 1.0;     // 0.1 to 4
-    double duration = 4.0;  // seconds for the whole motion at speed 1
+    double speed = 1.0;  // 0.1 to 4
+    // Seconds for the whole motion at speed 1 when the key poses have no times (with times, the
+    // motion ends at its timing map's end time).
+    double duration = 4.0;
+    bool overTime = false;  // the plots show speeds per second (over time), not per unit u
+    // Key times dragged on the timeline snap to frames at this rate.
+    static constexpr double kFramesPerSecond = 60.0;
 };
 
 struct EditorOptions {
@@ -90,8 +101,11 @@ class Editor {
     // loader's message and the current document stays.
     bool open(const std::filesystem::path& file);
 
-    // One frame of UI, between ImGui::NewFrame() and ImGui::Render(); dt in seconds.
+    // One frame of UI, between ImGui::NewFrame() and ImGui::Render(); dt in seconds since the
+    // last frame, of any length (after an idle wait too): playback and the simulation take at
+    // most kMaxFrameStep of it, timers such as the autosave all of it.
     void frame(double dt);
+    static constexpr double kMaxFrameStep = 0.25;
     // Draws the viewport's scene with renderer: after frame(), before ImGui's draw data.
     void render(Renderer& renderer) const;
 
@@ -104,12 +118,36 @@ class Editor {
     // A clean exit: removes the autosave and saves the settings. Call once, when closing.
     void shutdown();
 
+    // [SECTION] Frame pacing (editor_window.cpp), for the app's idle wait
+    // True while something changes without input: playback or the simulation running, a drag
+    // or camera navigation under way, a timer due. When false the app may wait for events.
+    bool needsContinuousFrames() const;
+    // Seconds until a timer (the autosave) wants a frame; infinity when none is running.
+    double secondsUntilDue() const;
+    // The frame-time readout in the viewport's bottom left corner (View menu).
+    bool& showFrameTime() { return showFrameTime_; }
+    // Where the workspace's toolbar was drawn in the last frame (also the item probe "toolbar"),
+    // for overlays to keep clear of.
+    const Rect& toolbarRect() const { return toolbar_; }
+    // The side panel's width in pixels in the last frame (resizable by its splitter, kept in
+    // the settings, clamped so that the viewport keeps at least kMinViewportWidth).
+    float sidePanelWidth() const { return sideWidth_; }
+    static constexpr float kMinSidePanelWidth = 220.0f, kMinViewportWidth = 320.0f;  // at scale 1
+
     // [SECTION] State, for the app and for tests
     Document& document() { return document_; }
     const Document& document() const { return document_; }
     const Motion& motion() const { return motion_; }
     const Motion& rawMotion() const { return raw_; }
+    // The time -> u map of the document's key poses over the playback duration.
+    const TimingMap& timing() const { return timing_; }
     OrbitCamera& camera() { return camera_; }
+    // The object-local points whose helices are traced: the document's (its view section), or
+    // the object's corners when it has none. Changing them is an edit (undone, saved).
+    const std::vector<Vec3>& tracedPoints() const;
+    // The view as the preset's view section holds it: the view options, the Motion workspace's
+    // camera (once known) and the document's traced points, each clamped into view_limits.
+    ViewSpec currentView() const;
     Gizmo& gizmo() { return gizmo_; }
     GizmoSettings& gizmoSettings() { return gizmoSettings_; }
     ViewOptions& view() { return view_; }
@@ -168,11 +206,20 @@ class Editor {
 
     void rebuildMotion();
     double suggestedObjectScale() const;
+    // After the document is replaced (open, New, recovery): its view section's options and
+    // camera, or the defaults and auto-framing when it has none.
+    void restoreView();
+    // The traced points inside an open edit, made the document's own (from the default) first.
+    std::vector<Vec3>& editTracedPoints();
+    // The view section a save writes: the current view when the document has one or the view
+    // differs from what opening it showed; otherwise none, so an untouched file keeps its bytes.
+    std::optional<ViewSpec> viewToSave() const;
     void handleShortcuts();
     void drawMenuBar();
     void drawSidePanel(const Rect& area);
     void drawKeyPosePanel();
     void drawMotionPanel();
+    void drawTimingPanel();
     void drawViewPanel();
     void drawBottomPanel(const Rect& area);
     void drawTimeline(float height);
@@ -198,11 +245,23 @@ class Editor {
     void drawModals();
     void drawHelp();
     void maybeAutosave(double dt);
+    // The window (editor_window.cpp): the side panel's splitter, the frame-time readout, Esc
+    // closing menus, the settings written when they change.
+    float layoutSidePanelWidth(float scale) const;
+    void drawSplitter(const Rect& sidePanel);
+    void noteFrameTime(double dt);
+    void drawFrameTime(ImDrawList* list);
+    void noteToolbar(const Rect& rect);
+    void closeMenusOnEscape();
+    void saveSettings();
+    void rememberBrowserFolder(const std::optional<std::filesystem::path>& chosen);
     void showError(std::string message);
     void noteItem(std::string id);
     void openNow(const std::filesystem::path& file);
     void afterDiscardConfirmed(Pending what);
-    std::filesystem::path browserFolder() const;
+    // Where the file browser starts: the document's folder, else the folder the browser was
+    // last in, else presets/ to open and the documents folder to save.
+    std::filesystem::path browserFolder(FileBrowser::Mode mode) const;
     // The Bugs workspace (editor_bugs.cpp).
     void frameBugs(double dt);
     void drawBugsSidePanel(const Rect& area);
@@ -224,6 +283,11 @@ class Editor {
     EditorOptions options_;
     Document document_;
     Motion motion_, raw_;
+    TimingMap timing_;
+    int keyTimeDrag_ = -1;         // the key pose whose time marker is pressed on the timeline
+    bool keyTimeEditing_ = false;  // that marker has moved: an edit is open
+    std::vector<double> plottedKeyTimes_;  // the key times the speed plots were sampled with
+    bool plottedOverTime_ = false;
     MotionAnalysis analysis_;
     std::vector<double> linearSpeed_, angularSpeed_;
     bool speedsDirty_ = true;
@@ -250,6 +314,10 @@ class Editor {
     bool help_ = false;
     bool quit_ = false;
     bool framedOnce_ = false;
+    // The view right after the document was opened and framed (taken on the first Motion frame),
+    // against which viewToSave() tells whether the user changed it.
+    std::optional<ViewSpec> viewAtOpen_;
+    bool viewAtOpenPending_ = true;
     // Euler angles shown while a rotation field is being dragged, so they do not jump.
     std::optional<Vec3> editingEuler_;
     // Viewport mouse state.
@@ -292,6 +360,15 @@ class Editor {
     std::optional<OrbitCamera> motionCamera_, bugsCamera_;  // the view each workspace left
     std::string statusHash_;  // the status line's state hash, of step statusHashStep_
     std::int64_t statusHashStep_ = -1;
+    // The window (editor_window.cpp).
+    Rect toolbar_;
+    float sideWidth_ = 0.0f;
+    bool splitterDragging_ = false;
+    float splitterGrab_ = 0.0f;  // mouse x minus the panel's edge when the drag began
+    bool showFrameTime_ = false;
+    std::array<float, 60> frameSeconds_{};  // the last frames' dt, a ring
+    std::size_t frameCount_ = 0;
+    double editorSeconds_ = 0.0;  // the CPU time of the last frame()
 };
 
 }  // namespace motionlab::ui

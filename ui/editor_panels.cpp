@@ -23,6 +23,28 @@ constexpr double kMinSpeed = 0.1, kMaxSpeed = 4.0;
 constexpr std::array<const char*, 5> kSchemeLabels = {
     "Polyscrew (no smoothing)", "4-point (J0)", "Jarek (J1/2)", "B-spline (J1)", "J-spline (Js)"};
 
+// Key times typed or dragged stay at least this far from their neighbours (seconds).
+constexpr double kMinKeyGap = 1e-3;
+
+double snapToFrame(double t) {
+    return std::round(t * Playback::kFramesPerSecond) / Playback::kFramesPerSecond;
+}
+
+// A tick step of 1, 2 or 5 times a power of ten, so that about `count` ticks span `range`.
+double niceStep(double range, double count) {
+    const double raw = std::max(range, 1e-9) / count;
+    const double power = std::pow(10.0, std::floor(std::log10(raw)));
+    for (const double m : {1.0, 2.0, 5.0})
+        if (m * power >= raw) return m * power;
+    return 10.0 * power;
+}
+
+// The times of the key poses for a motion without them: the even spacing the timing map gives.
+void writeEvenTimes(MotionSpec& motion, const TimingMap& timing) {
+    for (std::size_t j = 0; j < motion.keyPoses.size(); ++j)
+        motion.keyPoses[j].time = timing.keyTime(static_cast<int>(j));
+}
+
 }  // namespace
 
 void Editor::drawSidePanel(const Rect& area) {
@@ -33,6 +55,9 @@ void Editor::drawSidePanel(const Rect& area) {
     const bool motionOpen = ImGui::CollapsingHeader("Motion", ImGuiTreeNodeFlags_DefaultOpen);
     noteItem("panel.motion");
     if (motionOpen) drawMotionPanel();
+    const bool timingOpen = ImGui::CollapsingHeader("Timing", ImGuiTreeNodeFlags_DefaultOpen);
+    noteItem("panel.timing");
+    if (timingOpen) drawTimingPanel();
     const bool viewOpen = ImGui::CollapsingHeader("View");
     noteItem("panel.view");
     if (viewOpen) drawViewPanel();
@@ -52,7 +77,8 @@ void Editor::drawKeyPosePanel() {
     for (int i = 0; i < n; ++i) {
         const Vec3& p = keys[static_cast<std::size_t>(i)].position;
         char label[96];
-        std::snprintf(label, sizeof label, "%2d   %8.3f %8.3f %8.3f##key%d", i, p.x, p.y, p.z, i);
+        std::snprintf(label, sizeof label, "%2d   %8.3f %8.3f %8.3f##key%d", i, shownValue(p.x, 3),
+                      shownValue(p.y, 3), shownValue(p.z, 3), i);
         if (i == selected) ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(255, 230, 120, 255));
         if (ImGui::Selectable(label, doc.isSelected(i))) {
             if (io.KeyCtrl) {
@@ -171,6 +197,103 @@ void Editor::drawKeyPosePanel() {
     ImGui::PushTextWrapPos(0.0f);
     ImGui::TextDisabled("Rotation in degrees about world X, then Y, then Z.");
     ImGui::PopTextWrapPos();
+
+    // The key pose's time: typed when the key poses have times, else the even spacing shown.
+    timing_.assign(doc.motion(), playback_.duration);
+    const std::size_t k = static_cast<std::size_t>(selected);
+    if (current.time) {
+        double t = *current.time;
+        const double lo = k == 0 ? 0.0 : *keys[k - 1].time + kMinKeyGap;
+        const double hi = k + 1 < keys.size() ? *keys[k + 1].time - kMinKeyGap : kMaxKeyTime;
+        ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x / 2.0f);
+        if (dragDouble("##time", t, 0.01f, "time %.3f s", &lo, &hi)) {
+            doc.beginEdit();
+            doc.mutablePreset().motion.keyPoses[k].time = lo <= hi ? std::clamp(t, lo, hi) : t;
+        }
+        trackEdit(doc, "Edit key time");
+        noteItem("key.time");
+    } else {
+        ImGui::TextDisabled("time %.3f s (even spacing)", timing_.keyTime(selected));
+    }
+}
+
+void Editor::drawTimingPanel() {
+    Document& doc = document_;
+    const MotionSpec& spec = doc.motion();
+    timing_.assign(spec, playback_.duration);
+    const int n = static_cast<int>(spec.keyPoses.size());
+    ImGui::BeginDisabled(n < 2);
+    if (ImGui::Button("Set times")) {
+        const TimingMap& timing = timing_;
+        doc.apply("Set key times", [&](Preset& p) { writeEvenTimes(p.motion, timing); });
+    }
+    noteItem("timing.set");
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+        ImGui::SetTooltip(
+            "Give every key pose a time: the even spacing over the duration (or, "
+            "with times, spaced evenly again over the same span)");
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!timing_.timed());
+    if (ImGui::Button("Clear times")) {
+        doc.apply("Clear key times", [&](Preset& p) {
+            for (KeyPose& key : p.motion.keyPoses)
+                key.time.reset();
+        });
+    }
+    noteItem("timing.clear");
+    ImGui::EndDisabled();
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    if (timing_.timed()) {
+        ImGui::Text("ends at %.2f s", timing_.endTime());
+    } else {
+        ImGui::TextDisabled("even over %.2f s", timing_.endTime());
+    }
+
+    // The map time -> u as a small curve: time to the right, u up, the keys as dots.
+    ImDrawList* list = ImGui::GetWindowDrawList();
+    const float width = std::max(ImGui::GetContentRegionAvail().x, 40.0f);
+    const float height = std::min(110.0f, 0.5f * width);
+    const ImVec2 p0 = ImGui::GetCursorScreenPos();
+    ImGui::InvisibleButton("##timingcurve", ImVec2(width, height));
+    noteItem("timing.curve");
+    const float left = p0.x + 22.0f, right = p0.x + width - 6.0f;
+    const float top = p0.y + 6.0f, bottom = p0.y + height - 16.0f;
+    const double end = timing_.endTime();
+    const auto at = [&](double t, double u) {
+        return ImVec2(left + (right - left) * static_cast<float>(t / end),
+                      bottom - (bottom - top) * static_cast<float>(u));
+    };
+    list->AddRectFilled(p0, ImVec2(p0.x + width, p0.y + height), IM_COL32(30, 31, 35, 255), 3.0f);
+    const ImU32 axis = IM_COL32(120, 120, 130, 255);
+    list->AddLine(ImVec2(left, top), ImVec2(left, bottom), axis);
+    list->AddLine(ImVec2(left, bottom), ImVec2(right, bottom), axis);
+    list->AddText(ImVec2(p0.x + 4.0f, top - 2.0f), axis, "u");
+    list->AddText(ImVec2(p0.x + 4.0f, bottom - 12.0f), axis, "0");
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f s", end);
+    list->AddText(ImVec2(right - ImGui::CalcTextSize(text).x, bottom + 2.0f), axis, text);
+    list->AddText(ImVec2(left + 2.0f, bottom + 2.0f), axis, "t");
+    if (n >= 2) {
+        std::array<ImVec2, 128> points;
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            const double t = end * static_cast<double>(i) / static_cast<double>(points.size() - 1);
+            points[i] = at(t, timing_.parameter(t));
+        }
+        list->AddPolyline(points.data(), static_cast<int>(points.size()),
+                          IM_COL32(150, 220, 140, 255), ImDrawFlags_None, 1.5f);
+        for (int j = 0; j < n; ++j) {
+            const double t = timing_.keyTime(j);
+            list->AddCircleFilled(
+                at(t, timing_.parameter(t)), 3.0f,
+                j == doc.selected() ? IM_COL32(255, 220, 90, 255) : IM_COL32(200, 200, 210, 255));
+        }
+        list->AddCircleFilled(at(playback_.time, playback_.u), 3.5f, IM_COL32(255, 90, 70, 255));
+    }
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextDisabled("Drag the key markers on the timeline to retime them (frames at %.0f fps).",
+                        Playback::kFramesPerSecond);
+    ImGui::PopTextWrapPos();
 }
 
 void Editor::drawMotionPanel() {
@@ -203,7 +326,7 @@ void Editor::drawMotionPanel() {
     if (spec.subdivision.scheme == Scheme::JSpline) {
         double s = spec.subdivision.s;
         const double lo = kMinJSplineS, hi = kMaxJSplineS;
-        if (ImGui::SliderScalar("s", ImGuiDataType_Double, &s, &lo, &hi, "%.3f")) {
+        if (sliderDouble("s", s, lo, hi, "%.3f")) {
             doc.beginEdit();
             doc.mutablePreset().motion.subdivision.s = std::clamp(s, lo, hi);
         }
@@ -236,14 +359,14 @@ void Editor::drawMotionPanel() {
         ImGui::Text("key pose %d -> %d", k, (k + 1) % std::max(path.keyPoseCount(), 1));
         ImGui::Text("angle %.3f deg, distance %.4f", s.angle * kDegrees, s.distance);
         if (s.angle > 0.0) {
-            ImGui::Text("pitch %.4f per radian", s.pitch());
+            ImGui::Text("pitch %.4f per radian", shownValue(s.pitch(), 4));
         } else {
             ImGui::TextUnformatted("pure translation");
         }
-        ImGui::Text("axis point     %8.3f %8.3f %8.3f", s.axisPoint.x, s.axisPoint.y,
-                    s.axisPoint.z);
-        ImGui::Text("axis direction %8.4f %8.4f %8.4f", s.axisDirection.x, s.axisDirection.y,
-                    s.axisDirection.z);
+        ImGui::Text("axis point     %8.3f %8.3f %8.3f", shownValue(s.axisPoint.x, 3),
+                    shownValue(s.axisPoint.y, 3), shownValue(s.axisPoint.z, 3));
+        ImGui::Text("axis direction %8.4f %8.4f %8.4f", shownValue(s.axisDirection.x, 4),
+                    shownValue(s.axisDirection.y, 4), shownValue(s.axisDirection.z, 4));
     }
 }
 
@@ -270,71 +393,108 @@ void Editor::drawViewPanel() {
     view_.screwAxes = static_cast<ScrewAxes>(axes);
     check("Helices (polyscrew)", view_.rawHelices, "view.rawHelices", false);
     check("Helices (smoothed)", view_.smoothHelices, "view.smoothHelices", true);
+    // The traced points are the document's: each change is an undo step.
     ImGui::TextUnformatted("Traced points (object coordinates)");
+    Document& doc = document_;
     int remove = -1;
-    for (std::size_t i = 0; i < view_.helixPoints.size(); ++i) {
+    for (std::size_t i = 0; i < tracedPoints().size(); ++i) {
         ImGui::PushID(static_cast<int>(i));
         ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 30.0f);
-        ImGui::DragScalarN("##point", ImGuiDataType_Double, &view_.helixPoints[i].x, 3, 0.01f,
-                           nullptr, nullptr, "%.2f");
+        Vec3 point = tracedPoints()[i];
+        if (ImGui::DragScalarN("##point", ImGuiDataType_Double, &point.x, 3, 0.01f, nullptr,
+                               nullptr, "%.2f")) {
+            doc.beginEdit();
+            editTracedPoints()[i] = point;
+        }
+        trackEdit(doc, "Edit traced point");
+        noteItem("view.point." + std::to_string(i));
         ImGui::SameLine();
         if (ImGui::SmallButton("x")) remove = static_cast<int>(i);
+        noteItem("view.point." + std::to_string(i) + ".remove");
         ImGui::PopID();
     }
-    if (remove >= 0) view_.helixPoints.erase(view_.helixPoints.begin() + remove);
-    if (ImGui::Button("Add point")) view_.helixPoints.emplace_back(0.0, 0.0, 0.8);
+    if (remove >= 0) {
+        doc.apply("Remove traced point", [&](Preset&) {
+            std::vector<Vec3>& points = editTracedPoints();
+            points.erase(points.begin() + remove);
+        });
+    }
+    ImGui::BeginDisabled(tracedPoints().size() >= view_limits::kMaxTracedPoints);
+    if (ImGui::Button("Add point"))
+        doc.apply("Add traced point",
+                  [&](Preset&) { editTracedPoints().emplace_back(0.0, 0.0, 0.8); });
+    noteItem("view.point.add");
+    ImGui::EndDisabled();
     ImGui::SameLine();
-    if (ImGui::Button("Corners")) view_.helixPoints = ObjectModel::corners();
+    if (ImGui::Button("Corners")) {
+        // The default (no traced_points in the file): the object's corners.
+        doc.apply("Trace the corners", [](Preset& p) {
+            if (p.view) p.view->tracedPoints.reset();
+        });
+    }
+    noteItem("view.point.corners");
     ImGui::SameLine();
-    if (ImGui::Button("None")) view_.helixPoints.clear();
+    if (ImGui::Button("None"))
+        doc.apply("Trace no points", [&](Preset&) { editTracedPoints().clear(); });
+    noteItem("view.point.none");
 }
 
 void Editor::drawViewportToolbar() {
     beginToolbar("##toolbar", viewport_);
+    ToolbarRows row(viewport_.width);
+    const float scale = ImGui::GetFontSize() / 13.0f;
     int mode = gizmoSettings_.mode == GizmoMode::Translate ? 0 : 1;
+    row.item(checkWidth("Move (G)"));
     ImGui::RadioButton("Move (G)", &mode, 0);
     noteItem("tool.move");
-    ImGui::SameLine();
+    row.item(checkWidth("Rotate (R)"));
     ImGui::RadioButton("Rotate (R)", &mode, 1);
     noteItem("tool.rotate");
     if (!gizmo_.dragging())
         gizmoSettings_.mode = mode == 0 ? GizmoMode::Translate : GizmoMode::Rotate;
-    ImGui::SameLine();
     bool local = gizmoSettings_.space == GizmoSpace::Local;
+    row.item(checkWidth("Local (L)"));
     if (ImGui::Checkbox("Local (L)", &local) && !gizmo_.dragging())
         gizmoSettings_.space = local ? GizmoSpace::Local : GizmoSpace::World;
     noteItem("tool.local");
-    ImGui::SameLine();
+    row.item(checkWidth("Snap"));
     ImGui::Checkbox("Snap", &gizmoSettings_.snap);
     noteItem("tool.snap");
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("Snap moves to the grid step and turns to the angle step (or hold Ctrl)");
-    ImGui::SameLine();
-    ImGui::SetNextItemWidth(60.0f);
+    row.item(60.0f * scale);
+    ImGui::SetNextItemWidth(60.0f * scale);
     dragDouble("##grid", gizmoSettings_.gridStep, 0.01f, "%.2f");
+    noteItem("tool.grid");
     gizmoSettings_.gridStep = std::clamp(gizmoSettings_.gridStep, 0.001, 100.0);
-    ImGui::SameLine();
-    ImGui::SetNextItemWidth(56.0f);
+    row.item(56.0f * scale);
+    ImGui::SetNextItemWidth(56.0f * scale);
     dragDouble("##angle", gizmoSettings_.angleStepDegrees, 0.5f, "%.0f deg");
+    noteItem("tool.angle");
     gizmoSettings_.angleStepDegrees = std::clamp(gizmoSettings_.angleStepDegrees, 0.1, 180.0);
-    ImGui::SameLine();
-    ImGui::TextDisabled("|");
-    ImGui::SameLine();
-    if (ImGui::SmallButton(camera_.orthographic ? "Ortho" : "Persp"))
-        camera_.orthographic = !camera_.orthographic;
-    ImGui::SameLine();
+    const char* projection = camera_.orthographic ? "Ortho" : "Persp";
+    row.separator(buttonWidth(projection));
+    row.item(buttonWidth(projection));
+    if (ImGui::SmallButton(projection)) camera_.orthographic = !camera_.orthographic;
+    noteItem("tool.projection");
+    row.item(buttonWidth("Front"));
     if (ImGui::SmallButton("Front")) camera_.setView(OrbitCamera::View::Front);
-    ImGui::SameLine();
+    noteItem("tool.front");
+    row.item(buttonWidth("Side"));
     if (ImGui::SmallButton("Side")) camera_.setView(OrbitCamera::View::Side);
-    ImGui::SameLine();
+    noteItem("tool.side");
+    row.item(buttonWidth("Top"));
     if (ImGui::SmallButton("Top")) camera_.setView(OrbitCamera::View::Top);
-    ImGui::SameLine();
+    noteItem("tool.top");
+    row.item(buttonWidth("All (Home)"));
     if (ImGui::SmallButton("All (Home)")) frameAll();
-    ImGui::End();
+    noteItem("tool.all");
+    noteToolbar(endToolbar());
 }
 
 void Editor::drawBottomPanel(const Rect& area) {
     beginPanel("##bottom", area, ImGuiWindowFlags_NoScrollbar);
+    timing_.assign(document_.motion(), playback_.duration);
     if (ImGui::Button(playback_.playing ? "Pause" : "Play", ImVec2(60, 0)))
         playback_.playing = !playback_.playing;
     noteItem("play");
@@ -342,54 +502,146 @@ void Editor::drawBottomPanel(const Rect& area) {
     ImGui::Checkbox("Loop", &playback_.loop);
     ImGui::SameLine();
     ImGui::SetNextItemWidth(120);
-    ImGui::SliderScalar("Speed", ImGuiDataType_Double, &playback_.speed, &kMinSpeed, &kMaxSpeed,
-                        "%.2fx");
+    ImGui::SliderScalar("##speed", ImGuiDataType_Double, &playback_.speed, &kMinSpeed, &kMaxSpeed,
+                        "Speed %.2fx");
+    noteItem("playback.speed");
     ImGui::SameLine();
-    ImGui::SetNextItemWidth(100);
-    dragDouble("Duration", playback_.duration, 0.05f, "%.2f s");
-    playback_.duration = std::clamp(playback_.duration, 0.1, 3600.0);
-    ImGui::SameLine();
-    ImGui::Text("u %.4f   t %.2f s", playback_.u, playback_.u * playback_.duration);
+    ImGui::SetNextItemWidth(130);
+    if (timing_.timed()) {
+        // With key times the motion ends at the timing map's end; the field shows it.
+        double end = timing_.endTime();
+        ImGui::BeginDisabled();
+        dragDouble("##duration", end, 0.05f, "Duration %.2f s");
+        ImGui::EndDisabled();
+        noteItem("playback.duration");
+        if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+            ImGui::SetTooltip("Set by the key poses' times (Timing > Clear times to edit it)");
+    } else {
+        dragDouble("##duration", playback_.duration, 0.05f, "Duration %.2f s");
+        noteItem("playback.duration");
+        playback_.duration = std::clamp(playback_.duration, 0.1, 3600.0);
+    }
+    // The rest of the row wraps to a second line in a narrow window.
+    const auto sameLineIfFits = [](float width) {
+        const float right = ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + width;
+        if (right <= ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x)
+            ImGui::SameLine();
+    };
+    sameLineIfFits(ImGui::GetFrameHeight() + ImGui::CalcTextSize("Over time").x + 8.0f);
+    ImGui::Checkbox("Over time", &playback_.overTime);
+    noteItem("plots.overTime");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Plot the speeds per second (times du/dt) instead of per unit of u");
+    char readout[64];
+    std::snprintf(readout, sizeof readout, "t %.2f s  u %.4f  frame %d", playback_.time,
+                  playback_.u,
+                  static_cast<int>(std::floor(playback_.time * Playback::kFramesPerSecond + 1e-6)));
+    sameLineIfFits(ImGui::CalcTextSize(readout).x + 12.0f);
+    ImGui::Dummy(ImVec2(4.0f, 0.0f));
+    ImGui::SameLine(0.0f, 0.0f);
+    ImGui::TextUnformatted(readout);
+    noteItem("playback.readout");
     drawTimeline(34.0f);
     drawPlots();
     ImGui::End();
 }
 
 void Editor::drawTimeline(float height) {
+    Document& doc = document_;
     ImDrawList* list = ImGui::GetWindowDrawList();
     const ImVec2 p0 = ImGui::GetCursorScreenPos();
     const float width = std::max(ImGui::GetContentRegionAvail().x, 10.0f);
+    const double end = timing_.endTime();
+    const auto timeX = [&](double t) { return p0.x + width * static_cast<float>(t / end); };
+    const auto mouseTime = [&] {
+        return std::clamp(static_cast<double>(ImGui::GetIO().MousePos.x - p0.x) / width, 0.0, 1.0) *
+               end;
+    };
+    const int n = static_cast<int>(doc.motion().keyPoses.size());
+    const float markerY = p0.y + 9.0f;
     ImGui::InvisibleButton("##timeline", ImVec2(width, height));
     noteItem("timeline");
-    if (ImGui::IsItemActive()) {
-        playback_.u = std::clamp((ImGui::GetIO().MousePos.x - p0.x) / width, 0.0f, 1.0f);
-        playback_.playing = false;
-    }
-    const ImVec2 p1(p0.x + width, p0.y + height);
-    list->AddRectFilled(p0, p1, IM_COL32(35, 36, 40, 255), 3.0f);
-    for (int i = 0; i <= 20; ++i) {
-        const float x = p0.x + width * static_cast<float>(i) / 20.0f;
-        const bool major = i % 2 == 0;
-        list->AddLine(ImVec2(x, p1.y - (major ? 10.0f : 5.0f)), ImVec2(x, p1.y),
-                      IM_COL32(120, 120, 130, 255));
-        if (major && i < 20) {
-            char text[8];
-            std::snprintf(text, sizeof text, "%.1f", i / 20.0);
-            list->AddText(ImVec2(x + 2, p1.y - 24), IM_COL32(120, 120, 130, 255), text);
+
+    // A press on a key marker selects it, puts the playhead there and drags its time (one undo
+    // step, snapped to frames, kept between its neighbours); a press elsewhere scrubs.
+    if (ImGui::IsItemActivated()) {
+        keyTimeDrag_ = -1;
+        keyTimeEditing_ = false;
+        const ImVec2 mouse = ImGui::GetIO().MousePos;
+        float best = 7.0f;
+        for (int j = 0; j < n; ++j) {
+            const float d = std::abs(mouse.x - timeX(timing_.keyTime(j)));
+            if (d <= best && std::abs(mouse.y - markerY) <= 6.0f) {
+                best = d;
+                keyTimeDrag_ = j;
+            }
+        }
+        if (keyTimeDrag_ >= 0) {
+            doc.select(keyTimeDrag_);
+            playback_.time = timing_.keyTime(keyTimeDrag_);
+            playback_.playing = false;
         }
     }
-    // Key poses as diamonds at u = j/m.
-    const int n = static_cast<int>(document_.motion().keyPoses.size());
-    for (int j = 0; j < n; ++j) {
-        const float x = p0.x + width * static_cast<float>(motion_.keyPoseParameter(j));
-        const float y = p0.y + 9.0f;
-        const ImU32 c = j == document_.selected() ? IM_COL32(255, 220, 90, 255)
-                        : document_.isSelected(j) ? IM_COL32(255, 170, 60, 255)
-                                                  : IM_COL32(200, 200, 210, 255);
-        list->AddQuadFilled(ImVec2(x, y - 5), ImVec2(x + 5, y), ImVec2(x, y + 5), ImVec2(x - 5, y),
-                            c);
+    if (ImGui::IsItemActive() && keyTimeDrag_ >= 0 && keyTimeDrag_ < n) {
+        if (!keyTimeEditing_ && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 2.0f)) {
+            doc.beginEdit();
+            // A motion without times gets today's even spacing first, in the same step.
+            if (!timing_.timed()) writeEvenTimes(doc.mutablePreset().motion, timing_);
+            keyTimeEditing_ = true;
+        }
+        if (keyTimeEditing_) {
+            auto& keys = doc.mutablePreset().motion.keyPoses;
+            const std::size_t j = static_cast<std::size_t>(keyTimeDrag_);
+            const double frame = 1.0 / Playback::kFramesPerSecond;
+            const double lo = j == 0 ? 0.0 : keys[j - 1].time.value_or(0.0) + frame;
+            const double hi =
+                j + 1 < keys.size() ? keys[j + 1].time.value_or(kMaxKeyTime) - frame : kMaxKeyTime;
+            if (lo <= hi && keys[j].time)
+                keys[j].time = std::clamp(snapToFrame(mouseTime()), lo, hi);
+        }
+    } else if (ImGui::IsItemActive()) {
+        playback_.time = mouseTime();
+        playback_.playing = false;
     }
-    const float x = p0.x + width * static_cast<float>(playback_.u);
+    if (ImGui::IsItemDeactivated()) {
+        if (keyTimeEditing_) doc.commitEdit("Move key time");
+        keyTimeDrag_ = -1;
+        keyTimeEditing_ = false;
+    }
+
+    const ImVec2 p1(p0.x + width, p0.y + height);
+    list->AddRectFilled(p0, p1, IM_COL32(35, 36, 40, 255), 3.0f);
+    // Ticks in seconds: labelled major ticks, a minor tick between.
+    const double step = niceStep(end, std::max(2.0, width / 70.0));
+    const ImU32 tick = IM_COL32(120, 120, 130, 255);
+    for (int i = 0; i <= 2 * static_cast<int>(end / step + 1e-9); ++i) {
+        const double t = 0.5 * step * i;
+        const float x = timeX(t);
+        const bool major = i % 2 == 0;
+        list->AddLine(ImVec2(x, p1.y - (major ? 10.0f : 5.0f)), ImVec2(x, p1.y), tick);
+        if (major && x + 30.0f < p1.x) {
+            char text[16];
+            std::snprintf(text, sizeof text, step < 1.0 ? "%.1f s" : "%.0f s", t);
+            list->AddText(ImVec2(x + 2, p1.y - 24), tick, text);
+        }
+    }
+    // Key poses as diamonds at their times (filled: the key poses have times).
+    for (int j = 0; j < n; ++j) {
+        const float x = timeX(timing_.keyTime(j));
+        const ImU32 c = j == doc.selected() ? IM_COL32(255, 220, 90, 255)
+                        : doc.isSelected(j) ? IM_COL32(255, 170, 60, 255)
+                                            : IM_COL32(200, 200, 210, 255);
+        const ImVec2 q[4] = {ImVec2(x, markerY - 5), ImVec2(x + 5, markerY), ImVec2(x, markerY + 5),
+                             ImVec2(x - 5, markerY)};
+        if (timing_.timed()) {
+            list->AddQuadFilled(q[0], q[1], q[2], q[3], c);
+        } else {
+            list->AddQuad(q[0], q[1], q[2], q[3], c, 1.5f);
+        }
+        items_.push_back(
+            {"timeline.key." + std::to_string(j), Rect{x - 5.0f, markerY - 5.0f, 10.0f, 10.0f}});
+    }
+    const float x = timeX(playback_.time);
     list->AddLine(ImVec2(x, p0.y), ImVec2(x, p1.y), IM_COL32(255, 90, 70, 255), 2.0f);
     list->AddTriangleFilled(ImVec2(x - 5, p0.y), ImVec2(x + 5, p0.y), ImVec2(x, p0.y + 7),
                             IM_COL32(255, 90, 70, 255));
@@ -397,53 +649,77 @@ void Editor::drawTimeline(float height) {
 
 void Editor::drawPlots() {
     const float width = std::max(ImGui::GetContentRegionAvail().x, 10.0f);
-    const float height = std::max(ImGui::GetContentRegionAvail().y - 4.0f, 20.0f);
+    const float gap = ImGui::GetStyle().ItemSpacing.y;  // between the rows
+    const float rowHeight = std::max((ImGui::GetContentRegionAvail().y - 4.0f - gap) / 2.0f, 16.0f);
     const std::size_t samples = static_cast<std::size_t>(std::clamp(width / 2.0f, 16.0f, 1024.0f));
-    if (speedsDirty_ || linearSpeed_.size() != samples) {
+    const int n = static_cast<int>(document_.motion().keyPoses.size());
+    // Resampled when the motion, the key times, the mode or the width changed.
+    bool timesChanged = plottedKeyTimes_.size() != static_cast<std::size_t>(n) + 1 ||
+                        plottedOverTime_ != playback_.overTime;
+    plottedKeyTimes_.resize(static_cast<std::size_t>(n) + 1);
+    for (int j = 0; j <= n; ++j) {
+        const double t = j < n ? timing_.keyTime(j) : timing_.endTime();
+        timesChanged = timesChanged || plottedKeyTimes_[static_cast<std::size_t>(j)] != t;
+        plottedKeyTimes_[static_cast<std::size_t>(j)] = t;
+    }
+    if (speedsDirty_ || timesChanged || linearSpeed_.size() != samples) {
         linearSpeed_.resize(samples);
         angularSpeed_.resize(samples);
-        speedProfile(motion_.path(), linearSpeed_, angularSpeed_);
+        timedSpeedProfile(motion_.path(), timing_, playback_.overTime, linearSpeed_, angularSpeed_);
         speedsDirty_ = false;
+        plottedOverTime_ = playback_.overTime;
     }
-    const float half = (width - 8.0f) / 2.0f;
-    const auto plot = [&](const char* id, const char* title, const std::vector<double>& values,
-                          ImU32 color) {
+    // Every row spans the timeline's width and time range: a vertical line is one time in all.
+    const double end = timing_.endTime();
+    const auto plot = [&](const char* id, const char* probe, const char* title,
+                          const std::vector<double>& values, ImU32 color) {
         ImDrawList* list = ImGui::GetWindowDrawList();
         const ImVec2 p0 = ImGui::GetCursorScreenPos();
-        ImGui::InvisibleButton(id, ImVec2(half, height));
+        const auto timeX = [&](double t) { return p0.x + width * static_cast<float>(t / end); };
+        ImGui::InvisibleButton(id, ImVec2(width, rowHeight));
+        noteItem(probe);
         if (ImGui::IsItemActive()) {
-            playback_.u = std::clamp((ImGui::GetIO().MousePos.x - p0.x) / half, 0.0f, 1.0f);
+            playback_.time =
+                std::clamp(static_cast<double>(ImGui::GetIO().MousePos.x - p0.x) / width, 0.0,
+                           1.0) *
+                end;
             playback_.playing = false;
         }
-        const ImVec2 p1(p0.x + half, p0.y + height);
+        const ImVec2 p1(p0.x + width, p0.y + rowHeight);
         list->AddRectFilled(p0, p1, IM_COL32(30, 31, 35, 255), 3.0f);
+        char text[96];
+        if (n < 2) {
+            // No motion: nothing to plot, and no maximum to claim.
+            list->AddText(ImVec2(p0.x + 6, p0.y + 3), IM_COL32(200, 200, 205, 255), title);
+            return;
+        }
         double top = 0.0;
         for (double v : values)
             top = std::max(top, v);
         top = top > 0.0 ? top * 1.1 : 1.0;
-        const int n = static_cast<int>(document_.motion().keyPoses.size());
         for (int j = 0; j < n; ++j) {
-            const float x = p0.x + half * static_cast<float>(motion_.keyPoseParameter(j));
+            const float x = timeX(timing_.keyTime(j));
             list->AddLine(ImVec2(x, p0.y), ImVec2(x, p1.y), IM_COL32(80, 80, 90, 255));
         }
         std::array<ImVec2, 1024> points;
         const std::size_t count = std::min(values.size(), points.size());
         for (std::size_t i = 0; i < count; ++i) {
-            const float x = p0.x + half * static_cast<float>(i) /
+            const float x = p0.x + width * static_cast<float>(i) /
                                        static_cast<float>(std::max<std::size_t>(count - 1, 1));
-            const float y = p1.y - 3.0f - (height - 18.0f) * static_cast<float>(values[i] / top);
+            const float y = p1.y - 3.0f - (rowHeight - 18.0f) * static_cast<float>(values[i] / top);
             points[i] = ImVec2(x, y);
         }
         list->AddPolyline(points.data(), static_cast<int>(count), color, ImDrawFlags_None, 1.5f);
-        const float xu = p0.x + half * static_cast<float>(playback_.u);
-        list->AddLine(ImVec2(xu, p0.y), ImVec2(xu, p1.y), IM_COL32(255, 90, 70, 200), 1.0f);
-        char text[96];
+        const float xt = timeX(playback_.time);
+        list->AddLine(ImVec2(xt, p0.y), ImVec2(xt, p1.y), IM_COL32(255, 90, 70, 200), 1.0f);
         std::snprintf(text, sizeof text, "%s (max %.3g)", title, top / 1.1);
         list->AddText(ImVec2(p0.x + 6, p0.y + 3), IM_COL32(200, 200, 205, 255), text);
     };
-    plot("##linear", "speed |dO/du|", linearSpeed_, IM_COL32(255, 170, 60, 255));
-    ImGui::SameLine(0, 8);
-    plot("##angular", "angular speed (rad/u)", angularSpeed_, IM_COL32(120, 200, 255, 255));
+    const bool perSecond = playback_.overTime;
+    plot("##linear", "plot.linear", perSecond ? "speed |dO/dt| (per s)" : "speed |dO/du|",
+         linearSpeed_, IM_COL32(255, 170, 60, 255));
+    plot("##angular", "plot.angular", perSecond ? "angular speed (rad/s)" : "angular speed (rad/u)",
+         angularSpeed_, IM_COL32(120, 200, 255, 255));
 }
 
 }  // namespace motionlab::ui

@@ -107,7 +107,7 @@ TEST(Document, AnEditThatWouldMakeThePresetInvalidIsUndoneAndSaysWhy) {
     const std::optional<PresetDiagnostic> why = doc.takeRejection();
     ASSERT_TRUE(why.has_value());
     EXPECT_EQ(why->path, "motion.keyposes[1].position[1]");
-    EXPECT_NE(why->message.find("finite"), std::string::npos) << why->message;
+    EXPECT_EQ(why->message, "expected a number from -1e+06 to 1e+06, found nan");
     EXPECT_FALSE(doc.takeRejection().has_value());  // said once
 
     // A level out of range, and a bug world's parameter out of range, the same way.
@@ -305,4 +305,38 @@ TEST(DocumentSelection, DuplicateCopiesTheSelectionAfterItsLastKeyPose) {
     EXPECT_EQ(doc.undoLabel(), "Duplicate key poses");
     doc.select(-1);
     EXPECT_FALSE(doc.duplicateSelection());
+}
+
+TEST(DocumentSelection, PastedKeyPosesGetTimesThatKeepTheTimesIncreasing) {
+    ui::Document doc = fivePoses();
+    Preset timed = doc.preset();
+    for (std::size_t k = 0; k < timed.motion.keyPoses.size(); ++k)
+        timed.motion.keyPoses[k].time = static_cast<double>(k);  // 0, 1, 2, 3, 4 s
+    doc.reset(timed);
+    const std::vector<int> two = {1, 2};
+    doc.selectSet(two);
+    const std::vector<KeyPose> copied = doc.selectedKeyPoses();
+    // Between key poses 3 and 4: a third of the gap each.
+    EXPECT_TRUE(doc.pasteAfter(3, copied));
+    const auto time = [&](std::size_t k) { return *doc.motion().keyPoses[k].time; };
+    EXPECT_DOUBLE_EQ(time(4), 3.0 + 1.0 / 3.0);
+    EXPECT_DOUBLE_EQ(time(5), 3.0 + 2.0 / 3.0);
+    EXPECT_EQ(time(6), 4.0);
+    // After the last of an open motion: one mean spacing apart (4 s over 6 spacings).
+    EXPECT_TRUE(doc.pasteAfter(6, copied));
+    EXPECT_DOUBLE_EQ(time(7), 4.0 + 4.0 / 6.0);
+    EXPECT_DOUBLE_EQ(time(8), 4.0 + 8.0 / 6.0);
+    // Duplicate the same way; and key poses without times pasted into a timed motion get times.
+    doc.selectSet(two);
+    EXPECT_TRUE(doc.duplicateSelection());
+    EXPECT_DOUBLE_EQ(time(3), 2.0 + 1.0 / 3.0);
+    const std::vector<KeyPose> untimed = {KeyPose{Vec3(1, 2, 3), Quat(1, 0, 0, 0)}};
+    EXPECT_TRUE(doc.pasteAfter(0, untimed));
+    EXPECT_DOUBLE_EQ(time(1), 0.5);
+    // Timed copies pasted into a motion without times lose them.
+    ui::Document plain = fivePoses();
+    EXPECT_TRUE(plain.pasteAfter(4, copied));
+    EXPECT_FALSE(plain.motion().keyPoses[5].time.has_value());
+    EXPECT_FALSE(plain.takeRejection().has_value());
+    EXPECT_FALSE(doc.takeRejection().has_value());
 }

@@ -10,12 +10,17 @@
 
 using namespace motionlab;
 
+namespace {
+const Quat kIdentity(1.0, 0.0, 0.0, 0.0);
+}  // namespace
+
 TEST(Selection, TheRectHoldsTheOriginsThatProjectIntoItInEitherCornerOrder) {
     ui::OrbitCamera camera;
     camera.target = Vec3(0.0);
     const ui::Rect viewport{100.0f, 50.0f, 800.0f, 600.0f};
-    const std::vector<KeyPose> keys = {KeyPose{Vec3(0, 0, 0)}, KeyPose{Vec3(3, 0, 0)},
-                                       KeyPose{Vec3(-3, 1, 0)}, KeyPose{Vec3(0, 0, 0.5)}};
+    const std::vector<KeyPose> keys = {
+        KeyPose{Vec3(0, 0, 0), kIdentity}, KeyPose{Vec3(3, 0, 0), kIdentity},
+        KeyPose{Vec3(-3, 1, 0), kIdentity}, KeyPose{Vec3(0, 0, 0.5), kIdentity}};
     std::vector<glm::vec2> at(keys.size());
     for (std::size_t k = 0; k < keys.size(); ++k)
         ASSERT_TRUE(camera.project(keys[k].position, viewport, at[k]));
@@ -29,14 +34,15 @@ TEST(Selection, TheRectHoldsTheOriginsThatProjectIntoItInEitherCornerOrder) {
         ui::keyPosesInRect(keys, camera, viewport, glm::vec2(lo.x, hi.y), glm::vec2(hi.x, lo.y)),
         std::vector<int>({0, 1}));
     // A point behind the camera is never inside, whatever the box.
-    const std::vector<KeyPose> behind = {KeyPose{camera.eye() - 5.0 * camera.forward()}};
+    const std::vector<KeyPose> behind = {KeyPose{camera.eye() - 5.0 * camera.forward(), kIdentity}};
     EXPECT_TRUE(
         ui::keyPosesInRect(behind, camera, viewport, glm::vec2(-1e6f), glm::vec2(1e6f)).empty());
 }
 
 TEST(Selection, TheCentreIsTheCentroidAndAnIdentityTransformChangesNoBit) {
-    const std::vector<KeyPose> keys = {KeyPose{Vec3(0.1, 0.2, 0.3)}, KeyPose{Vec3(1, 2, 3)},
-                                       KeyPose{Vec3(-4, 0, 5)}};
+    const std::vector<KeyPose> keys = {KeyPose{Vec3(0.1, 0.2, 0.3), kIdentity},
+                                       KeyPose{Vec3(1, 2, 3), kIdentity},
+                                       KeyPose{Vec3(-4, 0, 5), kIdentity}};
     const std::vector<int> one = {1}, two = {0, 2};
     EXPECT_EQ(ui::selectionCentre(keys, one), keys[1].position);
     EXPECT_EQ(ui::selectionCentre(keys, two), 0.5 * (keys[0].position + keys[2].position));
