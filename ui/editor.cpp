@@ -509,7 +509,7 @@ bool Editor::updateModalTransform() {
     return true;
 }
 
-int Editor::pickKeyPose(const glm::vec2& mouse) const {
+int Editor::keyPoseUnderMouse(const glm::vec2& mouse) const {
     int best = -1;
     float bestDistance = 14.0f;
     const auto& keys = document_.motion().keyPoses;
@@ -617,7 +617,7 @@ void Editor::handleViewport() {
     }
     if (!leftPressedInViewport_) return;
     if (!boxSelecting_ && glm::length(mouse - pressPosition_) >= 4.0f &&
-        pickKeyPose(pressPosition_) < 0)
+        keyPoseUnderMouse(pressPosition_) < 0)
         boxSelecting_ = true;
     if (boxSelecting_ && ImGui::IsKeyPressed(key::Escape)) {
         leftPressedInViewport_ = boxSelecting_ = false;
@@ -634,7 +634,7 @@ void Editor::handleViewport() {
                                     : io.KeyCtrl ? Mode::Remove
                                                  : Mode::Replace);
     } else if (glm::length(mouse - pressPosition_) < 4.0f) {
-        const int hit = pickKeyPose(mouse);
+        const int hit = keyPoseUnderMouse(mouse);
         if (hit >= 0 && io.KeyShift) {
             document_.toggleSelected(hit);
         } else if (hit >= 0) {

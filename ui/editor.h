@@ -226,8 +226,9 @@ class Editor {
     void drawPlots();
     void drawViewportToolbar();
     void handleViewport();
-    // The key pose under the mouse (for click selection), or -1.
-    int pickKeyPose(const glm::vec2& mouse) const;
+    // The key pose under the mouse (what a click selects and where a box may not start), or -1.
+    // The one place that decides how a key pose is hit.
+    int keyPoseUnderMouse(const glm::vec2& mouse) const;
     // Where the gizmo sits: the selection's centre, turned as the active key pose.
     KeyPose gizmoPivot() const;
     void startModalTransform(ModalKind kind);
