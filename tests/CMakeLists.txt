@@ -104,6 +104,8 @@ motionlab_test(ui_tests LABEL ui
     ui/editor_test.cpp
     ui/timing_test.cpp
     ui/window_test.cpp
+    ui/labels_test.cpp
+    ui/viewport_test.cpp
   LIBRARIES motionlab_ui)
 # The playground's recording is checked against motionlab-cli simulate.
 target_compile_definitions(ui_tests PRIVATE MOTIONLAB_CLI_PATH="$<TARGET_FILE:motionlab-cli>")

@@ -14,9 +14,12 @@ add_library(motionlab_ui STATIC
   editor_window.cpp
   file_browser.cpp
   gizmo.cpp
+  labels.cpp
+  picking.cpp
   playground.cpp
   replay.cpp
   scene.cpp
+  view_gizmo.cpp
 )
 target_include_directories(motionlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(motionlab_ui

@@ -82,6 +82,10 @@ double OrbitCamera::pixelSize(const glm::dvec3& w, const Rect& viewport) const {
 
 void OrbitCamera::orbit(const glm::vec2& deltaPixels) {
     const double perPixel = 0.3 * 3.141592653589793 / 180.0;
+    if (orthographicForAxisView_) {
+        orthographic = false;
+        orthographicForAxisView_ = false;
+    }
     yaw -= deltaPixels.x * perPixel;
     pitch = std::clamp(pitch + deltaPixels.y * perPixel, -kMaxPitch, kMaxPitch);
 }
@@ -141,6 +145,25 @@ void OrbitCamera::setView(View v) {
             yaw = 0.0;
             pitch = kMaxPitch;
             break;
+        case View::Back:
+            yaw = 3.141592653589793;
+            pitch = 0.0;
+            break;
+        case View::OtherSide:
+            yaw = -1.5707963267948966;
+            pitch = 0.0;
+            break;
+        case View::Bottom:
+            yaw = 0.0;
+            pitch = -kMaxPitch;
+            break;
+    }
+    // Only the user turns an axis view's orthographic camera back to perspective: a camera made
+    // orthographic by hand, or by this view, stays so.
+    if (!orthographic) orthographicForAxisView_ = false;
+    if (autoOrthographic && !orthographic) {
+        orthographic = true;
+        orthographicForAxisView_ = true;
     }
 }
 

@@ -54,7 +54,8 @@ class OrbitCamera {
     // World units per pixel at world point w (for constant-pixel-size handles).
     double pixelSize(const glm::dvec3& w, const Rect& viewport) const;
 
-    // Mouse navigation, in pixels of movement. Orbit turns by 0.3 degrees per pixel.
+    // Mouse navigation, in pixels of movement. Orbit turns by 0.3 degrees per pixel, and leaves
+    // an axis view that switched to orthographic for perspective again (see setView).
     void orbit(const glm::vec2& deltaPixels);
     void pan(const glm::vec2& deltaPixels, const Rect& viewport);
     // Zoom by wheel steps (positive: closer), by 15 % a step.
@@ -65,13 +66,27 @@ class OrbitCamera {
     // The same for points, each grown by margin: centres their box and fits them all.
     void frame(std::span<const glm::dvec3> points, double margin, double aspect);
 
-    // Numeric views, looking at the target: front (along -Z), side (along -X), top (down -Y).
-    enum class View { Front, Side, Top };
+    // Axis views, looking at the target: front (from +Z, along -Z), side (from +X, along -X),
+    // top (from +Y, down -Y), and the three opposite ones. With autoOrthographic, an axis view
+    // taken in perspective switches to orthographic, and the next orbit switches back (as
+    // Blender's "Auto Perspective"); an orthographic camera stays orthographic either way.
+    enum class View { Front, Side, Top, Back, OtherSide, Bottom };
     void setView(View view);
+    bool autoOrthographic = true;
+    // Chosen by the user (keypad 5, the toolbar): kept when the next orbit comes.
+    void setOrthographic(bool on) {
+        orthographic = on;
+        orthographicForAxisView_ = false;
+    }
+    // Whether the camera is orthographic because an axis view made it so.
+    bool orthographicForAxisView() const { return orthographicForAxisView_; }
 
     // Near and far planes for the current distance.
     double nearPlane() const { return distance * 0.01; }
     double farPlane() const { return distance * 100.0 + 100.0; }
+
+  private:
+    bool orthographicForAxisView_ = false;
 };
 
 }  // namespace motionlab::ui

@@ -9,6 +9,7 @@
 #include "frame_pacing.h"
 #include "keys.h"
 #include "math/quaternion.h"
+#include "picking.h"
 
 namespace motionlab::ui {
 
@@ -260,6 +261,7 @@ void Editor::frame(double dt) {
     framebufferScale_ = toGlm(io.DisplayFramebufferScale);
     const float scale = ImGui::GetFontSize() / 13.0f;
     items_.clear();
+    camera_.autoOrthographic = !view_.keepPerspective;
 
     drawMenuBar();
     const float top = ImGui::GetFrameHeight();
@@ -425,14 +427,24 @@ void Editor::handleViewKeys() {
     if (keyPressed(key::Keypad7) || keyPressed(key::Num0 + 7))
         camera_.setView(OrbitCamera::View::Top);
     if (keyPressed(key::Keypad5) || keyPressed(key::Num0 + 5))
-        camera_.orthographic = !camera_.orthographic;
+        camera_.setOrthographic(!camera_.orthographic);
 }
 
 void Editor::handleViewport() {
     const ImGuiIO& io = ImGui::GetIO();
     const glm::vec2 mouse = toGlm(io.MousePos);
-    const bool overViewport = viewport_.contains(mouse) && !io.WantCaptureMouse;
     const bool alt = io.KeyAlt;
+    // The view gizmo first: a press on it is a view change or an orbit, nothing else.
+    viewGizmo_.place(viewport_, toolbar_, ImGui::GetFontSize() / 13.0f);
+    ViewGizmoInput viewInput;
+    viewInput.mouse = mouse;
+    viewInput.pressed = ImGui::IsMouseClicked(mouse::Left) && !alt;
+    viewInput.down = io.MouseDown[mouse::Left];
+    viewInput.hoverable = viewport_.contains(mouse) && !io.WantCaptureMouse && !gizmo_.dragging() &&
+                          !navigating_ && !leftPressedInViewport_;
+    const bool viewGizmoHasMouse = viewGizmo_.update(viewInput, camera_);
+    const bool overViewport =
+        viewport_.contains(mouse) && !io.WantCaptureMouse && !viewGizmoHasMouse;
     const bool navigating = navigateCamera(overViewport && !gizmo_.dragging());
 
     // The gizmo on the selected key pose.
@@ -469,18 +481,12 @@ void Editor::handleViewport() {
     if (leftPressedInViewport_ && ImGui::IsMouseReleased(mouse::Left)) {
         leftPressedInViewport_ = false;
         if (glm::length(mouse - pressPosition_) < 4.0f) {
-            int best = -1;
-            float bestDistance = 14.0f;
-            const auto& keys = document_.motion().keyPoses;
-            for (std::size_t i = 0; i < keys.size(); ++i) {
-                glm::vec2 p;
-                if (!camera_.project(keys[i].position, viewport_, p)) continue;
-                const float d = glm::length(p - mouse);
-                if (d < bestDistance) {
-                    bestDistance = d;
-                    best = static_cast<int>(i);
-                }
-            }
+            KeyPoseTargets targets;
+            targets.keyPoses = raw_.keyPoses();
+            targets.frameLength = view_.frames ? 0.7 * view_.objectScale : 0.0;
+            targets.ghostScale = view_.keyPoseGhosts ? view_.objectScale : 0.0;
+            if (view_.labels) targets.labels = keyLabelRects_;
+            const int best = pickKeyPose(mouse, targets, camera_, viewport_);
             if (best >= 0) document_.select(best);
         }
     }
@@ -555,7 +561,13 @@ void Editor::buildScene() {
             addPolyline(scene_, samples_, rgba(230, 120, 255, 200));
         }
     }
-    // Ghosts and the object at the playhead.
+    // A ghost at each key pose, then ghosts along the motion and the object at the playhead.
+    if (view_.keyPoseGhosts) {
+        for (std::size_t i = 0; i < keys.size(); ++i) {
+            const bool sel = static_cast<int>(i) == document_.selected();
+            ObjectModel::append(scene_, keys[i], view_.objectScale, sel ? 110 : 45);
+        }
+    }
     const int ghosts = std::clamp(view_.ghosts, 0, 256);
     for (int g = 0; g < ghosts; ++g) {
         const double u = ghosts == 1 ? 0.0 : static_cast<double>(g) / (ghosts - 1);
@@ -567,45 +579,127 @@ void Editor::buildScene() {
 void Editor::drawOverlay(ImDrawList* list) {
     list->PushClipRect(ImVec2(viewport_.x, viewport_.y),
                        ImVec2(viewport_.x + viewport_.width, viewport_.y + viewport_.height), true);
+    // Each key pose's origin as a dot.
     const std::vector<Pose>& keys = raw_.keyPoses();
-    if (view_.labels) {
-        for (std::size_t i = 0; i < keys.size(); ++i) {
-            glm::vec2 p;
-            if (!camera_.project(keys[i].O, viewport_, p)) continue;
-            char text[24];
-            std::snprintf(text, sizeof text, "%zu", i);
-            const bool sel = static_cast<int>(i) == document_.selected();
-            list->AddText(ImVec2(p.x + 6, p.y + 4),
-                          sel ? IM_COL32(255, 230, 120, 255) : IM_COL32(220, 220, 220, 200), text);
-        }
-        const Polyscrew& rawPath = raw_.path();
-        for (int k = 0; k < rawPath.segmentCount(); ++k) {
-            const bool show = view_.screwAxes == ScrewAxes::All ||
-                              (view_.screwAxes == ScrewAxes::Selected && k == document_.selected());
-            if (!show) continue;
-            const Screw& s = rawPath.screw(k);
-            const Pose& a = keys[static_cast<std::size_t>(k)];
-            const Pose& b = keys[static_cast<std::size_t>((k + 1) % keys.size())];
-            const Vec3 tip = closestAxisPoint(s, 0.5 * (a.O + b.O)) +
-                             std::max(2.0, glm::length(b.O - a.O)) * s.axisDirection;
-            glm::vec2 p;
-            if (!camera_.project(tip, viewport_, p)) continue;
-            char text[96];
-            if (s.angle > 0.0) {
-                std::snprintf(text, sizeof text, "%d: %.1f deg  d %.3f  pitch %.3f", k,
-                              s.angle * 180.0 / kPi, s.distance, s.pitch());
-            } else {
-                std::snprintf(text, sizeof text, "%d: translation  d %.3f", k, s.distance);
-            }
-            list->AddText(ImVec2(p.x + 6, p.y - 16), IM_COL32(240, 220, 90, 255), text);
-        }
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+        glm::vec2 p;
+        if (!camera_.project(keys[i].O, viewport_, p)) continue;
+        const bool sel = static_cast<int>(i) == document_.selected();
+        list->AddCircleFilled(ImVec2(p.x, p.y), sel ? 5.0f : 4.0f, IM_COL32(20, 20, 24, 220));
+        list->AddCircleFilled(ImVec2(p.x, p.y), sel ? 3.5f : 2.5f,
+                              sel ? IM_COL32(255, 230, 120, 255) : IM_COL32(235, 235, 235, 255));
     }
+    keyLabelRects_.assign(keys.size(), Rect{});
+    placedLabels_.clear();
+    if (view_.labels) drawOverlayLabels(list);
     const int selected = document_.selected();
     if (selected >= 0) {
         gizmo_.draw(list, document_.motion().keyPoses[static_cast<std::size_t>(selected)], camera_,
                     viewport_, gizmoSettings_);
     }
+    viewGizmo_.place(viewport_, toolbar_, ImGui::GetFontSize() / 13.0f);
+    viewGizmo_.draw(list, camera_);
     list->PopClipRect();
+}
+
+void Editor::drawOverlayLabels(ImDrawList* list) {
+    // Inside the viewport, clear of the toolbar and the view gizmo.
+    const Rect bounds{viewport_.x + 2.0f, viewport_.y + 2.0f, viewport_.width - 4.0f,
+                      viewport_.height - 4.0f};
+    const std::array<Rect, 2> avoid = {toolbar_, viewGizmo_.rect()};
+    const auto visible = [&](const glm::vec2& p) {
+        return bounds.contains(p) && !avoid[0].contains(p) && !avoid[1].contains(p);
+    };
+    const std::vector<Pose>& keys = raw_.keyPoses();
+    const Polyscrew& rawPath = raw_.path();
+    const int selected = document_.selected();
+    overlayLabels_.clear();
+    labelRequests_.clear();
+    const auto add = [&](const glm::vec2& anchor, int keyPose, std::uint32_t color) {
+        OverlayLabel& label = overlayLabels_.emplace_back();
+        label.keyPose = keyPose;
+        label.color = color;
+        LabelRequest& request = labelRequests_.emplace_back();
+        request.anchor = anchor;
+        return std::pair<OverlayLabel&, LabelRequest&>(label, request);
+    };
+    const auto addKeyPose = [&](std::size_t i) {
+        glm::vec2 p;
+        if (!camera_.project(keys[i].O, viewport_, p) || !visible(p)) return;
+        const bool sel = static_cast<int>(i) == selected;
+        auto [label, request] =
+            add(p, static_cast<int>(i),
+                sel ? IM_COL32(255, 230, 120, 255) : IM_COL32(220, 220, 220, 210));
+        std::snprintf(label.text.data(), label.text.size(), "%zu", i);
+        const ImVec2 size = ImGui::CalcTextSize(label.text.data());
+        request.size = glm::vec2(size.x, size.y);
+    };
+    const auto addScrew = [&](int k) {
+        const bool show = view_.screwAxes == ScrewAxes::All ||
+                          (view_.screwAxes == ScrewAxes::Selected && k == selected);
+        if (!show) return;
+        const Screw& s = rawPath.screw(k);
+        const std::size_t next = (static_cast<std::size_t>(k) + 1) % keys.size();
+        const Pose& a = keys[static_cast<std::size_t>(k)];
+        const Pose& b = keys[next];
+        // The label goes at the arrowhead, or at the visible point of the axis nearest it.
+        const Vec3 mid = closestAxisPoint(s, 0.5 * (a.O + b.O));
+        const double half = std::max(2.0, glm::length(b.O - a.O));
+        std::optional<glm::vec2> anchor;
+        for (int step = 0; step <= 16 && !anchor; ++step) {
+            glm::vec2 p;
+            const double t = 1.0 - step / 8.0;
+            if (camera_.project(mid + t * half * s.axisDirection, viewport_, p) && visible(p))
+                anchor = p;
+        }
+        if (!anchor) return;
+        const bool sel = k == selected;
+        auto [label, request] =
+            add(*anchor, -1, sel ? IM_COL32(240, 220, 90, 255) : IM_COL32(215, 200, 100, 230));
+        if (s.angle > 0.0) {
+            std::snprintf(label.text.data(), label.text.size(),
+                          "%d-%zu: %.1f deg  d %.3f  pitch %.3f", k, next, s.angle * 180.0 / kPi,
+                          s.distance, s.pitch());
+        } else {
+            std::snprintf(label.text.data(), label.text.size(), "%d-%zu: translation  d %.3f", k,
+                          next, s.distance);
+        }
+        std::snprintf(label.shortText.data(), label.shortText.size(), "%d-%zu", k, next);
+        const ImVec2 size = ImGui::CalcTextSize(label.text.data());
+        const ImVec2 shortSize = ImGui::CalcTextSize(label.shortText.data());
+        request.size = glm::vec2(size.x, size.y);
+        request.shortSize = glm::vec2(shortSize.x, shortSize.y);
+    };
+    // The selected key pose and segment have the first claim, then the others in order.
+    const int n = static_cast<int>(keys.size());
+    if (selected >= 0 && selected < n) addKeyPose(static_cast<std::size_t>(selected));
+    if (selected >= 0 && selected < rawPath.segmentCount()) addScrew(selected);
+    for (int i = 0; i < n; ++i)
+        if (i != selected) addKeyPose(static_cast<std::size_t>(i));
+    for (int k = 0; k < rawPath.segmentCount(); ++k)
+        if (k != selected) addScrew(k);
+
+    placedLabels_.resize(labelRequests_.size());
+    placeLabels(labelRequests_, bounds, avoid, placedLabels_);
+    for (std::size_t i = 0; i < placedLabels_.size(); ++i) {
+        const PlacedLabel& placed = placedLabels_[i];
+        const OverlayLabel& label = overlayLabels_[i];
+        if (placed.form == LabelForm::Hidden) continue;
+        const Rect& r = placed.rect;
+        // A label pushed away from its point keeps a thin line to it.
+        const glm::vec2 anchor = labelRequests_[i].anchor;
+        const glm::vec2 nearest(std::clamp(anchor.x, r.x, r.x + r.width),
+                                std::clamp(anchor.y, r.y, r.y + r.height));
+        if (glm::length(nearest - anchor) > 12.0f) {
+            list->AddLine(ImVec2(anchor.x, anchor.y), ImVec2(nearest.x, nearest.y),
+                          (label.color & 0x00ffffffu) | 0x70000000u);
+        }
+        list->AddRectFilled(ImVec2(r.x - 1.0f, r.y), ImVec2(r.x + r.width + 1.0f, r.y + r.height),
+                            IM_COL32(25, 25, 30, 120), 2.0f);
+        list->AddText(ImVec2(r.x, r.y), label.color,
+                      placed.form == LabelForm::Full ? label.text.data() : label.shortText.data());
+        if (label.keyPose >= 0) keyLabelRects_[static_cast<std::size_t>(label.keyPose)] = r;
+    }
 }
 
 }  // namespace motionlab::ui

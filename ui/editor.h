@@ -8,8 +8,10 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -20,12 +22,14 @@
 #include "document.h"
 #include "file_browser.h"
 #include "gizmo.h"
+#include "labels.h"
 #include "motion/analysis.h"
 #include "motion/motion.h"
 #include "motion/timing.h"
 #include "playground.h"
 #include "renderer.h"
 #include "scene.h"
+#include "view_gizmo.h"
 
 struct ImDrawList;
 
@@ -45,6 +49,8 @@ struct ViewOptions {
     bool frames = true;
     bool object = true;
     bool labels = true;
+    bool keyPoseGhosts = true;     // a faint copy of the object at each key pose
+    bool keepPerspective = false;  // axis views keep the projection (else they are orthographic)
     bool smoothPath = true;
     bool rawPath = false;
     int ghosts = 8;  // copies of the object along the motion, 0 to 64
@@ -162,6 +168,13 @@ class Editor {
     // Keeps the selected bug in the middle of the view.
     bool& followSelection() { return follow_; }
     const Rect& viewport() const { return viewport_; }
+    const ViewGizmo& viewGizmo() const { return viewGizmo_; }
+    // The labels of the last frame's overlay, placed (key pose numbers and screw axes).
+    std::span<const PlacedLabel> overlayLabels() const { return placedLabels_; }
+    // Where key pose i's number label was drawn in the last frame; empty when it was not.
+    Rect keyPoseLabelRect(std::size_t i) const {
+        return i < keyLabelRects_.size() ? keyLabelRects_[i] : Rect{};
+    }
     FileBrowser& fileBrowser() { return browser_; }
     AppSettings& settings() { return settings_; }
     // The message of the error modal, when it is up.
@@ -218,6 +231,7 @@ class Editor {
     bool navigateCamera(bool mayStart);
     void buildScene();
     void drawOverlay(ImDrawList* list);
+    void drawOverlayLabels(ImDrawList* list);
     void drawModals();
     void drawHelp();
     void maybeAutosave(double dt);
@@ -300,6 +314,18 @@ class Editor {
     glm::vec2 pressPosition_{0.0f};
     bool leftPressedInViewport_ = false;
     bool navigating_ = false;
+    ViewGizmo viewGizmo_;
+    // The overlay's labels, kept between frames so that drawing them allocates nothing.
+    struct OverlayLabel {
+        std::array<char, 96> text{};
+        std::array<char, 48> shortText{};
+        std::uint32_t color = 0;
+        int keyPose = -1;  // the key pose it numbers, or -1 for a screw axis label
+    };
+    std::vector<OverlayLabel> overlayLabels_;
+    std::vector<LabelRequest> labelRequests_;
+    std::vector<PlacedLabel> placedLabels_;
+    std::vector<Rect> keyLabelRects_;
     struct ItemProbe {
         std::string id;
         Rect rect;

@@ -355,6 +355,8 @@ void Editor::drawViewPanel() {
     check("Frames", view_.frames, "view.frames", true);
     check("Labels", view_.labels, "view.labels", true);
     check("Object", view_.object, "view.object", false);
+    check("Key pose ghosts", view_.keyPoseGhosts, "view.keyPoseGhosts", true);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("A faint copy of the object at each key pose");
     check("Smoothed path", view_.smoothPath, "view.smoothPath", true);
     check("Raw path", view_.rawPath, "view.rawPath", true);
     ImGui::SliderInt("Ghosts", &view_.ghosts, 0, 64);
@@ -362,6 +364,11 @@ void Editor::drawViewPanel() {
     const double minScale = 0.05, maxScale = 50.0;
     ImGui::SliderScalar("Object size", ImGuiDataType_Double, &view_.objectScale, &minScale,
                         &maxScale, "%.2f", ImGuiSliderFlags_Logarithmic);
+    check("Keep perspective in axis views", view_.keepPerspective, "view.keepPerspective", false);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip(
+            "Front, Side, Top and the view gizmo's axes switch to orthographic unless this is\n"
+            "ticked; the next orbit switches back to perspective");
     int axes = static_cast<int>(view_.screwAxes);
     ImGui::Combo("Screw axes", &axes, "None\0Selected segment\0All segments\0");
     noteItem("view.screwAxes");
@@ -450,7 +457,7 @@ void Editor::drawViewportToolbar() {
     const char* projection = camera_.orthographic ? "Ortho" : "Persp";
     row.separator(buttonWidth(projection));
     row.item(buttonWidth(projection));
-    if (ImGui::SmallButton(projection)) camera_.orthographic = !camera_.orthographic;
+    if (ImGui::SmallButton(projection)) camera_.setOrthographic(!camera_.orthographic);
     noteItem("tool.projection");
     row.item(buttonWidth("Front"));
     if (ImGui::SmallButton("Front")) camera_.setView(OrbitCamera::View::Front);

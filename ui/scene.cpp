@@ -32,10 +32,7 @@ std::uint32_t withAlpha(std::uint32_t color, std::uint8_t alpha) {
 }
 
 // The dart in local coordinates: nose +Z, fin +Y, wings along X.
-struct LocalTriangle {
-    Vec3 a, b, c;
-    std::uint32_t color;
-};
+using LocalTriangle = ObjectModel::Triangle;
 
 const std::vector<LocalTriangle>& dart() {
     static const std::vector<LocalTriangle> triangles = [] {
@@ -65,6 +62,10 @@ const std::vector<LocalTriangle>& dart() {
 }
 
 }  // namespace
+
+std::span<const ObjectModel::Triangle> ObjectModel::triangles() {
+    return dart();
+}
 
 std::vector<Vec3> ObjectModel::corners() {
     std::vector<Vec3> c;

@@ -85,6 +85,12 @@ struct SceneGeometry {
 // The moving object: a small dart, nose along local +Z, a fin along +Y on one side only and a
 // red right wing, so that its rotation reads at a glance. About 1.6 units long.
 struct ObjectModel {
+    struct Triangle {
+        Vec3 a, b, c;  // object coordinates at scale 1
+        std::uint32_t color;
+    };
+    // Its triangles (for picking what is drawn).
+    static std::span<const Triangle> triangles();
     // Corners of its bounding box: the default points whose helices are traced.
     static std::vector<Vec3> corners();
     // Appends the object at pose, scaled by scale, with every colour's alpha replaced when

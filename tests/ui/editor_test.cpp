@@ -465,8 +465,9 @@ TEST_F(EditorTest, CameraOrbitsPansZoomsAndFrames) {
                 1e-12);
     h.press({ui::key::Keypad7});
     EXPECT_GT(e.camera().pitch, 1.5);
+    EXPECT_TRUE(e.camera().orthographic);  // an axis view switches to orthographic
     h.press({ui::key::Keypad5});
-    EXPECT_TRUE(e.camera().orthographic);
+    EXPECT_FALSE(e.camera().orthographic);
 }
 
 TEST_F(EditorTest, ClickingAKeyPoseSelectsIt) {
@@ -504,11 +505,18 @@ TEST_F(EditorTest, ViewportGeometryFollowsTheViewOptions) {
     ui::Editor& e = h.editor();
     h.frame();
     const std::size_t triangles = h.renderer().triangleVertices;
+    // The object, its ghosts along the motion and one at each key pose.
+    const std::size_t darts =
+        static_cast<std::size_t>(e.view().ghosts) + 1 + e.document().motion().keyPoses.size();
     e.view().ghosts += 4;
     h.frame();
     // Each ghost is one more dart.
+    EXPECT_EQ(h.renderer().triangleVertices, triangles + 4 * (triangles / darts));
+    e.view().keyPoseGhosts = false;
+    h.frame();
+    const std::size_t perDart = triangles / darts;
     EXPECT_EQ(h.renderer().triangleVertices,
-              triangles + 4 * (triangles / (e.view().ghosts - 4 + 1)));
+              triangles + 4 * perDart - e.document().motion().keyPoses.size() * perDart);
     const std::size_t lines = h.renderer().lineVertices;
     e.view().smoothHelices = true;
     h.frame();
