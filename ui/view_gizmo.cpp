@@ -107,7 +107,7 @@ bool ViewGizmo::update(const ViewGizmoInput& input, OrbitCamera& camera) {
 
 void ViewGizmo::draw(ImDrawList* list, const OrbitCamera& camera) const {
     const ImVec2 c(center_.x, center_.y);
-    if (hoverCircle_) list->AddCircleFilled(c, radius_, IM_COL32(255, 255, 255, 34));
+    if (hoverCircle_) list->AddCircleFilled(c, radius_, IM_COL32(255, 255, 255, 48));
     // Back to front: the ends pointing away from the viewer first.
     std::array<int, kEnds> order = {0, 1, 2, 3, 4, 5};
     const glm::dvec3 forward = camera.forward();
