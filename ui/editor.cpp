@@ -430,19 +430,24 @@ void Editor::handleViewKeys() {
         camera_.setOrthographic(!camera_.orthographic);
 }
 
+bool Editor::updateViewGizmo(bool busy) {
+    const ImGuiIO& io = ImGui::GetIO();
+    const glm::vec2 mouse = toGlm(io.MousePos);
+    viewGizmo_.place(viewport_, toolbar_, ImGui::GetFontSize() / 13.0f);
+    ViewGizmoInput input;
+    input.mouse = mouse;
+    input.pressed = ImGui::IsMouseClicked(mouse::Left) && !io.KeyAlt;
+    input.down = io.MouseDown[mouse::Left];
+    input.hoverable = viewport_.contains(mouse) && !io.WantCaptureMouse && !busy && !navigating_;
+    return viewGizmo_.update(input, camera_);
+}
+
 void Editor::handleViewport() {
     const ImGuiIO& io = ImGui::GetIO();
     const glm::vec2 mouse = toGlm(io.MousePos);
     const bool alt = io.KeyAlt;
     // The view gizmo first: a press on it is a view change or an orbit, nothing else.
-    viewGizmo_.place(viewport_, toolbar_, ImGui::GetFontSize() / 13.0f);
-    ViewGizmoInput viewInput;
-    viewInput.mouse = mouse;
-    viewInput.pressed = ImGui::IsMouseClicked(mouse::Left) && !alt;
-    viewInput.down = io.MouseDown[mouse::Left];
-    viewInput.hoverable = viewport_.contains(mouse) && !io.WantCaptureMouse && !gizmo_.dragging() &&
-                          !navigating_ && !leftPressedInViewport_;
-    const bool viewGizmoHasMouse = viewGizmo_.update(viewInput, camera_);
+    const bool viewGizmoHasMouse = updateViewGizmo(gizmo_.dragging() || leftPressedInViewport_);
     const bool overViewport =
         viewport_.contains(mouse) && !io.WantCaptureMouse && !viewGizmoHasMouse;
     const bool navigating = navigateCamera(overViewport && !gizmo_.dragging());

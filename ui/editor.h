@@ -224,6 +224,9 @@ class Editor {
     void drawPlots();
     void drawViewportToolbar();
     void handleViewport();
+    // The view gizmo's frame of input, unless busy (another drag has the mouse). Returns whether
+    // it has the mouse.
+    bool updateViewGizmo(bool busy);
     // The numeric views (keypad 1 / 3 / 7, 5 for orthographic), in both workspaces.
     void handleViewKeys();
     // Orbit, pan and zoom from the mouse; a drag may start when mayStart. Returns whether the

@@ -255,7 +255,10 @@ std::optional<Editor::PathHandle> Editor::pickPathHandle(const glm::vec2& mouse)
 void Editor::handleBugsViewport() {
     const ImGuiIO& io = ImGui::GetIO();
     const glm::vec2 mouse = toGlm(io.MousePos);
-    const bool overViewport = viewport_.contains(mouse) && !io.WantCaptureMouse;
+    const bool viewGizmoHasMouse =
+        updateViewGizmo(steering_ || draggingBug_ || pathDrag_.has_value());
+    const bool overViewport =
+        viewport_.contains(mouse) && !io.WantCaptureMouse && !viewGizmoHasMouse;
     const bool navigating =
         navigateCamera(overViewport && !steering_ && !draggingBug_ && !pathDrag_);
     const bool pressed =
@@ -1129,6 +1132,8 @@ void Editor::drawBugsOverlay(ImDrawList* list) {
             }
         }
     }
+    viewGizmo_.place(viewport_, toolbar_, ImGui::GetFontSize() / 13.0f);
+    viewGizmo_.draw(list, camera_, true);
     list->PopClipRect();
 }
 

@@ -105,7 +105,13 @@ bool ViewGizmo::update(const ViewGizmoInput& input, OrbitCamera& camera) {
     return true;
 }
 
-void ViewGizmo::draw(ImDrawList* list, const OrbitCamera& camera) const {
+void ViewGizmo::draw(ImDrawList* list, const OrbitCamera& camera, bool zUp) const {
+    // The named axis (0, 1, 2: X, Y, Z) at each end, and whether the end is its positive one.
+    constexpr std::array<int, kEnds> yUpAxis = {0, 1, 2, 0, 1, 2}, zUpAxis = {0, 2, 1, 0, 2, 1};
+    constexpr std::array<bool, kEnds> yUpPositive = {true, true, true, false, false, false},
+                                      zUpPositive = {true, true, false, false, false, true};
+    const std::array<int, kEnds>& axisOf = zUp ? zUpAxis : yUpAxis;
+    const std::array<bool, kEnds>& positive = zUp ? zUpPositive : yUpPositive;
     const ImVec2 c(center_.x, center_.y);
     if (hoverCircle_) list->AddCircleFilled(c, radius_, IM_COL32(255, 255, 255, 48));
     // Back to front: the ends pointing away from the viewer first.
@@ -118,12 +124,13 @@ void ViewGizmo::draw(ImDrawList* list, const OrbitCamera& camera) const {
     for (const int end : order) {
         const glm::vec2 p = ballPixel(end, camera);
         const ImVec2 at(p.x, p.y);
-        const ImU32 color = kAxisColors[static_cast<std::size_t>(end % 3)];
+        const int axis = axisOf[static_cast<std::size_t>(end)];
+        const ImU32 color = kAxisColors[static_cast<std::size_t>(axis)];
         const bool hot = end == hovered_;
-        if (end < 3) {
+        if (positive[static_cast<std::size_t>(end)]) {
             list->AddLine(c, at, color, thickness);
             list->AddCircleFilled(at, ball_, hot ? scaled(color, 1.35f, 255) : color);
-            const char letter[2] = {static_cast<char>('X' + end), '\0'};
+            const char letter[2] = {static_cast<char>('X' + axis), '\0'};
             const ImVec2 size = ImGui::CalcTextSize(letter);
             list->AddText(ImVec2(p.x - 0.5f * size.x, p.y - 0.5f * size.y),
                           IM_COL32(20, 20, 24, 255), letter);

@@ -339,3 +339,19 @@ TEST(ViewportLabels, AllScrewAxesLabelsAreInsideClearOfTheToolbarAndApart) {
         }
     }
 }
+
+TEST(ViewGizmo, WorksInTheBugsWorkspaceWithoutSteeringOrSelecting) {
+    HeadlessEditor h;
+    ui::Editor& e = h.editor();
+    ASSERT_TRUE(e.open(kPresets / "sumo-ring.json"));
+    ASSERT_EQ(e.workspace(), ui::Workspace::Bugs);
+    h.frame();
+    h.frame();
+    EXPECT_FALSE(ui::overlaps(e.viewGizmo().rect(), e.toolbarRect()));
+    // The ball of the view's +Y, the bug world's z: the top view.
+    h.click(glm::floor(e.viewGizmo().ballPixel(1, e.camera())));
+    EXPECT_GT(e.camera().pitch, 1.5);
+    EXPECT_TRUE(e.camera().orthographic);
+    EXPECT_EQ(e.playground().selected(), -1);
+    EXPECT_FALSE(e.document().canUndo());
+}
