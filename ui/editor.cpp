@@ -685,7 +685,14 @@ void Editor::drawOverlayLabels(ImDrawList* list) {
         if (k != selected) addScrew(k);
 
     placedLabels_.resize(labelRequests_.size());
-    placeLabels(labelRequests_, bounds, avoid, placedLabels_);
+    // Labels keep off the key poses' dots too.
+    labelAvoid_.assign(avoid.begin(), avoid.end());
+    for (const Pose& k : keys) {
+        glm::vec2 p;
+        if (camera_.project(k.O, viewport_, p))
+            labelAvoid_.push_back(Rect{p.x - 4.0f, p.y - 4.0f, 8.0f, 8.0f});
+    }
+    placeLabels(labelRequests_, bounds, labelAvoid_, placedLabels_);
     for (std::size_t i = 0; i < placedLabels_.size(); ++i) {
         const PlacedLabel& placed = placedLabels_[i];
         const OverlayLabel& label = overlayLabels_[i];

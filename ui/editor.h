@@ -328,6 +328,7 @@ class Editor {
     std::vector<OverlayLabel> overlayLabels_;
     std::vector<LabelRequest> labelRequests_;
     std::vector<PlacedLabel> placedLabels_;
+    std::vector<Rect> labelAvoid_;
     std::vector<Rect> keyLabelRects_;
     struct ItemProbe {
         std::string id;

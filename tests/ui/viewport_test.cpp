@@ -300,7 +300,7 @@ TEST(ViewGizmo, SitsInTheTopRightCornerClearOfTheToolbar) {
 
 // [SECTION] Overlay labels
 
-TEST(ViewportLabels, AllScrewAxesLabelsAreInsideClearOfTheToolbarAndApart) {
+TEST(ViewportLabels, AllScrewAxesLabelsAreInsideClearOfTheToolbarTheDotsAndOneAnother) {
     for (const glm::vec2 size : {glm::vec2(800.0f, 600.0f), glm::vec2(1600.0f, 900.0f)}) {
         for (const char* preset : {"default.json", "screwbender.json"}) {
             HeadlessEditor h({}, size);
@@ -329,6 +329,12 @@ TEST(ViewportLabels, AllScrewAxesLabelsAreInsideClearOfTheToolbarAndApart) {
                 EXPECT_FALSE(ui::overlaps(labels[i].rect, e.toolbarRect())) << preset << " " << i;
                 EXPECT_FALSE(ui::overlaps(labels[i].rect, e.viewGizmo().rect()))
                     << preset << " " << i;
+                for (const Pose& k : e.rawMotion().keyPoses()) {
+                    glm::vec2 p;
+                    if (e.camera().project(k.O, e.viewport(), p)) {
+                        EXPECT_FALSE(labels[i].rect.contains(p)) << preset << " " << i;
+                    }
+                }
                 for (std::size_t j = 0; j < i; ++j) {
                     if (labels[j].form == ui::LabelForm::Hidden) continue;
                     EXPECT_FALSE(ui::overlaps(labels[i].rect, labels[j].rect))
