@@ -254,7 +254,9 @@ void Editor::drawMenuBar() {
         if (ImGui::MenuItem("Front", "1")) camera_.setView(OrbitCamera::View::Front);
         if (ImGui::MenuItem("Side", "3")) camera_.setView(OrbitCamera::View::Side);
         if (ImGui::MenuItem("Top", "7")) camera_.setView(OrbitCamera::View::Top);
-        ImGui::MenuItem("Orthographic", "5", &camera_.orthographic);
+        bool orthographic = camera_.orthographic;
+        if (ImGui::MenuItem("Orthographic", "5", &orthographic))
+            camera_.setOrthographic(orthographic);
         ImGui::Separator();
         ImGui::MenuItem("Frame time", nullptr, &showFrameTime_);
         noteItem("menu.frametime");
