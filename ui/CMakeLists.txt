@@ -14,11 +14,14 @@ add_library(motionlab_ui STATIC
   editor_window.cpp
   file_browser.cpp
   gizmo.cpp
+  labels.cpp
   modal_transform.cpp
+  picking.cpp
   playground.cpp
   replay.cpp
   scene.cpp
   selection.cpp
+  view_gizmo.cpp
 )
 target_include_directories(motionlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(motionlab_ui

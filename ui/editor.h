@@ -8,8 +8,10 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -20,6 +22,7 @@
 #include "document.h"
 #include "file_browser.h"
 #include "gizmo.h"
+#include "labels.h"
 #include "modal_transform.h"
 #include "motion/analysis.h"
 #include "motion/motion.h"
@@ -27,6 +30,7 @@
 #include "playground.h"
 #include "renderer.h"
 #include "scene.h"
+#include "view_gizmo.h"
 
 struct ImDrawList;
 
@@ -46,6 +50,8 @@ struct ViewOptions {
     bool frames = true;
     bool object = true;
     bool labels = true;
+    bool keyPoseGhosts = true;     // a faint copy of the object at each key pose
+    bool keepPerspective = false;  // axis views keep the projection (else they are orthographic)
     bool smoothPath = true;
     bool rawPath = false;
     int ghosts = 8;  // copies of the object along the motion, 0 to 64
@@ -163,6 +169,13 @@ class Editor {
     // Keeps the selected bug in the middle of the view.
     bool& followSelection() { return follow_; }
     const Rect& viewport() const { return viewport_; }
+    const ViewGizmo& viewGizmo() const { return viewGizmo_; }
+    // The labels of the last frame's overlay, placed (key pose numbers and screw axes).
+    std::span<const PlacedLabel> overlayLabels() const { return placedLabels_; }
+    // Where key pose i's number label was drawn in the last frame; empty when it was not.
+    Rect keyPoseLabelRect(std::size_t i) const {
+        return i < keyLabelRects_.size() ? keyLabelRects_[i] : Rect{};
+    }
     FileBrowser& fileBrowser() { return browser_; }
     AppSettings& settings() { return settings_; }
     // The message of the error modal, when it is up.
@@ -236,6 +249,9 @@ class Editor {
     bool updateModalTransform();
     void drawSelectionOverlay(ImDrawList* list);
     void showNotice(std::string message);
+    // The view gizmo's frame of input, unless busy (another drag has the mouse). Returns whether
+    // it has the mouse.
+    bool updateViewGizmo(bool busy);
     // The numeric views (keypad 1 / 3 / 7, 5 for orthographic), in both workspaces.
     void handleViewKeys();
     // Orbit, pan and zoom from the mouse; a drag may start when mayStart. Returns whether the
@@ -243,6 +259,7 @@ class Editor {
     bool navigateCamera(bool mayStart);
     void buildScene();
     void drawOverlay(ImDrawList* list);
+    void drawOverlayLabels(ImDrawList* list);
     void drawModals();
     void drawHelp();
     void maybeAutosave(double dt);
@@ -331,6 +348,19 @@ class Editor {
     std::vector<KeyPose> clipboard_;
     std::string notice_;
     double noticeSeconds_ = 0.0;  // how long notice_ still shows
+    ViewGizmo viewGizmo_;
+    // The overlay's labels, kept between frames so that drawing them allocates nothing.
+    struct OverlayLabel {
+        std::array<char, 96> text{};
+        std::array<char, 48> shortText{};
+        std::uint32_t color = 0;
+        int keyPose = -1;  // the key pose it numbers, or -1 for a screw axis label
+    };
+    std::vector<OverlayLabel> overlayLabels_;
+    std::vector<LabelRequest> labelRequests_;
+    std::vector<PlacedLabel> placedLabels_;
+    std::vector<Rect> labelAvoid_;
+    std::vector<Rect> keyLabelRects_;
     struct ItemProbe {
         std::string id;
         Rect rect;

@@ -27,7 +27,7 @@ constexpr Shortcut kShortcuts[] = {
     {"L", "gizmo in the key pose's local frame / the world frame"},
     {"Ctrl (while dragging)", "snap to the grid step / angle step"},
     {"Esc or right click", "cancel a gizmo drag"},
-    {"Left click", "select a key pose (on its origin) or grab a gizmo handle"},
+    {"Left click", "select a key pose (its dot, number, arrows or ghost) or grab a handle"},
     {"Shift+click", "add a key pose to the selection, or take it out"},
     {"Left drag on empty space", "box select (Shift: add, Ctrl: remove)"},
     {"A / Alt+A", "select all / none"},
@@ -43,6 +43,7 @@ constexpr Shortcut kShortcuts[] = {
     {"Wheel, Alt+right drag", "zoom"},
     {"Keypad 1 / 3 / 7 (or 1 / 3 / 7)", "front / side / top view"},
     {"Keypad 5 (or 5)", "perspective / orthographic"},
+    {"View gizmo: click a ball / drag", "look along that axis / orbit"},
     {"Ctrl+Z", "undo"},
     {"Ctrl+Shift+Z, Ctrl+Y", "redo"},
     {"Ctrl+N / Ctrl+O", "new / open"},
@@ -266,7 +267,9 @@ void Editor::drawMenuBar() {
         if (ImGui::MenuItem("Front", "1")) camera_.setView(OrbitCamera::View::Front);
         if (ImGui::MenuItem("Side", "3")) camera_.setView(OrbitCamera::View::Side);
         if (ImGui::MenuItem("Top", "7")) camera_.setView(OrbitCamera::View::Top);
-        ImGui::MenuItem("Orthographic", "5", &camera_.orthographic);
+        bool orthographic = camera_.orthographic;
+        if (ImGui::MenuItem("Orthographic", "5", &orthographic))
+            camera_.setOrthographic(orthographic);
         ImGui::Separator();
         ImGui::MenuItem("Frame time", nullptr, &showFrameTime_);
         noteItem("menu.frametime");
