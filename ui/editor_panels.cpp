@@ -155,7 +155,7 @@ void Editor::drawKeyPosePanel() {
 
     const KeyPose current = keys[static_cast<std::size_t>(selected)];
     if (count > 1) {
-        ImGui::Text("%d key poses selected; editing the active one, %d", count, selected);
+        ImGui::Text("Key pose %d (active; %d selected)", selected, count);
     } else {
         ImGui::Text("Key pose %d", selected);
     }
