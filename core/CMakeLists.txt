@@ -42,7 +42,7 @@ motionlab_core_library(math
 
 motionlab_core_library(motion
   SOURCES spec.cpp screw.cpp decoupled.cpp polyscrew.cpp polytwist.cpp subdivision.cpp motion.cpp
-          timing.cpp analysis.cpp
+          timing.cpp analysis.cpp limits.cpp
   DEPENDS motionlab_math motionlab_text)
 
 motionlab_core_library(bugs

@@ -48,6 +48,7 @@ motionlab_test(motion_tests LABEL core
     motion/motion_test.cpp
     motion/analysis_test.cpp
     motion/timing_test.cpp
+    motion/limits_test.cpp
     support/alloc_counter.cpp
   LIBRARIES motionlab_motion OpenMP::OpenMP_CXX)
 

@@ -11,6 +11,7 @@
 
 #include "cli.h"
 #include "motion/analysis.h"
+#include "motion/limits.h"
 #include "motion/motion.h"
 #include "motion/polyscrew.h"
 #include "motion/subdivision.h"
@@ -34,10 +35,10 @@ void appendField(std::string& text, std::string_view name, double value) {
 }
 
 int runAnalyze(const Arguments& args, std::ostream& out, std::ostream& err) {
-    const long long samples = integerOption(args, "samples", 101, 1, 1'000'000);
+    const long long samples = integerOption(args, "samples", 101, 1, kMaxProfileSamples);
     const SubdivisionOverrides overrides = readOverrides(args);
     const std::optional<MotionSpec> spec = loadMotion(args, overrides, err);
-    if (!spec) return kExitUsage;
+    if (!spec || !withinLimits(args, *spec, err)) return kExitUsage;
     Motion motion;
     motion.update(*spec);
     const Polyscrew& path = motion.path();

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli.h"
+#include "motion/limits.h"
 #include "motion/motion.h"
 #include "motion/timing.h"
 #include "motion_options.h"
@@ -56,13 +57,13 @@ int runEval(const Arguments& args, std::ostream& out, std::ostream& err) {
     if (times && hasOption(args, "samples"))
         throw UsageError("--samples and --times exclude each other");
     const long long samples = times ? static_cast<long long>(times->size())
-                                    : integerOption(args, "samples", 101, 1, 100'000'000);
+                                    : integerOption(args, "samples", 101, 1, kMaxEvalSamples);
     const std::optional<double> duration = numberOption(args, "duration", 0.1, kMaxKeyTime);
     if (duration && !times) throw UsageError("--duration is used only with --times");
     const std::string format = choiceOption(args, "format", "json", {"json", "csv"});
     const SubdivisionOverrides overrides = readOverrides(args);
     const std::optional<MotionSpec> spec = loadMotion(args, overrides, err);
-    if (!spec) return kExitUsage;
+    if (!spec || !withinLimits(args, *spec, err)) return kExitUsage;
     Motion motion;
     motion.update(*spec);
     TimingMap timing;

@@ -76,4 +76,11 @@ std::optional<MotionSpec> loadMotion(const Arguments& args, const SubdivisionOve
     return std::move(preset->motion);
 }
 
+bool withinLimits(const Arguments& args, const MotionSpec& spec, std::ostream& err) {
+    const std::optional<FieldError> error = checkRefinedPoseLimit(spec, "--levels");
+    if (!error) return true;
+    err << "error: " << args.preset << ": motion." << error->toString() << '\n';
+    return false;
+}
+
 }  // namespace motionlab::cli

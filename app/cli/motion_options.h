@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "arguments.h"
+#include "motion/limits.h"
 #include "motion/spec.h"
 #include "preset/preset.h"
 
@@ -42,5 +43,10 @@ void applyOverrides(const SubdivisionOverrides& overrides, MotionSpec& motion, s
 // also for a preset without a motion).
 std::optional<MotionSpec> loadMotion(const Arguments& args, const SubdivisionOverrides& overrides,
                                      std::ostream& err);
+
+// Whether baking spec stays within kMaxRefinedPoses (motion/limits.h), checked before anything
+// is built; otherwise prints the error (the file, "motion.levels", the figures and --levels,
+// which lowers them) and returns false: the command exits with kExitUsage.
+bool withinLimits(const Arguments& args, const MotionSpec& spec, std::ostream& err);
 
 }  // namespace motionlab::cli

@@ -19,7 +19,7 @@ namespace {
 int runRefine(const Arguments& args, std::ostream& out, std::ostream& err) {
     const SubdivisionOverrides overrides = readOverrides(args);
     const std::optional<MotionSpec> spec = loadMotion(args, overrides, err);
-    if (!spec) return kExitUsage;
+    if (!spec || !withinLimits(args, *spec, err)) return kExitUsage;
     Motion motion;
     motion.update(*spec);
     const std::vector<Pose>& poses = motion.refinedPoses();

@@ -32,6 +32,7 @@ int runScrews(const Arguments& args, std::ostream& out, std::ostream& err) {
     MotionSpec keyPoseSpec = *spec;
     // Without --refined: the screws between the key poses, the polyscrew of the key poses.
     if (!refined) keyPoseSpec.subdivision.scheme = Scheme::Polyscrew;
+    if (!withinLimits(args, keyPoseSpec, err)) return kExitUsage;
     Motion motion;
     motion.update(keyPoseSpec);
     const Polyscrew& path = motion.path();

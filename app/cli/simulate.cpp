@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdio>
+#include <limits>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -96,11 +97,19 @@ int runSimulate(const Arguments& args, std::ostream& out, std::ostream& err) {
     const long long steps = integerOption(args, "steps", 0, 0, 1'000'000'000);
     const long long every = integerOption(args, "every", 1, 0, 1'000'000'000);
     const int threads = static_cast<int>(integerOption(args, "threads", 0, 1, 64));
-    const std::optional<long long> bugs =
-        hasOption(args, "bugs")
-            ? std::optional<long long>(
-                  integerOption(args, "bugs", 0, 0, static_cast<long long>(bug_limits::kMaxBugs)))
-            : std::nullopt;
+    std::optional<long long> bugs;
+    if (hasOption(args, "bugs")) {
+        bugs = integerOption(args, "bugs", 0, 0, std::numeric_limits<long long>::max());
+        // Checked before anything is built: a world of ten million bugs takes 8 GB.
+        if (*bugs > static_cast<long long>(bug_limits::kMaxBugs)) {
+            char memory[32];
+            std::snprintf(memory, sizeof memory, "%.1f GB",
+                          static_cast<double>(bug_limits::kMaxBugs * bug_limits::kBugBytes) * 1e-9);
+            err << "error: --bugs " << *bugs << " asks for more bugs than the limit of "
+                << bug_limits::kMaxBugs << " of one world (about " << memory << "); lower --bugs\n";
+            return kExitUsage;
+        }
+    }
     std::optional<Preset> preset = load(args, err);
     if (!preset) return kExitUsage;
     if (!preset->bugs) {
@@ -168,7 +177,7 @@ Command simulateCommand() {
             {{"steps", "N", "steps to take, 0 to 1000000000 (required)"},
              {"every", "K", "print the state every K steps (default 1); 0: the summary only"},
              {"threads", "T", "threads to share the bugs between, 1 to 64 (default: every core)"},
-             {"bugs", "N", "replace the preset's bugs by N random ones (seeded), 0 to 10000000"}},
+             {"bugs", "N", "replace the preset's bugs by N random ones (seeded), 0 to 1000000"}},
         .handler = runSimulate,
         .details = kDetails,
     };

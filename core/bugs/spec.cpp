@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "bugs/spec_checks.h"
@@ -211,8 +212,12 @@ std::optional<FieldError> checkTrees(const std::vector<Tree>& trees) {
 
 std::optional<FieldError> checkBugCount(std::size_t count) {
     if (count <= bug_limits::kMaxBugs) return std::nullopt;
+    char memory[32];
+    std::snprintf(memory, sizeof memory, "%.1f GB",
+                  static_cast<double>(bug_limits::kMaxBugs * bug_limits::kBugBytes) * 1e-9);
     return FieldError{"bugs", "expected at most " + std::to_string(bug_limits::kMaxBugs) +
-                                  " bugs, found " + std::to_string(count)};
+                                  " bugs (the limit of one world, about " + memory + "), found " +
+                                  std::to_string(count)};
 }
 
 std::optional<FieldError> checkMass(const std::string& field, double mass,

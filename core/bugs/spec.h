@@ -59,7 +59,10 @@ inline constexpr ValueRange kTreeRadius{0.0, 1000.0};
 inline constexpr ValueRange kDt{0.0001, 1.0};  // frames per step
 // Seeds up to 2^53 - 1, so that every JSON reader keeps them exact.
 inline constexpr std::int64_t kMaxSeed = (std::int64_t{1} << 53) - 1;
-inline constexpr std::size_t kMaxBugs = 10'000'000;
+// Bugs of one world: a bug of six legs takes about 800 bytes while it is stepped (measured with
+// motionlab-cli simulate --bugs), so the limit is about 0.8 GB.
+inline constexpr std::size_t kMaxBugs = 1'000'000;
+inline constexpr std::size_t kBugBytes = 800;
 inline constexpr std::size_t kMaxTrees = 1'000'000;
 inline constexpr std::size_t kMaxWaypoints = 10'000'000;     // in the whole world
 inline constexpr std::size_t kMaxPathKeyPoses = 10'000'000;  // in the whole world

@@ -112,13 +112,6 @@ double tweakParameter(const SubdivisionSettings& settings) {
     return kFourPointS;
 }
 
-std::size_t refinedPoseCount(std::size_t keyPoses, bool closed,
-                             const SubdivisionSettings& settings) {
-    if (keyPoses < 2 || settings.scheme == Scheme::Polyscrew) return keyPoses;
-    const std::size_t scale = std::size_t{1} << settings.levels;
-    return closed ? keyPoses * scale : (keyPoses - 1) * scale + 1;
-}
-
 void subdivide(std::span<const Pose> keyPoses, bool closed, const SubdivisionSettings& settings,
                Interpolation interpolation, std::vector<Pose>& out,
                SubdivisionWorkspace& workspace) {

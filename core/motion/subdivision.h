@@ -10,6 +10,7 @@
 
 #include "math/pose.h"
 #include "math/rigid.h"
+#include "motion/limits.h"  // refinedPoseCount: the number of poses subdivide() produces
 #include "motion/spec.h"
 
 namespace motionlab {
@@ -41,9 +42,5 @@ struct SubdivisionWorkspace {
 void subdivide(std::span<const Pose> keyPoses, bool closed, const SubdivisionSettings& settings,
                Interpolation interpolation, std::vector<Pose>& out,
                SubdivisionWorkspace& workspace);
-
-// The number of refined poses subdivide() produces.
-std::size_t refinedPoseCount(std::size_t keyPoses, bool closed,
-                             const SubdivisionSettings& settings);
 
 }  // namespace motionlab

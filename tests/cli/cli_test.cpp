@@ -1010,3 +1010,42 @@ TEST_F(CliTest, SimulateHasHelpAndValidateDescribesBugWorlds) {
         std::string::npos)
         << v.out;
 }
+
+TEST_F(CliTest, ACommandThatWouldBuildMoreThanTheLimitsRefusesBeforeBuildingAndSaysWhatLowersIt) {
+    // The reproducer, scaled: 8,193 identical open key poses at 8 levels ask for
+    // 2,097,153 refined poses, one more than kMaxRefinedPoses.
+    Preset many;
+    many.motion.keyPoses.assign(8'193, KeyPose{});
+    many.motion.subdivision = {Scheme::Jarek, 8, 0.5};
+    const fs::path file = dir_ / "many.json";
+    ASSERT_FALSE(savePreset(file, many).has_value());
+    const std::string expected =
+        "error: " + file.string() +
+        ": motion.levels: 8193 key poses (open) at 8 levels ask for 2097153 refined poses, more "
+        "than the limit of 2097152 (about 1.0 GB); lower --levels to 7 or fewer\n";
+    for (const std::vector<std::string>& call :
+         std::vector<std::vector<std::string>>{{"refine", file.string()},
+                                               {"eval", file.string(), "--samples", "3"},
+                                               {"eval", file.string(), "--times", "0,1"},
+                                               {"analyze", file.string()},
+                                               {"screws", file.string(), "--refined"},
+                                               {"refine", file.string(), "--scheme", "bspline"}}) {
+        const RunResult r = run(call);
+        EXPECT_EQ(r.exitCode, 2) << call[0];
+        EXPECT_EQ(r.out, "") << call[0];
+        EXPECT_EQ(r.err, expected) << call[0];
+    }
+    // What lowers it, and what builds only the key poses.
+    EXPECT_EQ(run({"eval", file.string(), "--samples", "3", "--levels", "2"}).exitCode, 0);
+    EXPECT_EQ(run({"screws", file.string()}).exitCode, 0);
+    EXPECT_EQ(run({"validate", file.string()}).exitCode, 0);  // a valid preset, just too large
+
+    // --bugs above kMaxBugs: refused before the world is built (ten million took 7.9 GB).
+    const RunResult bugs = run({"simulate", preset("sumo-ring.json"), "--steps", "1", "--bugs",
+                                std::to_string(bug_limits::kMaxBugs + 1)});
+    EXPECT_EQ(bugs.exitCode, 2);
+    EXPECT_EQ(bugs.out, "");
+    EXPECT_EQ(bugs.err,
+              "error: --bugs 1000001 asks for more bugs than the limit of 1000000 of one world "
+              "(about 0.8 GB); lower --bugs\n");
+}
