@@ -4,6 +4,7 @@
 
 #include "math/pose.h"
 #include "math/quaternion.h"
+#include "motion/limits.h"
 #include "motion/screw.h"
 
 namespace motionlab::ui {
@@ -164,8 +165,13 @@ bool Document::commitEdit(std::string label) {
     editStart_.reset();
     if (samePreset(start.state.preset, state_.preset)) return false;
     // The rules of a valid preset live in core/ (the reader checks the same ones).
-    if (std::optional<PresetDiagnostic> error =
-            validate(state_.preset, hasPath() ? path_.string() : "untitled")) {
+    const std::string file = hasPath() ? path_.string() : "untitled";
+    std::optional<PresetDiagnostic> error = validate(state_.preset, file);
+    // A valid motion may still ask for more refined poses than are built (motion/limits.h).
+    if (!error && state_.preset.hasMotion())
+        if (std::optional<FieldError> limit = checkRefinedPoseLimit(motion(), "the levels"))
+            error = PresetDiagnostic{file, "motion." + limit->field, limit->message};
+    if (error) {
         state_ = std::move(start.state);
         rejection_ = std::move(error);
         return false;
@@ -376,7 +382,28 @@ std::optional<PresetDiagnostic> Document::load(const std::filesystem::path& file
     PresetLoadResult result = loadPreset(file);
     if (warnings) *warnings = result.warnings;
     if (!result.ok()) return result.error;
-    reset(std::move(*result.preset), file);
+    // A motion that asks for more refined poses than are built opens at the highest level that
+    // fits, unsaved and with a warning; one whose key poses alone are too many is refused.
+    Preset& preset = *result.preset;
+    std::optional<PresetDiagnostic> lowered;
+    if (preset.hasMotion()) {
+        MotionSpec& spec = preset.motion;
+        if (std::optional<FieldError> limit = checkRefinedPoseLimit(spec, "motion.levels")) {
+            const int fits =
+                highestLevelsWithinLimit(spec.keyPoses.size(), spec.closed, spec.subdivision);
+            if (fits < 0)
+                return PresetDiagnostic{file.string(), "motion." + limit->field, limit->message};
+            lowered = PresetDiagnostic{
+                file.string(), "motion.levels",
+                limit->message + "; opened at " + std::to_string(fits) + " levels, unsaved"};
+            spec.subdivision.levels = fits;
+        }
+    }
+    reset(std::move(preset), file);
+    if (lowered) {
+        if (warnings) warnings->push_back(std::move(*lowered));
+        savedRevision_ = -1;  // the document differs from the file
+    }
     return std::nullopt;
 }
 

@@ -76,8 +76,9 @@ class Document {
     // selection meanwhile changes nothing of it). Nothing outside an edit.
     void setSelectionTransform(const GroupTransform& t);
     // Returns whether the edit changed the document. An edit that would leave the preset
-    // invalid (validate(Preset): a NaN typed into a field, a level out of range) is undone
-    // instead, as cancelEdit() does, and takeRejection() then says why.
+    // invalid (validate(Preset): a NaN typed into a field, a level out of range) or that asks
+    // for more than kMaxRefinedPoses (motion/limits.h) is undone instead, as cancelEdit() does,
+    // and takeRejection() then says why.
     bool commitEdit(std::string label);
     // Why the last edit was refused, once: the next call returns nothing until another is.
     std::optional<PresetDiagnostic> takeRejection() { return std::exchange(rejection_, {}); }
@@ -124,6 +125,9 @@ class Document {
     // [SECTION] Files. The document and the file are never damaged: a load replaces the
     // document only on success; a save writes atomically (savePreset).
     // Replaces the document with the file's preset, or returns the error and leaves it as is.
+    // A motion that asks for more than kMaxRefinedPoses (motion/limits.h) opens at the highest
+    // level that fits, unsaved, with a warning on motion.levels; one whose key poses alone are
+    // too many is an error.
     std::optional<PresetDiagnostic> load(const std::filesystem::path& file,
                                          std::vector<PresetDiagnostic>* warnings = nullptr);
     // Saves to file (becoming the document's path) or returns the error.

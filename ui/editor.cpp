@@ -9,6 +9,7 @@
 #include "frame_pacing.h"
 #include "keys.h"
 #include "math/quaternion.h"
+#include "motion/limits.h"
 #include "picking.h"
 #include "selection.h"
 
@@ -92,6 +93,10 @@ std::optional<Rect> Editor::itemRect(std::string_view id) const {
 
 void Editor::rebuildMotion() {
     const MotionSpec& spec = document_.motion();
+    // A level dragged past the limit (motion/limits.h) is not built: the edit is refused when it
+    // ends, and the last motion stays until then. Counting allocates nothing.
+    if (refinedPoseCount(spec.keyPoses.size(), spec.closed, spec.subdivision) > kMaxRefinedPoses)
+        return;
     if (motion_.update(spec)) {
         analysis_ = analyzeMotion(motion_.path());
         speedsDirty_ = true;
@@ -344,8 +349,8 @@ void Editor::frame(double dt) {
     }
     handleViewport();
     if (std::optional<PresetDiagnostic> refused = document_.takeRejection()) {
-        showError("The edit was undone: it would make the preset invalid.\n\n" + refused->path +
-                  ": " + refused->message);
+        showError("The edit was undone: the preset would be invalid or too large.\n\n" +
+                  refused->path + ": " + refused->message);
     }
 
     // Playback advances time; the timing map gives u.

@@ -12,6 +12,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "document.h"
+#include "motion/limits.h"
 #include "support/test_support.h"
 #include "support/ui_support.h"
 
@@ -123,6 +124,60 @@ TEST(Document, AnEditThatWouldMakeThePresetInvalidIsUndoneAndSaysWhy) {
     // A valid edit goes through and leaves no rejection.
     EXPECT_TRUE(doc.apply("Move", [](Preset& p) { p.motion.keyPoses[1].position.y = 2.0; }));
     EXPECT_FALSE(doc.takeRejection().has_value());
+}
+
+// 8,193 identical key poses (open, jarek), as the reproducer: 2,097,153 refined poses at
+// 8 levels, one more than kMaxRefinedPoses; 1,048,577 at 7, the highest level within it.
+namespace {
+Preset manyKeyPoses(int levels) {
+    Preset preset;
+    preset.motion.keyPoses.assign(8'193, KeyPose{});
+    preset.motion.subdivision = {Scheme::Jarek, levels, 0.5};
+    return preset;
+}
+}  // namespace
+
+TEST(Document, AnEditThatAsksForMoreRefinedPosesThanTheLimitIsUndoneAndSaysWhy) {
+    ui::Document doc;
+    doc.reset(manyKeyPoses(4));
+    EXPECT_FALSE(doc.apply("Change levels", [](Preset& p) { p.motion.subdivision.levels = 8; }));
+    EXPECT_EQ(doc.motion().subdivision.levels, 4);
+    EXPECT_FALSE(doc.canUndo());
+    const std::optional<PresetDiagnostic> why = doc.takeRejection();
+    ASSERT_TRUE(why.has_value());
+    EXPECT_EQ(why->path, "motion.levels");
+    EXPECT_EQ(why->message,
+              "8193 key poses (open) at 8 levels ask for 2097153 refined poses, more than the "
+              "limit of 2097152 (about 1.0 GB); lower the levels to 7 or fewer");
+    // The highest level within the limit is accepted.
+    EXPECT_TRUE(doc.apply("Change levels", [](Preset& p) { p.motion.subdivision.levels = 7; }));
+    EXPECT_FALSE(doc.takeRejection().has_value());
+}
+
+TEST(Document, APresetThatAsksForMoreRefinedPosesThanTheLimitOpensAtTheHighestLevelThatFits) {
+    const fs::path dir = scratch("limits");
+    ASSERT_FALSE(savePreset(dir / "many.json", manyKeyPoses(8)).has_value());
+    ui::Document doc;
+    std::vector<PresetDiagnostic> warnings;
+    EXPECT_FALSE(doc.load(dir / "many.json", &warnings).has_value());
+    EXPECT_EQ(doc.path(), dir / "many.json");
+    EXPECT_EQ(doc.motion().keyPoses.size(), 8'193u);
+    EXPECT_EQ(doc.motion().subdivision.levels, 7);
+    EXPECT_LE(refinedPoseCount(8'193, false, doc.motion().subdivision), kMaxRefinedPoses);
+    EXPECT_TRUE(doc.dirty());  // it differs from the file until it is saved
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_EQ(warnings[0].file, (dir / "many.json").string());
+    EXPECT_EQ(warnings[0].path, "motion.levels");
+    EXPECT_NE(warnings[0].message.find("ask for 2097153 refined poses"), std::string::npos);
+    EXPECT_NE(warnings[0].message.find("opened at 7 levels, unsaved"), std::string::npos);
+    // Saved, it opens as it is.
+    EXPECT_FALSE(doc.save().has_value());
+    ui::Document again;
+    warnings.clear();
+    EXPECT_FALSE(again.load(dir / "many.json", &warnings).has_value());
+    EXPECT_TRUE(warnings.empty());
+    EXPECT_FALSE(again.dirty());
+    EXPECT_EQ(again.motion().subdivision.levels, 7);
 }
 
 namespace {
