@@ -81,7 +81,9 @@ Pose Polyscrew::evaluate(double u) const {
     int k = 0;
     double t = 0.0;
     locate(u, k, t);
-    // The end of a segment is its next key pose, exactly (t == 0 is exact by construction).
+    // The ends of a segment are its key poses, exactly: a screw is exact at t == 0 by
+    // construction, but lerp + slerp goes through the quaternion and back.
+    if (t == 0.0) return keyPoses_[static_cast<std::size_t>(k)];
     if (t == 1.0) return keyPoses_[static_cast<std::size_t>((k + 1) % keyPoseCount())];
     return evaluateSegment(k, t);
 }
