@@ -87,10 +87,11 @@ motionlab_test(drive_tests LABEL core
     support/alloc_counter.cpp
   LIBRARIES motionlab_drive motionlab_preset)
 
-# End-to-end tests of the command-line tool: they run the built binary and parse its output.
+# End-to-end tests of the command-line tool: they run the built binary and parse its output
+# (finite_output_test runs the tool in-process, through motionlab_cli, to be fast).
 motionlab_test(cli_tests LABEL cli
-  SOURCES cli/cli_test.cpp cli/help_test.cpp
-  LIBRARIES motionlab_preset motionlab_drive nlohmann_json::nlohmann_json)
+  SOURCES cli/cli_test.cpp cli/help_test.cpp cli/finite_output_test.cpp
+  LIBRARIES motionlab_cli motionlab_preset motionlab_drive nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE MOTIONLAB_CLI_PATH="$<TARGET_FILE:motionlab-cli>")
 add_dependencies(cli_tests motionlab-cli)
 
