@@ -243,7 +243,7 @@ TEST(PresetBugs, ErrorsNameTheFieldAndWhatWasExpected) {
          "bugs.recording.bug", "expected the id of one of the 1 bugs, 0 to 0, found 2"},
         {R"({"bugs": [{"behavior": "controlled", "position": [0, 0]}],
              "recording": {"bug": -1, "targets": []}})",
-         "bugs.recording.bug", "expected an integer from 0 to 9999999, found the number -1"},
+         "bugs.recording.bug", "expected an integer from 0 to 999999, found the number -1"},
         {R"({"bugs": [{"behavior": "controlled", "position": [0, 0],
                        "path": {"keyposes": [[0, 0, 0], [1, 2, 3]]}}],
              "recording": {"bug": 0, "targets": []}})",
