@@ -501,19 +501,21 @@ void Editor::drawViewportToolbar() {
 
 void Editor::drawBottomPanel(const Rect& area) {
     beginPanel("##bottom", area, ImGuiWindowFlags_NoScrollbar);
+    const float scale = ImGui::GetFontSize() / 13.0f;
     timing_.assign(document_.motion(), playback_.duration);
-    if (ImGui::Button(playback_.playing ? "Pause" : "Play", ImVec2(60, 0)))
+    if (ImGui::Button(playback_.playing ? "Pause" : "Play", ImVec2(60.0f * scale, 0.0f)))
         playback_.playing = !playback_.playing;
     noteItem("play");
     ImGui::SameLine();
     ImGui::Checkbox("Loop", &playback_.loop);
     ImGui::SameLine();
-    ImGui::SetNextItemWidth(120);
-    ImGui::SliderScalar("##speed", ImGuiDataType_Double, &playback_.speed, &kMinSpeed, &kMaxSpeed,
-                        "Speed %.2fx");
+    ImGui::SetNextItemWidth(120.0f * scale);
+    // A drag field, not a slider: a slider's grab would sit on the label's first letters.
+    ImGui::DragScalar("##speed", ImGuiDataType_Double, &playback_.speed, 0.01f, &kMinSpeed,
+                      &kMaxSpeed, "Speed %.2fx", ImGuiSliderFlags_AlwaysClamp);
     noteItem("playback.speed");
     ImGui::SameLine();
-    ImGui::SetNextItemWidth(130);
+    ImGui::SetNextItemWidth(130.0f * scale);
     if (timing_.timed()) {
         // With key times the motion ends at the timing map's end; the field shows it.
         double end = timing_.endTime();
@@ -548,7 +550,7 @@ void Editor::drawBottomPanel(const Rect& area) {
     ImGui::SameLine(0.0f, 0.0f);
     ImGui::TextUnformatted(readout);
     noteItem("playback.readout");
-    drawTimeline(34.0f);
+    drawTimeline(34.0f * scale);
     drawPlots();
     ImGui::End();
 }
@@ -565,7 +567,8 @@ void Editor::drawTimeline(float height) {
                end;
     };
     const int n = static_cast<int>(doc.motion().keyPoses.size());
-    const float markerY = p0.y + 9.0f;
+    const float scale = ImGui::GetFontSize() / 13.0f;
+    const float markerY = p0.y + 9.0f * scale;
     ImGui::InvisibleButton("##timeline", ImVec2(width, height));
     noteItem("timeline");
 
@@ -575,10 +578,10 @@ void Editor::drawTimeline(float height) {
         keyTimeDrag_ = -1;
         keyTimeEditing_ = false;
         const ImVec2 mouse = ImGui::GetIO().MousePos;
-        float best = 7.0f;
+        float best = 7.0f * scale;
         for (int j = 0; j < n; ++j) {
             const float d = std::abs(mouse.x - timeX(timing_.keyTime(j)));
-            if (d <= best && std::abs(mouse.y - markerY) <= 6.0f) {
+            if (d <= best && std::abs(mouse.y - markerY) <= 6.0f * scale) {
                 best = d;
                 keyTimeDrag_ = j;
             }
@@ -619,39 +622,40 @@ void Editor::drawTimeline(float height) {
     const ImVec2 p1(p0.x + width, p0.y + height);
     list->AddRectFilled(p0, p1, IM_COL32(35, 36, 40, 255), 3.0f);
     // Ticks in seconds: labelled major ticks, a minor tick between.
-    const double step = niceStep(end, std::max(2.0, width / 70.0));
+    const double step = niceStep(end, std::max(2.0, width / (70.0 * scale)));
     const ImU32 tick = IM_COL32(120, 120, 130, 255);
     for (int i = 0; i <= 2 * static_cast<int>(end / step + 1e-9); ++i) {
         const double t = 0.5 * step * i;
         const float x = timeX(t);
         const bool major = i % 2 == 0;
-        list->AddLine(ImVec2(x, p1.y - (major ? 10.0f : 5.0f)), ImVec2(x, p1.y), tick);
-        if (major && x + 30.0f < p1.x) {
+        list->AddLine(ImVec2(x, p1.y - (major ? 10.0f : 5.0f) * scale), ImVec2(x, p1.y), tick);
+        if (major && x + 30.0f * scale < p1.x) {
             char text[16];
             std::snprintf(text, sizeof text, step < 1.0 ? "%.1f s" : "%.0f s", t);
-            list->AddText(ImVec2(x + 2, p1.y - 24), tick, text);
+            list->AddText(ImVec2(x + 2.0f, p1.y - 24.0f * scale), tick, text);
         }
     }
     // Key poses as diamonds at their times (filled: the key poses have times).
+    const float m = 5.0f * scale;  // the key markers' half size
     for (int j = 0; j < n; ++j) {
         const float x = timeX(timing_.keyTime(j));
         const ImU32 c = j == doc.selected() ? IM_COL32(255, 220, 90, 255)
                         : doc.isSelected(j) ? IM_COL32(255, 170, 60, 255)
                                             : IM_COL32(200, 200, 210, 255);
-        const ImVec2 q[4] = {ImVec2(x, markerY - 5), ImVec2(x + 5, markerY), ImVec2(x, markerY + 5),
-                             ImVec2(x - 5, markerY)};
+        const ImVec2 q[4] = {ImVec2(x, markerY - m), ImVec2(x + m, markerY), ImVec2(x, markerY + m),
+                             ImVec2(x - m, markerY)};
         if (timing_.timed()) {
             list->AddQuadFilled(q[0], q[1], q[2], q[3], c);
         } else {
             list->AddQuad(q[0], q[1], q[2], q[3], c, 1.5f);
         }
         items_.push_back(
-            {"timeline.key." + std::to_string(j), Rect{x - 5.0f, markerY - 5.0f, 10.0f, 10.0f}});
+            {"timeline.key." + std::to_string(j), Rect{x - m, markerY - m, 2.0f * m, 2.0f * m}});
     }
     const float x = timeX(playback_.time);
     list->AddLine(ImVec2(x, p0.y), ImVec2(x, p1.y), IM_COL32(255, 90, 70, 255), 2.0f);
-    list->AddTriangleFilled(ImVec2(x - 5, p0.y), ImVec2(x + 5, p0.y), ImVec2(x, p0.y + 7),
-                            IM_COL32(255, 90, 70, 255));
+    list->AddTriangleFilled(ImVec2(x - 5.0f * scale, p0.y), ImVec2(x + 5.0f * scale, p0.y),
+                            ImVec2(x, p0.y + 7.0f * scale), IM_COL32(255, 90, 70, 255));
 }
 
 void Editor::drawPlots() {
