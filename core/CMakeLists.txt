@@ -52,7 +52,7 @@ motionlab_core_library(bugs
 
 motionlab_core_library(preset
   SOURCES diagnostic.cpp preset.cpp motion_section.cpp bugs_section.cpp view.cpp view_section.cpp
-          json.cpp json_reader.cpp file.cpp
+          json.cpp json_reader.cpp file.cpp atomic_file.cpp
   DEPENDS motionlab_motion motionlab_bugs
   PRIVATE_DEPENDS motionlab_text nlohmann_json::nlohmann_json)
 

@@ -1,7 +1,5 @@
 #include "app_settings.h"
 
-#include <unistd.h>
-
 #include <chrono>
 #include <cstdlib>
 #include <ctime>
@@ -10,6 +8,8 @@
 #include <sstream>
 #include <string>
 #include <system_error>
+
+#include "preset/atomic_file.h"
 
 namespace motionlab::ui {
 
@@ -80,23 +80,8 @@ std::optional<std::string> writeFileAtomically(const fs::path& file, const std::
     std::error_code ec;
     fs::create_directories(file.parent_path(), ec);
     if (ec) return "cannot create " + file.parent_path().string() + ": " + ec.message();
-    const fs::path temporary = file.parent_path() / ("." + file.filename().string() + ".tmp-" +
-                                                     std::to_string(::getpid()));
-    {
-        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-        out << text;
-        out.flush();
-        if (!out) {
-            fs::remove(temporary, ec);
-            return "cannot write " + temporary.string();
-        }
-    }
-    fs::rename(temporary, file, ec);
-    if (ec) {
-        std::error_code ignored;
-        fs::remove(temporary, ignored);
-        return "cannot replace " + file.string() + ": " + ec.message();
-    }
+    if (std::optional<std::string> reason = replaceFileAtomically(file, text))
+        return file.string() + ": not saved: " + *reason;
     return std::nullopt;
 }
 

@@ -54,8 +54,9 @@ struct Autosave {
     void remove() const;
 };
 
-// Writes text to file atomically (temporary file in the same folder, then rename). Creates
-// the folder when missing. Returns an error message, or nothing on success.
+// Writes text to file atomically as savePreset does (replaceFileAtomically: through symbolic
+// links, a temporary file in the target's folder renamed over it). Creates the folder when
+// missing. Returns an error message naming the file, or nothing on success.
 std::optional<std::string> writeFileAtomically(const std::filesystem::path& file,
                                                const std::string& text);
 

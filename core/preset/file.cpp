@@ -1,9 +1,8 @@
-// Preset files: reading a whole file with precise errors, and saving atomically
-// (write and sync a temporary file in the same folder, rename it over the target, then sync
-// the folder).
+// Preset files: reading a whole file or stream with precise errors, and saving atomically
+// (preset/atomic_file.h: through symbolic links, in the target's folder, renamed over it).
 // [SECTION] Reading
-// [SECTION] Atomic save
-#include <atomic>
+// [SECTION] Saving
+#include <algorithm>
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
@@ -11,9 +10,9 @@
 #include <new>
 #include <system_error>
 
-#include <fcntl.h>   // open (a folder, to sync it)
-#include <unistd.h>  // getpid, fsync, close
+#include <sys/stat.h>  // fstat
 
+#include "preset/atomic_file.h"
 #include "preset/preset.h"
 
 namespace motionlab {
@@ -25,12 +24,6 @@ namespace {
 // Larger files are refused unread: no preset comes near this size, and reading a huge or
 // endless file (a device, say) must not exhaust memory.
 constexpr std::size_t kMaxPresetBytes = std::size_t{64} << 20;
-
-// How many temporary names savePreset tries when one is already taken.
-constexpr int kTemporaryNameAttempts = 8;
-// Bytes of the target's file name kept in the temporary name, so that it stays within the
-// usual 255-byte limit of a file name.
-constexpr std::size_t kTemporaryNameStemBytes = 200;
 
 struct FileCloser {
     void operator()(std::FILE* f) const { std::fclose(f); }
@@ -47,6 +40,44 @@ PresetDiagnostic fileError(const fs::path& file, std::string message) {
 
 // [SECTION] Reading
 
+// The rest of stream into text, at most kMaxPresetBytes. A regular file (also one redirected to
+// standard input) that is larger is refused unread; another stream (a pipe, a device) is read
+// to one byte past the limit to tell a stream of exactly the limit from a larger one, and
+// refused there (an endless stream ends there too). Returns the reason it cannot be read,
+// naming label.
+std::optional<PresetDiagnostic> readStream(std::FILE* stream, const std::string& label,
+                                           std::string& text) {
+    const auto tooLarge = [&] {
+        return PresetDiagnostic{label, "", "is larger than 64 MiB, too large for a preset"};
+    };
+    text.clear();
+    struct stat status {};
+    if (::fstat(::fileno(stream), &status) == 0 && S_ISREG(status.st_mode)) {
+        const auto size = static_cast<std::uintmax_t>(std::max<off_t>(status.st_size, 0));
+        const auto offset = static_cast<std::uintmax_t>(std::max(std::ftell(stream), 0L));
+        const std::uintmax_t left = size - std::min(offset, size);
+        if (left > kMaxPresetBytes) return tooLarge();
+        text.reserve(static_cast<std::size_t>(left) + 1);  // the file may grow meanwhile
+    } else {
+        // Room for the longest stream allowed, so that a long one is not copied at every
+        // doubling: the system provides the pages only as they are written.
+        text.reserve(kMaxPresetBytes + 1);
+    }
+    char buffer[64 * 1024];
+    for (;;) {
+        const std::size_t wanted = std::min(sizeof buffer, kMaxPresetBytes + 1 - text.size());
+        errno = 0;
+        const std::size_t got = std::fread(buffer, 1, wanted, stream);
+        text.append(buffer, got);
+        if (text.size() > kMaxPresetBytes) return tooLarge();
+        if (got < wanted) break;  // the end, or an error
+    }
+    if (std::ferror(stream))
+        return PresetDiagnostic{label, "",
+                                "cannot be read: " + errnoMessage(errno != 0 ? errno : EIO)};
+    return std::nullopt;
+}
+
 // The whole content of a regular file into text, or the reason it cannot be read.
 std::optional<PresetDiagnostic> readFile(const fs::path& file, std::string& text) {
     std::error_code ec;
@@ -57,21 +88,15 @@ std::optional<PresetDiagnostic> readFile(const fs::path& file, std::string& text
     if (!fs::is_regular_file(status)) return fileError(file, "is not a regular file");
     const UniqueFile in(std::fopen(file.c_str(), "rb"));
     if (!in) return fileError(file, "cannot be read: " + errnoMessage(errno));
-    text.clear();
-    char buffer[16 * 1024];
-    std::size_t got = 0;
-    do {
-        got = std::fread(buffer, 1, sizeof buffer, in.get());
-        if (text.size() + got > kMaxPresetBytes)
-            return fileError(file, "is larger than 64 MiB, too large for a preset");
-        text.append(buffer, got);
-    } while (got == sizeof buffer);
-    if (std::ferror(in.get())) return fileError(file, "cannot be read: " + errnoMessage(errno));
-    return std::nullopt;
+    return readStream(in.get(), file.string(), text);
 }
 
-// fileError for the last line of defence, when memory may be exhausted: if the diagnostic
-// cannot be allocated, one with empty fields is returned rather than an exception thrown.
+bool isBlank(std::string_view text) {
+    return text.find_first_not_of(" \t\r\n") == std::string_view::npos;
+}
+
+// A diagnostic for the last line of defence, when memory may be exhausted: if it cannot be
+// allocated, one with empty fields is returned rather than an exception thrown.
 PresetDiagnostic fileErrorOrEmpty(const fs::path& file, const char* message) noexcept {
     try {
         return fileError(file, message);
@@ -86,68 +111,23 @@ PresetLoadResult failedLoad(const fs::path& file, const char* message) noexcept 
     return result;
 }
 
-// [SECTION] Atomic save
-
-std::atomic<unsigned> temporaryCounter{0};
-
-// ".<name>.tmp-<pid>-<n>" next to file: hidden, and unique per process and call.
-fs::path temporaryPath(const fs::path& file) {
-    const std::string stem = file.filename().string().substr(0, kTemporaryNameStemBytes);
-    const std::string name = "." + stem + ".tmp-" + std::to_string(::getpid()) + "-" +
-                             std::to_string(temporaryCounter.fetch_add(1));
-    return file.parent_path() / name;
-}
-
-// errno after a failed call, or EIO should the call not have set it (so it is never 0).
-int lastError() {
-    return errno != 0 ? errno : EIO;
-}
-
-// Creates a new file at path (never an existing one: that fails with EEXIST) holding text,
-// flushed to the disk. Returns 0, or the errno of the failure; created tells whether the file
-// had been created. On a failure after creation the file is removed again.
-int writeNewFile(const fs::path& path, std::string_view text, bool& created) {
-    errno = 0;
-    std::FILE* out = std::fopen(path.c_str(), "wbx");
-    created = out != nullptr;
-    if (!out) return lastError();
-    int error = 0;
-    if (std::fwrite(text.data(), 1, text.size(), out) != text.size()) error = lastError();
-    if (error == 0 && std::fflush(out) != 0) error = lastError();
-    if (error == 0 && ::fsync(::fileno(out)) != 0) error = lastError();
-    if (std::fclose(out) != 0 && error == 0) error = lastError();
-    if (error != 0) {
-        std::error_code ignored;
-        fs::remove(path, ignored);
+PresetLoadResult failedLoad(const std::string& label, const char* message) noexcept {
+    PresetLoadResult result;
+    try {
+        result.error = PresetDiagnostic{label, "", message};
+    } catch (...) {
+        result.error = PresetDiagnostic{};
     }
-    return error;
+    return result;
 }
 
-// Writes text to a fresh temporary file next to file, trying the next name while a name is
-// taken. Returns its path, or nothing with the reason in reason.
-std::optional<fs::path> writeTemporaryFile(const fs::path& file, std::string_view text,
-                                           std::string& reason) {
-    for (int attempt = 0; attempt < kTemporaryNameAttempts; ++attempt) {
-        const fs::path temporary = temporaryPath(file);
-        bool created = false;
-        const int error = writeNewFile(temporary, text, created);
-        if (error == 0) return temporary;
-        if (!created && error == EEXIST) continue;
-        reason = (created ? "cannot write the temporary file: "
-                          : "cannot create a temporary file in the folder: ") +
-                 errnoMessage(error);
-        return std::nullopt;
-    }
-    reason = "cannot find an unused temporary file name";
-    return std::nullopt;
+PresetLoadResult failedLoad(PresetDiagnostic error) {
+    PresetLoadResult result;
+    result.error = std::move(error);
+    return result;
 }
 
-// A replaced file keeps its permissions. Best effort: the save does not fail over this.
-void copyPermissions(const fs::path& from, const fs::path& to) {
-    std::error_code ec;
-    const fs::file_status status = fs::status(from, ec);
-    if (!ec && fs::is_regular_file(status)) fs::permissions(to, status.permissions(), ec);
-}
+// [SECTION] Saving
 
 // savePreset writes only what loadPreset accepts: the text is parsed back first, so the
 // rules of a valid preset live in one place, the loader.
@@ -159,66 +139,35 @@ std::optional<PresetDiagnostic> checkLoadsBack(const fs::path& file, const std::
     return error;
 }
 
-// rename(2) replaces anything but a folder, so a device, FIFO or socket at the target would
-// silently become a regular file: only a regular file (or nothing) is replaced. A folder needs
-// no check here, since rename refuses to put a file in its place. When the target's status
-// cannot be read, the later steps report the failure.
-std::optional<PresetDiagnostic> checkReplaceable(const fs::path& file) {
-    std::error_code ec;
-    const fs::file_status status = fs::status(file, ec);
-    if (ec || !fs::exists(status) || fs::is_regular_file(status) || fs::is_directory(status))
-        return std::nullopt;
-    return fileError(file, "not saved: the file exists and is not a regular file");
-}
-
-// Asks the system to write the folder's entries to disk, so that a rename into it survives a
-// crash of the machine too. Best effort: the file is already in place, and a folder that cannot
-// be opened or synced (some file systems refuse) does not undo the save.
-void syncFolder(const fs::path& folder) {
-    const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    if (fd < 0) return;
-    ::fsync(fd);
-    ::close(fd);
-}
-
-std::optional<PresetDiagnostic> replaceAtomically(const fs::path& file, std::string_view text) {
-    const fs::path folder = file.parent_path().empty() ? fs::path(".") : file.parent_path();
-    std::error_code ec;
-    const fs::file_status folderStatus = fs::status(folder, ec);
-    if (folderStatus.type() == fs::file_type::not_found)
-        return fileError(file, "not saved: the folder " + folder.string() + " does not exist");
-    if (!ec && !fs::is_directory(folderStatus))
-        return fileError(file, "not saved: " + folder.string() + " is not a folder");
-    if (std::optional<PresetDiagnostic> error = checkReplaceable(file)) return error;
-    std::string reason;
-    const std::optional<fs::path> temporary = writeTemporaryFile(file, text, reason);
-    if (!temporary) return fileError(file, "not saved: " + reason);
-    copyPermissions(file, *temporary);
-    fs::rename(*temporary, file, ec);
-    if (!ec) {
-        syncFolder(folder);
-        return std::nullopt;
-    }
-    std::error_code ignored;
-    fs::remove(*temporary, ignored);
-    return fileError(file, "not saved: cannot replace the file: " + ec.message());
-}
-
 }  // namespace
 
 PresetLoadResult loadPreset(const fs::path& file) {
     try {
         std::string text;
-        if (std::optional<PresetDiagnostic> error = readFile(file, text)) {
-            PresetLoadResult result;
-            result.error = std::move(error);
-            return result;
-        }
+        if (std::optional<PresetDiagnostic> error = readFile(file, text))
+            return failedLoad(std::move(*error));
         return parsePreset(text, file.string());
     } catch (const std::bad_alloc&) {
         return failedLoad(file, "out of memory while reading the preset");
     } catch (...) {
         return failedLoad(file, "internal error while reading the preset");
+    }
+}
+
+PresetLoadResult loadPreset(std::FILE* stream, const std::string& fileLabel) {
+    try {
+        std::string text;
+        if (std::optional<PresetDiagnostic> error = readStream(stream, fileLabel, text))
+            return failedLoad(std::move(*error));
+        if (isBlank(text)) {
+            return failedLoad(PresetDiagnostic{
+                fileLabel, "", "the input is empty; expected a motionlab preset (a JSON object)"});
+        }
+        return parsePreset(text, fileLabel);
+    } catch (const std::bad_alloc&) {
+        return failedLoad(fileLabel, "out of memory while reading the preset");
+    } catch (...) {
+        return failedLoad(fileLabel, "internal error while reading the preset");
     }
 }
 
@@ -228,7 +177,9 @@ std::optional<PresetDiagnostic> savePreset(const fs::path& file, const Preset& p
             return fileError(file, "not saved: the path names a folder, not a file");
         const std::string text = serializePreset(preset);
         if (std::optional<PresetDiagnostic> error = checkLoadsBack(file, text)) return error;
-        return replaceAtomically(file, text);
+        if (std::optional<std::string> reason = replaceFileAtomically(file, text))
+            return fileError(file, "not saved: " + *reason);
+        return std::nullopt;
     } catch (const std::bad_alloc&) {
         return fileErrorOrEmpty(file, "not saved: out of memory");
     } catch (...) {

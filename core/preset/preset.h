@@ -1,6 +1,7 @@
 // Presets: the JSON file format (see docs/presets.md), loading with precise errors, atomic save.
 #pragma once
 
+#include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -44,8 +45,13 @@ struct PresetLoadResult {
 
 // Parses preset text. fileLabel names the source in every diagnostic. Never throws.
 PresetLoadResult parsePreset(std::string_view text, const std::string& fileLabel);
-// Reads and parses a preset file. A missing or unreadable file is an error. Never throws.
+// Reads and parses a preset file. A missing or unreadable file, or one larger than 64 MiB, is an
+// error. Never throws.
 PresetLoadResult loadPreset(const std::filesystem::path& file);
+// Reads stream to its end and parses it, fileLabel naming it in every diagnostic: standard input
+// as loadPreset(stdin, "<stdin>"). At most 64 MiB and one byte are read: a longer stream is an
+// error, as is an empty one. Never throws.
+PresetLoadResult loadPreset(std::FILE* stream, const std::string& fileLabel);
 
 // The rules of a valid preset, section by section: a motion (if it has one) passes
 // validate(MotionSpec), a bug world validate(BugWorldSpec), a view validate(ViewSpec), and it
@@ -58,8 +64,11 @@ std::optional<PresetDiagnostic> validate(const Preset& preset, const std::string
 
 // The preset as JSON text (2-space indent, shortest round-trip form of every double).
 std::string serializePreset(const Preset& preset);
-// Writes the preset to a temporary file in the same folder, then renames it over file, so a
-// failed save leaves any previous file intact. Returns the error, or nothing on success.
+// Writes the preset to a temporary file in the folder of the file it replaces, then renames it
+// over that file (replaceFileAtomically, preset/atomic_file.h), so a failed save leaves any
+// previous file intact. A symbolic link at file is followed: the file it points to is replaced
+// with the same permissions (and owner where the process may), and the link stays a link.
+// Returns the error, or nothing on success.
 std::optional<PresetDiagnostic> savePreset(const std::filesystem::path& file, const Preset& preset);
 
 }  // namespace motionlab
