@@ -7,6 +7,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <ostream>
 #include <system_error>
 
@@ -112,8 +113,14 @@ bool hasOption(const Arguments& args, std::string_view name) {
 
 // [SECTION] The PRESET argument
 
+std::string presetLabel(const Arguments& args) {
+    return args.preset == kStandardInputArgument ? "<stdin>" : args.preset;
+}
+
 std::optional<Preset> load(const Arguments& args, std::ostream& err) {
-    PresetLoadResult result = loadPreset(args.preset);
+    PresetLoadResult result = args.preset == kStandardInputArgument
+                                  ? loadPreset(stdin, presetLabel(args))
+                                  : loadPreset(args.preset);
     for (const PresetDiagnostic& w : result.warnings)
         err << "warning: " << w.toString() << '\n';
     if (!result.ok()) {

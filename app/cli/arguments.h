@@ -28,7 +28,7 @@ namespace motionlab::cli {
 
 // One call's arguments, as parseArguments split them.
 struct Arguments {
-    std::string preset;  // the PRESET argument; empty only with help
+    std::string preset;  // the PRESET argument ("-" for standard input); empty only with help
     // The options given, by name without the leading "--": a flag maps to "", an option with
     // a value to its text (the last one given wins).
     std::map<std::string, std::string, std::less<>> options;
@@ -91,14 +91,14 @@ bool hasOption(const Arguments& args, std::string_view name);
 
 // [SECTION] The PRESET argument
 
-// Loads args.preset, printing its warnings on err; on failure prints the error and returns
-// nothing.
-std::optional<Preset> load(const Arguments& args, std::ostream& err);
+// The PRESET argument that names standard input.
+inline constexpr std::string_view kStandardInputArgument = "-";
 
-// [SECTION] The PRESET argument
+// args.preset as messages name it: "<stdin>" for "-", else the path as given.
+std::string presetLabel(const Arguments& args);
 
-// Loads args.preset, printing its warnings on err; on failure prints the error and returns
-// nothing.
+// Loads args.preset (standard input for "-", read to its end), printing its warnings on err; on
+// failure prints the error and returns nothing. Messages name the file by presetLabel.
 std::optional<Preset> load(const Arguments& args, std::ostream& err);
 
 // [SECTION] Help

@@ -17,7 +17,8 @@ namespace {
 void printToolHelp(std::ostream& s) {
     s << "usage: motionlab-cli COMMAND PRESET [OPTIONS]\n\n"
          "Key-pose motions through screws, smoothed by subdivision, and walking bugs (see\n"
-         "README.md, docs/presets.md, docs/subdivision.md and docs/bugs.md).\n\n"
+         "README.md, docs/presets.md, docs/subdivision.md and docs/bugs.md).\n"
+         "PRESET is a preset file, or - to read one from standard input.\n\n"
          "commands:\n";
     std::size_t width = 0;  // the longest name, and two spaces
     for (const Command& c : commands())

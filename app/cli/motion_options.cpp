@@ -68,7 +68,7 @@ std::optional<MotionSpec> loadMotion(const Arguments& args, const SubdivisionOve
     std::optional<Preset> preset = load(args, err);
     if (!preset) return std::nullopt;
     if (!preset->hasMotion()) {
-        err << "error: " << args.preset
+        err << "error: " << presetLabel(args)
             << ": has no motion section (it holds a bug world: try 'motionlab-cli simulate')\n";
         return std::nullopt;
     }

@@ -104,7 +104,8 @@ int runSimulate(const Arguments& args, std::ostream& out, std::ostream& err) {
     std::optional<Preset> preset = load(args, err);
     if (!preset) return kExitUsage;
     if (!preset->bugs) {
-        err << "error: " << args.preset << ": has no bugs section; simulate needs a bug world\n";
+        err << "error: " << presetLabel(args)
+            << ": has no bugs section; simulate needs a bug world\n";
         return kExitUsage;
     }
     BugWorldSpec spec = std::move(*preset->bugs);

@@ -52,7 +52,7 @@ int runValidate(const Arguments& args, std::ostream& out, std::ostream& err) {
     const std::optional<Preset> preset = load(args, err);
     if (!preset) return kExitUsage;
     if (!preset->hasMotion()) {
-        std::string text = args.preset;
+        std::string text = presetLabel(args);
         text += ": valid, no motion, ";
         text += describeBugs(preset->bugs.value());
         text += '\n';
@@ -68,7 +68,7 @@ int runValidate(const Arguments& args, std::ostream& out, std::ostream& err) {
     }
     if (settings.scheme != Scheme::Polyscrew)
         scheme += ", " + std::to_string(settings.levels) + " levels";
-    std::string text = args.preset + ": valid, " + std::to_string(m.keyPoses.size()) +
+    std::string text = presetLabel(args) + ": valid, " + std::to_string(m.keyPoses.size()) +
                        " key poses, " + (m.closed ? "closed" : "open") + ", " +
                        std::string(interpolationName(m.interpolation)) + ", " + scheme;
     if (preset->bugs) {

@@ -1010,3 +1010,148 @@ TEST_F(CliTest, SimulateHasHelpAndValidateDescribesBugWorlds) {
         std::string::npos)
         << v.out;
 }
+
+// [SECTION] Standard input
+
+namespace {
+
+// Runs motionlab-cli with its standard input fed by the shell: source is either a file
+// redirected in ("<file") or a pipeline that writes into it ("cat file |").
+class CliStdinTest : public CliTest {
+  protected:
+    RunResult runFed(const std::string& source, const std::vector<std::string>& args) {
+        std::string command = test::shellQuote(kCli);
+        for (const std::string& a : args)
+            command.append(" ").append(test::shellQuote(a));
+        const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
+        command.append(" >")
+            .append(test::shellQuote(out.string()))
+            .append(" 2>")
+            .append(test::shellQuote(err.string()));
+        command = source.ends_with('|') ? source + " " + command : command + " " + source;
+        const int status = std::system(command.c_str());
+        RunResult r;
+        r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        r.out = readFile(out);
+        r.err = readFile(err);
+        return r;
+    }
+    RunResult runWithInputFile(const fs::path& file, const std::vector<std::string>& args) {
+        std::string source = "<";
+        source += test::shellQuote(file.string());
+        return runFed(source, args);
+    }
+    RunResult runWithInputPipe(const fs::path& file, const std::vector<std::string>& args) {
+        std::string source = "cat ";
+        source += test::shellQuote(file.string());
+        source += " |";
+        return runFed(source, args);
+    }
+};
+
+}  // namespace
+
+TEST_F(CliStdinTest, EveryCommandReadsThePresetFromStandardInputAsFromTheFile) {
+    const std::string motion = preset("screwbender.json"), bugs = preset("sumo-ring.json");
+    const std::vector<std::pair<std::string, std::vector<std::string>>> calls = {
+        {motion, {"eval", "-", "--samples", "7"}},
+        {motion, {"eval", "-", "--times", "0,1.5", "--format", "csv"}},
+        {motion, {"screws", "-", "--refined"}},
+        {motion, {"refine", "-", "--scheme", "bspline", "--levels", "2"}},
+        {motion, {"analyze", "-", "--samples", "5"}},
+        {bugs, {"simulate", "-", "--steps", "10", "--every", "5", "--threads", "1"}},
+    };
+    for (const auto& [file, call] : calls) {
+        std::vector<std::string> fromFile = call;
+        fromFile[1] = file;
+        const RunResult expected = run(fromFile);
+        ASSERT_EQ(expected.exitCode, 0) << call[0] << ": " << expected.err;
+        ASSERT_NE(expected.out, "") << call[0];
+        for (const RunResult& r : {runWithInputFile(file, call), runWithInputPipe(file, call)}) {
+            EXPECT_EQ(r.exitCode, 0) << call[0] << ": " << r.err;
+            EXPECT_EQ(r.err, "") << call[0];
+            EXPECT_EQ(r.out, expected.out) << call[0];
+        }
+    }
+    // validate names what it read.
+    std::string described = run({"validate", motion}).out;
+    ASSERT_TRUE(described.starts_with(motion + ": valid, ")) << described;
+    described.replace(0, motion.size(), "<stdin>");
+    for (const RunResult& r : {runWithInputFile(motion, {"validate", "-"}),
+                               runWithInputPipe(motion, {"validate", "-"})}) {
+        EXPECT_EQ(r.exitCode, 0) << r.err;
+        EXPECT_EQ(r.out, described);
+    }
+    const RunResult b = runWithInputPipe(bugs, {"validate", "-"});
+    EXPECT_EQ(b.exitCode, 0) << b.err;
+    EXPECT_TRUE(b.out.starts_with("<stdin>: valid, no motion, ")) << b.out;
+}
+
+TEST_F(CliStdinTest, MessagesAboutStandardInputNameItStdin) {
+    const fs::path bad =
+        writePreset("bad.json", R"({"format":"motionlab-preset","version":1,"motion":{
+        "keyposes":[{"position":[0,0,0],"rotation":[0,0,0,1]},{"position":[1,"x",0],"rotation":[0,0,0,1]}]}})");
+    for (const char* command : {"validate", "eval", "screws", "refine", "analyze", "simulate"}) {
+        std::vector<std::string> call = {command, "-"};
+        if (std::string(command) == "simulate") call = {command, "-", "--steps", "1"};
+        const RunResult r = runWithInputPipe(bad, call);
+        EXPECT_EQ(r.exitCode, 2) << command;
+        EXPECT_EQ(r.out, "") << command;
+        EXPECT_EQ(r.err,
+                  "error: <stdin>: motion.keyposes[1].position[1]: expected a number, found the "
+                  "string \"x\"\n")
+            << command;
+    }
+    const fs::path odd =
+        writePreset("odd.json", R"({"format":"motionlab-preset","version":1,"colour":"red",
+        "motion":{"keyposes":[{"position":[0,0,0],"rotation":[0,0,0,1]},{"position":[1,0,0],"rotation":[0,0,0,1]}]}})");
+    const RunResult w = runWithInputFile(odd, {"eval", "-", "--samples", "2"});
+    EXPECT_EQ(w.exitCode, 0) << w.err;
+    EXPECT_TRUE(w.err.starts_with("warning: <stdin>: colour: unknown field, ignored")) << w.err;
+    const RunResult noBugs = runWithInputFile(odd, {"simulate", "-", "--steps", "1"});
+    EXPECT_EQ(noBugs.exitCode, 2);
+    EXPECT_NE(noBugs.err.find("error: <stdin>: has no bugs section; simulate needs a bug world\n"),
+              std::string::npos)
+        << noBugs.err;
+    const RunResult noMotion = runWithInputFile(preset("sumo-ring.json"), {"eval", "-"});
+    EXPECT_EQ(noMotion.exitCode, 2);
+    EXPECT_NE(noMotion.err.find("error: <stdin>: has no motion section"), std::string::npos)
+        << noMotion.err;
+}
+
+TEST_F(CliStdinTest, AnEmptyStandardInputIsAnError) {
+    const fs::path blank = writePreset("blank.json", " \n\t\n");
+    for (const RunResult& r :
+         {runFed("</dev/null", {"validate", "-"}), runWithInputPipe(blank, {"eval", "-"})}) {
+        EXPECT_EQ(r.exitCode, 2);
+        EXPECT_EQ(r.out, "");
+        EXPECT_EQ(r.err,
+                  "error: <stdin>: the input is empty; expected a motionlab preset (a JSON "
+                  "object)\n");
+    }
+}
+
+TEST_F(CliStdinTest, AStandardInputLargerThanTheLimitIsRefusedWithTheLimit) {
+    const std::string message = "error: <stdin>: is larger than 64 MiB, too large for a preset\n";
+    // 64 MiB and one byte through a pipe, whose size nobody knows in advance: refused once one
+    // byte past the limit has been read.
+    const RunResult piped = runFed("head -c 67108865 /dev/zero |", {"validate", "-"});
+    EXPECT_EQ(piped.exitCode, 2);
+    EXPECT_EQ(piped.out, "");
+    EXPECT_EQ(piped.err, message);
+    // A file redirected to standard input is refused by its size, unread.
+    const fs::path big = dir_ / "big.json";
+    std::ofstream(big).close();
+    fs::resize_file(big, (std::uintmax_t{64} << 20) + 1);
+    const RunResult redirected = runWithInputFile(big, {"eval", "-"});
+    EXPECT_EQ(redirected.exitCode, 2);
+    EXPECT_EQ(redirected.out, "");
+    EXPECT_EQ(redirected.err, message);
+}
+
+TEST_F(CliStdinTest, AFileNamedDashIsReadThroughAPathThatIsNotADash) {
+    const fs::path dash = writePreset("-", readFile(preset("two-poses.json")));
+    const RunResult r = run({"validate", (dir_ / "-").string()});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(r.out, dash.string() + ": valid, 2 key poses, open, screw, polyscrew\n");
+}
