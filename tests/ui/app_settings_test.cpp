@@ -5,7 +5,9 @@
 #include <cstdlib>  // setenv
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
+#include <vector>
 
 #include "app_settings.h"
 #include "support/ui_support.h"
@@ -33,6 +35,32 @@ TEST(AppSettings, RecentFilesRoundTripWithoutDuplicates) {
     // A broken settings file is ignored, not an error.
     std::ofstream(dir / "broken.json") << "{ not json";
     EXPECT_TRUE(ui::AppSettings::load(dir / "broken.json").recentFiles.empty());
+    fs::remove_all(dir);
+}
+
+TEST(AppSettings, SettingsAndTheAutosaveAreSavedThroughSymbolicLinks) {
+    // As a preset is (savePreset): a dotfiles setup links settings.json elsewhere, and a save
+    // must update that file, not replace the link.
+    const fs::path dir = scratch("settings-link");
+    fs::create_directories(dir / "dotfiles");
+    std::ofstream(dir / "dotfiles" / "settings.json") << "{}";
+    fs::create_directories(dir / "config");
+    fs::create_symlink("../dotfiles/settings.json", dir / "config" / "settings.json");
+    ui::AppSettings s;
+    s.noteRecent("/tmp/a.json");
+    EXPECT_FALSE(s.save(dir / "config" / "settings.json").has_value());
+    EXPECT_TRUE(fs::is_symlink(fs::symlink_status(dir / "config" / "settings.json")));
+    EXPECT_EQ(ui::AppSettings::load(dir / "dotfiles" / "settings.json").recentFiles,
+              std::vector<fs::path>{"/tmp/a.json"});
+
+    ui::Autosave autosave{dir / "state"};
+    fs::create_directories(autosave.folder);
+    fs::create_symlink("../dotfiles/autosave.json", autosave.presetFile());
+    EXPECT_FALSE(autosave.write("{}\n", "/tmp/a.json").has_value());
+    EXPECT_TRUE(fs::is_symlink(fs::symlink_status(autosave.presetFile())));
+    std::ifstream in(dir / "dotfiles" / "autosave.json");
+    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "{}\n");
+    EXPECT_EQ(autosave.originalFile(), fs::path("/tmp/a.json"));
     fs::remove_all(dir);
 }
 
