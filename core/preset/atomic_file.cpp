@@ -22,6 +22,9 @@ namespace {
 
 // How many temporary names a save tries when one is already taken.
 constexpr int kTemporaryNameAttempts = 8;
+// How many symbolic links a save follows in a row before it gives up (Linux's own limit for a
+// path).
+constexpr int kMaxSymbolicLinks = 40;
 // Bytes of the target's file name kept in the temporary name, so that it stays within the
 // usual 255-byte limit of a file name.
 constexpr std::size_t kTemporaryNameStemBytes = 200;
@@ -35,10 +38,11 @@ int lastError() {
     return errno != 0 ? errno : EIO;
 }
 
-}  // namespace
-
 // [SECTION] Symbolic links
 
+// The file a save of file writes to: file itself, or the end of the chain of symbolic links that
+// starts there (which need not exist). Nothing, with the reason in reason, for a chain longer
+// than kMaxSymbolicLinks (a loop) or a link that cannot be read.
 std::optional<fs::path> resolveSymbolicLinks(const fs::path& file, std::string& reason) {
     fs::path path = file;
     for (int links = 0;; ++links) {
@@ -63,8 +67,6 @@ std::optional<fs::path> resolveSymbolicLinks(const fs::path& file, std::string& 
         path = target.is_absolute() ? target : path.parent_path() / target;
     }
 }
-
-namespace {
 
 // [SECTION] The temporary file
 

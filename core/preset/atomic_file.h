@@ -10,15 +10,12 @@
 
 namespace motionlab {
 
-// How many symbolic links replaceFileAtomically follows in a row before it gives up (Linux's
-// own limit for a path).
-inline constexpr int kMaxSymbolicLinks = 40;
-
 // Makes file hold text, so that a reader sees the old content or the new one and a failure at
 // any step leaves the old file as it was:
 // - file is first resolved: a symbolic link (a chain of them, relative ones against the folder
 //   of the link) is followed to the file it points to, which is then replaced, and the links
-//   stay links. A dangling link creates the file it names, if that file's folder exists.
+//   stay links; more than 40 links in a row (a loop) are an error. A dangling link creates the file
+//   it names, if that file's folder exists.
 // - text goes to a new hidden file ".<name>.tmp-<pid>-<n>" in the folder of that target,
 //   created exclusively, written, given the target's owner and group (as root, or where the
 //   system allows it: best effort) and permissions, synced; then renamed over the target, and
@@ -30,11 +27,5 @@ inline constexpr int kMaxSymbolicLinks = 40;
 // the target added when it is not file itself. Does not create folders. Throws only bad_alloc.
 std::optional<std::string> replaceFileAtomically(const std::filesystem::path& file,
                                                  std::string_view text);
-
-// The file a save of file writes to: file itself, or the end of the chain of symbolic links that
-// starts there (which need not exist). Nothing, with the reason in reason, for a chain longer
-// than kMaxSymbolicLinks (a loop) or a link that cannot be read.
-std::optional<std::filesystem::path> resolveSymbolicLinks(const std::filesystem::path& file,
-                                                          std::string& reason);
 
 }  // namespace motionlab

@@ -81,6 +81,24 @@ TEST(Document, LoadFailureLeavesEverythingAndSaveAsSetsThePath) {
     fs::remove_all(dir);
 }
 
+TEST(Document, ADocumentOpenedThroughALinkIsSavedToTheLinksTarget) {
+    const fs::path dir = scratch("link");
+    fs::create_directories(dir / "real");
+    ui::Document first;
+    ASSERT_FALSE(first.saveAs(dir / "real" / "motion.json").has_value());
+    fs::create_symlink("real/motion.json", dir / "link.json");
+    ui::Document doc;
+    ASSERT_FALSE(doc.load(dir / "link.json").has_value());
+    doc.apply("Rename", [](Preset& p) { p.name = "renamed"; });
+    ASSERT_FALSE(doc.save().has_value());
+    EXPECT_EQ(doc.path(), dir / "link.json");
+    EXPECT_TRUE(fs::is_symlink(fs::symlink_status(dir / "link.json")));
+    ui::Document reread;
+    ASSERT_FALSE(reread.load(dir / "real" / "motion.json").has_value());
+    EXPECT_EQ(reread.preset().name, "renamed");
+    fs::remove_all(dir);
+}
+
 TEST(Document, AddStartsAMotionWhenThereAreNoKeyPoses) {
     ui::Document doc;
     Preset empty;
