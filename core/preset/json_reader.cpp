@@ -4,6 +4,8 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <set>
 #include <utility>
 
 #include "text/format.h"
@@ -112,9 +114,44 @@ std::string syntaxReason(std::string_view what) {
     return validUtf8(reason);
 }
 
+// The fields of one object as nlohmann's ordered_json keeps them: a vector in file order.
+using Fields = Json::object_t::Container;
+
+// Finds the field of an object by key in logarithmic time once the object has many fields:
+// ordered_json itself searches linearly, which made an object of n keys cost n^2 to build.
+// It holds the fields' positions, ordered by key; the keys stay in the object.
+class FieldIndex {
+  public:
+    explicit FieldIndex(const Fields& fields) : byKey_(KeyLess{&fields}) {
+        for (std::size_t i = 0; i < fields.size(); ++i)
+            byKey_.insert(i);
+    }
+    std::optional<std::size_t> find(std::string_view key) const {
+        const auto it = byKey_.find(key);
+        if (it == byKey_.end()) return std::nullopt;
+        return *it;
+    }
+    // Adds the field at position i, whose key is not in the index yet.
+    void add(std::size_t i) { byKey_.insert(i); }
+
+  private:
+    struct KeyLess {
+        using is_transparent = void;
+        const Fields* fields;  // the object's heap storage, which does not move while it is open
+        std::string_view key(std::size_t i) const { return (fields->begin() + i)->first; }
+        bool operator()(std::size_t a, std::size_t b) const { return key(a) < key(b); }
+        bool operator()(std::size_t a, std::string_view b) const { return key(a) < b; }
+        bool operator()(std::string_view a, std::size_t b) const { return a < key(b); }
+    };
+    std::set<std::size_t, KeyLess> byKey_;
+};
+
 // Builds the document from nlohmann's SAX events. Unlike nlohmann's own DOM parser it knows
 // the JSON path of the value being read, so a number overflow can name its field, and it
-// notices a key repeated within one object. Nesting depth costs heap, not stack.
+// notices a key repeated within one object. Nesting depth costs heap, not stack. Every event
+// costs constant time, or logarithmic in the number of fields of its object for a key (so a
+// document of any shape is built in time about linear in its size); the path is built only
+// when a message reports it, in time linear in its length.
 class DocumentBuilder final : public nlohmann::json_sax<Json> {
   public:
     struct Error {
@@ -122,7 +159,7 @@ class DocumentBuilder final : public nlohmann::json_sax<Json> {
         std::string token;     // the last token read
         int id = 0;            // nlohmann's exception id
         std::string what;      // nlohmann's message
-        std::string path;      // JSON path of the value being read
+        std::string path;      // JSON path of the value being read, for a number overflow
     };
 
     explicit DocumentBuilder(ParseContext& context) : context_(context) {}
@@ -144,15 +181,24 @@ class DocumentBuilder final : public nlohmann::json_sax<Json> {
     bool end_array() override { return close(); }
     bool parse_error(std::size_t byte, const std::string& token,
                      const nlohmann::json::exception& ex) override {
-        error_ = Error{byte, token, ex.id, ex.what(), pathOfNextValue()};
+        // Only a number overflow reports the path; a syntax error reports line and column.
+        error_ = Error{byte, token, ex.id, ex.what(),
+                       ex.id == kNumberOverflowId ? pathOfNextValue() : std::string()};
         return false;
     }
 
   private:
+    // An object's index is made once it has this many fields; smaller ones are searched.
+    static constexpr std::size_t kIndexedFields = 16;
+
     struct OpenContainer {
-        Json* json;       // stays valid: a container is not changed while a child is open
-        std::string key;  // for an object: the key of the value being read
+        Json* json;         // stays valid: a container is not changed while a child is open
+        std::size_t field;  // for an object: the position of the field being read
+        std::unique_ptr<FieldIndex> index;  // for an object of many fields
     };
+
+    static Fields& fieldsOf(Json& object) { return *object.get_ptr<Json::object_t*>(); }
+    std::optional<std::size_t> findField(OpenContainer& top, std::string_view key);
 
     Json& place(Json value);
     bool add(Json value) {
@@ -160,7 +206,7 @@ class DocumentBuilder final : public nlohmann::json_sax<Json> {
         return true;
     }
     bool open(Json container) {
-        open_.push_back(OpenContainer{&place(std::move(container)), {}});
+        open_.push_back(OpenContainer{&place(std::move(container)), 0, nullptr});
         return true;
     }
     bool close() {
@@ -185,31 +231,53 @@ Json& DocumentBuilder::place(Json value) {
         top.json->push_back(std::move(value));
         return top.json->back();
     }
-    Json& slot = (*top.json)[top.key];
+    Json& slot = (fieldsOf(*top.json).begin() + top.field)->second;
     slot = std::move(value);
     return slot;
 }
 
+std::optional<std::size_t> DocumentBuilder::findField(OpenContainer& top, std::string_view key) {
+    const Fields& fields = fieldsOf(*top.json);
+    if (top.index) return top.index->find(key);
+    for (std::size_t i = 0; i < fields.size(); ++i)
+        if ((fields.begin() + i)->first == key) return i;
+    return std::nullopt;
+}
+
 bool DocumentBuilder::key(string_t& key) {
     OpenContainer& top = open_.back();
-    top.key = std::move(key);
-    // The path costs O(depth) to build, so it is only built while warnings are still kept.
-    if (top.json->contains(top.key) && !context_.warningsFull())
-        context_.warn(pathOfNextValue(), "duplicate field; only the last one is used");
+    if (const std::optional<std::size_t> existing = findField(top, key)) {
+        top.field = *existing;
+        // The path costs O(depth) to build, so it is only built while warnings are still kept.
+        if (context_.warningsFull())
+            context_.warnOmitted();
+        else
+            context_.warn(pathOfNextValue(), "duplicate field; only the last one is used");
+        return true;
+    }
+    // Appended to the vector directly: ordered_map's own emplace searches it first.
+    Fields& fields = fieldsOf(*top.json);
+    fields.emplace_back(std::move(key), Json());
+    top.field = fields.size() - 1;
+    if (top.index)
+        top.index->add(top.field);
+    else if (fields.size() >= kIndexedFields)
+        top.index = std::make_unique<FieldIndex>(fields);
     return true;
 }
 
 // The path of the value about to be placed: every open container but the innermost holds
-// its open child last; the innermost receives the next value.
+// its open child last; the innermost receives the next value. Appended in place, so a path
+// of depth d costs O(d), not the O(d^2) of copying it at every level.
 std::string DocumentBuilder::pathOfNextValue() const {
     std::string path;
     for (std::size_t i = 0; i < open_.size(); ++i) {
         const OpenContainer& c = open_[i];
         if (c.json->is_object()) {
-            path = childPath(path, c.key);
+            text::appendChildPath(path, (fieldsOf(*c.json).begin() + c.field)->first);
         } else {
             const bool innermost = i + 1 == open_.size();
-            path = elementPath(path, innermost ? c.json->size() : c.json->size() - 1);
+            text::appendElementPath(path, innermost ? c.json->size() : c.json->size() - 1);
         }
     }
     return path;
@@ -219,7 +287,7 @@ std::string DocumentBuilder::pathOfNextValue() const {
 
 void ParseContext::warn(std::string path, std::string message) {
     if (warningsFull()) {
-        ++omittedWarnings_;
+        warnOmitted();
         return;
     }
     warnings_.push_back(PresetDiagnostic{file_, std::move(path), std::move(message)});
@@ -266,15 +334,31 @@ double JsonValue::finiteNumber() const {
     return v;
 }
 
+namespace {
+
+// True for a whole number beyond 64 bits (18446744073709551616, -1e30), which nlohmann reads
+// as a double.
+bool isIntegerBeyond64Bits(const Json& json) {
+    if (!json.is_number_float()) return false;
+    const double v = json.get<double>();
+    return std::isfinite(v) && v == std::trunc(v) && std::abs(v) >= 0x1p63;
+}
+
+}  // namespace
+
 std::int64_t JsonValue::integer() const {
-    constexpr auto kMax = static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max());
+    constexpr std::int64_t kMin = std::numeric_limits<std::int64_t>::min();
+    constexpr std::int64_t kMax = std::numeric_limits<std::int64_t>::max();
+    const auto failOutOfRange = [&] {
+        fail("expected an integer from " + std::to_string(kMin) + " to " + std::to_string(kMax) +
+             ", found " + describe(json_) + ", which is out of range");
+    };
     if (json_.is_number_unsigned()) {
         const auto v = json_.get<std::uint64_t>();
-        if (v > kMax)
-            fail("expected an integer no larger than " + std::to_string(kMax) + ", found " +
-                 describe(json_));
+        if (v > static_cast<std::uint64_t>(kMax)) failOutOfRange();
         return static_cast<std::int64_t>(v);
     }
+    if (isIntegerBeyond64Bits(json_)) failOutOfRange();
     if (!json_.is_number_integer()) failType("an integer");
     return json_.get<std::int64_t>();
 }
@@ -356,6 +440,11 @@ void JsonObject::warnUnknownFields() const {
     const Json& json = value_.json();
     for (auto it = json.begin(); it != json.end(); ++it) {
         if (std::find(known_.begin(), known_.end(), it.key()) != known_.end()) continue;
+        // Past the cap the warning is only counted, so its path is not built.
+        if (value_.context_.warningsFull()) {
+            value_.context_.warnOmitted();
+            continue;
+        }
         value_.context_.warn(childPath(value_.path(), it.key()),
                              "unknown field, ignored; the fields known here are " + knownList);
     }

@@ -33,8 +33,10 @@ class ParseContext {
     // Records a warning. Only the first kMaxWarnings are kept; the rest are counted, and
     // takeWarnings() ends with one warning that says how many were left out.
     void warn(std::string path, std::string message);
-    // True once kMaxWarnings are kept, so a caller may skip composing a warning.
+    // True once kMaxWarnings are kept, so a caller may skip composing a warning and only
+    // count it with warnOmitted().
     bool warningsFull() const { return warnings_.size() >= kMaxWarnings; }
+    void warnOmitted() { ++omittedWarnings_; }
     [[noreturn]] void fail(std::string path, std::string message) const;
     std::vector<PresetDiagnostic> takeWarnings();
 

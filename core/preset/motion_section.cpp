@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -46,11 +47,24 @@ Quat normalized(const Quat& q) {
     return Quat(s.w / n, s.x / n, s.y / n, s.z / n);
 }
 
-// |q| for any finite, non-zero q (inf if it exceeds the largest double).
-double norm(const Quat& q) {
+// |q| as text for any finite, non-zero q, also where it exceeds the largest double (every
+// component 1.7e308 gives "3.4e+308"): the power of ten is taken from the largest component.
+std::string formatNorm(const Quat& q) {
     double scale = 0.0;
     const Quat s = scaledByLargest(q, scale);
-    return scale * length(s);
+    const double n = scale * length(s);
+    if (std::isfinite(n)) return formatNumber(n);
+    // n = m x 10^e with m = scale / 10^e x |s|; 10^e for the exponent of scale is finite.
+    int e = static_cast<int>(std::floor(std::log10(scale)));
+    double m = scale / std::pow(10.0, e) * length(s);
+    if (m >= 10.0) {
+        m /= 10.0;
+        ++e;
+    }
+    char digits[32];
+    const auto result =
+        std::to_chars(digits, digits + sizeof digits, m, std::chars_format::general, 15);
+    return std::string(digits, result.ptr) + "e+" + std::to_string(e);
 }
 
 // "[x, y, z, w]". Built by appending: GCC 12 warns falsely (-Wrestrict) on "[" + string.
@@ -72,7 +86,7 @@ Quat parseRotation(const JsonValue& value) {
         value.fail("must not be the zero quaternion; expected a unit quaternion [x, y, z, w]");
     if (isUnit(q, kUnitTolerance)) return q;
     const Quat unit = normalized(q);
-    value.warn("not a unit quaternion (norm " + formatNumber(norm(q)) + "); normalised to " +
+    value.warn("not a unit quaternion (norm " + formatNorm(q) + "); normalised to " +
                formatQuat(unit));
     return unit;
 }

@@ -62,6 +62,17 @@ void appendNumber(std::string& out, double v) {
 
 std::string childPath(std::string_view parent, std::string_view key) {
     std::string path(parent);
+    appendChildPath(path, key);
+    return path;
+}
+
+std::string elementPath(std::string_view parent, std::size_t index) {
+    std::string path(parent);
+    appendElementPath(path, index);
+    return path;
+}
+
+void appendChildPath(std::string& path, std::string_view key) {
     if (isIdentifier(key)) {
         if (!path.empty()) path += '.';
         path += key;
@@ -70,15 +81,14 @@ std::string childPath(std::string_view parent, std::string_view key) {
         path += jsonString(key);
         path += ']';
     }
-    return path;
 }
 
-std::string elementPath(std::string_view parent, std::size_t index) {
-    std::string path(parent);
+void appendElementPath(std::string& path, std::size_t index) {
+    char digits[24];
+    const auto result = std::to_chars(digits, digits + sizeof digits, index);
     path += '[';
-    path += std::to_string(index);
+    path.append(digits, result.ptr);
     path += ']';
-    return path;
 }
 
 std::string joinPath(std::string_view parent, std::string_view relative) {

@@ -20,6 +20,9 @@ void appendNumber(std::string& out, double v);
 // is not an identifier is quoted: parent["my key"]. An empty parent gives the key alone.
 std::string childPath(std::string_view parent, std::string_view key);
 std::string elementPath(std::string_view parent, std::size_t index);
+// The same, appended to path in place: a path of any depth is built in time linear in its length.
+void appendChildPath(std::string& path, std::string_view key);
+void appendElementPath(std::string& path, std::size_t index);
 // parent and a path relative to it ("field", ".field", "[2].field"): "parent.field",
 // "parent[2].field". Either may be empty.
 std::string joinPath(std::string_view parent, std::string_view relative);

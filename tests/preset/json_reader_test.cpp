@@ -94,6 +94,70 @@ TEST(PresetParse, DeepNestingInAnUnknownFieldIsOnlyAWarning) {
     EXPECT_EQ(r.warnings[0].path, "deep");
 }
 
+TEST(PresetParse, SyntaxErrorDeepInNestingIsReportedWithoutItsPath) {
+    // 200,000 open arrays and the end of the text. The path of the value being read was once
+    // rebuilt by copying at every level (quadratic: minutes at this depth); a syntax error
+    // reports line and column only, and this finishes at once.
+    const int depth = 200000;
+    const PresetLoadResult r = parse(std::string(depth, '['));
+    expectError(r, "", {"malformed JSON at line 1, column 200001", "unexpected end of input"});
+}
+
+TEST(PresetParse, NumberOverflowDeepInNestingNamesItsWholePath) {
+    // The path is built only for the message, appended level by level (linear in the depth).
+    const int depth = 200000;
+    const std::string deep = std::string(depth, '[') + "[0, 1e999]" + std::string(depth, ']');
+    const PresetLoadResult r =
+        parse(withHeader(R"("format": "motionlab-preset", "version": 1, "deep": )" + deep));
+    std::string path = "deep";
+    for (int i = 0; i < depth; ++i)
+        path += "[0]";
+    path += "[1]";
+    expectError(r, path, {"must be a finite number", "1e999 is too large for a double"});
+}
+
+TEST(PresetParse, ObjectOfManyKeysIsReadInLinearTime) {
+    // 100,000 distinct unknown keys at the top level (1.3 MB): ordered_json searched them one
+    // by one for every key (31 s); the reader's index finds each in logarithmic time.
+    std::string text = R"({"format": "motionlab-preset", "version": 1)";
+    for (int i = 0; i < 100000; ++i)
+        text += ", \"x" + std::to_string(i) + "\": 0";
+    text += R"(, "motion": {"keyposes": [{"position": [0, 0, 0], "rotation": [0, 0, 0, 1]},
+                                         {"position": [1, 0, 0], "rotation": [0, 0, 0, 1]}]}})";
+    const PresetLoadResult r = parse(text);
+    ASSERT_TRUE(r.ok()) << r.error->toString();
+    ASSERT_EQ(r.warnings.size(), 101u);
+    EXPECT_EQ(r.warnings[0].path, "x0");
+    EXPECT_EQ(r.warnings[99].path, "x99");
+    EXPECT_EQ(r.warnings[100].message, "99900 more warnings not listed");
+    EXPECT_EQ(r.preset->motion.keyPoses.size(), 2u);
+}
+
+TEST(PresetParse, DuplicatesAmongManyKeysAreFoundAndTheLastOneIsUsed) {
+    // 20,000 unknown keys, then "name", 20,000 more, then "name" again and every one of the
+    // first 20,000 again: each repeat is a duplicate, found through the index.
+    std::string keys;
+    for (int i = 0; i < 20000; ++i)
+        keys += ", \"a" + std::to_string(i) + "\": 0";
+    std::string more;
+    for (int i = 0; i < 20000; ++i)
+        more += ", \"b" + std::to_string(i) + "\": 0";
+    const PresetLoadResult r =
+        parse(withHeader(R"("format": "motionlab-preset", "version": 1, "name": "first")" + keys +
+                         more + R"(, "name": "last")" + keys));
+    ASSERT_TRUE(r.ok()) << r.error->toString();
+    EXPECT_EQ(r.preset->name, "last");
+    ASSERT_EQ(r.warnings.size(), 101u);
+    // Duplicates are noticed while reading, before the unknown fields are listed.
+    EXPECT_EQ(r.warnings[0].path, "name");
+    EXPECT_EQ(r.warnings[0].message, "duplicate field; only the last one is used");
+    EXPECT_EQ(r.warnings[1].path, "a0");
+    EXPECT_EQ(r.warnings[99].path, "a98");
+    EXPECT_EQ(r.warnings[99].message, "duplicate field; only the last one is used");
+    // 20,001 duplicates and 40,000 unknown fields, of which 100 are listed.
+    EXPECT_EQ(r.warnings[100].message, "59901 more warnings not listed");
+}
+
 // [SECTION] Warnings
 
 TEST(PresetParse, UnknownFieldsAreWarningsWithTheirPaths) {

@@ -155,6 +155,27 @@ TEST(PresetParse, NonUnitQuaternionIsNormalizedWithAWarning) {
     EXPECT_EQ(q.w, 0.8);
 }
 
+TEST(PresetParse, QuaternionWhoseNormExceedsTheLargestDoubleWarnsWithItsNorm) {
+    // The norm, 3.4e308, is beyond the largest double (1.797e308); the warning still gives it.
+    const PresetLoadResult r =
+        parse(withFirstKeyPose("[0, 0, 0]", "[1.7e308, 1.7e308, 1.7e308, 1.7e308]"));
+    ASSERT_TRUE(r.ok()) << r.error->toString();
+    ASSERT_EQ(r.warnings.size(), 1u);
+    EXPECT_EQ(r.warnings[0].message,
+              "not a unit quaternion (norm 3.4e+308); normalised to [0.5, 0.5, 0.5, 0.5]");
+    const Quat& q = r.preset->motion.keyPoses[0].rotation;
+    EXPECT_EQ(q.x, 0.5);
+    EXPECT_EQ(q.y, 0.5);
+    EXPECT_EQ(q.z, 0.5);
+    EXPECT_EQ(q.w, 0.5);
+    const PresetLoadResult largest =
+        parse(withFirstKeyPose("[0, 0, 0]", "[0, 0, 0, -1.7976931348623157e308]"));
+    ASSERT_TRUE(largest.ok()) << largest.error->toString();
+    ASSERT_EQ(largest.warnings.size(), 1u);
+    EXPECT_TRUE(contains(largest.warnings[0].message, "(norm 1.7976931348623157e+308)"))
+        << largest.warnings[0].message;
+}
+
 TEST(PresetParse, TinyAndHugeQuaternionsNormalizeWithoutUnderOrOverflow) {
     const PresetLoadResult tiny = parse(withFirstKeyPose("[0, 0, 0]", "[0, 3e-200, 0, 4e-200]"));
     ASSERT_TRUE(tiny.ok()) << tiny.error->toString();

@@ -92,9 +92,24 @@ TEST(PresetParse, MissingVersionIsAnError) {
 TEST(PresetParse, NewerVersionIsAnErrorThatSaysSo) {
     expectError(parse(withHeader(R"("format": "motionlab-preset", "version": 2)")), "version",
                 {"format version 2", "written by a newer motionlab", "versions up to 1"});
+}
+
+TEST(PresetParse, VersionBeyond64BitsIsOutOfRangeWithTheRange) {
+    // 2^64 - 1 fits nlohmann's unsigned integers; 2^64 and beyond are read as doubles, and are
+    // integers out of range all the same, not "not an integer".
+    const std::string range =
+        "expected an integer from -9223372036854775808 to 9223372036854775807";
     expectError(
         parse(withHeader(R"("format": "motionlab-preset", "version": 18446744073709551615)")),
-        "version", {"expected an integer no larger than 9223372036854775807"});
+        "version", {range, "found the number 18446744073709551615", "which is out of range"});
+    expectError(
+        parse(withHeader(R"("format": "motionlab-preset", "version": 18446744073709551616)")),
+        "version", {range, "found the number 1.8446744073709552e+19", "which is out of range"});
+    expectError(
+        parse(withHeader(R"("format": "motionlab-preset", "version": -9223372036854775809)")),
+        "version", {range, "which is out of range"});
+    expectError(parse(withHeader(R"("format": "motionlab-preset", "version": 1e300)")), "version",
+                {range, "found the number 1e+300", "which is out of range"});
 }
 
 TEST(PresetParse, VersionBelowOneIsAnError) {
