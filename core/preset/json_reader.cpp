@@ -155,11 +155,12 @@ class FieldIndex {
 class DocumentBuilder final : public nlohmann::json_sax<Json> {
   public:
     struct Error {
-        std::size_t byte = 0;  // nlohmann's 1-based offset of the last character read
-        std::string token;     // the last token read
-        int id = 0;            // nlohmann's exception id
-        std::string what;      // nlohmann's message
-        std::string path;      // JSON path of the value being read, for a number overflow
+        std::size_t byte = 0;            // nlohmann's 1-based offset of the last character read
+        std::string token;               // the last token read
+        int id = 0;                      // nlohmann's exception id
+        std::string what;                // nlohmann's message
+        std::string path;                // JSON path of the value being read, for a number overflow
+        std::size_t depthBelowPath = 0;  // when the value is in a container that is not kept
     };
 
     explicit DocumentBuilder(ParseContext& context) : context_(context) {}
@@ -182,14 +183,22 @@ class DocumentBuilder final : public nlohmann::json_sax<Json> {
     bool parse_error(std::size_t byte, const std::string& token,
                      const nlohmann::json::exception& ex) override {
         // Only a number overflow reports the path; a syntax error reports line and column.
-        error_ = Error{byte, token, ex.id, ex.what(),
-                       ex.id == kNumberOverflowId ? pathOfNextValue() : std::string()};
+        error_ = Error{byte,
+                       token,
+                       ex.id,
+                       ex.what(),
+                       ex.id == kNumberOverflowId ? pathOfNextValue() : std::string(),
+                       hiddenDepth_};
         return false;
     }
 
   private:
     // An object's index is made once it has this many fields; smaller ones are searched.
     static constexpr std::size_t kIndexedFields = 16;
+    // Containers nested deeper than this are kept empty: no section reads below depth 8, and
+    // a deep nest (a 64 MiB file of "[") then costs nlohmann's one bit a level, not a
+    // hundred bytes.
+    static constexpr std::size_t kMaxKeptDepth = 64;
 
     struct OpenContainer {
         Json* json;         // stays valid: a container is not changed while a child is open
@@ -202,15 +211,24 @@ class DocumentBuilder final : public nlohmann::json_sax<Json> {
 
     Json& place(Json value);
     bool add(Json value) {
-        place(std::move(value));
+        if (hiddenDepth_ == 0) place(std::move(value));
         return true;
     }
     bool open(Json container) {
+        if (hiddenDepth_ > 0 || open_.size() == kMaxKeptDepth) {
+            // Kept as an empty container where its parent is kept, so that the parent's size
+            // and the container's type are right; nothing below it is kept.
+            if (hiddenDepth_++ == 0) place(std::move(container));
+            return true;
+        }
         open_.push_back(OpenContainer{&place(std::move(container)), 0, nullptr});
         return true;
     }
     bool close() {
-        open_.pop_back();
+        if (hiddenDepth_ > 0)
+            --hiddenDepth_;
+        else
+            open_.pop_back();
         return true;
     }
     std::string pathOfNextValue() const;
@@ -218,6 +236,7 @@ class DocumentBuilder final : public nlohmann::json_sax<Json> {
     ParseContext& context_;
     Json document_;
     std::vector<OpenContainer> open_;
+    std::size_t hiddenDepth_ = 0;  // open containers below the kept ones
     std::optional<Error> error_;
 };
 
@@ -245,6 +264,7 @@ std::optional<std::size_t> DocumentBuilder::findField(OpenContainer& top, std::s
 }
 
 bool DocumentBuilder::key(string_t& key) {
+    if (hiddenDepth_ > 0) return true;
     OpenContainer& top = open_.back();
     if (const std::optional<std::size_t> existing = findField(top, key)) {
         top.field = *existing;
@@ -267,8 +287,9 @@ bool DocumentBuilder::key(string_t& key) {
 }
 
 // The path of the value about to be placed: every open container but the innermost holds
-// its open child last; the innermost receives the next value. Appended in place, so a path
-// of depth d costs O(d), not the O(d^2) of copying it at every level.
+// its open child last; the innermost receives the next value. Below the kept containers, the
+// path of the outermost container not kept. Appended in place, so a path of depth d costs
+// O(d), not the O(d^2) of copying it at every level.
 std::string DocumentBuilder::pathOfNextValue() const {
     std::string path;
     for (std::size_t i = 0; i < open_.size(); ++i) {
@@ -276,7 +297,7 @@ std::string DocumentBuilder::pathOfNextValue() const {
         if (c.json->is_object()) {
             text::appendChildPath(path, (fieldsOf(*c.json).begin() + c.field)->first);
         } else {
-            const bool innermost = i + 1 == open_.size();
+            const bool innermost = i + 1 == open_.size() && hiddenDepth_ == 0;
             text::appendElementPath(path, innermost ? c.json->size() : c.json->size() - 1);
         }
     }
@@ -317,6 +338,10 @@ Json parseJson(std::string_view text, ParseContext& context) {
         "line " + std::to_string(at.line) + ", column " + std::to_string(at.column);
     if (error.id == kNumberOverflowId) {
         const std::string number = text::cutForMessage(error.token);
+        if (error.depthBelowPath > 0)
+            context.fail(error.path, "holds a number too large for a double, " + number + ", " +
+                                         std::to_string(error.depthBelowPath) +
+                                         " levels further down (" + where + ")");
         context.fail(error.path, "must be a finite number; " + number +
                                      " is too large for a double (" + where + ")");
     }

@@ -103,17 +103,38 @@ TEST(PresetParse, SyntaxErrorDeepInNestingIsReportedWithoutItsPath) {
     expectError(r, "", {"malformed JSON at line 1, column 200001", "unexpected end of input"});
 }
 
-TEST(PresetParse, NumberOverflowDeepInNestingNamesItsWholePath) {
+TEST(PresetParse, NumberOverflowDeepInNestingNamesItsPathAndDepth) {
     // The path is built only for the message, appended level by level (linear in the depth).
+    // Containers below depth 64 are not kept (no section reads below depth 8): the path ends at
+    // the outermost of them, and the message says how much deeper the number is.
     const int depth = 200000;
     const std::string deep = std::string(depth, '[') + "[0, 1e999]" + std::string(depth, ']');
     const PresetLoadResult r =
         parse(withHeader(R"("format": "motionlab-preset", "version": 1, "deep": )" + deep));
     std::string path = "deep";
-    for (int i = 0; i < depth; ++i)
+    for (int i = 0; i < 63; ++i)
         path += "[0]";
-    path += "[1]";
-    expectError(r, path, {"must be a finite number", "1e999 is too large for a double"});
+    expectError(r, path,
+                {"holds a number too large for a double, 1e999, 199938 levels further down",
+                 "line 1, column"});
+    // Within the kept depth the path goes down to the number itself.
+    const std::string shallow = std::string(50, '[') + "[0, 1e999]" + std::string(50, ']');
+    path = "deep";
+    for (int i = 0; i < 50; ++i)
+        path += "[0]";
+    expectError(
+        parse(withHeader(R"("format": "motionlab-preset", "version": 1, "deep": )" + shallow)),
+        path + "[1]", {"must be a finite number; 1e999 is too large for a double"});
+}
+
+TEST(PresetParse, ValuesBelowTheKeptDepthKeepTheirParentsRight) {
+    // A key pose 70 levels deep in an unknown field: the file loads, the field is one warning.
+    const std::string deep = std::string(70, '[') + std::string(70, ']');
+    const PresetLoadResult r = parse(
+        withHeader(R"("format": "motionlab-preset", "version": 1, "deep": {"a": )" + deep + "}"));
+    ASSERT_TRUE(r.ok()) << r.error->toString();
+    ASSERT_EQ(r.warnings.size(), 1u);
+    EXPECT_EQ(r.warnings[0].path, "deep");
 }
 
 TEST(PresetParse, ObjectOfManyKeysIsReadInLinearTime) {
