@@ -15,3 +15,12 @@ motionlab_benchmark(motion_bench)
 motionlab_benchmark(subdivision_bench)
 motionlab_benchmark(bugs_bench)
 motionlab_benchmark(editor_bench motionlab_ui)
+
+# Presets of hostile shapes up to 64 MiB; the smoke run reads only the 1 MiB ones.
+add_executable(preset_bench preset_bench.cpp)
+target_link_libraries(preset_bench PRIVATE motionlab_preset motionlab_options benchmark::benchmark)
+if(MOTIONLAB_BUILD_TESTS)
+  add_test(NAME bench.preset_bench_smoke
+    COMMAND preset_bench --benchmark_min_time=0.001 --benchmark_filter=MiB:1$)
+  set_tests_properties(bench.preset_bench_smoke PROPERTIES LABELS bench)
+endif()
