@@ -5,10 +5,14 @@ include(GoogleTest)
 # (and ui/, app/cli/). One executable per library, linking that library and only what its tests
 # need; helpers that several folders share are in tests/support/, included as "support/...".
 
-# motionlab_test(<name> LABEL <label> SOURCES <files> LIBRARIES <libraries>): a test executable,
-# its tests discovered by ctest under the label.
+# motionlab_test(<name> LABEL <label> [TIMEOUT <seconds>] SOURCES <files> LIBRARIES <libraries>):
+# a test executable, its tests discovered by ctest under the label; TIMEOUT bounds each test.
 function(motionlab_test name)
-  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(ARG "" "LABEL;TIMEOUT" "SOURCES;LIBRARIES" ${ARGN})
+  set(timeout)
+  if(ARG_TIMEOUT)
+    set(timeout TIMEOUT ${ARG_TIMEOUT})
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${ARG_LIBRARIES} motionlab_options GTest::gtest_main)
@@ -19,7 +23,7 @@ function(motionlab_test name)
     <gtest/gtest.h> <algorithm> <cmath> <filesystem> <optional> <string> <vector>
     <glm/gtc/quaternion.hpp>)
   gtest_discover_tests(${name}
-    PROPERTIES LABELS ${ARG_LABEL}
+    PROPERTIES LABELS ${ARG_LABEL} ${timeout}
     DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -67,7 +71,9 @@ motionlab_test(bugs_tests LABEL core
     support/alloc_counter.cpp
   LIBRARIES motionlab_bugs)
 
-motionlab_test(preset_tests LABEL core
+# TIMEOUT: the hostile presets of json_reader_test.cpp (deep nesting, 100,000 keys) take well
+# under a second each, and seconds to minutes if the reader turns quadratic again.
+motionlab_test(preset_tests LABEL core TIMEOUT 20
   SOURCES
     preset/json_reader_test.cpp
     preset/diagnostic_test.cpp

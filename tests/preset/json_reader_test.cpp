@@ -95,19 +95,19 @@ TEST(PresetParse, DeepNestingInAnUnknownFieldIsOnlyAWarning) {
 }
 
 TEST(PresetParse, SyntaxErrorDeepInNestingIsReportedWithoutItsPath) {
-    // 200,000 open arrays and the end of the text. The path of the value being read was once
-    // rebuilt by copying at every level (quadratic: minutes at this depth); a syntax error
-    // reports line and column only, and this finishes at once.
-    const int depth = 200000;
+    // The issue's reproducer: 1,000,000 open arrays and the end of the text. The path of the
+    // value being read was rebuilt by copying at every level (84 s); a syntax error reports
+    // line and column only, and this finishes at once.
+    const int depth = 1000000;
     const PresetLoadResult r = parse(std::string(depth, '['));
-    expectError(r, "", {"malformed JSON at line 1, column 200001", "unexpected end of input"});
+    expectError(r, "", {"malformed JSON at line 1, column 1000001", "unexpected end of input"});
 }
 
 TEST(PresetParse, NumberOverflowDeepInNestingNamesItsPathAndDepth) {
     // The path is built only for the message, appended level by level (linear in the depth).
     // Containers below depth 64 are not kept (no section reads below depth 8): the path ends at
     // the outermost of them, and the message says how much deeper the number is.
-    const int depth = 200000;
+    const int depth = 1000000;
     const std::string deep = std::string(depth, '[') + "[0, 1e999]" + std::string(depth, ']');
     const PresetLoadResult r =
         parse(withHeader(R"("format": "motionlab-preset", "version": 1, "deep": )" + deep));
@@ -115,7 +115,7 @@ TEST(PresetParse, NumberOverflowDeepInNestingNamesItsPathAndDepth) {
     for (int i = 0; i < 63; ++i)
         path += "[0]";
     expectError(r, path,
-                {"holds a number too large for a double, 1e999, 199938 levels further down",
+                {"holds a number too large for a double, 1e999, 999938 levels further down",
                  "line 1, column"});
     // Within the kept depth the path goes down to the number itself.
     const std::string shallow = std::string(50, '[') + "[0, 1e999]" + std::string(50, ']');
