@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the Debian packages motionlab needs, only those that are missing.
+# Installs the Debian packages motionlab needs, only those that are missing. clang with its
+# runtime libraries (libFuzzer, the sanitizers) and LLVM's OpenMP builds the fuzz preset.
 # Sourced by scripts/run and scripts/test; safe to run on its own.
 set -euo pipefail
 
@@ -9,6 +10,7 @@ MOTIONLAB_PACKAGES=(
   googletest libgtest-dev libbenchmark-dev
   libimgui-dev libglfw3-dev libstb-dev libgl-dev libgl1-mesa-dri
   xvfb xauth
+  clang libclang-rt-14-dev libomp-dev
 )
 
 motionlab_install_deps() {
