@@ -61,6 +61,22 @@ TEST(TextFormat, PathsJoinFieldsAndElementsAndQuoteKeysThatAreNotIdentifiers) {
     EXPECT_EQ(text::joinPath("motion", ""), "motion");
 }
 
+TEST(TextFormat, PathsAppendedInPlaceReadAsTheCopyingOnes) {
+    std::string path;
+    text::appendChildPath(path, "bugs");
+    text::appendElementPath(path, 12);
+    text::appendChildPath(path, "my key");
+    text::appendChildPath(path, "mass");
+    text::appendElementPath(path, 18446744073709551615u);
+    EXPECT_EQ(path, "bugs[12][\"my key\"].mass[18446744073709551615]");
+    EXPECT_EQ(path,
+              text::elementPath(
+                  text::childPath(
+                      text::childPath(text::elementPath(text::childPath("", "bugs"), 12), "my key"),
+                      "mass"),
+                  18446744073709551615u));
+}
+
 TEST(TextFormat, LongInputIsCutAtACharacterBoundaryAndInvalidUtf8Replaced) {
     EXPECT_EQ(text::cutForMessage("short"), "short");
     EXPECT_EQ(text::quoteForMessage("short"), "\"short\"");
