@@ -51,6 +51,9 @@ class ParseContext {
 // Parses strict JSON (RFC 8259: no comments, no trailing text; a leading UTF-8 byte order mark
 // is skipped). Fails with the line and column of a syntax error, and with the JSON path of a
 // number too large for a double. A key repeated in one object is a warning; the last wins.
+// Takes time about linear in the text's size, whatever its shape. Containers nested deeper than
+// 64 levels are kept empty (a preset's own nest at most 7 deep), so deep nesting costs almost no
+// memory; a number too large for a double below them fails at the outermost one not kept.
 Json parseJson(std::string_view text, ParseContext& context);
 
 class JsonObject;
