@@ -94,6 +94,91 @@ TEST(PresetParse, DeepNestingInAnUnknownFieldIsOnlyAWarning) {
     EXPECT_EQ(r.warnings[0].path, "deep");
 }
 
+TEST(PresetParse, SyntaxErrorDeepInNestingIsReportedWithoutItsPath) {
+    // The issue's reproducer: 1,000,000 open arrays and the end of the text. The path of the
+    // value being read was rebuilt by copying at every level (84 s); a syntax error reports
+    // line and column only, and this finishes at once.
+    const int depth = 1000000;
+    const PresetLoadResult r = parse(std::string(depth, '['));
+    expectError(r, "", {"malformed JSON at line 1, column 1000001", "unexpected end of input"});
+}
+
+TEST(PresetParse, NumberOverflowDeepInNestingNamesItsPathAndDepth) {
+    // The path is built only for the message, appended level by level (linear in the depth).
+    // Containers below depth 64 are not kept (no section reads below depth 8): the path ends at
+    // the outermost of them, and the message says how much deeper the number is.
+    const int depth = 1000000;
+    const std::string deep = std::string(depth, '[') + "[0, 1e999]" + std::string(depth, ']');
+    const PresetLoadResult r =
+        parse(withHeader(R"("format": "motionlab-preset", "version": 1, "deep": )" + deep));
+    std::string path = "deep";
+    for (int i = 0; i < 63; ++i)
+        path += "[0]";
+    expectError(r, path,
+                {"holds a number too large for a double, 1e999, 999938 levels further down",
+                 "line 1, column"});
+    // Within the kept depth the path goes down to the number itself.
+    const std::string shallow = std::string(50, '[') + "[0, 1e999]" + std::string(50, ']');
+    path = "deep";
+    for (int i = 0; i < 50; ++i)
+        path += "[0]";
+    expectError(
+        parse(withHeader(R"("format": "motionlab-preset", "version": 1, "deep": )" + shallow)),
+        path + "[1]", {"must be a finite number; 1e999 is too large for a double"});
+}
+
+TEST(PresetParse, ValuesBelowTheKeptDepthKeepTheirParentsRight) {
+    // A key pose 70 levels deep in an unknown field: the file loads, the field is one warning.
+    const std::string deep = std::string(70, '[') + std::string(70, ']');
+    const PresetLoadResult r = parse(
+        withHeader(R"("format": "motionlab-preset", "version": 1, "deep": {"a": )" + deep + "}"));
+    ASSERT_TRUE(r.ok()) << r.error->toString();
+    ASSERT_EQ(r.warnings.size(), 1u);
+    EXPECT_EQ(r.warnings[0].path, "deep");
+}
+
+TEST(PresetParse, ObjectOfManyKeysIsReadInLinearTime) {
+    // 100,000 distinct unknown keys at the top level (1.3 MB): ordered_json searched them one
+    // by one for every key (31 s); the reader's index finds each in logarithmic time.
+    std::string text = R"({"format": "motionlab-preset", "version": 1)";
+    for (int i = 0; i < 100000; ++i)
+        text += ", \"x" + std::to_string(i) + "\": 0";
+    text += R"(, "motion": {"keyposes": [{"position": [0, 0, 0], "rotation": [0, 0, 0, 1]},
+                                         {"position": [1, 0, 0], "rotation": [0, 0, 0, 1]}]}})";
+    const PresetLoadResult r = parse(text);
+    ASSERT_TRUE(r.ok()) << r.error->toString();
+    ASSERT_EQ(r.warnings.size(), 101u);
+    EXPECT_EQ(r.warnings[0].path, "x0");
+    EXPECT_EQ(r.warnings[99].path, "x99");
+    EXPECT_EQ(r.warnings[100].message, "99900 more warnings not listed");
+    EXPECT_EQ(r.preset->motion.keyPoses.size(), 2u);
+}
+
+TEST(PresetParse, DuplicatesAmongManyKeysAreFoundAndTheLastOneIsUsed) {
+    // 20,000 unknown keys, then "name", 20,000 more, then "name" again and every one of the
+    // first 20,000 again: each repeat is a duplicate, found through the index.
+    std::string keys;
+    for (int i = 0; i < 20000; ++i)
+        keys += ", \"a" + std::to_string(i) + "\": 0";
+    std::string more;
+    for (int i = 0; i < 20000; ++i)
+        more += ", \"b" + std::to_string(i) + "\": 0";
+    const PresetLoadResult r =
+        parse(withHeader(R"("format": "motionlab-preset", "version": 1, "name": "first")" + keys +
+                         more + R"(, "name": "last")" + keys));
+    ASSERT_TRUE(r.ok()) << r.error->toString();
+    EXPECT_EQ(r.preset->name, "last");
+    ASSERT_EQ(r.warnings.size(), 101u);
+    // Duplicates are noticed while reading, before the unknown fields are listed.
+    EXPECT_EQ(r.warnings[0].path, "name");
+    EXPECT_EQ(r.warnings[0].message, "duplicate field; only the last one is used");
+    EXPECT_EQ(r.warnings[1].path, "a0");
+    EXPECT_EQ(r.warnings[99].path, "a98");
+    EXPECT_EQ(r.warnings[99].message, "duplicate field; only the last one is used");
+    // 20,001 duplicates and 40,000 unknown fields, of which 100 are listed.
+    EXPECT_EQ(r.warnings[100].message, "59901 more warnings not listed");
+}
+
 // [SECTION] Warnings
 
 TEST(PresetParse, UnknownFieldsAreWarningsWithTheirPaths) {
