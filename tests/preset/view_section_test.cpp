@@ -177,7 +177,8 @@ TEST(PresetView, AViewAloneIsNotADocument) {
 
 TEST(PresetView, ABugWorldMayHaveAView) {
     Preset preset;
-    preset.bugs = BugWorldSpec{};
+    // emplace(), not "= BugWorldSpec{}": GCC 12 warns falsely on the move at -O2 under ASan.
+    preset.bugs.emplace();
     preset.view = everyField();
     const PresetLoadResult r = parse(serializePreset(preset));
     ASSERT_TRUE(r.ok()) << r.error->toString();
