@@ -46,7 +46,7 @@ bool Editor::open(const std::filesystem::path& file) {
     }
     settings_.noteRecent(file);
     saveSettings();
-    playback_.time = playback_.u = 0.0;
+    playback_.time = 0.0;
     rebuildMotion();
     // A bug world without a motion opens in Bugs; a preset with both opens in Motion, Bugs one
     // click away. Either way the playground starts at the preset's initial state.
@@ -368,7 +368,6 @@ void Editor::frame(double dt) {
         }
     }
     playback_.time = std::clamp(playback_.time, 0.0, end);
-    playback_.u = timing_.parameter(playback_.time);
     rebuildMotion();
     buildScene();
     drawOverlay(ImGui::GetBackgroundDrawList());
@@ -740,7 +739,8 @@ void Editor::buildScene() {
         const double u = ghosts == 1 ? 0.0 : static_cast<double>(g) / (ghosts - 1);
         ObjectModel::append(scene_, motion_.evaluate(u), view_.objectScale, 60);
     }
-    if (view_.object) ObjectModel::append(scene_, motion_.evaluate(playback_.u), view_.objectScale);
+    if (view_.object)
+        ObjectModel::append(scene_, motion_.evaluate(playheadParameter()), view_.objectScale);
 }
 
 void Editor::drawOverlay(ImDrawList* list) {

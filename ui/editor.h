@@ -77,8 +77,9 @@ enum class BugTemplate { RingMatch, Crowd, Forest };
 BugWorldSpec bugWorldTemplate(BugTemplate which);
 
 struct Playback {
-    double time = 0.0;  // the playhead, in seconds from 0 to the motion's end time
-    double u = 0.0;     // the motion parameter at time (the timing map's), in [0, 1]; derived
+    // The playhead, in seconds from 0 to the motion's end time (its motion parameter u is
+    // Editor::playheadParameter(), through the timing map).
+    double time = 0.0;
     bool playing = false;
     bool loop = true;
     double speed = 1.0;  // 0.1 to 4
@@ -147,6 +148,8 @@ class Editor {
     const Motion& rawMotion() const { return raw_; }
     // The time -> u map of the document's key poses over the playback duration.
     const TimingMap& timing() const { return timing_; }
+    // The motion parameter u at the playhead's time, in [0, 1].
+    double playheadParameter() const { return timing_.parameter(playback_.time); }
     OrbitCamera& camera() { return camera_; }
     // The object-local points whose helices are traced: the document's (its view section), or
     // the object's corners when it has none. Changing them is an edit (undone, saved).

@@ -147,7 +147,7 @@ void Editor::afterDiscardConfirmed(Pending what) {
     switch (what) {
         case Pending::New:
             document_.reset(newPreset());
-            playback_.time = playback_.u = 0.0;
+            playback_.time = 0.0;
             setWorkspace(Workspace::Motion);
             framedOnce_ = false;  // a new document: neither workspace's old view applies
             motionCamera_.reset();

@@ -288,7 +288,8 @@ void Editor::drawTimingPanel() {
                 at(t, timing_.parameter(t)), 3.0f,
                 j == doc.selected() ? IM_COL32(255, 220, 90, 255) : IM_COL32(200, 200, 210, 255));
         }
-        list->AddCircleFilled(at(playback_.time, playback_.u), 3.5f, IM_COL32(255, 90, 70, 255));
+        list->AddCircleFilled(at(playback_.time, playheadParameter()), 3.5f,
+                              IM_COL32(255, 90, 70, 255));
     }
     ImGui::PushTextWrapPos(0.0f);
     ImGui::TextDisabled("Drag the key markers on the timeline to retime them (frames at %.0f fps).",
@@ -543,7 +544,7 @@ void Editor::drawBottomPanel(const Rect& area) {
         ImGui::SetTooltip("Plot the speeds per second (times du/dt) instead of per unit of u");
     char readout[64];
     std::snprintf(readout, sizeof readout, "t %.2f s  u %.4f  frame %d", playback_.time,
-                  playback_.u,
+                  playheadParameter(),
                   static_cast<int>(std::floor(playback_.time * Playback::kFramesPerSecond + 1e-6)));
     sameLineIfFits(ImGui::CalcTextSize(readout).x + 12.0f);
     ImGui::Dummy(ImVec2(4.0f, 0.0f));

@@ -60,7 +60,9 @@ class CliTest : public ::testing::Test {
     }
     void TearDown() override { fs::remove_all(dir_); }
 
-    RunResult run(const std::vector<std::string>& args) {
+    // Runs motionlab-cli with args. input, when given, feeds its standard input through the
+    // shell: a file redirected in ("<file") or a pipeline that writes into it ("cat file |").
+    RunResult run(const std::vector<std::string>& args, const std::string& input = {}) {
         std::string command = test::shellQuote(kCli);
         for (const std::string& a : args)
             command.append(" ").append(test::shellQuote(a));
@@ -69,6 +71,8 @@ class CliTest : public ::testing::Test {
             .append(test::shellQuote(out.string()))
             .append(" 2>")
             .append(test::shellQuote(err.string()));
+        if (!input.empty())
+            command = input.ends_with('|') ? input + " " + command : command + " " + input;
         const int status = std::system(command.c_str());
         RunResult r;
         r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -1059,21 +1063,7 @@ namespace {
 class CliStdinTest : public CliTest {
   protected:
     RunResult runFed(const std::string& source, const std::vector<std::string>& args) {
-        std::string command = test::shellQuote(kCli);
-        for (const std::string& a : args)
-            command.append(" ").append(test::shellQuote(a));
-        const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
-        command.append(" >")
-            .append(test::shellQuote(out.string()))
-            .append(" 2>")
-            .append(test::shellQuote(err.string()));
-        command = source.ends_with('|') ? source + " " + command : command + " " + source;
-        const int status = std::system(command.c_str());
-        RunResult r;
-        r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-        r.out = readFile(out);
-        r.err = readFile(err);
-        return r;
+        return run(args, source);
     }
     RunResult runWithInputFile(const fs::path& file, const std::vector<std::string>& args) {
         std::string source = "<";

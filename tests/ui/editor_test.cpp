@@ -51,6 +51,20 @@ glm::vec2 project(ui::Editor& e, const glm::dvec3& w) {
     return p;
 }
 
+// Types text into the drag field at p as a user does: Ctrl+click turns it into a text field,
+// Ctrl+A selects what it shows, the text replaces it and Enter commits it.
+void typeIntoField(HeadlessEditor& h, const glm::vec2& p, const std::string& text) {
+    h.frame(h.state(p, false, {ui::key::LeftControl}));
+    h.frame(h.state(p, true, {ui::key::LeftControl}));
+    h.frame(h.state(p, false, {ui::key::LeftControl}));
+    h.press({ui::key::LeftControl, ui::key::A});
+    ui::ReplayFrame typing = h.state(p);
+    typing.text = text;
+    h.frame(typing);
+    h.press({ui::key::Enter});
+    h.frame();
+}
+
 // The drag plane the gizmo documents for an axis handle: through the pivot, containing the
 // axis, facing the camera. Written here independently of ui/gizmo.cpp.
 glm::dvec3 axisDragPlaneNormal(const ui::OrbitCamera& camera, const glm::dvec3& pivot,
@@ -313,15 +327,7 @@ TEST_F(EditorTest, TypingANumberEditsThePositionAsOneUndoStep) {
     ASSERT_TRUE(field);
     // Ctrl+click turns a drag field into a text field; type, then Enter.
     const glm::vec2 p = field->center();
-    h.frame(h.state(p, false, {ui::key::LeftControl}));
-    h.frame(h.state(p, true, {ui::key::LeftControl}));
-    h.frame(h.state(p, false, {ui::key::LeftControl}));
-    h.press({ui::key::LeftControl, ui::key::A});
-    ui::ReplayFrame typing = h.state(p);
-    typing.text = "2.75";
-    h.frame(typing);
-    h.press({ui::key::Enter});
-    h.frame();
+    typeIntoField(h, p, "2.75");
     EXPECT_EQ(e.document().motion().keyPoses[1].position.y, 2.75);
     EXPECT_EQ(e.document().undoLabel(), "Edit position");
     e.document().undo();
@@ -496,13 +502,13 @@ TEST_F(EditorTest, SpacePlaysAndTheTimelineScrubs) {
     EXPECT_TRUE(e.playback().playing);
     for (int i = 0; i < 60; ++i)
         h.frame();  // one second of a 4 s motion
-    EXPECT_NEAR(e.playback().u, 62.0 / 60.0 / 4.0, 1e-9);
+    EXPECT_NEAR(e.playheadParameter(), 62.0 / 60.0 / 4.0, 1e-9);
     h.press({ui::key::Space});
     EXPECT_FALSE(e.playback().playing);
     const std::optional<ui::Rect> timeline = e.itemRect("timeline");
     ASSERT_TRUE(timeline);
     h.click(glm::vec2(timeline->x + 0.75f * timeline->width, timeline->center().y));
-    EXPECT_NEAR(e.playback().u, 0.75, 2.0 / timeline->width);
+    EXPECT_NEAR(e.playheadParameter(), 0.75, 2.0 / timeline->width);
 }
 
 TEST_F(EditorTest, ViewportGeometryFollowsTheViewOptions) {
@@ -954,15 +960,7 @@ TEST_F(EditorTest, TracedPointsAreUndoableEditsOfTheDocumentAndSaved) {
     const std::optional<ui::Rect> field = e.itemRect("view.point.0");
     ASSERT_TRUE(field);
     const glm::vec2 p(field->x + field->width / 6.0f, field->y + field->height / 2.0f);
-    h.frame(h.state(p, false, {ui::key::LeftControl}));
-    h.frame(h.state(p, true, {ui::key::LeftControl}));
-    h.frame(h.state(p, false, {ui::key::LeftControl}));
-    h.press({ui::key::LeftControl, ui::key::A});
-    ui::ReplayFrame typing = h.state(p);
-    typing.text = "0.125";
-    h.frame(typing);
-    h.press({ui::key::Enter});
-    h.frame();
+    typeIntoField(h, p, "0.125");
     EXPECT_EQ(e.tracedPoints()[0].x, 0.125);
     EXPECT_EQ(e.document().undoLabel(), "Edit traced point");
 
@@ -1152,16 +1150,8 @@ TEST_F(EditorTest, TypingAPositionBeyondTheCoordinateBoundIsRefusedWithTheBound)
     const std::optional<ui::Rect> field = e.itemRect("key.y");
     ASSERT_TRUE(field);
     const glm::vec2 p = field->center();
-    h.frame(h.state(p, false, {ui::key::LeftControl}));
-    h.frame(h.state(p, true, {ui::key::LeftControl}));
-    h.frame(h.state(p, false, {ui::key::LeftControl}));
-    h.press({ui::key::LeftControl, ui::key::A});
-    ui::ReplayFrame typing = h.state(p);
-    typing.text = "1e308";
-    h.frame(typing);
     // The Enter that commits the field: the edit is refused, and the message stays up.
-    h.press({ui::key::Enter});
-    h.frame();
+    typeIntoField(h, p, "1e308");
     EXPECT_TRUE(ui::samePreset(e.document().preset(), before));
     EXPECT_FALSE(e.document().canUndo());
     ASSERT_TRUE(e.errorMessage().has_value());

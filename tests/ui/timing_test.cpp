@@ -67,14 +67,14 @@ TEST(EditorTiming, PlaybackAdvancesTimeAndTakesUFromTheKeyTimes) {
         h.frame();
     // 90 frames of 1/60 s: the playhead at 1.5 s, between key 2 (1 s) and key 3 (2.5 s).
     EXPECT_NEAR(e.playback().time, 1.5, 1e-12);
-    EXPECT_EQ(e.playback().u, e.timing().parameter(e.playback().time));
-    EXPECT_GT(e.playback().u, 0.4);
-    EXPECT_LT(e.playback().u, 0.6);
+    EXPECT_EQ(e.playheadParameter(), e.timing().parameter(e.playback().time));
+    EXPECT_GT(e.playheadParameter(), 0.4);
+    EXPECT_LT(e.playheadParameter(), 0.6);
     // Past the end it loops in time.
     for (int i = 0; i < 240; ++i)
         h.frame();
     EXPECT_NEAR(e.playback().time, 5.5 - 5.0, 1e-9);
-    EXPECT_EQ(e.playback().u, e.timing().parameter(e.playback().time));
+    EXPECT_EQ(e.playheadParameter(), e.timing().parameter(e.playback().time));
 }
 
 TEST(EditorTiming, WithoutTimesPlaybackIsTimeOverTheDuration) {
@@ -87,7 +87,7 @@ TEST(EditorTiming, WithoutTimesPlaybackIsTimeOverTheDuration) {
         h.frame();
     EXPECT_FALSE(e.timing().timed());
     EXPECT_EQ(e.timing().endTime(), 3.0);
-    EXPECT_EQ(e.playback().u, e.playback().time / 3.0);
+    EXPECT_EQ(e.playheadParameter(), e.playback().time / 3.0);
 }
 
 // [SECTION] The timeline's key markers
@@ -153,7 +153,7 @@ TEST(EditorTiming, ClickingAKeyMarkerSelectsItAndMovesThePlayheadWithoutAnEdit) 
     h.click(glm::floor(e.itemRect("timeline.key.4")->center()));
     EXPECT_EQ(e.document().selected(), 4);
     EXPECT_EQ(e.playback().time, 0.8 * 4.0);
-    EXPECT_EQ(e.playback().u, 0.8);
+    EXPECT_EQ(e.playheadParameter(), 0.8);
     EXPECT_FALSE(e.document().canUndo());
     EXPECT_FALSE(e.document().motion().keyPoses[4].time);
 }

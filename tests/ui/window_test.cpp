@@ -258,10 +258,10 @@ TEST(WindowIdle, TheAutosaveIsATimerThatCountsTheWholeWait) {
     EXPECT_TRUE(fs::exists(options.autosaveFolder / "autosave.json"));
     EXPECT_EQ(e.secondsUntilDue(), std::numeric_limits<double>::infinity());
     // Playback takes at most kMaxFrameStep of a long frame.
-    e.playback().u = 0.0;
+    e.playback().time = 0.0;
     e.playback().playing = true;
     h.frame(h.state({5, 5}), 25.0);
-    EXPECT_NEAR(e.playback().u,
+    EXPECT_NEAR(e.playheadParameter(),
                 ui::Editor::kMaxFrameStep * e.playback().speed / e.playback().duration, 1e-12);
     fs::remove_all(dir);
 }
