@@ -20,6 +20,8 @@ find_package(nlohmann_json 3.10 REQUIRED)
 # OpenMP (GCC's libgomp) shares large subdivision levels between the cores; results do not
 # depend on the thread count.
 find_package(OpenMP REQUIRED)
+# tinyobjloader reads OBJ meshes (core/geometry), in double precision.
+find_package(tinyobjloader REQUIRED)
 # Dear ImGui, GLFW and stb come as Debian packages with pkg-config files.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET GLOBAL imgui)

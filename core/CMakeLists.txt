@@ -8,10 +8,11 @@
 #   math    types, quaternions, poses, SE(3), parallel   (GLM, OpenMP)
 #   motion  key poses, screws, subdivision, analysis     <- math, text
 #   bugs    the walking-bug world                        <- math, text
-#   preset  the file format of motion, bugs and the view <- motion, bugs
+#   geometry meshes, shapes, OBJ files, contact          <- motion (tinyobjloader inside)
+#   preset  the file format of motion, bugs and the view <- motion, bugs, geometry
 #   drive   paths and recordings that steer bugs         <- bugs, motion
 #
-# Later rooms: geometry (meshes, contact, sweeps, Twister) <- motion; export <- preset, geometry.
+# Later rooms: sweeps and Twister in geometry; export <- preset, geometry.
 
 set(MOTIONLAB_CORE_INCLUDE_ROOT ${CMAKE_CURRENT_BINARY_DIR}/include)
 
@@ -50,10 +51,15 @@ motionlab_core_library(bugs
           gait.cpp ring.cpp step.cpp
   DEPENDS motionlab_math motionlab_text)
 
+motionlab_core_library(geometry
+  SOURCES mesh.cpp shape.cpp contact.cpp
+  DEPENDS motionlab_motion motionlab_text
+  PRIVATE_DEPENDS tinyobjloader::tinyobjloader_double)
+
 motionlab_core_library(preset
   SOURCES diagnostic.cpp preset.cpp motion_section.cpp bugs_section.cpp view.cpp view_section.cpp
-          json.cpp json_reader.cpp file.cpp atomic_file.cpp
-  DEPENDS motionlab_motion motionlab_bugs
+          json.cpp json_reader.cpp file.cpp atomic_file.cpp scene_meshes.cpp
+  DEPENDS motionlab_motion motionlab_bugs motionlab_geometry
   PRIVATE_DEPENDS motionlab_text nlohmann_json::nlohmann_json)
 
 motionlab_core_library(drive

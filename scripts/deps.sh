@@ -8,6 +8,7 @@ MOTIONLAB_PACKAGES=(
   cmake g++ make pkg-config clang-format
   libglm-dev nlohmann-json3-dev
   googletest libgtest-dev libbenchmark-dev
+  libtinyobjloader-dev libfcl-dev libccd-dev libeigen3-dev
   libimgui-dev libglfw3-dev libstb-dev libgl-dev libgl1-mesa-dri
   xvfb xauth
   clang libclang-rt-14-dev libomp-dev

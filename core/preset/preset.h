@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bugs/spec.h"
+#include "geometry/shape.h"
 #include "motion/spec.h"
 #include "preset/diagnostic.h"
 #include "preset/view.h"
@@ -32,6 +33,10 @@ struct Preset {
     // if the preset has one. It describes how the rest is shown, so a preset of only a view is
     // not a document. motionlab-cli reads and ignores it; the editor writes it when it saves.
     std::optional<ViewSpec> view;
+    // "motion.object": the moving object's shape. None: the dart at scale 1, as before.
+    std::optional<ShapeSpec> object;
+    // The "scene" section: static obstacles (docs/presets.md, "Objects and obstacles").
+    std::optional<SceneSpec> scene;
 
     bool hasMotion() const { return !motion.keyPoses.empty(); }
 };

@@ -1,0 +1,36 @@
+// The meshes a preset's object and obstacles name, built and placed: what contact (and the
+// editor, and export) work on.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "geometry/mesh.h"
+#include "math/pose.h"
+#include "preset/diagnostic.h"
+#include "preset/preset.h"
+
+namespace motionlab {
+
+struct SceneMeshes {
+    TriMesh object;                  // the moving object in its own coordinates (the dart if unset)
+    std::vector<TriMesh> obstacles;  // each obstacle's mesh in its own coordinates
+    std::vector<Pose> poses;         // each obstacle's placement
+};
+
+struct SceneMeshesResult {
+    std::optional<SceneMeshes> meshes;      // set on success
+    std::optional<PresetDiagnostic> error;  // set on failure
+    bool ok() const { return meshes.has_value(); }
+};
+
+// Builds every mesh of the preset (buildMesh, geometry/shape.h), OBJ files resolved relative to
+// baseFolder (the preset's folder; the working folder for standard input). An error names
+// fileLabel (the preset), the field ("motion.object.mesh", "scene.obstacles[2].mesh") and, in
+// its message, the OBJ file and line. Never throws.
+SceneMeshesResult buildSceneMeshes(const Preset& preset, const std::filesystem::path& baseFolder,
+                                   const std::string& fileLabel);
+
+}  // namespace motionlab
