@@ -52,13 +52,13 @@ motionlab_core_library(bugs
   DEPENDS motionlab_math motionlab_text)
 
 motionlab_core_library(geometry
-  SOURCES mesh.cpp shape.cpp contact.cpp
+  SOURCES mesh.cpp shape.cpp obj_file.cpp contact.cpp
   DEPENDS motionlab_motion motionlab_text
   PRIVATE_DEPENDS tinyobjloader::tinyobjloader_double)
 
 motionlab_core_library(preset
   SOURCES diagnostic.cpp preset.cpp motion_section.cpp bugs_section.cpp view.cpp view_section.cpp
-          json.cpp json_reader.cpp file.cpp atomic_file.cpp scene_meshes.cpp
+          json.cpp json_reader.cpp file.cpp atomic_file.cpp scene_section.cpp scene_meshes.cpp
   DEPENDS motionlab_motion motionlab_bugs motionlab_geometry
   PRIVATE_DEPENDS motionlab_text nlohmann_json::nlohmann_json)
 

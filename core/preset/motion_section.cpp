@@ -11,6 +11,7 @@
 
 #include "math/quaternion.h"
 #include "motion/spec.h"
+#include "preset/scene_section.h"
 #include "text/format.h"
 
 namespace motionlab::preset_sections {
@@ -78,6 +79,8 @@ std::string formatQuat(const Quat& q) {
     return text;
 }
 
+}  // namespace
+
 // [x, y, z, w], unit. Zero is an error; a non-unit quaternion is normalised with a warning.
 Quat parseRotation(const JsonValue& value) {
     const std::array<double, 4> c = value.finiteNumbers<4>("[x, y, z, w]");
@@ -90,6 +93,8 @@ Quat parseRotation(const JsonValue& value) {
                formatQuat(unit));
     return unit;
 }
+
+namespace {
 
 KeyPose parseKeyPose(const JsonValue& value) {
     JsonObject object = value.object();
@@ -164,6 +169,7 @@ void parseMotion(const JsonValue& value, Preset& preset) {
     if (const auto levels = object.optional("levels"))
         subdivision.levels = static_cast<int>(levels->integerInRange(0, kMaxLevels));
     if (const auto s = object.optional("s")) subdivision.s = parseTweak(*s, subdivision.scheme);
+    if (const auto shape = object.optional("object")) preset.object = parseObjectShape(*shape);
     object.warnUnknownFields();
     // Every field has its type and range; validate() states the rules of the whole spec.
     if (const std::optional<FieldError> error = validate(motion))
@@ -201,6 +207,8 @@ Json writeMotion(const Preset& preset) {
     const double defaultS = SubdivisionSettings{}.s;
     if (subdivision.scheme == Scheme::JSpline || subdivision.s != defaultS)
         json["s"] = subdivision.s;
+    // Written only when set, so that a preset without one saves as it did before objects.
+    if (preset.object) json["object"] = writeShape(*preset.object);
     return json;
 }
 

@@ -14,6 +14,7 @@
 #include "preset/bugs_section.h"
 #include "preset/json_reader.h"
 #include "preset/motion_section.h"
+#include "preset/scene_section.h"
 #include "preset/view_section.h"
 #include "text/format.h"
 
@@ -42,11 +43,16 @@ bool hasView(const Preset& preset) {
     return preset.view.has_value();
 }
 
+bool hasScene(const Preset& preset) {
+    return preset.scene.has_value();
+}
+
 // A top-level section of the document: its key, how it is read into and written from a Preset,
 // and whether a Preset has it (a section it does not have is not written). To add a section,
 // write its functions and add a row here; the header and the other sections do not change.
 // Sections are written in the order of this table. A document needs at least one section of
-// content; the view only says how the content is shown.
+// content; the view only says how the content is shown, and the scene's obstacles are what a
+// motion moves among.
 struct PresetSection {
     const char* key;
     void (*parse)(const JsonValue& value, Preset& preset);
@@ -54,9 +60,10 @@ struct PresetSection {
     bool (*present)(const Preset& preset);
     bool content = true;
 };
-constexpr std::array<PresetSection, 3> kSections{{
+constexpr std::array<PresetSection, 4> kSections{{
     {"motion", preset_sections::parseMotion, preset_sections::writeMotion, hasMotion},
     {"bugs", preset_sections::parseBugs, preset_sections::writeBugs, hasBugs},
+    {"scene", preset_sections::parseScene, preset_sections::writeScene, hasScene, false},
     {"view", preset_sections::parseView, preset_sections::writeView, hasView, false},
 }};
 
@@ -153,9 +160,17 @@ std::optional<PresetDiagnostic> validate(const Preset& preset, const std::string
         if (const std::optional<FieldError> error = validate(preset.motion))
             return diagnostic("motion", *error);
     }
+    if (preset.object) {
+        if (const std::optional<FieldError> error = validate(*preset.object))
+            return diagnostic("motion.object", *error);
+    }
     if (preset.bugs) {
         if (const std::optional<FieldError> error = validate(*preset.bugs))
             return diagnostic("bugs", *error);
+    }
+    if (preset.scene) {
+        if (const std::optional<FieldError> error = validate(*preset.scene))
+            return diagnostic("scene", *error);
     }
     if (preset.view) {
         if (const std::optional<FieldError> error = validate(*preset.view))

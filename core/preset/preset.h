@@ -59,10 +59,12 @@ PresetLoadResult loadPreset(const std::filesystem::path& file);
 PresetLoadResult loadPreset(std::FILE* stream, const std::string& fileLabel);
 
 // The rules of a valid preset, section by section: a motion (if it has one) passes
-// validate(MotionSpec), a bug world validate(BugWorldSpec), a view validate(ViewSpec), and it
-// has at least a motion or a bug world.
+// validate(MotionSpec), its object validate(ShapeSpec), a bug world validate(BugWorldSpec), a
+// scene validate(SceneSpec), a view validate(ViewSpec), and it has at least a motion or a bug
+// world. OBJ files are not opened here (buildSceneMeshes, preset/scene_meshes.h, reads them).
 // The first problem as a diagnostic that names fileLabel and the field's full path
-// ("motion.keyposes[2].rotation", "bugs.physics.repulsion_radius", "view.ghosts"), or nothing. What
+// ("motion.keyposes[2].rotation", "bugs.physics.repulsion_radius", "scene.obstacles[1].size[0]",
+// "view.ghosts"), or nothing. What
 // the reader checks after reading each section, and what an editor checks before it accepts an
 // edit.
 std::optional<PresetDiagnostic> validate(const Preset& preset, const std::string& fileLabel);

@@ -23,13 +23,18 @@ struct SceneMeshes {
 struct SceneMeshesResult {
     std::optional<SceneMeshes> meshes;      // set on success
     std::optional<PresetDiagnostic> error;  // set on failure
+    // Degenerate triangles dropped from an OBJ file (once per file), naming the first field
+    // that uses it.
+    std::vector<PresetDiagnostic> warnings;
     bool ok() const { return meshes.has_value(); }
 };
 
 // Builds every mesh of the preset (buildMesh, geometry/shape.h), OBJ files resolved relative to
 // baseFolder (the preset's folder; the working folder for standard input). An error names
 // fileLabel (the preset), the field ("motion.object.mesh", "scene.obstacles[2].mesh") and, in
-// its message, the OBJ file and line. Never throws.
+// its message, the OBJ file and line. An OBJ file named by several shapes with the same scale is
+// read once per call. A shape's own fields are checked by validate() (a shape that fails it is
+// an error at its field). Never throws.
 SceneMeshesResult buildSceneMeshes(const Preset& preset, const std::filesystem::path& baseFolder,
                                    const std::string& fileLabel);
 

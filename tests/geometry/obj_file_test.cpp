@@ -1,0 +1,209 @@
+// OBJ files (geometry/obj_file.h): good files of every accepted form, and every malformed one
+// refused with its file and line.
+// [SECTION] Good files
+// [SECTION] Malformed files
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "geometry/obj_file.h"
+#include "support/mesh_support.h"
+
+using namespace motionlab;
+using namespace motionlab::test;
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kLabel = "m.obj";
+
+// A unit cube as 6 quads, in two objects, with texture coordinates, normals, a material library
+// (which does not exist) and comments.
+constexpr const char* kCubeQuads = R"(# a cube
+mtllib missing.mtl
+o front
+v 0 0 0
+v 1 0 0
+v 1 1 0
+v 0 1 0
+v 0 0 1
+v 1 0 1
+v 1 1 1
+v 0 1 1
+vt 0 0
+vt 1 0
+vt 1 1
+vn 0 0 1
+usemtl nothing
+s off
+f 1/1 4/2 3/3 2/1
+f 5/1/1 6/2/1 7/3/1 8/1/1
+g sides
+f 1//1 2//1 6//1 5//1
+f 2 3 7 6
+o back
+f 3 4 8 7
+f 4 1 5 8
+)";
+
+ObjReadResult parse(const std::string& text, double scale = 1.0) {
+    return parseObjMesh(text, kLabel, scale);
+}
+
+void expectError(const ObjReadResult& r, int line, const std::string& part) {
+    ASSERT_FALSE(r.ok()) << "line " << line;
+    EXPECT_EQ(r.line, line) << r.error;
+    // Built by appending: GCC 12 warns falsely (-Wstringop-overflow) on the concatenation.
+    std::string prefix = kLabel;
+    if (line > 0) {
+        prefix += ':';
+        prefix += std::to_string(line);
+    }
+    prefix += ": ";
+    EXPECT_EQ(r.error.rfind(prefix, 0), 0u) << r.error;
+    EXPECT_NE(r.error.find(part), std::string::npos) << r.error << "\nexpected: " << part;
+}
+
+fs::path tempFolder() {
+    const fs::path folder = fs::path(::testing::TempDir()) / "motionlab-obj-test";
+    fs::create_directories(folder);
+    return folder;
+}
+
+}  // namespace
+
+// [SECTION] Good files
+
+TEST(ObjFile, QuadsOfEveryCornerFormAreTriangulatedAndObjectsMerged) {
+    const ObjReadResult r = parse(kCubeQuads);
+    ASSERT_TRUE(r.ok()) << r.error;
+    EXPECT_TRUE(r.warnings.empty());
+    const TriMesh& cube = *r.mesh;
+    EXPECT_EQ(cube.positions.size(), 8u);
+    EXPECT_EQ(cube.triangles.size(), 12u);
+    EXPECT_EQ(cube.edges.size(), 18u);
+    EXPECT_TRUE(closedAndOriented(cube));
+    EXPECT_DOUBLE_EQ(signedVolume(cube), 1.0);  // the file's quads are counter-clockwise outside
+    EXPECT_DOUBLE_EQ(surfaceArea(cube), 6.0);
+    EXPECT_EQ(cube.positions[6], Vec3(1, 1, 1));  // file order kept
+}
+
+TEST(ObjFile, ScaleMultipliesEveryPosition) {
+    const ObjReadResult r = parse(kCubeQuads, 2.5);
+    ASSERT_TRUE(r.ok());
+    EXPECT_EQ(r.mesh->positions[6], Vec3(2.5, 2.5, 2.5));
+    EXPECT_DOUBLE_EQ(signedVolume(*r.mesh), 2.5 * 2.5 * 2.5);
+}
+
+TEST(ObjFile, NegativeIndicesCountBackFromTheLastVertex) {
+    const ObjReadResult r = parse("v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\nv 0 0 1\nf -4 -1 -3\n");
+    ASSERT_TRUE(r.ok()) << r.error;
+    ASSERT_EQ(r.mesh->triangles.size(), 2u);
+    const std::array<std::int32_t, 3> first{0, 1, 2}, second{0, 3, 1};
+    EXPECT_EQ(r.mesh->triangles[0], first);
+    EXPECT_EQ(r.mesh->triangles[1], second);
+}
+
+TEST(ObjFile, PolygonsGiveNMinusTwoTrianglesCoveringTheirArea) {
+    // A regular hexagon of unit circumradius: area 3 sqrt(3) / 2.
+    std::string text;
+    for (int k = 0; k < 6; ++k)
+        text += "v " + std::to_string(std::cos(k * kPi / 3)) + " " +
+                std::to_string(std::sin(k * kPi / 3)) + " 0\n";
+    text += "f 1 2 3 4 5 6\n";
+    const ObjReadResult r = parse(text);
+    ASSERT_TRUE(r.ok()) << r.error;
+    EXPECT_EQ(r.mesh->triangles.size(), 4u);
+    EXPECT_NEAR(surfaceArea(*r.mesh), 3.0 * std::sqrt(3.0) / 2.0, 1e-5);  // 6-digit input
+}
+
+TEST(ObjFile, AcceptsCrlfExtraVertexFieldsLinesPointsAndUnknownStatements) {
+    const ObjReadResult r = parse(
+        "v 0 0 0 1\r\nv 1 0 0 0.5 0.5 0.5\r\nv 0 1 0\r\nv 5 5 5\r\nl 1 2\r\np 3\r\n"
+        "cstype bezier\r\nf 1 2 3 # a comment\r\n");
+    ASSERT_TRUE(r.ok()) << r.error;
+    EXPECT_EQ(r.mesh->triangles.size(), 1u);
+    // The vertex no triangle uses (5 5 5) is left out.
+    EXPECT_EQ(r.mesh->positions.size(), 3u);
+}
+
+TEST(ObjFile, DropsZeroAreaTrianglesWithOneWarning) {
+    const ObjReadResult r =
+        parse("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 0 0\nf 1 2 3\nf 1 2 4\nf 1 1 3\n");
+    ASSERT_TRUE(r.ok()) << r.error;
+    EXPECT_EQ(r.mesh->triangles.size(), 1u);
+    EXPECT_EQ(r.mesh->positions.size(), 3u);  // vertex 4 was used only by a dropped triangle
+    ASSERT_EQ(r.warnings.size(), 1u);
+    EXPECT_EQ(r.warnings[0], "m.obj: dropped 2 degenerate triangles (zero area) of 3");
+}
+
+TEST(ObjFile, ReadsAFileAndAMissingMaterialLibraryIsNoError) {
+    const fs::path file = tempFolder() / "cube.obj";
+    std::ofstream(file, std::ios::binary) << kCubeQuads;
+    const ObjReadResult r = readObjMesh(file, 1.0);
+    ASSERT_TRUE(r.ok()) << r.error;
+    EXPECT_EQ(r.mesh->triangles.size(), 12u);
+}
+
+// [SECTION] Malformed files
+
+TEST(ObjFile, AMissingFileOrAFolderIsAnErrorNamingIt) {
+    const fs::path missing = tempFolder() / "nothing-here.obj";
+    const ObjReadResult r = readObjMesh(missing);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error, missing.string() + ": no such file (an OBJ mesh)");
+    const ObjReadResult folder = readObjMesh(tempFolder());
+    ASSERT_FALSE(folder.ok());
+    EXPECT_NE(folder.error.find("is a folder"), std::string::npos) << folder.error;
+}
+
+TEST(ObjFile, AVertexNeedsThreeFiniteNumbers) {
+    expectError(parse("v 0 0 0\nv 1 2\n"), 2, "a vertex needs three numbers x y z, found 2");
+    expectError(parse("# c\n\nv 0 zero 0\n"), 3,
+                "a vertex's y must be a finite number, found \"zero\"");
+    expectError(parse("v 0 0 nan\n"), 1, "a vertex's z must be a finite number");
+    expectError(parse("v 1e999 0 0\n"), 1, "a vertex's x must be a finite number");
+    expectError(parse("v 0 0 0x1\n"), 1, "found \"0x1\"");
+}
+
+TEST(ObjFile, AFaceNeedsThreeCornersWithValidIndices) {
+    const std::string three = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+    expectError(parse(three + "f 1 2\n"), 4, "a face needs at least three corners, found 2");
+    expectError(parse(three + "f 1 2 4\n"), 4,
+                "corner 3: vertex index 4 is out of range: the file has 3 vertices");
+    expectError(parse(three + "f 1 0 2\n"), 4, "corner 2: vertex index 0: OBJ indices start at 1");
+    expectError(parse(three + "f -4 -2 -1\n"), 4,
+                "corner 1: vertex index -4 is out of range: only 3 vertices are defined before");
+    expectError(parse(three + "f 1 2 x\n"), 4,
+                "corner 3: expected an integer vertex index, found \"x\"");
+    expectError(parse(three + "f 1 2 3.5\n"), 4, "found \"3.5\"");
+    expectError(parse(three + "f 1/1 2 3\n"), 4,
+                "corner 1: texture coordinate index 1 is out of range: the file has 0 texture "
+                "coordinates");
+    expectError(parse(three + "vn 0 0 1\nf 1//2 2 3\n"), 5, "normal index 2 is out of range");
+    expectError(parse(three + "f 1/1/1/1 2 3\n"), 4, "expected a corner v, v/vt, v//vn or v/vt/vn");
+    // A negative index counts only the vertices above the face.
+    expectError(parse("v 0 0 0\nv 1 0 0\nf -1 -2 -3\nv 0 1 0\n"), 3,
+                "vertex index -3 is out of range: only 2 vertices are defined before this line");
+}
+
+TEST(ObjFile, AFileWithoutTrianglesIsAnError) {
+    expectError(parse(""), 0, "no triangles");
+    expectError(parse("v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\n"), 0,
+                "no triangles: the file has no face (\"f\") lines");
+    expectError(parse("v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n"), 0,
+                "every one of the file's 1 triangles has zero area");
+}
+
+TEST(ObjFile, ReadingAMalformedFileNamesItsPathAndLine) {
+    const fs::path file = tempFolder() / "bad.obj";
+    std::ofstream(file, std::ios::binary) << "v 0 0 0\nv 1 0 0\nv 0 1\n";
+    const ObjReadResult r = readObjMesh(file);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.line, 3);
+    EXPECT_EQ(r.error.rfind(file.string() + ":3: a vertex needs three numbers", 0), 0u) << r.error;
+}
