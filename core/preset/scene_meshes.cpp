@@ -71,7 +71,10 @@ SceneMeshesResult buildSceneMeshes(const Preset& preset, const std::filesystem::
             return true;
         };
         if (preset.object) {
-            if (!take(*preset.object, "motion.object", meshes.object)) return result;
+            if (!take(*preset.object, "motion.object", meshes.object)) {
+                result.objFilesRead = builder.filesRead();
+                return result;
+            }
         } else {
             meshes.object = makeDart(1.0);
         }
@@ -81,11 +84,15 @@ SceneMeshesResult buildSceneMeshes(const Preset& preset, const std::filesystem::
             meshes.poses.reserve(obstacles.size());
             for (std::size_t i = 0; i < obstacles.size(); ++i) {
                 const std::string path = text::elementPath("scene.obstacles", i);
-                if (!take(obstacles[i].shape, path, meshes.obstacles[i])) return result;
+                if (!take(obstacles[i].shape, path, meshes.obstacles[i])) {
+                    result.objFilesRead = builder.filesRead();
+                    return result;
+                }
                 meshes.poses.push_back(obstacles[i].pose());
             }
         }
         result.meshes = std::move(meshes);
+        result.objFilesRead = builder.filesRead();
     } catch (const std::bad_alloc&) {
         result.meshes.reset();
         result.error = PresetDiagnostic{fileLabel, "", "out of memory while building the meshes"};

@@ -26,6 +26,7 @@ struct SceneMeshesResult {
     // Degenerate triangles dropped from an OBJ file (once per file), naming the first field
     // that uses it.
     std::vector<PresetDiagnostic> warnings;
+    int objFilesRead = 0;  // OBJ files read by the call (each once, however many shapes name it)
     bool ok() const { return meshes.has_value(); }
 };
 

@@ -195,7 +195,7 @@ TEST(PresetParse, UnknownFieldsAreWarningsWithTheirPaths) {
     EXPECT_EQ(r.warnings[1].path, "motion.smoothing");
     EXPECT_EQ(r.warnings[1].message,
               "unknown field, ignored; the fields known here are keyposes, closed, "
-              "interpolation, scheme, levels, s");
+              "interpolation, scheme, levels, s, object");
     EXPECT_EQ(r.warnings[2].path, "extra");
     EXPECT_TRUE(contains(r.warnings[2].message, "format, version, name, motion"));
     EXPECT_EQ(r.warnings[3].path, "[\"my key\"]");
