@@ -396,6 +396,139 @@ def path_walk():
                            gait={"mapping": "smoothstep", "coordination": "tripod"}, seed=13)
 
 
+# [Objects and obstacles] The bunny of presets/meshes/bunny.obj (scripts/make-meshes.py) and the
+# shapes of docs/presets.md, "Objects and obstacles".
+
+def load_make_meshes():
+    """scripts/make-meshes.py as a module: the bunny's vertices for the clearance check."""
+    import importlib.util
+    spec = importlib.util.spec_from_file_location(
+        "make_meshes", os.path.join(ROOT, "scripts", "make-meshes.py"))
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def obstacle(shape, position, rotation=(0.0, 0.0, 0.0, 1.0)):
+    """An obstacle as a save writes it: the shape's fields, then position and rotation."""
+    entry = dict(shape)
+    entry["position"] = [float(c) for c in position]
+    entry["rotation"] = clean(normalize(list(rotation)))
+    return entry
+
+
+def box(sx, sy, sz):
+    return {"shape": "box", "size": [float(sx), float(sy), float(sz)]}
+
+
+def sphere(radius):
+    return {"shape": "sphere", "radius": float(radius)}
+
+
+def motion_document(name, poses, obj, obstacles, scheme, levels=4):
+    """A motion preset with an object and a scene, as core/preset writes it: the motion fields
+    in order, the object last among them, then the scene."""
+    motion = {"keyposes": poses, "closed": False, "interpolation": "screw", "scheme": scheme,
+              "levels": levels, "object": obj}
+    document = {"format": "motionlab-preset", "version": 1, "name": name, "motion": motion,
+                "scene": {"obstacles": obstacles}}
+    return readable(document) + "\n"
+
+
+def flying_bunny():
+    """After the lecture's flying bunny: the bunny flies a smoothed motion (B-spline subdivision
+    of six key poses) among two spheres and three boxes over a floor, climbing, banking and
+    diving between them without touching any. check_clearance() measures how near it comes."""
+    attitudes = [  # position, (heading, pitch, roll) in degrees
+        ([-7.0, 1.0, 0.0], (90.0, 0.0, 0.0)),
+        ([-3.5, 2.6, -0.6], (80.0, 20.0, -30.0)),
+        ([0.0, 1.2, 1.4], (100.0, -10.0, 20.0)),
+        ([3.2, 1.6, -1.2], (60.0, 10.0, -40.0)),
+        ([6.5, 2.2, 1.0], (110.0, 0.0, 30.0)),
+        ([9.5, 1.0, 0.0], (90.0, -10.0, 0.0)),
+    ]
+    poses = [key_pose(p, aircraft_rotation(*a)) for p, a in attitudes]
+    obstacles = [
+        obstacle(box(20.0, 0.4, 8.0), [1.0, -0.8, 0.0]),  # the floor
+        obstacle(sphere(1.0), [-3.5, 1.0, 2.2]),
+        obstacle(box(1.4, 3.0, 1.4), [0.0, 1.3, -2.0], axis_angle([0.0, 1.0, 0.0], 30.0)),
+        obstacle(sphere(0.8), [3.0, 3.6, 0.8]),
+        obstacle(box(1.0, 1.0, 1.0), [6.2, 0.4, -1.4], axis_angle([1.0, 1.0, 0.0], 45.0)),
+    ]
+    return motion_document("flying bunny", poses, {"mesh": "meshes/bunny.obj"}, obstacles,
+                           scheme="bspline")
+
+
+def contact_box():
+    """A unit box screwing into a wall: a quarter turn about the Z axis while it moves 6 along
+    it, from z = -4 to z = 2, towards a 6 x 6 x 0.5 wall box centred on the origin. The box
+    starts tilted (20 degrees about Y after 30 about X), and a turn about Z changes no corner's
+    height along Z, so the corner farthest along +Z (m = 0.8128 ahead of the centre) leads all
+    the way and alone meets the wall's back face (z = -0.25) when the centre is at -0.25 - m:
+    at u = (3.75 - m) / 6 = 0.4895, a vertex-face first contact in the motion's middle third."""
+    tilt = multiply(axis_angle([0.0, 1.0, 0.0], 20.0), axis_angle([1.0, 0.0, 0.0], 30.0))
+    poses = [key_pose([0.0, 0.0, -4.0], tilt),
+             key_pose([0.0, 0.0, 2.0], multiply(axis_angle([0.0, 0.0, 1.0], 90.0), tilt))]
+    obstacles = [obstacle(box(6.0, 6.0, 0.5), [0.0, 0.0, 0.0])]
+    return motion_document("contact box", poses, box(1.0, 1.0, 1.0), obstacles,
+                           scheme="polyscrew")
+
+
+def box_distance(point, entry):
+    """The distance from point to the obstacle box entry (negative inside)."""
+    q = entry["rotation"]
+    local = rotate([-q[0], -q[1], -q[2], q[3]], [a - b for a, b in zip(point, entry["position"])])
+    excess = [abs(c) - s / 2.0 for c, s in zip(local, entry["size"])]
+    outside = math.sqrt(sum(max(e, 0.0) ** 2 for e in excess))
+    return outside if outside > 0.0 else max(excess)
+
+
+def obstacle_distance(point, entry):
+    """The distance from point to the obstacle: to a box exactly, to a sphere's icosphere at
+    least its distance to the true sphere (the icosphere lies inside it)."""
+    if entry["shape"] == "sphere":
+        return math.dist(point, entry["position"]) - entry["radius"]
+    return box_distance(point, entry)
+
+
+def check_clearance(file_name, least):
+    """Samples the preset's motion densely with motionlab-cli eval (the motion exactly as the
+    program computes it; $MOTIONLAB_CLI or build/release/app/motionlab-cli) and asserts that the
+    bunny stays at least `least` from every obstacle: the least distance of a vertex, less the
+    longest bunny edge (every point of a triangle is that near one of its vertices) and the
+    farthest a vertex moves between two samples. Skipped, with a note, without the CLI."""
+    import json as json_module
+    import subprocess
+    cli = os.environ.get("MOTIONLAB_CLI",
+                         os.path.join(ROOT, "build", "release", "app", "motionlab-cli"))
+    if not os.path.exists(cli):
+        print(f"  clearance of {file_name} not checked: no motionlab-cli at {cli}")
+        return
+    path = os.path.join(ROOT, "presets", file_name)
+    with open(path, encoding="utf-8") as f:
+        preset = json_module.load(f)
+    output = subprocess.run([cli, "eval", path, "--samples", "1001"], check=True,
+                            capture_output=True, text=True).stdout
+    samples = json_module.loads(output)["samples"]
+    parts = load_make_meshes().bunny_parts()
+    vertices = [v for _, vs, _ in parts for v in vs]
+    longest = max(math.dist(vs[t[k]], vs[t[(k + 1) % 3]])
+                  for _, vs, ts in parts for t in ts for k in range(3))
+    nearest, moved, previous = math.inf, 0.0, None
+    for sample in samples:
+        placed = [[a + b for a, b in zip(rotate(sample["rotation"], v), sample["position"])]
+                  for v in vertices]
+        for entry in preset["scene"]["obstacles"]:
+            nearest = min(nearest, min(obstacle_distance(p, entry) for p in placed))
+        if previous is not None:
+            moved = max(moved, max(math.dist(a, b) for a, b in zip(placed, previous)))
+        previous = placed
+    clearance = nearest - longest - moved
+    print(f"  {file_name}: nearest vertex {nearest:.3f}, longest edge {longest:.3f}, "
+          f"step {moved:.3f}: clearance at least {clearance:.3f}")
+    assert clearance >= least, f"{file_name}: the bunny comes within {clearance:.3f}"
+
+
 def main():
     presets = {
         "default.json": preset_text("screws", default_motion()),
@@ -417,6 +550,9 @@ def main():
         "submissive-conga.json": submissive_conga(),
         "forest.json": forest(),
         "path-walk.json": path_walk(),
+        # Objects and obstacles (docs/presets.md): the bunny's flight and a first contact.
+        "flying-bunny.json": flying_bunny(),
+        "contact-box.json": contact_box(),
     }
     folder = os.path.join(ROOT, "presets")
     os.makedirs(folder, exist_ok=True)
@@ -425,6 +561,7 @@ def main():
         with open(os.path.join(folder, file_name), "w", encoding="utf-8", newline="\n") as f:
             f.write(text)
         print(os.path.join("presets", file_name))
+    check_clearance("flying-bunny.json", 0.2)
 
 
 if __name__ == "__main__":

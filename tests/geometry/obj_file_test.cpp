@@ -207,3 +207,21 @@ TEST(ObjFile, ReadingAMalformedFileNamesItsPathAndLine) {
     EXPECT_EQ(r.line, 3);
     EXPECT_EQ(r.error.rfind(file.string() + ":3: a vertex needs three numbers", 0), 0u) << r.error;
 }
+
+// The shipped bunny (scripts/make-meshes.py): nine closed parts, each turned outward.
+TEST(ObjFile, TheShippedBunnyIsNineClosedOutwardShellsAboutOneAndAHalfLong) {
+    const fs::path file = fs::path(MOTIONLAB_SOURCE_DIR) / "presets" / "meshes" / "bunny.obj";
+    const ObjReadResult r = readObjMesh(file);
+    ASSERT_TRUE(r.ok()) << r.error;
+    EXPECT_TRUE(r.warnings.empty());
+    const TriMesh& bunny = *r.mesh;
+    EXPECT_GE(bunny.triangles.size(), 300u);
+    EXPECT_LE(bunny.triangles.size(), 2000u);
+    EXPECT_TRUE(closedAndOriented(bunny));
+    EXPECT_EQ(eulerCharacteristic(bunny), 2 * 9);  // nine spheres
+    EXPECT_GT(signedVolume(bunny), 0.0);
+    const Box3 box = bounds(bunny);
+    EXPECT_NEAR(box.hi.z - box.lo.z, 1.5, 0.1);           // nose to tail along Z
+    EXPECT_GT(box.hi.y - box.lo.y, box.hi.x - box.lo.x);  // taller than wide (the ears)
+    EXPECT_NEAR(box.hi.z + box.lo.z, 0.0, 1e-6);          // centred
+}

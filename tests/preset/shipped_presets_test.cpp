@@ -2,6 +2,7 @@
 // motionlab writes it; each motion preset shows what it is meant to, and each bug preset, stepped,
 // plays out as described.
 // [SECTION] Motion presets
+// [SECTION] Objects and obstacles
 // [SECTION] Bug presets
 #include <gtest/gtest.h>
 
@@ -15,8 +16,11 @@
 
 #include "bugs/make_world.h"
 #include "bugs/step.h"
+#include "geometry/shape.h"
 #include "math/quaternion.h"
+#include "motion/motion.h"
 #include "preset/preset.h"
+#include "preset/scene_meshes.h"
 #include "support/bugs_support.h"
 #include "support/preset_support.h"
 #include "support/test_support.h"
@@ -72,9 +76,9 @@ TEST(ShippedPresets, AllLoadWithoutErrorsOrWarnings) {
         EXPECT_EQ(serializePreset(*r.preset), readText(e.path())) << e.path();
     }
     std::sort(names.begin(), names.end());
-    const std::vector<std::string> required = {"compare-decoupled.json", "default.json",
-                                               "flying-loop.json",       "flying-path.json",
-                                               "screwbender.json",       "two-poses.json"};
+    const std::vector<std::string> required = {
+        "compare-decoupled.json", "contact-box.json", "default.json",     "flying-bunny.json",
+        "flying-loop.json",       "flying-path.json", "screwbender.json", "two-poses.json"};
     EXPECT_TRUE(std::includes(names.begin(), names.end(), required.begin(), required.end()));
 }
 
@@ -187,7 +191,107 @@ TEST(ShippedPresets, SmoothedPresetsKeepEveryFourPointStencilWellUnderAHalfTurn)
         for (const auto& [h, k] : stencils)
             EXPECT_LT(rotationAngle(k * glm::conjugate(h)), 2.6) << e.path();
     }
-    EXPECT_EQ(smoothed, 3);
+    EXPECT_EQ(smoothed, 4);
+}
+
+// [SECTION] Objects and obstacles
+
+namespace {
+
+// The distance from p to the obstacle (negative inside): exact for a box; for a sphere, to the
+// true sphere, which is at most the distance to its icosphere (that lies inside it).
+double obstacleDistance(const Vec3& p, const ObstacleSpec& o) {
+    const Vec3 local = o.pose().inverseTransformPoint(p);
+    if (o.shape.kind == ShapeKind::Sphere) return glm::length(local) - o.shape.radius;
+    EXPECT_EQ(o.shape.kind, ShapeKind::Box);
+    const Vec3 excess = glm::abs(local) - 0.5 * o.shape.size;
+    const double outside = glm::length(glm::max(excess, Vec3(0.0)));
+    return outside > 0.0 ? outside : std::max({excess.x, excess.y, excess.z});
+}
+
+}  // namespace
+
+TEST(ShippedPresets, FlyingBunnyFliesTheBunnyAtLeastAFifthClearOfEveryObstacle) {
+    const Preset p = loadShipped("flying-bunny.json");
+    ASSERT_TRUE(p.object.has_value());
+    EXPECT_EQ(*p.object, ShapeSpec::meshFile("meshes/bunny.obj"));
+    EXPECT_NE(p.motion.subdivision.scheme, Scheme::Polyscrew);
+    ASSERT_TRUE(p.scene.has_value());
+    ASSERT_GE(p.scene->obstacles.size(), 3u);
+    const SceneMeshesResult built = buildSceneMeshes(p, kPresetFolder, "flying-bunny.json");
+    ASSERT_TRUE(built.ok()) << built.error->toString();
+    EXPECT_TRUE(built.warnings.empty());
+    const TriMesh& bunny = built.meshes->object;
+    EXPECT_GE(bunny.triangles.size(), 300u);
+    EXPECT_LE(bunny.triangles.size(), 2000u);
+    // Every point of a triangle is within its longest edge of one of its corners.
+    double longest = 0.0;
+    for (const auto& e : bunny.edges)
+        longest = std::max(longest, glm::length(bunny.positions[e[0]] - bunny.positions[e[1]]));
+    Motion motion;
+    motion.update(p.motion);
+    const int samples = 2000;
+    double nearest = 1e300, step = 0.0;
+    std::vector<Vec3> previous, placed(bunny.positions.size());
+    for (int i = 0; i <= samples; ++i) {
+        const Pose pose = motion.evaluate(static_cast<double>(i) / samples);
+        for (std::size_t v = 0; v < placed.size(); ++v)
+            placed[v] = pose.transformPoint(bunny.positions[v]);
+        for (const ObstacleSpec& o : p.scene->obstacles)
+            for (const Vec3& q : placed)
+                nearest = std::min(nearest, obstacleDistance(q, o));
+        for (std::size_t v = 0; v < previous.size(); ++v)
+            step = std::max(step, glm::length(placed[v] - previous[v]));
+        previous = placed;
+    }
+    // Between two samples a vertex moves at most about step (the motion is smooth).
+    EXPECT_GE(nearest - longest - step, 0.2)
+        << "nearest " << nearest << ", longest edge " << longest << ", step " << step;
+    EXPECT_LT(nearest, 1.5);  // it does fly close to them
+}
+
+TEST(ShippedPresets, ContactBoxScrewsATiltedBoxCornerFirstIntoAWallInTheMiddleThird) {
+    const Preset p = loadShipped("contact-box.json");
+    ASSERT_TRUE(p.object.has_value());
+    EXPECT_EQ(*p.object, ShapeSpec::box(Vec3(1.0)));
+    ASSERT_TRUE(p.scene.has_value());
+    ASSERT_EQ(p.scene->obstacles.size(), 1u);
+    const ObstacleSpec& wall = p.scene->obstacles[0];
+    EXPECT_EQ(wall.shape, ShapeSpec::box(Vec3(6.0, 6.0, 0.5)));
+    const TriMesh box = makeBox(Vec3(1.0));
+    Motion motion;
+    motion.update(p.motion);
+    // A turn about Z with a slide along it: every corner keeps its height above the centre, so
+    // the leading corner (m ahead) meets the wall's back face z = -0.25 when the centre, moving
+    // from -4 to 2, is at -0.25 - m.
+    const Pose start = motion.evaluate(0.0);
+    double m = -1e300;
+    for (const Vec3& v : box.positions)
+        m = std::max(m, start.transformVector(v).z);
+    const double u = (3.75 - m) / 6.0;
+    EXPECT_GT(u, 1.0 / 3.0);
+    EXPECT_LT(u, 2.0 / 3.0);
+    // The least distance of a box corner to the wall at u.
+    const auto gap = [&](double at, int* corners = nullptr) {
+        const Pose pose = motion.evaluate(at);
+        double d = 1e300;
+        for (const Vec3& v : box.positions) {
+            const double dv = obstacleDistance(pose.transformPoint(v), wall);
+            if (corners && dv < 1e-3) ++*corners;
+            d = std::min(d, dv);
+        }
+        return d;
+    };
+    int touching = 0;
+    EXPECT_NEAR(gap(u, &touching), 0.0, 1e-12);
+    EXPECT_EQ(touching, 1);  // one corner alone
+    EXPECT_GT(gap(u - 1e-6), 0.0);
+    EXPECT_LT(gap(u + 1e-6), 0.0);
+    for (int i = 0; i <= 1000; ++i) {
+        if (i / 1000.0 < u - 1e-9) {
+            EXPECT_GT(gap(i / 1000.0), 0.0) << i;
+        }
+    }
 }
 
 // [SECTION] Bug presets
