@@ -73,8 +73,11 @@ ShapeSpec parseShapeFields(JsonObject& object, const JsonValue& value) {
         shape.kind = ShapeKind::Mesh;
         shape.mesh = mesh->string();
     } else {
-        const JsonValue name = object.required(
-            "shape", "\"dart\", \"box\" or \"sphere\" (or a field \"mesh\" naming an OBJ file)");
+        if (!shapeName)  // fails: "missing field"
+            object.required("shape",
+                            "\"dart\", \"box\" or \"sphere\" (or a field \"mesh\" "
+                            "naming an OBJ file)");
+        const JsonValue& name = *shapeName;
         const std::string text = name.string();
         const std::optional<ShapeKind> kind = shapeKindFromName(text);
         if (!kind)

@@ -197,13 +197,16 @@ TEST(PresetScene, FieldsOfAnotherShapeAndUnknownFieldsWarn) {
     EXPECT_EQ(r.warnings[0].path, "motion.object.radius");
     EXPECT_EQ(r.warnings[0].message, "not a field of a box; ignored");
     EXPECT_EQ(r.warnings[1].path, "motion.object.colour");
-    EXPECT_TRUE(contains(r.warnings[1].message, "unknown field")) << r.warnings[1].message;
+    EXPECT_EQ(r.warnings[1].message,
+              "unknown field, ignored; the fields known here are shape, mesh, size, radius, "
+              "subdivision, scale");
     EXPECT_EQ(r.warnings[2].path, "scene.obstacles[0].size");
     EXPECT_EQ(r.warnings[2].message, "not a field of a mesh; ignored");
     EXPECT_EQ(r.warnings[3].path, "scene.obstacles[0].subdivision");
     EXPECT_EQ(r.warnings[4].path, "scene.obstacles[1].radius");
     EXPECT_EQ(r.warnings[4].message, "not a field of the dart; ignored");
     EXPECT_EQ(r.warnings[5].path, "scene.lights");
+    EXPECT_EQ(r.warnings[5].message, "unknown field, ignored; the fields known here are obstacles");
     // Ignored: the box keeps no radius, so a save writes none.
     EXPECT_EQ(*r.preset->object, ShapeSpec::box(Vec3(1.0)));
     EXPECT_EQ(r.preset->scene->obstacles[0].shape, ShapeSpec::meshFile("m.obj"));
