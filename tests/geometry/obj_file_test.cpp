@@ -11,6 +11,7 @@
 
 #include "geometry/obj_file.h"
 #include "support/mesh_support.h"
+#include "support/test_support.h"
 
 using namespace motionlab;
 using namespace motionlab::test;
@@ -206,6 +207,52 @@ TEST(ObjFile, ReadingAMalformedFileNamesItsPathAndLine) {
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(r.line, 3);
     EXPECT_EQ(r.error.rfind(file.string() + ":3: a vertex needs three numbers", 0), 0u) << r.error;
+}
+
+// Thousands of random edits of a good file: each either reads as a valid mesh (every index in
+// range, every position finite, no zero-area triangle) or fails with a message naming the file.
+TEST(ObjFile, RandomlyEditedFilesGiveAValidMeshOrANamedError) {
+    Random random(2024);
+    const std::string alphabet = " /-+0123456789.eE\nvfto#\t\r";
+    int good = 0, bad = 0;
+    for (int trial = 0; trial < 3000; ++trial) {
+        std::string text = kCubeQuads;
+        const int edits = 1 + static_cast<int>(random.uniform(0, 4));
+        for (int e = 0; e < edits; ++e) {
+            const std::size_t at = static_cast<std::size_t>(random.uniform(0, text.size()));
+            const char c = alphabet[static_cast<std::size_t>(random.uniform(0, alphabet.size()))];
+            switch (static_cast<int>(random.uniform(0, 3))) {
+                case 0:
+                    text.erase(at, 1);
+                    break;
+                case 1:
+                    text.insert(text.begin() + static_cast<std::ptrdiff_t>(at), c);
+                    break;
+                default:
+                    if (at < text.size()) text[at] = c;
+                    break;
+            }
+        }
+        const ObjReadResult r = parse(text);
+        if (!r.ok()) {
+            ++bad;
+            EXPECT_EQ(r.error.rfind("m.obj", 0), 0u) << r.error;
+            continue;
+        }
+        ++good;
+        const TriMesh& mesh = *r.mesh;
+        ASSERT_FALSE(mesh.triangles.empty());
+        for (const Vec3& p : mesh.positions)
+            ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) << text;
+        for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+            for (const std::int32_t v : mesh.triangles[i])
+                ASSERT_TRUE(v >= 0 && static_cast<std::size_t>(v) < mesh.positions.size()) << text;
+            EXPECT_GT(triangleArea(mesh, i), 0.0) << text;
+        }
+    }
+    // Both outcomes occur: the edits are neither all harmless nor all fatal.
+    EXPECT_GT(good, 100);
+    EXPECT_GT(bad, 100);
 }
 
 // The shipped bunny (scripts/make-meshes.py): nine closed parts, each turned outward.
