@@ -15,6 +15,9 @@ motionlab_benchmark(motion_bench)
 motionlab_benchmark(subdivision_bench)
 motionlab_benchmark(bugs_bench)
 motionlab_benchmark(editor_bench motionlab_ui)
+# Meshes: reads the shipped bunny and presets from the source tree.
+motionlab_benchmark(mesh_bench)
+target_compile_definitions(mesh_bench PRIVATE MOTIONLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Presets of hostile shapes up to 64 MiB; the smoke run reads only the 1 MiB ones.
 add_executable(preset_bench preset_bench.cpp)
