@@ -3,6 +3,7 @@
 // [SECTION] buildMesh
 #include "geometry/shape.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
