@@ -52,7 +52,8 @@ motionlab_core_library(bugs
   DEPENDS motionlab_math motionlab_text)
 
 motionlab_core_library(geometry
-  SOURCES mesh.cpp shape.cpp contact.cpp
+  SOURCES mesh.cpp shape.cpp contact.cpp helix_roots.cpp edge_roots.cpp obstacle_bvh.cpp
+          triangle_tests.cpp
   DEPENDS motionlab_motion motionlab_text
   PRIVATE_DEPENDS tinyobjloader::tinyobjloader_double)
 

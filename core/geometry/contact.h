@@ -4,6 +4,8 @@
 #pragma once
 
 #include <array>
+#include <cmath>
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <vector>
@@ -49,15 +51,35 @@ class ObstacleSet {
 
   private:
     friend class ContactSolver;
-    std::vector<TriMesh> obstacles_;  // world coordinates
-    // BVH storage (implementation-defined; flat arrays).
+    std::vector<TriMesh> obstacles_;  // world coordinates, edges derived
+    // A bounding volume hierarchy over boxes of primitives (flat arrays): node 0 is the root; an
+    // inner node's children are nodes first and first + 1.
     struct Node {
         Box3 box;
         int first = 0;  // leaf: first primitive; inner: left child
         int count = 0;  // leaf: primitive count (> 0); inner: 0
     };
-    std::vector<Node> nodes_;
-    std::vector<std::array<int, 2>> triangleRefs_;  // (obstacle, triangle), in BVH order
+    // The primitives in hierarchy order, with what the solver reads of them, in world
+    // coordinates.
+    struct Triangle {
+        Vec3 v0, v1, v2;
+        Vec3 normal;    // unit (zero for a degenerate triangle)
+        double offset;  // normal . X = offset on the plane
+        int obstacle, index;
+    };
+    struct Edge {
+        Vec3 p, q;
+        int obstacle, index;
+    };
+    struct Vertex {
+        Vec3 x;
+        int obstacle, index;
+    };
+    std::vector<Node> triangleNodes_, edgeNodes_, vertexNodes_;
+    std::vector<Triangle> triangles_;
+    std::vector<Edge> edges_;
+    std::vector<Vertex> vertices_;
+    double scale_ = 0.0;  // the largest coordinate or extent of the obstacles (>= 1e-300)
 };
 
 struct ContactOptions {
@@ -82,16 +104,55 @@ class ContactSolver {
                                         const ObstacleSet& obstacles);
 
   private:
-    // Workspace (implementation-defined).
-    std::vector<Box3> vertexArcBoxes_;
-    std::vector<int> stack_;
+    struct Sink;
+    // Every event of one screw for t in [0, tMax] goes to sink, which may lower its tMax.
+    void scanScrew(const Screw& screw, const TriMesh& object, const ObstacleSet& obstacles,
+                   Sink& sink);
+    // Whether the object placed at pose has a triangle meeting an obstacle triangle; if so,
+    // fills contact (t = 0) with the pair found.
+    bool overlapsAt(const Pose& pose, const TriMesh& object, const ObstacleSet& obstacles,
+                    Contact* contact);
+    std::span<const std::array<std::int32_t, 2>> objectEdges(const TriMesh& object);
+
+    // Workspace, reused between queries.
+    // A moving vertex over one screw: its helix x + t axial + cm W + sn V (contact_detail.h),
+    // a box that holds its arc, and what bounds the arc over each of kSubintervals equal parts
+    // of [0, 1]: its points at their ends (samples_) and the arcs' common sagitta and margin.
+    static constexpr int kSubintervals = 8;
+    struct MovingVertex {
+        Vec3 x, axial, W, V;
+        Box3 box;
+        double subInflation = 0.0;
+    };
+    std::vector<MovingVertex> moving_;
+    std::vector<Vec3> samples_;  // (kSubintervals + 1) per moving vertex
+    // The sub-intervals (bits) where the arcs of the vertices overlap box.
+    unsigned subintervalMask(std::span<const std::int32_t> vertices, const Box3& box) const;
+    std::vector<std::array<std::int32_t, 2>> derivedEdges_;  // when the object has no edges
+    std::vector<Contact> events_;
 };
 
 // [SECTION] The root finder, exposed for tests.
 
-// f(t) = A + B t + C cos(b t + c), the signed distance of a helix point to a plane.
+// f(t) = A + B t + C cos(b t + c), the signed distance of a helix point to a plane
+// (screw-math.md section 5). It is stored in a form that stays exact as b -> 0, where A and C
+// grow like 1/b and cancel:
+//   f(t) = f0 + B t + alpha (cos(b t) - 1) / b + beta sin(b t) / b,
+// alpha = b C cos c, beta = -b C sin c, f0 = A + C cos c = f(0); b = 0 is a pure translation,
+// f(t) = f0 + (B + beta) t.
 struct HelixPlaneFunction {
-    double A = 0.0, B = 0.0, C = 0.0, b = 0.0, c = 0.0;
+    double f0 = 0.0, B = 0.0, alpha = 0.0, beta = 0.0, b = 0.0;
+    // The size of the quantities f was computed from (|n . p| + |h| for a point and a plane);
+    // a critical point where |f| <= 1e-12 * (scale + the size of f's terms) is a double root.
+    double scale = 0.0;
+
+    // From section 5's coefficients (b != 0 for the cosine to mean anything; C >= 0).
+    static HelixPlaneFunction fromCosineForm(double A, double B, double C, double b, double c);
+    // Section 5's A, C and c (A and C are infinite for b = 0).
+    double A() const { return f0 - alpha / b; }
+    double C() const { return std::hypot(alpha, beta) / std::abs(b); }
+    double c() const { return std::atan2(-beta, alpha); }
+
     double operator()(double t) const;
     double derivative(double t) const;
 };
