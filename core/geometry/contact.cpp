@@ -27,8 +27,6 @@ namespace {
 constexpr double kDistanceTolerance = 1e-9;
 // Edges whose directions are closer to parallel than this sine are left to the vertex tests.
 constexpr double kParallelSine = 1e-9;
-// allContacts looks this far back in u to decide whether an event starts an interval.
-constexpr double kBeforeEvent = 1e-7;
 
 double sign(double x) {
     return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0);
@@ -478,16 +476,19 @@ std::vector<Contact> ContactSolver::allContacts(const Polyscrew& path, const Tri
     }
     std::stable_sort(events_.begin(), events_.end(),
                      [](const Contact& a, const Contact& b) { return a.u < b.u; });
-    // An event starts an interval when the surfaces were apart just before it.
-    const double before = kBeforeEvent;
-    double lastStart = startsTouching ? 0.0 : -std::numeric_limits<double>::infinity();
+    // Between two consecutive events the surfaces are either apart or touching throughout
+    // (they can only begin or stop touching at an event), so an event starts an interval when
+    // the pose halfway back to the previous event is apart: far from both, the static test's
+    // tolerance cannot blur a graze into its neighbourhood.
+    double previous = 0.0;
     for (const Contact& event : events_) {
-        if (event.u - lastStart <= before) continue;
-        const double u = event.u - before;
-        if (u >= 0.0 && overlapsAt(path.evaluate(u), object, obstacles, nullptr)) continue;
-        if (u < 0.0 && startsTouching) continue;
+        const double gap = event.u - previous;
+        const double halfway = previous + 0.5 * gap;
+        previous = event.u;
+        if (event.u == 0.0 && startsTouching) continue;
+        if (gap > 0.0 && overlapsAt(path.evaluate(halfway), object, obstacles, nullptr)) continue;
+        if (gap == 0.0 && !starts.empty()) continue;
         starts.push_back(event);
-        lastStart = event.u;
     }
     return starts;
 }
