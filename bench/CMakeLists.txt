@@ -15,6 +15,7 @@ motionlab_benchmark(motion_bench)
 motionlab_benchmark(subdivision_bench)
 motionlab_benchmark(bugs_bench)
 motionlab_benchmark(editor_bench motionlab_ui)
+motionlab_benchmark(contact_bench)
 
 # Presets of hostile shapes up to 64 MiB; the smoke run reads only the 1 MiB ones.
 add_executable(preset_bench preset_bench.cpp)

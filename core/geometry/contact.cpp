@@ -12,8 +12,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 #include "geometry/contact_detail.h"
+#include "math/parallel.h"
 
 namespace motionlab {
 
@@ -73,66 +75,96 @@ struct ContactSolver::Sink {
             events->push_back(c);
             return true;
         }
-        // A later kind at the same time (within the roots' tolerance) does not replace an
-        // earlier one, so that simultaneous touches report the same kind on every platform.
-        if (!first || c.t < first->t - detail::kRootTolerance) {
+        if (!first || earlier(c, *first)) {
             first = c;
-            tMax = c.t;
+            tMax = std::min(tMax, c.t);
         }
         return false;
+    }
+    // Touches within the roots' tolerance of each other are simultaneous; among them the kind,
+    // obstacle and features decide, so that the winner does not depend on the order of the scan
+    // (nor on the number of threads).
+    static bool earlier(const Contact& a, const Contact& b) {
+        if (a.t < b.t - detail::kRootTolerance) return true;
+        if (a.t > b.t + detail::kRootTolerance) return false;
+        return std::tie(a.kind, a.obstacle, a.feature) < std::tie(b.kind, b.obstacle, b.feature);
     }
 };
 
 // [SECTION] Scan
 
-std::span<const std::array<std::int32_t, 2>> ContactSolver::objectEdges(const TriMesh& object) {
-    if (!object.edges.empty() || object.triangles.empty()) return object.edges;
-    detail::deriveEdges(object.triangles, derivedEdges_);
-    return derivedEdges_;
-}
-
-unsigned ContactSolver::subintervalMask(std::span<const std::int32_t> vertices,
-                                        const Box3& box) const {
-    constexpr int kSub = kSubintervals;
-    unsigned mask = 0;
-    for (int k = 0; k < kSub; ++k) {
-        Box3 sub;
-        for (const std::int32_t v : vertices) {
-            const auto i = static_cast<std::size_t>(v);
-            const MovingVertex& m = moving_[i];
-            const Vec3& a = samples_[i * (kSub + 1) + static_cast<std::size_t>(k)];
-            const Vec3& c = samples_[i * (kSub + 1) + static_cast<std::size_t>(k) + 1];
-            const Vec3 advance = m.axial * (1.0 / kSub);
-            Box3 arc;
-            grow(arc, a);
-            grow(arc, c);
-            grow(arc, a + advance);
-            grow(arc, c - advance);
-            detail::inflate(arc, m.subInflation);
-            grow(sub, arc);
-        }
-        if (overlap(sub, box)) mask |= 1u << k;
+void ContactSolver::prepareObject(const TriMesh& object) {
+    edges_ = object.edges;
+    if (object.edges.empty() && !object.triangles.empty()) {
+        detail::deriveEdges(object.triangles, derivedEdges_);
+        edges_ = derivedEdges_;
     }
-    return mask;
+    chunks_.clear();
+    const auto position = [&](std::int32_t i) {
+        return object.positions[static_cast<std::size_t>(i)];
+    };
+    Box3 bounds;
+    for (const Vec3& p : object.positions)
+        grow(bounds, p);
+    // Items in the order of the cells of a grid over the object with about kChunk / 2 of them
+    // a cell (a counting sort), so that a run of kChunk of them is compact whatever the mesh's
+    // own order; then a sphere about the centre of each run's box that holds its points.
+    const auto addChunks = [&](ChunkKind kind, std::size_t items, std::vector<std::int32_t>& order,
+                               auto&& points) {
+        order.resize(items);
+        const double cells = std::max(1.0, static_cast<double>(items) / (kChunk / 2));
+        const int g = std::clamp(static_cast<int>(std::cbrt(cells)), 1, 64);
+        const Vec3 extent = glm::max(bounds.hi - bounds.lo, Vec3(1e-300));
+        const auto cellOf = [&](std::size_t i) {
+            Vec3 c(0.0);
+            int count = 0;
+            points(i, [&](const Vec3& p) {
+                c += p;
+                ++count;
+            });
+            const Vec3 f = (c / static_cast<double>(count) - bounds.lo) / extent;
+            const auto axis = [g](double x) {
+                return std::clamp(static_cast<int>(x * g), 0, g - 1);
+            };
+            return static_cast<std::size_t>(axis(f.x) + g * (axis(f.y) + g * axis(f.z)));
+        };
+        cellCounts_.assign(static_cast<std::size_t>(g) * g * g + 1, 0);
+        for (std::size_t i = 0; i < items; ++i)
+            ++cellCounts_[cellOf(i) + 1];
+        for (std::size_t c = 1; c < cellCounts_.size(); ++c)
+            cellCounts_[c] += cellCounts_[c - 1];
+        for (std::size_t i = 0; i < items; ++i)
+            order[cellCounts_[cellOf(i)]++] = static_cast<std::int32_t>(i);
+        for (std::size_t begin = 0; begin < items; begin += kChunk) {
+            const std::size_t end = std::min(items, begin + kChunk);
+            Box3 box;
+            for (std::size_t i = begin; i < end; ++i)
+                points(static_cast<std::size_t>(order[i]), [&](const Vec3& p) { grow(box, p); });
+            Chunk chunk;
+            chunk.center = 0.5 * (box.lo + box.hi);
+            for (std::size_t i = begin; i < end; ++i)
+                points(static_cast<std::size_t>(order[i]), [&](const Vec3& p) {
+                    chunk.radius = std::max(chunk.radius, glm::length(p - chunk.center));
+                });
+            chunk.radius *= 1.0 + 1e-12;
+            chunk.kind = kind;
+            chunk.begin = static_cast<int>(begin);
+            chunk.end = static_cast<int>(end);
+            chunks_.push_back(chunk);
+        }
+    };
+    addChunks(ChunkKind::Vertices, object.positions.size(), vertexOrder_,
+              [&](std::size_t i, auto&& add) { add(object.positions[i]); });
+    addChunks(ChunkKind::Triangles, object.triangles.size(), triangleOrder_,
+              [&](std::size_t i, auto&& add) {
+                  for (const std::int32_t v : object.triangles[i])
+                      add(position(v));
+              });
+    addChunks(ChunkKind::Edges, edges_.size(), edgeOrder_, [&](std::size_t i, auto&& add) {
+        add(position(edges_[i][0]));
+        add(position(edges_[i][1]));
+    });
 }
-
-namespace {
-
-// The span of t in [0, tMax] that the set bits of mask cover (sub-interval k is
-// [k/8, (k+1)/8]); false when none does.
-bool maskHull(unsigned mask, int subintervals, double tMax, double& t0, double& t1) {
-    if (mask == 0) return false;
-    int first = 0, last = subintervals - 1;
-    while (!(mask & (1u << first)))
-        ++first;
-    while (!(mask & (1u << last)))
-        --last;
-    t0 = static_cast<double>(first) / subintervals;
-    t1 = std::min(tMax, static_cast<double>(last + 1) / subintervals);
-    return t0 <= t1;
-}
-
-}  // namespace
 
 void ContactSolver::scanScrew(const Screw& screw, const TriMesh& object,
                               const ObstacleSet& obstacles, Sink& sink) {
@@ -141,61 +173,126 @@ void ContactSolver::scanScrew(const Screw& screw, const TriMesh& object,
     const double b = rates.b;
     const std::size_t n = object.positions.size();
     constexpr int kSub = kSubintervals;
-    moving_.resize(n);
-    samples_.resize(n * (kSub + 1));
+    const std::span<const ObstacleSet::Node> triangleNodes = obstacles.triangleNodes_;
 
-    // The helices, and the scale that sets the tolerances.
+    // cm and sn at the windows' ends, shared by every helix of the screw; the arc of a point
+    // over a window turns by b/8 and lies within the box of its ends and its advance, inflated
+    // by its sagitta 2 |V| sin^2(b/32) / b.
+    double cm[kSub + 1], sn[kSub + 1];
+    for (int k = 0; k <= kSub; ++k) {
+        const detail::HelixTrig trig = detail::helixTrig(b, static_cast<double>(k) / kSub);
+        cm[k] = trig.cm;
+        sn[k] = trig.sn;
+    }
+    const double subQuarter = std::sin(0.25 * b / kSub);
+    const double sagittaPerSpeed = b > 0.0 ? 2.0 * subQuarter * subQuarter / b : 0.0;
+    const auto windowBoxes = [&](const HelixArc& arc, double inflation, Box3* boxes) {
+        const Vec3 advance = arc.axial * (1.0 / kSub);
+        const double sagitta = glm::length(arc.V) * sagittaPerSpeed * (1.0 + 1e-12);
+        Vec3 a = arc.x;
+        for (int k = 0; k < kSub; ++k) {
+            const Vec3 c = arc.x + (static_cast<double>(k + 1) / kSub) * arc.axial +
+                           cm[k + 1] * arc.W + sn[k + 1] * arc.V;
+            Box3& box = boxes[k];
+            box = Box3{};
+            grow(box, a);
+            grow(box, c);
+            grow(box, a + advance);
+            grow(box, c - advance);
+            detail::inflate(box, sagitta + inflation);
+            a = c;
+        }
+    };
+
+    // The chunks' sweeps (their spheres' centres on helices): the scale that sets the
+    // tolerances, then the windows where each may meet an obstacle.
     Box3 swept;
-    for (std::size_t i = 0; i < n; ++i) {
-        const HelixArc arc =
-            detail::helixArc(rates, screw.start.transformPoint(object.positions[i]));
-        MovingVertex& m = moving_[i];
-        m.x = arc.x;
-        m.axial = arc.axial;
-        m.W = arc.W;
-        m.V = arc.V;
-        m.box = detail::helixArcBox(arc, b, 0.0);
-        grow(swept, m.box);
+    chunkBoxes_.resize(chunks_.size() * kSub);
+    for (std::size_t c = 0; c < chunks_.size(); ++c) {
+        Chunk& chunk = chunks_[c];
+        const HelixArc arc = detail::helixArc(rates, screw.start.transformPoint(chunk.center));
+        windowBoxes(arc, chunk.radius, &chunkBoxes_[c * kSub]);
+        for (int k = 0; k < kSub; ++k)
+            grow(swept, chunkBoxes_[c * kSub + static_cast<std::size_t>(k)]);
     }
     const double scale =
         std::max({obstacles.scale_, boxScale(swept), glm::length(swept.hi - swept.lo)});
     const double margin = kDistanceTolerance * scale;
-    detail::inflate(swept, margin);
-    if (!overlap(swept, obstacles.triangleNodes_[0].box)) return;
-    // The arcs over the sub-intervals [k/8, (k+1)/8] turn by b/8: each lies within the box of
-    // its end points and advance, inflated by its sagitta 2 |V| sin^2(b/32) / b.
-    const double subQuarter = std::sin(0.25 * b / kSub);
+    const auto meetsObstacle = [&](const Box3& box) {
+        return !detail::forEachOverlap(triangleNodes, box, [&](int index) {
+            return !overlap(obstacles.triangles_[static_cast<std::size_t>(index)].box, box);
+        });
+    };
+    // The item at position i of a chunk's run.
+    const auto itemOf = [this](const Chunk& chunk, int i) {
+        const std::vector<std::int32_t>& order = chunk.kind == ChunkKind::Vertices ? vertexOrder_
+                                                 : chunk.kind == ChunkKind::Triangles
+                                                     ? triangleOrder_
+                                                     : edgeOrder_;
+        return static_cast<std::size_t>(order[static_cast<std::size_t>(i)]);
+    };
+    needed_.assign(n, 0);
+    bool any = false;
+    for (std::size_t c = 0; c < chunks_.size(); ++c) {
+        Chunk& chunk = chunks_[c];
+        chunk.windows = 0;
+        for (int k = 0; k < kSub; ++k) {
+            Box3 box = chunkBoxes_[c * kSub + static_cast<std::size_t>(k)];
+            detail::inflate(box, margin);
+            if (meetsObstacle(box)) chunk.windows |= 1u << k;
+        }
+        if (chunk.windows == 0) continue;
+        any = true;
+        for (int i = chunk.begin; i < chunk.end; ++i) {
+            const auto item = itemOf(chunk, i);
+            switch (chunk.kind) {
+                case ChunkKind::Vertices:
+                    needed_[item] = 1;
+                    break;
+                case ChunkKind::Triangles:
+                    for (const std::int32_t v : object.triangles[item])
+                        needed_[static_cast<std::size_t>(v)] = 1;
+                    break;
+                case ChunkKind::Edges:
+                    needed_[static_cast<std::size_t>(edges_[item][0])] = 1;
+                    needed_[static_cast<std::size_t>(edges_[item][1])] = 1;
+                    break;
+            }
+        }
+    }
+    if (!any) return;
+
+    // The helices of the vertices, and their windows' boxes where a chunk needs them.
+    moving_.resize(n);
+    subBoxes_.resize(n * kSub);
     for (std::size_t i = 0; i < n; ++i) {
-        MovingVertex& m = moving_[i];
-        detail::inflate(m.box, margin);
-        const HelixArc arc{m.x, m.axial, m.W, m.V};
-        Vec3* samples = &samples_[i * (kSub + 1)];
-        samples[0] = m.x;
-        for (int k = 1; k <= kSub; ++k)
-            samples[k] = arc.at(b, static_cast<double>(k) / kSub);
-        const double sagitta = b > 0.0 ? 2.0 * glm::length(m.V) * subQuarter * subQuarter / b : 0.0;
-        m.subInflation = sagitta * (1.0 + 1e-12) + margin;
+        if (!needed_[i]) continue;
+        const HelixArc arc =
+            detail::helixArc(rates, screw.start.transformPoint(object.positions[i]));
+        moving_[i] = MovingVertex{arc.x, arc.axial, arc.W, arc.V};
+        windowBoxes(arc, margin, &subBoxes_[i * kSub]);
     }
     const auto arcOf = [this](std::size_t i) {
         const MovingVertex& m = moving_[i];
         return HelixArc{m.x, m.axial, m.W, m.V};
     };
-    const std::span<const ObstacleSet::Node> triangleNodes = obstacles.triangleNodes_;
+    const auto subBox = [this](std::size_t i, int k) -> const Box3& {
+        return subBoxes_[i * kSub + static_cast<std::size_t>(k)];
+    };
     const std::span<const ObstacleSet::Node> vertexNodes = obstacles.vertexNodes_;
     const std::span<const ObstacleSet::Node> edgeNodes = obstacles.edgeNodes_;
+    const auto& edges = edges_;
+    const double distanceTolerance = kDistanceTolerance * scale;
 
     // Vertex-face: the moving vertex's helix against the obstacle triangle's plane.
-    for (std::size_t i = 0; i < n; ++i) {
+    const auto vertexFace = [&](std::size_t i, int k, double w0, Sink& out) {
         const HelixArc arc = arcOf(i);
-        const std::int32_t self[1] = {static_cast<std::int32_t>(i)};
-        detail::forEachOverlap(triangleNodes, moving_[i].box, [&](int k) {
-            const ObstacleSet::Triangle& tri = obstacles.triangles_[static_cast<std::size_t>(k)];
-            Box3 triBox;
-            grow(triBox, tri.v0);
-            grow(triBox, tri.v1);
-            grow(triBox, tri.v2);
-            double t0 = 0.0, t1 = 0.0;
-            if (!maskHull(subintervalMask(self, triBox), kSub, sink.tMax, t0, t1)) return true;
+        const Box3& query = subBox(i, k);
+        detail::forEachOverlap(triangleNodes, query, [&](int index) {
+            if (w0 > out.tMax) return false;
+            const ObstacleSet::Triangle& tri =
+                obstacles.triangles_[static_cast<std::size_t>(index)];
+            if (!overlap(tri.box, query)) return true;
             const Vec3& nrm = tri.normal;
             HelixPlaneFunction f;
             f.f0 = glm::dot(nrm, arc.x) - tri.offset;
@@ -204,7 +301,8 @@ void ContactSolver::scanScrew(const Screw& screw, const TriMesh& object,
             f.beta = glm::dot(nrm, arc.V);
             f.b = b;
             f.scale = std::abs(glm::dot(nrm, arc.x)) + std::abs(tri.offset);
-            detail::forEachHelixPlaneRoot(f, t0, t1, [&](double t) {
+            const double w1 = std::min(out.tMax, static_cast<double>(k + 1) / kSub);
+            detail::forEachHelixPlaneRoot(f, w0, w1, [&](double t) {
                 const Vec3 x = arc.at(b, t);
                 if (!detail::pointInTriangle(x, tri.v0, tri.v1, tri.v2)) return true;
                 const double curvature =
@@ -217,33 +315,32 @@ void ContactSolver::scanScrew(const Screw& screw, const TriMesh& object,
                 c.feature = {static_cast<int>(i), tri.index};
                 c.point = x;
                 c.normal = (side < 0.0 ? -1.0 : 1.0) * nrm;
-                return sink.offer(c);
+                return out.offer(c);
             });
             return true;
         });
-    }
+    };
 
     // Face-vertex: in the moving object's frame (frozen at t = 0), the obstacle vertex moves
     // on the inverse screw.
-    for (std::size_t j = 0; j < object.triangles.size(); ++j) {
+    const auto faceVertex = [&](std::size_t j, int k, double w0, Sink& out) {
         const auto& tri = object.triangles[j];
         const auto i0 = static_cast<std::size_t>(tri[0]), i1 = static_cast<std::size_t>(tri[1]),
                    i2 = static_cast<std::size_t>(tri[2]);
-        Box3 box = moving_[i0].box;
-        grow(box, moving_[i1].box);
-        grow(box, moving_[i2].box);
+        Box3 box = subBox(i0, k);
+        grow(box, subBox(i1, k));
+        grow(box, subBox(i2, k));
         const Vec3 &p0 = moving_[i0].x, &p1 = moving_[i1].x, &p2 = moving_[i2].x;
         const Vec3 N = glm::cross(p1 - p0, p2 - p0);
         const double length = glm::length(N);
-        if (!(length > 0.0)) continue;
+        if (!(length > 0.0)) return;
         const Vec3 nrm = N / length;
         const double offset = glm::dot(nrm, p0);
-        detail::forEachOverlap(vertexNodes, box, [&](int k) {
-            const ObstacleSet::Vertex& vertex = obstacles.vertices_[static_cast<std::size_t>(k)];
-            Box3 point;
-            grow(point, vertex.x);
-            double t0 = 0.0, t1 = 0.0;
-            if (!maskHull(subintervalMask(tri, point), kSub, sink.tMax, t0, t1)) return true;
+        detail::forEachOverlap(vertexNodes, box, [&](int index) {
+            if (w0 > out.tMax) return false;
+            const ObstacleSet::Vertex& vertex =
+                obstacles.vertices_[static_cast<std::size_t>(index)];
+            if (!detail::contains(box, vertex.x)) return true;
             const HelixArc arc = detail::helixArc(rates, vertex.x).inverse();
             HelixPlaneFunction f;
             f.f0 = glm::dot(nrm, arc.x) - offset;
@@ -252,7 +349,8 @@ void ContactSolver::scanScrew(const Screw& screw, const TriMesh& object,
             f.beta = glm::dot(nrm, arc.V);
             f.b = b;
             f.scale = std::abs(glm::dot(nrm, arc.x)) + std::abs(offset);
-            detail::forEachHelixPlaneRoot(f, t0, t1, [&](double t) {
+            const double w1 = std::min(out.tMax, static_cast<double>(k + 1) / kSub);
+            detail::forEachHelixPlaneRoot(f, w0, w1, [&](double t) {
                 if (!detail::pointInTriangle(arc.at(b, t), p0, p1, p2)) return true;
                 const double curvature =
                     -b * (f.alpha * std::cos(b * t) + f.beta * std::sin(b * t));
@@ -265,31 +363,26 @@ void ContactSolver::scanScrew(const Screw& screw, const TriMesh& object,
                 c.point = vertex.x;
                 // The obstacle is on the side its vertex came from; the object on the other.
                 c.normal = (side > 0.0 ? -1.0 : 1.0) * screw.displacement(t).transformVector(nrm);
-                return sink.offer(c);
+                return out.offer(c);
             });
             return true;
         });
-    }
+    };
 
-    // Edge-edge: coplanar at a root of g, then the two segments must meet. The roots are
-    // sought only over the runs of sub-intervals where the edge's sweep meets the other's box.
-    const auto edges = objectEdges(object);
-    const double distanceTolerance = kDistanceTolerance * scale;
-    for (std::size_t e = 0; e < edges.size(); ++e) {
+    // Edge-edge: coplanar at a root of g, then the two segments must meet.
+    const auto edgeEdge = [&](std::size_t e, int k, double w0, Sink& out) {
         const auto ia = static_cast<std::size_t>(edges[e][0]);
         const auto ib = static_cast<std::size_t>(edges[e][1]);
-        Box3 box = moving_[ia].box;
-        grow(box, moving_[ib].box);
+        Box3 box = subBox(ia, k);
+        grow(box, subBox(ib, k));
         const HelixArc a0 = arcOf(ia), a1 = arcOf(ib);
-        detail::forEachOverlap(edgeNodes, box, [&](int k) {
-            const ObstacleSet::Edge& edge = obstacles.edges_[static_cast<std::size_t>(k)];
-            Box3 edgeBox;
-            grow(edgeBox, edge.p);
-            grow(edgeBox, edge.q);
-            const unsigned mask = subintervalMask(edges[e], edgeBox);
-            if (mask == 0) return true;
+        detail::forEachOverlap(edgeNodes, box, [&](int index) {
+            if (w0 > out.tMax) return false;
+            const ObstacleSet::Edge& edge = obstacles.edges_[static_cast<std::size_t>(index)];
+            if (!overlap(edge.box, box)) return true;
             const detail::EdgeEdgeFunction g = detail::edgeEdgeFunction(a0, a1, b, edge.p, edge.q);
-            const auto onRoot = [&](double t) {
+            const double w1 = std::min(out.tMax, static_cast<double>(k + 1) / kSub);
+            detail::forEachEdgeEdgeRoot(g, w0, w1, [&](double t) {
                 const Vec3 A0 = a0.at(b, t), A1 = a1.at(b, t);
                 const Vec3 cross = glm::cross(A1 - A0, g.s);
                 const double crossLength = glm::length(cross);
@@ -312,24 +405,63 @@ void ContactSolver::scanScrew(const Screw& screw, const TriMesh& object,
                 c.feature = {static_cast<int>(e), edge.index};
                 c.point = point;
                 c.normal = (side < 0.0 ? -1.0 : 1.0) * (cross / crossLength);
-                return sink.offer(c);
-            };
-            for (int first = 0; first < kSub;) {
-                if (!(mask & (1u << first))) {
-                    ++first;
-                    continue;
-                }
-                int last = first;
-                while (last + 1 < kSub && (mask & (1u << (last + 1))))
-                    ++last;
-                const double t0 = static_cast<double>(first) / kSub;
-                const double t1 = std::min(sink.tMax, static_cast<double>(last + 1) / kSub);
-                if (t0 > t1) break;
-                if (!detail::forEachEdgeEdgeRoot(g, t0, t1, onRoot)) break;
-                first = last + 1;
-            }
+                return out.offer(c);
+            });
             return true;
         });
+    };
+
+    // The windows in time order: a contact in one makes every later window unnecessary. Within
+    // a window, its chunks are shared between threads.
+    const int wanted = threadCount_ > 0 ? threadCount_ : defaultThreadCount();
+    for (int k = 0; k < kSub; ++k) {
+        const double w0 = static_cast<double>(k) / kSub;
+        if (w0 > sink.tMax) break;
+        windowChunks_.clear();
+        std::size_t items = 0;
+        for (std::size_t c = 0; c < chunks_.size(); ++c)
+            if (chunks_[c].windows & (1u << k)) {
+                windowChunks_.push_back(static_cast<int>(c));
+                items += static_cast<std::size_t>(chunks_[c].end - chunks_[c].begin);
+            }
+        if (windowChunks_.empty()) continue;
+        const int threads = items >= kParallelItems ? std::clamp(wanted, 1, kMaxThreads) : 1;
+        if (threadEvents_.size() < static_cast<std::size_t>(threads))
+            threadEvents_.resize(static_cast<std::size_t>(threads));
+        Sink local[kMaxThreads];
+        for (int thread = 0; thread < threads; ++thread) {
+            local[thread].all = sink.all;
+            local[thread].tMax = sink.tMax;
+            local[thread].events = &threadEvents_[static_cast<std::size_t>(thread)];
+            local[thread].events->clear();
+        }
+        parallelForDynamic(windowChunks_.size(), threads, 1, [&](std::size_t w, int thread) {
+            Sink& out = local[thread];
+            const Chunk& chunk = chunks_[static_cast<std::size_t>(windowChunks_[w])];
+            for (int i = chunk.begin; i < chunk.end && w0 <= out.tMax; ++i) {
+                const auto item = itemOf(chunk, i);
+                switch (chunk.kind) {
+                    case ChunkKind::Vertices:
+                        vertexFace(item, k, w0, out);
+                        break;
+                    case ChunkKind::Triangles:
+                        faceVertex(item, k, w0, out);
+                        break;
+                    case ChunkKind::Edges:
+                        edgeEdge(item, k, w0, out);
+                        break;
+                }
+            }
+        });
+        for (int thread = 0; thread < threads; ++thread) {
+            const Sink& found = local[thread];
+            if (sink.all) {
+                sink.events->insert(sink.events->end(), found.events->begin(), found.events->end());
+            } else if (found.first && (!sink.first || Sink::earlier(*found.first, *sink.first))) {
+                sink.first = found.first;
+                sink.tMax = std::min(sink.tMax, found.first->t);
+            }
+        }
     }
 }
 
@@ -411,14 +543,15 @@ bool ContactSolver::overlapsAt(const Pose& pose, const TriMesh& object,
 
 std::optional<Contact> ContactSolver::firstContact(const Screw& screw, const TriMesh& object,
                                                    const ObstacleSet& obstacles) {
+    prepareObject(object);
     Contact start;
     const bool startsTouching = overlapsAt(screw.start, object, obstacles, &start);
     Sink sink;
     sink.tMax = startsTouching ? 0.0 : 1.0;
     scanScrew(screw, object, obstacles, sink);
     if (sink.first) {
-        sink.first->u = sink.first->t;
         sink.first->segment = 0;
+        sink.first->u = sink.first->t;
         return sink.first;
     }
     if (startsTouching) return start;
@@ -435,19 +568,20 @@ std::optional<Contact> ContactSolver::firstContact(const Polyscrew& path, const 
             return start;
         return std::nullopt;
     }
+    prepareObject(object);
+    Contact start;
+    const bool startsTouching = overlapsAt(path.screw(0).start, object, obstacles, &start);
     for (int k = 0; k < m; ++k) {
-        std::optional<Contact> c =
-            k == 0 ? firstContact(path.screw(0), object, obstacles) : std::optional<Contact>{};
-        if (k > 0) {
-            Sink sink;
-            scanScrew(path.screw(k), object, obstacles, sink);
-            c = sink.first;
+        Sink sink;
+        // A path that starts touching wants only a feature touch at exactly t = 0.
+        sink.tMax = k == 0 && startsTouching ? 0.0 : 1.0;
+        scanScrew(path.screw(k), object, obstacles, sink);
+        if (sink.first) {
+            sink.first->segment = k;
+            sink.first->u = (k + sink.first->t) / m;
+            return sink.first;
         }
-        if (c) {
-            c->segment = k;
-            c->u = (k + c->t) / m;
-            return c;
-        }
+        if (startsTouching) return start;
     }
     return std::nullopt;
 }
@@ -462,6 +596,7 @@ std::vector<Contact> ContactSolver::allContacts(const Polyscrew& path, const Tri
         path.keyPoseCount() > 0 && overlapsAt(path.evaluate(0.0), object, obstacles, &start);
     if (startsTouching) starts.push_back(start);
     if (m == 0) return starts;
+    prepareObject(object);
     events_.clear();
     for (int k = 0; k < m; ++k) {
         const std::size_t before = events_.size();

@@ -62,12 +62,14 @@ class ObstacleSet {
     // The primitives in hierarchy order, with what the solver reads of them, in world
     // coordinates.
     struct Triangle {
+        Box3 box;
         Vec3 v0, v1, v2;
         Vec3 normal;    // unit (zero for a degenerate triangle)
         double offset;  // normal . X = offset on the plane
         int obstacle, index;
     };
     struct Edge {
+        Box3 box;
         Vec3 p, q;
         int obstacle, index;
     };
@@ -103,6 +105,10 @@ class ContactSolver {
     std::optional<Contact> firstContact(const Screw& screw, const TriMesh& object,
                                         const ObstacleSet& obstacles);
 
+    // The threads a query may use; 0 (the default) is OpenMP's default, every core. The
+    // result does not depend on it.
+    void setThreadCount(int threads) { threadCount_ = threads; }
+
   private:
     struct Sink;
     // Every event of one screw for t in [0, tMax] goes to sink, which may lower its tMax.
@@ -112,23 +118,42 @@ class ContactSolver {
     // fills contact (t = 0) with the pair found.
     bool overlapsAt(const Pose& pose, const TriMesh& object, const ObstacleSet& obstacles,
                     Contact* contact);
-    std::span<const std::array<std::int32_t, 2>> objectEdges(const TriMesh& object);
+    // Once a query: the object's edges (derived when it has none) and its chunks.
+    void prepareObject(const TriMesh& object);
 
     // Workspace, reused between queries.
     // A moving vertex over one screw: its helix x + t axial + cm W + sn V (contact_detail.h),
-    // a box that holds its arc, and what bounds the arc over each of kSubintervals equal parts
-    // of [0, 1]: its points at their ends (samples_) and the arcs' common sagitta and margin.
+    // and boxes that hold its arc over each window [k/8, (k+1)/8] of the screw.
     static constexpr int kSubintervals = 8;
     struct MovingVertex {
         Vec3 x, axial, W, V;
-        Box3 box;
-        double subInflation = 0.0;
     };
     std::vector<MovingVertex> moving_;
-    std::vector<Vec3> samples_;  // (kSubintervals + 1) per moving vertex
-    // The sub-intervals (bits) where the arcs of the vertices overlap box.
-    unsigned subintervalMask(std::span<const std::int32_t> vertices, const Box3& box) const;
-    std::vector<std::array<std::int32_t, 2>> derivedEdges_;  // when the object has no edges
+    std::vector<Box3> subBoxes_;        // kSubintervals per moving vertex, where needed_
+    std::vector<std::uint8_t> needed_;  // per moving vertex
+    // Runs of kChunk nearby vertices, triangles or edges of the object with a sphere (in
+    // object coordinates) that holds them: the broad phase drops a run for a window at once.
+    static constexpr int kChunk = 64;
+    enum class ChunkKind { Vertices, Triangles, Edges };
+    struct Chunk {
+        Vec3 center{0.0};
+        double radius = 0.0;
+        ChunkKind kind = ChunkKind::Vertices;
+        int begin = 0, end = 0;
+        unsigned windows = 0;  // bit k: its sweep over window k may meet an obstacle
+    };
+    std::vector<Chunk> chunks_;
+    std::vector<std::int32_t> vertexOrder_, triangleOrder_, edgeOrder_;  // the runs' items
+    std::vector<std::size_t> cellCounts_;
+    std::vector<Box3> chunkBoxes_;   // kSubintervals per chunk
+    std::vector<int> windowChunks_;  // the chunks of the current window
+    std::span<const std::array<std::int32_t, 2>> edges_;
+    // Threads: a window's chunks are shared out when they hold at least kParallelItems items.
+    static constexpr int kMaxThreads = 16;
+    static constexpr std::size_t kParallelItems = 2048;
+    int threadCount_ = 0;
+    std::vector<std::vector<Contact>> threadEvents_;
+    std::vector<std::array<std::int32_t, 2>> derivedEdges_;  // when the object has none
     std::vector<Contact> events_;
 };
 

@@ -43,6 +43,10 @@ inline void inflate(Box3& box, double margin) {
     box.lo -= Vec3(margin);
     box.hi += Vec3(margin);
 }
+inline bool contains(const Box3& box, const Vec3& p) {
+    return box.lo.x <= p.x && p.x <= box.hi.x && box.lo.y <= p.y && p.y <= box.hi.y &&
+           box.lo.z <= p.z && p.z <= box.hi.z;
+}
 // Closed boxes: touching faces overlap.
 inline bool overlap(const Box3& a, const Box3& b) {
     return a.lo.x <= b.hi.x && b.lo.x <= a.hi.x && a.lo.y <= b.hi.y && b.lo.y <= a.hi.y &&

@@ -100,17 +100,28 @@ void ObstacleSet::assign(std::span<const TriMesh> meshes, std::span<const Pose> 
         };
         for (std::size_t t = 0; t < world.triangles.size(); ++t) {
             const auto& tri = world.triangles[t];
-            Triangle out{at(tri[0]), at(tri[1]), at(tri[2]),         Vec3(0.0),
-                         0.0,        obstacle,   static_cast<int>(t)};
+            Triangle out{};
+            out.v0 = at(tri[0]);
+            out.v1 = at(tri[1]);
+            out.v2 = at(tri[2]);
+            out.obstacle = obstacle;
+            out.index = static_cast<int>(t);
+            detail::grow(out.box, out.v0);
+            detail::grow(out.box, out.v1);
+            detail::grow(out.box, out.v2);
             const Vec3 N = glm::cross(out.v1 - out.v0, out.v2 - out.v0);
             const double length = glm::length(N);
             if (length > 0.0) out.normal = N / length;
             out.offset = glm::dot(out.normal, out.v0);
             triangles_.push_back(out);
         }
-        for (std::size_t e = 0; e < world.edges.size(); ++e)
-            edges_.push_back(
-                Edge{at(world.edges[e][0]), at(world.edges[e][1]), obstacle, static_cast<int>(e)});
+        for (std::size_t e = 0; e < world.edges.size(); ++e) {
+            Edge edge{Box3{}, at(world.edges[e][0]), at(world.edges[e][1]), obstacle,
+                      static_cast<int>(e)};
+            detail::grow(edge.box, edge.p);
+            detail::grow(edge.box, edge.q);
+            edges_.push_back(edge);
+        }
         for (std::size_t v = 0; v < world.positions.size(); ++v)
             vertices_.push_back(Vertex{world.positions[v], obstacle, static_cast<int>(v)});
     }
@@ -119,23 +130,14 @@ void ObstacleSet::assign(std::span<const TriMesh> meshes, std::span<const Pose> 
     std::vector<Box3> boxes;
     std::vector<int> order;
     boxes.reserve(triangles_.size());
-    for (const Triangle& t : triangles_) {
-        Box3 b;
-        detail::grow(b, t.v0);
-        detail::grow(b, t.v1);
-        detail::grow(b, t.v2);
-        boxes.push_back(b);
-    }
+    for (const Triangle& t : triangles_)
+        boxes.push_back(t.box);
     buildHierarchy<Node>(boxes, triangleNodes_, order);
     permute(triangles_, order);
 
     boxes.clear();
-    for (const Edge& e : edges_) {
-        Box3 b;
-        detail::grow(b, e.p);
-        detail::grow(b, e.q);
-        boxes.push_back(b);
-    }
+    for (const Edge& e : edges_)
+        boxes.push_back(e.box);
     buildHierarchy<Node>(boxes, edgeNodes_, order);
     permute(edges_, order);
 
