@@ -118,12 +118,13 @@ Case makeCase(int rings, int segments, bool hit) {
     return c;
 }
 
-// range(0): 1,000 or 10,000 vertices; range(1): 1 for the hit case.
+// range(0): 1,000 or 10,000 vertices; range(1): 1 for the hit case; range(2): threads.
 void BM_FirstContact(benchmark::State& state) {
     const bool large = state.range(0) >= 10000;
     const Case c =
         large ? makeCase(99, 101, state.range(1) != 0) : makeCase(31, 32, state.range(1) != 0);
     ContactSolver solver;
+    solver.setThreadCount(static_cast<int>(state.range(2)));
     std::optional<Contact> contact = solver.firstContact(c.path, c.object, c.obstacles);
     if (contact.has_value() != (state.range(1) != 0)) {
         state.SkipWithError("the case does not hit (or miss) as designed");
@@ -137,8 +138,8 @@ void BM_FirstContact(benchmark::State& state) {
     state.counters["u"] = contact ? contact->u : -1.0;
 }
 BENCHMARK(BM_FirstContact)
-    ->ArgsProduct({{1000, 10000}, {0, 1}})
-    ->ArgNames({"vertices", "hit"})
+    ->ArgsProduct({{1000, 10000}, {0, 1}, {1, 2}})
+    ->ArgNames({"vertices", "hit", "threads"})
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

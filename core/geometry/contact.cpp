@@ -237,7 +237,7 @@ void ContactSolver::scanScrew(const Screw& screw, const TriMesh& object,
         Chunk& chunk = chunks_[c];
         chunk.windows = 0;
         for (int k = 0; k < kSub; ++k) {
-            Box3 box = chunkBoxes_[c * kSub + static_cast<std::size_t>(k)];
+            Box3& box = chunkBoxes_[c * kSub + static_cast<std::size_t>(k)];
             detail::inflate(box, margin);
             if (meetsObstacle(box)) chunk.windows |= 1u << k;
         }
@@ -284,11 +284,18 @@ void ContactSolver::scanScrew(const Screw& screw, const TriMesh& object,
     const auto& edges = edges_;
     const double distanceTolerance = kDistanceTolerance * scale;
 
+    // The obstacle primitives a chunk's window proposes, each visited until visit returns false.
+    const auto forEachCandidate = [](std::span<const int> list, auto&& visit) {
+        for (const int index : list)
+            if (!visit(index)) return;
+    };
+
     // Vertex-face: the moving vertex's helix against the obstacle triangle's plane.
-    const auto vertexFace = [&](std::size_t i, int k, double w0, Sink& out) {
+    const auto vertexFace = [&](std::size_t i, int k, double w0, std::span<const int> candidates,
+                                Sink& out) {
         const HelixArc arc = arcOf(i);
         const Box3& query = subBox(i, k);
-        detail::forEachOverlap(triangleNodes, query, [&](int index) {
+        forEachCandidate(candidates, [&](int index) {
             if (w0 > out.tMax) return false;
             const ObstacleSet::Triangle& tri =
                 obstacles.triangles_[static_cast<std::size_t>(index)];
@@ -323,7 +330,8 @@ void ContactSolver::scanScrew(const Screw& screw, const TriMesh& object,
 
     // Face-vertex: in the moving object's frame (frozen at t = 0), the obstacle vertex moves
     // on the inverse screw.
-    const auto faceVertex = [&](std::size_t j, int k, double w0, Sink& out) {
+    const auto faceVertex = [&](std::size_t j, int k, double w0, std::span<const int> candidates,
+                                Sink& out) {
         const auto& tri = object.triangles[j];
         const auto i0 = static_cast<std::size_t>(tri[0]), i1 = static_cast<std::size_t>(tri[1]),
                    i2 = static_cast<std::size_t>(tri[2]);
@@ -336,7 +344,7 @@ void ContactSolver::scanScrew(const Screw& screw, const TriMesh& object,
         if (!(length > 0.0)) return;
         const Vec3 nrm = N / length;
         const double offset = glm::dot(nrm, p0);
-        detail::forEachOverlap(vertexNodes, box, [&](int index) {
+        forEachCandidate(candidates, [&](int index) {
             if (w0 > out.tMax) return false;
             const ObstacleSet::Vertex& vertex =
                 obstacles.vertices_[static_cast<std::size_t>(index)];
@@ -370,13 +378,14 @@ void ContactSolver::scanScrew(const Screw& screw, const TriMesh& object,
     };
 
     // Edge-edge: coplanar at a root of g, then the two segments must meet.
-    const auto edgeEdge = [&](std::size_t e, int k, double w0, Sink& out) {
+    const auto edgeEdge = [&](std::size_t e, int k, double w0, std::span<const int> candidates,
+                              Sink& out) {
         const auto ia = static_cast<std::size_t>(edges[e][0]);
         const auto ib = static_cast<std::size_t>(edges[e][1]);
         Box3 box = subBox(ia, k);
         grow(box, subBox(ib, k));
         const HelixArc a0 = arcOf(ia), a1 = arcOf(ib);
-        detail::forEachOverlap(edgeNodes, box, [&](int index) {
+        forEachCandidate(candidates, [&](int index) {
             if (w0 > out.tMax) return false;
             const ObstacleSet::Edge& edge = obstacles.edges_[static_cast<std::size_t>(index)];
             if (!overlap(edge.box, box)) return true;
@@ -426,8 +435,10 @@ void ContactSolver::scanScrew(const Screw& screw, const TriMesh& object,
             }
         if (windowChunks_.empty()) continue;
         const int threads = items >= kParallelItems ? std::clamp(wanted, 1, kMaxThreads) : 1;
-        if (threadEvents_.size() < static_cast<std::size_t>(threads))
+        if (threadEvents_.size() < static_cast<std::size_t>(threads)) {
             threadEvents_.resize(static_cast<std::size_t>(threads));
+            threadCandidates_.resize(static_cast<std::size_t>(threads));
+        }
         Sink local[kMaxThreads];
         for (int thread = 0; thread < threads; ++thread) {
             local[thread].all = sink.all;
@@ -437,18 +448,50 @@ void ContactSolver::scanScrew(const Screw& screw, const TriMesh& object,
         }
         parallelForDynamic(windowChunks_.size(), threads, 1, [&](std::size_t w, int thread) {
             Sink& out = local[thread];
-            const Chunk& chunk = chunks_[static_cast<std::size_t>(windowChunks_[w])];
+            const auto c = static_cast<std::size_t>(windowChunks_[w]);
+            const Chunk& chunk = chunks_[c];
+            // The obstacle primitives near the chunk's sweep over the window, found once for
+            // all its items: triangles for its vertices, vertices for its triangles, edges for
+            // its edges.
+            const Box3& box = chunkBoxes_[c * kSub + static_cast<std::size_t>(k)];
+            std::vector<int>& candidates = threadCandidates_[static_cast<std::size_t>(thread)];
+            candidates.clear();
+            switch (chunk.kind) {
+                case ChunkKind::Vertices:
+                    detail::forEachOverlap(triangleNodes, box, [&](int index) {
+                        if (overlap(obstacles.triangles_[static_cast<std::size_t>(index)].box, box))
+                            candidates.push_back(index);
+                        return true;
+                    });
+                    break;
+                case ChunkKind::Triangles:
+                    detail::forEachOverlap(vertexNodes, box, [&](int index) {
+                        if (detail::contains(
+                                box, obstacles.vertices_[static_cast<std::size_t>(index)].x))
+                            candidates.push_back(index);
+                        return true;
+                    });
+                    break;
+                case ChunkKind::Edges:
+                    detail::forEachOverlap(edgeNodes, box, [&](int index) {
+                        if (overlap(obstacles.edges_[static_cast<std::size_t>(index)].box, box))
+                            candidates.push_back(index);
+                        return true;
+                    });
+                    break;
+            }
+            if (candidates.empty()) return;
             for (int i = chunk.begin; i < chunk.end && w0 <= out.tMax; ++i) {
                 const auto item = itemOf(chunk, i);
                 switch (chunk.kind) {
                     case ChunkKind::Vertices:
-                        vertexFace(item, k, w0, out);
+                        vertexFace(item, k, w0, candidates, out);
                         break;
                     case ChunkKind::Triangles:
-                        faceVertex(item, k, w0, out);
+                        faceVertex(item, k, w0, candidates, out);
                         break;
                     case ChunkKind::Edges:
-                        edgeEdge(item, k, w0, out);
+                        edgeEdge(item, k, w0, candidates, out);
                         break;
                 }
             }
@@ -480,7 +523,15 @@ bool ContactSolver::overlapsAt(const Pose& pose, const TriMesh& object,
     const double scale = std::max({obstacles.scale_, boxScale(all), glm::length(all.hi - all.lo)});
     const double tol = kDistanceTolerance * scale;
     const std::span<const ObstacleSet::Node> nodes = obstacles.triangleNodes_;
-    for (std::size_t j = 0; j < object.triangles.size(); ++j) {
+    Box3 reach = all;
+    detail::inflate(reach, tol);
+    if (!overlap(reach, nodes[0].box)) return false;
+    // Without a contact to report, start from the triangle found last: along a run of events
+    // inside one contact interval it usually still crosses, and the answer is the same.
+    const std::size_t count = object.triangles.size();
+    const std::size_t first = contact == nullptr && lastOverlap_ < count ? lastOverlap_ : 0;
+    for (std::size_t step = 0; step < count; ++step) {
+        const std::size_t j = (first + step) % count;
         const auto& tri = object.triangles[j];
         const Vec3 m[3] = {moving_[static_cast<std::size_t>(tri[0])].x,
                            moving_[static_cast<std::size_t>(tri[1])].x,
@@ -492,6 +543,7 @@ bool ContactSolver::overlapsAt(const Pose& pose, const TriMesh& object,
         bool found = false;
         detail::forEachOverlap(nodes, box, [&](int k) {
             const ObstacleSet::Triangle& o = obstacles.triangles_[static_cast<std::size_t>(k)];
+            if (!overlap(o.box, box)) return true;
             const Vec3 s[3] = {o.v0, o.v1, o.v2};
             Vec3 point;
             for (int i = 0; i < 3 && !found; ++i) {
@@ -532,6 +584,7 @@ bool ContactSolver::overlapsAt(const Pose& pose, const TriMesh& object,
             return !found;
         });
         if (found) {
+            lastOverlap_ = j;
             if (contact) contact->t = contact->u = 0.0, contact->segment = 0;
             return true;
         }

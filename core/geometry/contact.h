@@ -105,8 +105,8 @@ class ContactSolver {
     std::optional<Contact> firstContact(const Screw& screw, const TriMesh& object,
                                         const ObstacleSet& obstacles);
 
-    // The threads a query may use; 0 (the default) is OpenMP's default, every core. The
-    // result does not depend on it.
+    // The threads a query may use (default 1; 0: OpenMP's default, every core). The result does
+    // not depend on it. More than one pays only on idle cores (docs/benchmarks.md).
     void setThreadCount(int threads) { threadCount_ = threads; }
 
   private:
@@ -151,10 +151,12 @@ class ContactSolver {
     // Threads: a window's chunks are shared out when they hold at least kParallelItems items.
     static constexpr int kMaxThreads = 16;
     static constexpr std::size_t kParallelItems = 2048;
-    int threadCount_ = 0;
+    int threadCount_ = 1;
     std::vector<std::vector<Contact>> threadEvents_;
+    std::vector<std::vector<int>> threadCandidates_;
     std::vector<std::array<std::int32_t, 2>> derivedEdges_;  // when the object has none
     std::vector<Contact> events_;
+    std::size_t lastOverlap_ = 0;  // the moving triangle overlapsAt found last
 };
 
 // [SECTION] The root finder, exposed for tests.

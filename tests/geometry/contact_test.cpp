@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "geometry/contact.h"
+#include "geometry/contact_detail.h"
 #include "geometry/contact_meshes.h"
 #include "motion/polyscrew.h"
 #include "support/alloc_counter.h"
@@ -384,4 +385,128 @@ TEST(Contact, ARepeatedQueryAllocatesNothing) {
     ASSERT_TRUE(again);
     EXPECT_EQ(again->u, warm->u);
     EXPECT_FALSE(none);
+}
+
+namespace {
+
+// The first contact of one screw from every pair of features, with no broad phase: the
+// moving vertices against every obstacle triangle, every obstacle vertex against every moving
+// triangle on the inverse screw, every pair of edges. Returns t, or 2 for none.
+double bruteForceFirst(const Screw& screw, const TriMesh& object, const Scene& scene) {
+    double best = 2.0;
+    Screw inverse = screw;  // D(-t): the twist negated
+    inverse.omega = -screw.omega;
+    inverse.v = -screw.v;
+    inverse.axisDirection = -screw.axisDirection;
+    const auto world = [&](const Vec3& local) { return screw.start.transformPoint(local); };
+    for (std::size_t j = 0; j < scene.meshes.size(); ++j) {
+        const TriMesh& mesh = scene.meshes[j];
+        const auto obstacle = [&](std::int32_t v) {
+            return scene.poses[j].transformPoint(mesh.positions[static_cast<std::size_t>(v)]);
+        };
+        for (const auto& tri : mesh.triangles) {
+            const Vec3 a = obstacle(tri[0]), b = obstacle(tri[1]), c = obstacle(tri[2]);
+            const Vec3 n = glm::normalize(glm::cross(b - a, c - a));
+            for (const Vec3& p : object.positions) {
+                double roots[16];
+                const HelixPlaneFunction f = helixPlaneFunction(screw, world(p), n, glm::dot(n, a));
+                const int count = std::min(helixPlaneRoots(f, 0.0, 1.0, roots), 16);
+                for (int r = 0; r < count && roots[r] < best; ++r)
+                    if (detail::pointInTriangle(screw.movePoint(world(p), roots[r]), a, b, c)) {
+                        best = roots[r];
+                        break;
+                    }
+            }
+        }
+        for (const auto& tri : object.triangles) {
+            const Vec3 a = world(object.positions[tri[0]]), b = world(object.positions[tri[1]]),
+                       c = world(object.positions[tri[2]]);
+            const Vec3 n = glm::normalize(glm::cross(b - a, c - a));
+            for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+                const Vec3 y = obstacle(static_cast<std::int32_t>(v));
+                double roots[16];
+                const HelixPlaneFunction f = helixPlaneFunction(inverse, y, n, glm::dot(n, a));
+                const int count = std::min(helixPlaneRoots(f, 0.0, 1.0, roots), 16);
+                for (int r = 0; r < count && roots[r] < best; ++r)
+                    if (detail::pointInTriangle(inverse.movePoint(y, roots[r]), a, b, c)) {
+                        best = roots[r];
+                        break;
+                    }
+            }
+        }
+        const detail::ScrewRates rates = detail::screwRates(screw);
+        for (const auto& e : object.edges) {
+            const detail::HelixArc a0 = detail::helixArc(rates, world(object.positions[e[0]]));
+            const detail::HelixArc a1 = detail::helixArc(rates, world(object.positions[e[1]]));
+            for (const auto& s : mesh.edges) {
+                const Vec3 p = obstacle(s[0]), q = obstacle(s[1]);
+                const detail::EdgeEdgeFunction g = detail::edgeEdgeFunction(a0, a1, rates.b, p, q);
+                detail::forEachEdgeEdgeRoot(g, 0.0, std::min(best, 1.0), [&](double t) {
+                    const Vec3 A0 = a0.at(rates.b, t), A1 = a1.at(rates.b, t);
+                    if (glm::length(glm::cross(A1 - A0, q - p)) <=
+                        1e-9 * glm::length(A1 - A0) * glm::length(q - p))
+                        return true;
+                    Vec3 point;
+                    if (!detail::segmentsMeet(A0, A1, p, q, 1e-9 * 20.0, point)) return true;
+                    best = std::min(best, t);
+                    return false;
+                });
+            }
+        }
+    }
+    return best;
+}
+
+}  // namespace
+
+TEST(Contact, TheBroadPhaseDropsNoContact) {
+    // Random screws of random boxes and spheres among random obstacles: the solver's first
+    // contact is the first of every pair of features tested without any culling.
+    Random random(1207);
+    const TriMesh shapes[] = {testBox(Vec3(1, 0.6, 0.4)), testIcosphere(0.5, 1)};
+    int hits = 0;
+    for (int i = 0; i < 100; ++i) {
+        const TriMesh& object = shapes[i % 2];
+        Scene scene;
+        for (int j = 0; j < 3; ++j)
+            scene.add(shapes[(i + j + 1) % 2], random.pose(1.2));
+        const Screw screw = makeScrew(random.pose(3.0), random.pose(3.0));
+        ContactSolver solver;
+        const ObstacleSet set = scene.set();
+        const std::optional<Contact> c = solver.firstContact(screw, object, set);
+        const double reference = bruteForceFirst(screw, object, scene);
+        if (c && c->t == 0.0) continue;  // starts overlapping: the brute force looks for touches
+        ASSERT_EQ(c.has_value(), reference <= 1.0) << "case " << i << " reference " << reference;
+        if (!c) continue;
+        ++hits;
+        EXPECT_NEAR(c->t, reference, 1e-12) << "case " << i;
+    }
+    EXPECT_GT(hits, 15);
+}
+
+TEST(Contact, ThreadsDoNotChangeTheResult) {
+    // Enough items for the windows to be shared between threads.
+    Scene scene;
+    scene.add(testIcosphere(1.0, 3), at(Vec3(0)));
+    scene.add(testBox(Vec3(20, 20, 1)), at(Vec3(0, 0, -2.5)));
+    const TriMesh object = testIcosphere(0.7, 4);
+    const ObstacleSet set = scene.set();
+    const Pose keys[] = {at(Vec3(-4, 0.5, 0.3)), at(Vec3(0, 1.2, 0.5), axisAngle(Vec3(1, 2, 3), 1)),
+                         at(Vec3(4, 0, -1.4), axisAngle(Vec3(3, 1, 0), 2))};
+    const Polyscrew path(keys, false);
+    ContactSolver one, two;
+    two.setThreadCount(2);
+    const std::optional<Contact> a = one.firstContact(path, object, set);
+    const std::optional<Contact> b = two.firstContact(path, object, set);
+    ASSERT_TRUE(a);
+    ASSERT_TRUE(b);
+    EXPECT_EQ(a->u, b->u);
+    EXPECT_EQ(a->kind, b->kind);
+    EXPECT_EQ(a->feature, b->feature);
+    const std::vector<Contact> allOne = one.allContacts(path, object, set);
+    const std::vector<Contact> allTwo = two.allContacts(path, object, set);
+    ASSERT_EQ(allOne.size(), allTwo.size());
+    ASSERT_GE(allOne.size(), 2u);
+    for (std::size_t i = 0; i < allOne.size(); ++i)
+        EXPECT_EQ(allOne[i].u, allTwo[i].u);
 }
