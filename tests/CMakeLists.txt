@@ -74,6 +74,9 @@ motionlab_test(bugs_tests LABEL core
 
 motionlab_test(geometry_tests LABEL core
   SOURCES
+    geometry/mesh_test.cpp
+    geometry/shape_test.cpp
+    geometry/obj_file_test.cpp
     geometry/helix_roots_test.cpp
     geometry/contact_test.cpp
     support/alloc_counter.cpp
@@ -89,6 +92,8 @@ motionlab_test(preset_tests LABEL core TIMEOUT 20
     preset/motion_section_test.cpp
     preset/bugs_section_test.cpp
     preset/view_section_test.cpp
+    preset/scene_section_test.cpp
+    preset/scene_meshes_test.cpp
     preset/file_test.cpp
     preset/shipped_presets_test.cpp
     preset/fuzz_test.cpp

@@ -10,6 +10,7 @@
 #include "geometry/contact.h"
 #include "geometry/contact_detail.h"
 #include "geometry/contact_meshes.h"
+#include "geometry/shape.h"
 #include "motion/polyscrew.h"
 #include "support/alloc_counter.h"
 #include "support/test_support.h"
@@ -509,4 +510,21 @@ TEST(Contact, ThreadsDoNotChangeTheResult) {
     ASSERT_GE(allOne.size(), 2u);
     for (std::size_t i = 0; i < allOne.size(); ++i)
         EXPECT_EQ(allOne[i].u, allTwo[i].u);
+}
+
+TEST(Contact, TheShippedShapesMeetInClosedForm) {
+    // makeIcosphere falling onto a makeBox floor: its lowest vertex reaches the floor's top
+    // when the centre, going from z = 3 to z = -1, has come down to -min z.
+    const TriMesh sphere = makeIcosphere(0.5, 2);
+    double lowest = 0.0;
+    for (const Vec3& p : sphere.positions)
+        lowest = std::min(lowest, p.z);
+    Scene scene;
+    scene.add(makeBox(Vec3(20, 20, 1)), at(Vec3(0, 0, -0.5)));
+    const Pose keys[] = {at(Vec3(0.1, 0.2, 3)), at(Vec3(0.1, 0.2, -1))};
+    const std::optional<Contact> c = first(keys, sphere, scene.set());
+    ASSERT_TRUE(c);
+    EXPECT_NEAR(c->u, (3 + lowest) / 4, 1e-12);
+    EXPECT_NEAR(c->point.z, 0.0, 1e-12);
+    EXPECT_NEAR(c->normal.z, 1.0, 1e-15);
 }
