@@ -385,10 +385,11 @@ void ContactSolver::scanScrew(const Screw& screw, const TriMesh& object,
         Box3 box = subBox(ia, k);
         grow(box, subBox(ib, k));
         const HelixArc a0 = arcOf(ia), a1 = arcOf(ib);
+        if (a0.x == a1.x) return;  // a degenerate edge: its vertex is tested against faces
         forEachCandidate(candidates, [&](int index) {
             if (w0 > out.tMax) return false;
             const ObstacleSet::Edge& edge = obstacles.edges_[static_cast<std::size_t>(index)];
-            if (!overlap(edge.box, box)) return true;
+            if (!overlap(edge.box, box) || edge.p == edge.q) return true;
             const detail::EdgeEdgeFunction g = detail::edgeEdgeFunction(a0, a1, b, edge.p, edge.q);
             const double w1 = std::min(out.tMax, static_cast<double>(k + 1) / kSub);
             detail::forEachEdgeEdgeRoot(g, w0, w1, [&](double t) {
