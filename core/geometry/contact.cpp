@@ -93,7 +93,9 @@ struct ContactSolver::Sink {
 
 // [SECTION] Scan
 
-void ContactSolver::prepareObject(const TriMesh& object) {
+bool ContactSolver::prepareObject(const TriMesh& object) {
+    for (const Vec3& p : object.positions)
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return false;
     edges_ = object.edges;
     if (object.edges.empty() && !object.triangles.empty()) {
         detail::deriveEdges(object.triangles, derivedEdges_);
@@ -164,6 +166,7 @@ void ContactSolver::prepareObject(const TriMesh& object) {
         add(position(edges_[i][0]));
         add(position(edges_[i][1]));
     });
+    return true;
 }
 
 void ContactSolver::scanScrew(const Screw& screw, const TriMesh& object,
@@ -597,7 +600,7 @@ bool ContactSolver::overlapsAt(const Pose& pose, const TriMesh& object,
 
 std::optional<Contact> ContactSolver::firstContact(const Screw& screw, const TriMesh& object,
                                                    const ObstacleSet& obstacles) {
-    prepareObject(object);
+    if (!prepareObject(object)) return std::nullopt;
     Contact start;
     const bool startsTouching = overlapsAt(screw.start, object, obstacles, &start);
     Sink sink;
@@ -614,7 +617,7 @@ std::optional<Contact> ContactSolver::firstContact(const Screw& screw, const Tri
 
 std::optional<Contact> ContactSolver::firstContact(const Polyscrew& path, const TriMesh& object,
                                                    const ObstacleSet& obstacles) {
-    if (path.interpolation() != Interpolation::Screw) return std::nullopt;
+    if (path.interpolation() != Interpolation::Screw || !prepareObject(object)) return std::nullopt;
     const int m = path.segmentCount();
     if (m == 0) {
         Contact start;
@@ -622,7 +625,6 @@ std::optional<Contact> ContactSolver::firstContact(const Polyscrew& path, const 
             return start;
         return std::nullopt;
     }
-    prepareObject(object);
     Contact start;
     const bool startsTouching = overlapsAt(path.screw(0).start, object, obstacles, &start);
     for (int k = 0; k < m; ++k) {
@@ -643,14 +645,13 @@ std::optional<Contact> ContactSolver::firstContact(const Polyscrew& path, const 
 std::vector<Contact> ContactSolver::allContacts(const Polyscrew& path, const TriMesh& object,
                                                 const ObstacleSet& obstacles) {
     std::vector<Contact> starts;
-    if (path.interpolation() != Interpolation::Screw) return starts;
+    if (path.interpolation() != Interpolation::Screw || !prepareObject(object)) return starts;
     const int m = path.segmentCount();
     Contact start;
     const bool startsTouching =
         path.keyPoseCount() > 0 && overlapsAt(path.evaluate(0.0), object, obstacles, &start);
     if (startsTouching) starts.push_back(start);
     if (m == 0) return starts;
-    prepareObject(object);
     events_.clear();
     for (int k = 0; k < m; ++k) {
         const std::size_t before = events_.size();

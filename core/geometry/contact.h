@@ -90,7 +90,10 @@ struct ContactOptions {
 };
 
 // Finds contacts of object (in its own coordinates) moving along path with the obstacles.
-// Reuses its buffers: a second query of the same size allocates nothing.
+// Meshes must index their own positions (as buildMesh and the built-in shapes make them). An
+// object with a coordinate that is not a finite number has no contact, and such an obstacle is
+// left out, rather than poisoning every bound. Reuses its buffers: a second
+// firstContact of the same size allocates nothing.
 class ContactSolver {
   public:
     // The first contact along the whole path (segments in order), or none. A path that starts
@@ -118,8 +121,9 @@ class ContactSolver {
     // fills contact (t = 0) with the pair found.
     bool overlapsAt(const Pose& pose, const TriMesh& object, const ObstacleSet& obstacles,
                     Contact* contact);
-    // Once a query: the object's edges (derived when it has none) and its chunks.
-    void prepareObject(const TriMesh& object);
+    // Once a query: the object's edges (derived when it has none) and its chunks; false when
+    // a coordinate of the object is not a finite number.
+    bool prepareObject(const TriMesh& object);
 
     // Workspace, reused between queries.
     // A moving vertex over one screw: its helix x + t axial + cm W + sn V (contact_detail.h),

@@ -196,6 +196,8 @@ inline double helixPlaneTolerance(const HelixPlaneFunction& f, double t0, double
 template <class OnRoot>
 bool forEachHelixPlaneRoot(const HelixPlaneFunction& given, double t0, double t1, OnRoot&& onRoot) {
     if (!(t1 >= t0)) return true;
+    if (!std::isfinite(given.f0 + given.B + given.alpha + given.beta + given.b + given.scale))
+        return true;  // no roots to speak of; and no endless walk over critical points
     HelixPlaneFunction f = given;
     if (f.b < 0.0) {  // (b, alpha) -> (-b, -alpha) leaves f unchanged
         f.b = -f.b;
@@ -283,6 +285,7 @@ bool forEachEdgeEdgeRoot(const EdgeEdgeFunction& g, double t0, double t1, OnRoot
     Piece stack[96];
     int top = 0;
     const double tol = g.tolerance;
+    if (!std::isfinite(g.lipschitz + g.curvatureBase + g.curvaturePerReach + tol)) return true;
     const double g0 = g(t0);
     if (std::abs(g0) <= tol && !onRoot(t0)) return false;
     if (t1 <= t0) return true;

@@ -86,14 +86,20 @@ void ObstacleSet::assign(std::span<const TriMesh> meshes, std::span<const Pose> 
         const TriMesh& mesh = meshes[j];
         TriMesh& world = obstacles_[j];
         world.positions.reserve(mesh.positions.size());
-        for (const Vec3& p : mesh.positions) {
+        for (const Vec3& p : mesh.positions)
             world.positions.push_back(poses[j].transformPoint(p));
-            const Vec3& w = world.positions.back();
-            scale = std::max({scale, std::abs(w.x), std::abs(w.y), std::abs(w.z)});
-        }
         world.triangles = mesh.triangles;
         world.edges = mesh.edges;
         if (world.edges.empty()) detail::deriveEdges(world.triangles, world.edges);
+        // An obstacle with a coordinate that is not a finite number is left out of the
+        // hierarchies (it keeps its index): it would poison every bound and tolerance.
+        const bool finite =
+            std::all_of(world.positions.begin(), world.positions.end(), [](const Vec3& p) {
+                return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+            });
+        if (!finite) continue;
+        for (const Vec3& w : world.positions)
+            scale = std::max({scale, std::abs(w.x), std::abs(w.y), std::abs(w.z)});
         const int obstacle = static_cast<int>(j);
         const auto at = [&](std::int32_t i) {
             return world.positions[static_cast<std::size_t>(i)];

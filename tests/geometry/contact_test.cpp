@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -527,4 +528,20 @@ TEST(Contact, TheShippedShapesMeetInClosedForm) {
     EXPECT_NEAR(c->u, (3 + lowest) / 4, 1e-12);
     EXPECT_NEAR(c->point.z, 0.0, 1e-12);
     EXPECT_NEAR(c->normal.z, 1.0, 1e-15);
+}
+
+TEST(Contact, NonFiniteCoordinatesGiveNoContact) {
+    // An object with a NaN vertex has no contact; an obstacle with an infinite vertex is left
+    // out, so a path past it does not touch it.
+    const ObstacleSet floor = floorScene().set();
+    TriMesh box = testBox(Vec3(1));
+    box.positions[3] = Vec3(std::nan(""), 0, 0);
+    const Pose above[] = {at(Vec3(0, 0, 5)), at(Vec3(3, 0, 4))};
+    EXPECT_FALSE(first(above, box, floor));
+    Scene scene;
+    TriMesh bad = testBox(Vec3(1));
+    bad.positions[0] = Vec3(std::numeric_limits<double>::infinity(), 0, 0);
+    scene.add(bad, at(Vec3(0, 0, 0)));
+    const Pose far[] = {at(Vec3(0, 0, 5)), at(Vec3(0, 3, 5))};
+    EXPECT_FALSE(first(far, testBox(Vec3(1)), scene.set()));
 }
