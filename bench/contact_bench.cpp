@@ -87,7 +87,7 @@ struct Case {
 // 9 key poses 2 apart along x, spinning 0.5 rad a segment about x and tilting by up to 0.15
 // rad; 83 boxes of side 0.5 at 1.9 to 3 from the x axis, and in the hit case one more at
 // (15, 0, 0).
-Case makeCase(int rings, int segments, bool hit) {
+Case makeCase(int rings, int segments, bool hit, int pathSegments = 8) {
     Case c;
     c.object = uvSphere(rings, segments);
     std::mt19937_64 engine(12);
@@ -95,10 +95,11 @@ Case makeCase(int rings, int segments, bool hit) {
         return lo + (hi - lo) * (static_cast<double>(engine() >> 11) * 0x1.0p-53);
     };
     std::vector<Pose> keys;
-    for (int k = 0; k <= 8; ++k) {
-        const Quat spin = axisAngle(Vec3(1, 0, 0), 0.5 * k);
+    const double step = 8.0 / pathSegments;
+    for (int k = 0; k <= pathSegments; ++k) {
+        const Quat spin = axisAngle(Vec3(1, 0, 0), 0.5 * k * step);
         const Quat tilt = axisAngle(Vec3(0, uniform(-1, 1), uniform(-1, 1)), uniform(0, 0.15));
-        keys.push_back(Pose::fromPositionRotation(Vec3(2.0 * k, 0, 0), tilt * spin));
+        keys.push_back(Pose::fromPositionRotation(Vec3(2.0 * k * step, 0, 0), tilt * spin));
     }
     c.path.assign(keys, false);
     std::vector<TriMesh> meshes;
@@ -141,6 +142,21 @@ BENCHMARK(BM_FirstContact)
     ->ArgsProduct({{1000, 10000}, {0, 1}, {1, 2}})
     ->ArgNames({"vertices", "hit", "threads"})
     ->Unit(benchmark::kMillisecond);
+
+// The same corridor through 128 key poses (what a refined motion gives the editor while a key
+// pose is dragged), 1,000 vertices, miss.
+void BM_FirstContactRefined(benchmark::State& state) {
+    const Case c = makeCase(31, 32, false, 128);
+    ContactSolver solver;
+    std::optional<Contact> contact = solver.firstContact(c.path, c.object, c.obstacles);
+    for (auto _ : state) {
+        contact = solver.firstContact(c.path, c.object, c.obstacles);
+        benchmark::DoNotOptimize(contact);
+    }
+    state.counters["segments"] = c.path.segmentCount();
+    state.counters["u"] = contact ? contact->u : -1.0;
+}
+BENCHMARK(BM_FirstContactRefined)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -108,6 +108,8 @@ bool ContactSolver::prepareObject(const TriMesh& object) {
     Box3 bounds;
     for (const Vec3& p : object.positions)
         grow(bounds, p);
+    objectCentre_ = bounds.empty() ? Vec3(0.0) : 0.5 * (bounds.lo + bounds.hi);
+    objectRadius_ = bounds.empty() ? 0.0 : 0.5 * glm::length(bounds.hi - bounds.lo);
     // Items in the order of the cells of a grid over the object with about kChunk / 2 of them
     // a cell (a counting sort), so that a run of kChunk of them is compact whatever the mesh's
     // own order; then a sphere about the centre of each run's box that holds its points.
@@ -175,26 +177,34 @@ void ContactSolver::scanScrew(const Screw& screw, const TriMesh& object,
     const detail::ScrewRates rates = detail::screwRates(screw);
     const double b = rates.b;
     const std::size_t n = object.positions.size();
-    constexpr int kSub = kSubintervals;
+    constexpr int kSub = kSubintervals;  // the storage's stride
+    // Windows enough that in each the object moves by at most a quarter of its size (its
+    // centre's arc, plus its radius times the turn), from 1 to kSubintervals.
+    const HelixArc centre = detail::helixArc(rates, screw.start.transformPoint(objectCentre_));
+    const double travel =
+        std::sqrt(glm::dot(centre.axial, centre.axial) + glm::dot(centre.V, centre.V)) +
+        objectRadius_ * b;
+    const int windows = std::clamp(
+        static_cast<int>(std::ceil(4.0 * travel / std::max(objectRadius_, 1e-300))), 1, kSub);
     const std::span<const ObstacleSet::Node> triangleNodes = obstacles.triangleNodes_;
 
     // cm and sn at the windows' ends, shared by every helix of the screw; the arc of a point
-    // over a window turns by b/8 and lies within the box of its ends and its advance, inflated
-    // by its sagitta 2 |V| sin^2(b/32) / b.
+    // over a window turns by b/w and lies within the box of its ends and its advance, inflated
+    // by its sagitta 2 |V| sin^2(b/(4w)) / b.
     double cm[kSub + 1], sn[kSub + 1];
-    for (int k = 0; k <= kSub; ++k) {
-        const detail::HelixTrig trig = detail::helixTrig(b, static_cast<double>(k) / kSub);
+    for (int k = 0; k <= windows; ++k) {
+        const detail::HelixTrig trig = detail::helixTrig(b, static_cast<double>(k) / windows);
         cm[k] = trig.cm;
         sn[k] = trig.sn;
     }
-    const double subQuarter = std::sin(0.25 * b / kSub);
+    const double subQuarter = std::sin(0.25 * b / windows);
     const double sagittaPerSpeed = b > 0.0 ? 2.0 * subQuarter * subQuarter / b : 0.0;
     const auto windowBoxes = [&](const HelixArc& arc, double inflation, Box3* boxes) {
-        const Vec3 advance = arc.axial * (1.0 / kSub);
+        const Vec3 advance = arc.axial * (1.0 / windows);
         const double sagitta = glm::length(arc.V) * sagittaPerSpeed * (1.0 + 1e-12);
         Vec3 a = arc.x;
-        for (int k = 0; k < kSub; ++k) {
-            const Vec3 c = arc.x + (static_cast<double>(k + 1) / kSub) * arc.axial +
+        for (int k = 0; k < windows; ++k) {
+            const Vec3 c = arc.x + (static_cast<double>(k + 1) / windows) * arc.axial +
                            cm[k + 1] * arc.W + sn[k + 1] * arc.V;
             Box3& box = boxes[k];
             box = Box3{};
@@ -215,7 +225,7 @@ void ContactSolver::scanScrew(const Screw& screw, const TriMesh& object,
         Chunk& chunk = chunks_[c];
         const HelixArc arc = detail::helixArc(rates, screw.start.transformPoint(chunk.center));
         windowBoxes(arc, chunk.radius, &chunkBoxes_[c * kSub]);
-        for (int k = 0; k < kSub; ++k)
+        for (int k = 0; k < windows; ++k)
             grow(swept, chunkBoxes_[c * kSub + static_cast<std::size_t>(k)]);
     }
     const double scale =
@@ -239,7 +249,7 @@ void ContactSolver::scanScrew(const Screw& screw, const TriMesh& object,
     for (std::size_t c = 0; c < chunks_.size(); ++c) {
         Chunk& chunk = chunks_[c];
         chunk.windows = 0;
-        for (int k = 0; k < kSub; ++k) {
+        for (int k = 0; k < windows; ++k) {
             Box3& box = chunkBoxes_[c * kSub + static_cast<std::size_t>(k)];
             detail::inflate(box, margin);
             if (meetsObstacle(box)) chunk.windows |= 1u << k;
@@ -311,7 +321,7 @@ void ContactSolver::scanScrew(const Screw& screw, const TriMesh& object,
             f.beta = glm::dot(nrm, arc.V);
             f.b = b;
             f.scale = std::abs(glm::dot(nrm, arc.x)) + std::abs(tri.offset);
-            const double w1 = std::min(out.tMax, static_cast<double>(k + 1) / kSub);
+            const double w1 = std::min(out.tMax, static_cast<double>(k + 1) / windows);
             detail::forEachHelixPlaneRoot(f, w0, w1, [&](double t) {
                 const Vec3 x = arc.at(b, t);
                 if (!detail::pointInTriangle(x, tri.v0, tri.v1, tri.v2)) return true;
@@ -360,7 +370,7 @@ void ContactSolver::scanScrew(const Screw& screw, const TriMesh& object,
             f.beta = glm::dot(nrm, arc.V);
             f.b = b;
             f.scale = std::abs(glm::dot(nrm, arc.x)) + std::abs(offset);
-            const double w1 = std::min(out.tMax, static_cast<double>(k + 1) / kSub);
+            const double w1 = std::min(out.tMax, static_cast<double>(k + 1) / windows);
             detail::forEachHelixPlaneRoot(f, w0, w1, [&](double t) {
                 if (!detail::pointInTriangle(arc.at(b, t), p0, p1, p2)) return true;
                 const double curvature =
@@ -394,7 +404,7 @@ void ContactSolver::scanScrew(const Screw& screw, const TriMesh& object,
             const ObstacleSet::Edge& edge = obstacles.edges_[static_cast<std::size_t>(index)];
             if (!overlap(edge.box, box) || edge.p == edge.q) return true;
             const detail::EdgeEdgeFunction g = detail::edgeEdgeFunction(a0, a1, b, edge.p, edge.q);
-            const double w1 = std::min(out.tMax, static_cast<double>(k + 1) / kSub);
+            const double w1 = std::min(out.tMax, static_cast<double>(k + 1) / windows);
             detail::forEachEdgeEdgeRoot(g, w0, w1, [&](double t) {
                 const Vec3 A0 = a0.at(b, t), A1 = a1.at(b, t);
                 const Vec3 cross = glm::cross(A1 - A0, g.s);
@@ -427,8 +437,8 @@ void ContactSolver::scanScrew(const Screw& screw, const TriMesh& object,
     // The windows in time order: a contact in one makes every later window unnecessary. Within
     // a window, its chunks are shared between threads.
     const int wanted = threadCount_ > 0 ? threadCount_ : defaultThreadCount();
-    for (int k = 0; k < kSub; ++k) {
-        const double w0 = static_cast<double>(k) / kSub;
+    for (int k = 0; k < windows; ++k) {
+        const double w0 = static_cast<double>(k) / windows;
         if (w0 > sink.tMax) break;
         windowChunks_.clear();
         std::size_t items = 0;

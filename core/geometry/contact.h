@@ -127,7 +127,8 @@ class ContactSolver {
 
     // Workspace, reused between queries.
     // A moving vertex over one screw: its helix x + t axial + cm W + sn V (contact_detail.h),
-    // and boxes that hold its arc over each window [k/8, (k+1)/8] of the screw.
+    // and boxes that hold its arc over each window [k/w, (k+1)/w] of the screw (w windows, 1
+    // to kSubintervals, as the screw moves the object further).
     static constexpr int kSubintervals = 8;
     struct MovingVertex {
         Vec3 x, axial, W, V;
@@ -152,6 +153,8 @@ class ContactSolver {
     std::vector<Box3> chunkBoxes_;   // kSubintervals per chunk
     std::vector<int> windowChunks_;  // the chunks of the current window
     std::span<const std::array<std::int32_t, 2>> edges_;
+    Vec3 objectCentre_{0.0};  // of the object's bounding box, and half its diagonal
+    double objectRadius_ = 0.0;
     // Threads: a window's chunks are shared out when they hold at least kParallelItems items.
     static constexpr int kMaxThreads = 16;
     static constexpr std::size_t kParallelItems = 2048;
