@@ -187,6 +187,17 @@ void ContactSolver::scanScrew(const Screw& screw, const TriMesh& object,
     const int windows = std::clamp(
         static_cast<int>(std::ceil(4.0 * travel / std::max(objectRadius_, 1e-300))), 1, kSub);
     const std::span<const ObstacleSet::Node> triangleNodes = obstacles.triangleNodes_;
+    // The whole object's sweep over the screw first: a segment far from every obstacle costs
+    // no more than this.
+    {
+        Box3 sweep = detail::helixArcBox(centre, b, objectRadius_ * (1.0 + 1e-12));
+        detail::inflate(sweep, kDistanceTolerance * std::max({obstacles.scale_, boxScale(sweep),
+                                                              glm::length(sweep.hi - sweep.lo)}));
+        const bool near = !detail::forEachOverlap(triangleNodes, sweep, [&](int index) {
+            return !overlap(obstacles.triangles_[static_cast<std::size_t>(index)].box, sweep);
+        });
+        if (!near) return;
+    }
 
     // cm and sn at the windows' ends, shared by every helix of the screw; the arc of a point
     // over a window turns by b/w and lies within the box of its ends and its advance, inflated
@@ -540,12 +551,8 @@ bool ContactSolver::overlapsAt(const Pose& pose, const TriMesh& object,
     Box3 reach = all;
     detail::inflate(reach, tol);
     if (!overlap(reach, nodes[0].box)) return false;
-    // Without a contact to report, start from the triangle found last: along a run of events
-    // inside one contact interval it usually still crosses, and the answer is the same.
-    const std::size_t count = object.triangles.size();
-    const std::size_t first = contact == nullptr && lastOverlap_ < count ? lastOverlap_ : 0;
-    for (std::size_t step = 0; step < count; ++step) {
-        const std::size_t j = (first + step) % count;
+    // One moving triangle against the obstacle triangles near it.
+    const auto crosses = [&](std::size_t j) {
         const auto& tri = object.triangles[j];
         const Vec3 m[3] = {moving_[static_cast<std::size_t>(tri[0])].x,
                            moving_[static_cast<std::size_t>(tri[1])].x,
@@ -600,8 +607,26 @@ bool ContactSolver::overlapsAt(const Pose& pose, const TriMesh& object,
         if (found) {
             lastOverlap_ = j;
             if (contact) contact->t = contact->u = 0.0, contact->segment = 0;
-            return true;
         }
+        return found;
+    };
+    // Without a contact to report, the triangle found last first: along a run of events inside
+    // one contact interval it usually still crosses, and the answer is the same.
+    const std::size_t count = object.triangles.size();
+    if (contact == nullptr && lastOverlap_ < count && crosses(lastOverlap_)) return true;
+    // Then the runs of triangles whose sphere, placed at pose, meets an obstacle triangle.
+    for (const Chunk& chunk : chunks_) {
+        if (chunk.kind != ChunkKind::Triangles) continue;
+        Box3 box;
+        grow(box, pose.transformPoint(chunk.center));
+        detail::inflate(box, chunk.radius + tol);
+        const bool near = !detail::forEachOverlap(nodes, box, [&](int k) {
+            return !overlap(obstacles.triangles_[static_cast<std::size_t>(k)].box, box);
+        });
+        if (!near) continue;
+        for (int i = chunk.begin; i < chunk.end; ++i)
+            if (crosses(static_cast<std::size_t>(triangleOrder_[static_cast<std::size_t>(i)])))
+                return true;
     }
     return false;
 }
