@@ -327,10 +327,40 @@ TEST(Contact, IsTheSameInAnyWorldFrame) {
     EXPECT_GT(hits, 35);
 }
 
-TEST(Contact, TheReportedPoseTouchesAndEarlierPosesDoNot) {
-    // At the reported u the contact point is on both surfaces: on the obstacle's and, mapped
-    // back through the pose at u, on the object's; a pose slightly earlier is apart (checked
-    // through allContacts' own start test being consistent with firstContact).
+TEST(Contact, IsTheSameInAnyObjectFrame) {
+    // The object's mesh given in another local frame H (positions mapped by H^-1, key poses by
+    // * H) is the same motion of the same points: the same u and point.
+    Random random(1208);
+    const TriMesh shapes[] = {testBox(Vec3(1, 0.6, 0.4)), testIcosphere(0.5, 1)};
+    int hits = 0;
+    for (int i = 0; i < 160; ++i) {
+        const TriMesh& object = shapes[i % 2];
+        Scene scene;
+        for (int j = 0; j < 3; ++j)
+            scene.add(shapes[(i + j) % 2], random.pose(2.0));
+        const Pose keys[] = {random.pose(3.0), random.pose(3.0)};
+        const Pose H = random.pose(2.0);
+        TriMesh reframed = object;
+        for (Vec3& p : reframed.positions)
+            p = H.inverseTransformPoint(p);
+        const Pose reframedKeys[] = {keys[0] * H, keys[1] * H};
+        const ObstacleSet set = scene.set();
+        const std::optional<Contact> a = first(keys, object, set);
+        const std::optional<Contact> b = first(reframedKeys, reframed, set);
+        ASSERT_EQ(a.has_value(), b.has_value()) << "case " << i;
+        if (!a) continue;
+        ++hits;
+        EXPECT_NEAR(a->u, b->u, 1e-9) << "case " << i;
+        if (a->u > 0.0 && a->kind == b->kind && a->feature == b->feature) {
+            EXPECT_NEAR(glm::length(a->point - b->point), 0.0, 1e-8);
+        }
+    }
+    EXPECT_GT(hits, 20);
+}
+
+TEST(Contact, TheReportedPointIsOnTheObstacleAndStartsTheFirstInterval) {
+    // The reported point is on the obstacle's surface, the normal is a unit vector, and
+    // allContacts' first interval starts where firstContact says.
     Random random(1206);
     const TriMesh object = testIcosphere(0.5, 1);
     int checked = 0;
