@@ -35,16 +35,19 @@ struct Contact {
     // VertexFace: (moving vertex, obstacle triangle); FaceVertex: (moving triangle, obstacle
     // vertex); EdgeEdge: (moving edge, obstacle edge), indices into TriMesh::edges.
     std::array<int, 2> feature{0, 0};
-    Vec3 point{0.0};   // world contact point at t
-    Vec3 normal{0.0};  // world unit normal: of the face touched, or the two edges' cross product
+    Vec3 point{0.0};  // world contact point at t
+    // World unit normal pointing from the obstacle towards the object: of the face touched, or
+    // the two edges' cross product.
+    Vec3 normal{0.0};
 };
 
-// The static obstacles, in world coordinates, with a bounding volume hierarchy over their
-// triangles. Build once, query many times.
+// The static obstacles, in world coordinates, with bounding volume hierarchies over their
+// triangles, edges and vertices. Build once (O(n log n)), query many times.
 class ObstacleSet {
   public:
     ObstacleSet() = default;
-    // meshes[j] placed at poses[j].
+    // meshes[j] placed at poses[j] (as many as the shorter span); edges are derived for a mesh
+    // that has none.
     void assign(std::span<const TriMesh> meshes, std::span<const Pose> poses);
     int obstacleCount() const { return static_cast<int>(obstacles_.size()); }
     const TriMesh& worldMesh(int obstacle) const { return obstacles_[obstacle]; }
@@ -182,7 +185,7 @@ struct HelixPlaneFunction {
 
     // From section 5's coefficients (b != 0 for the cosine to mean anything; C >= 0).
     static HelixPlaneFunction fromCosineForm(double A, double B, double C, double b, double c);
-    // Section 5's A, C and c (A and C are infinite for b = 0).
+    // Section 5's A, C and c (meaningless for b = 0, a pure translation).
     double A() const { return f0 - alpha / b; }
     double C() const { return std::hypot(alpha, beta) / std::abs(b); }
     double c() const { return std::atan2(-beta, alpha); }
