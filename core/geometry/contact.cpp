@@ -699,8 +699,12 @@ std::vector<Contact> ContactSolver::allContacts(const Polyscrew& path, const Tri
             events_[i].u = (k + events_[i].t) / m;
         }
     }
-    std::stable_sort(events_.begin(), events_.end(),
-                     [](const Contact& a, const Contact& b) { return a.u < b.u; });
+    // In order of u, then of kind, obstacle and features: the same order however the scan
+    // was shared between threads.
+    std::sort(events_.begin(), events_.end(), [](const Contact& a, const Contact& b) {
+        return std::tie(a.u, a.kind, a.obstacle, a.feature) <
+               std::tie(b.u, b.kind, b.obstacle, b.feature);
+    });
     // Between two consecutive events the surfaces are either apart or touching throughout
     // (they can only begin or stop touching at an event), so an event starts an interval when
     // the pose halfway back to the previous event is apart: far from both, the static test's

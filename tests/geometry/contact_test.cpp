@@ -539,8 +539,11 @@ TEST(Contact, ThreadsDoNotChangeTheResult) {
     const std::vector<Contact> allTwo = two.allContacts(path, object, set);
     ASSERT_EQ(allOne.size(), allTwo.size());
     ASSERT_GE(allOne.size(), 2u);
-    for (std::size_t i = 0; i < allOne.size(); ++i)
+    for (std::size_t i = 0; i < allOne.size(); ++i) {
         EXPECT_EQ(allOne[i].u, allTwo[i].u);
+        EXPECT_EQ(allOne[i].kind, allTwo[i].kind);
+        EXPECT_EQ(allOne[i].feature, allTwo[i].feature);
+    }
 }
 
 TEST(Contact, TheShippedShapesMeetInClosedForm) {
