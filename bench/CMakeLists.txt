@@ -18,6 +18,7 @@ motionlab_benchmark(editor_bench motionlab_ui)
 # Meshes: reads the shipped bunny and presets from the source tree.
 motionlab_benchmark(mesh_bench)
 target_compile_definitions(mesh_bench PRIVATE MOTIONLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+motionlab_benchmark(contact_bench)
 
 # Presets of hostile shapes up to 64 MiB; the smoke run reads only the 1 MiB ones.
 add_executable(preset_bench preset_bench.cpp)

@@ -77,6 +77,9 @@ motionlab_test(geometry_tests LABEL core
     geometry/mesh_test.cpp
     geometry/shape_test.cpp
     geometry/obj_file_test.cpp
+    geometry/helix_roots_test.cpp
+    geometry/contact_test.cpp
+    support/alloc_counter.cpp
   LIBRARIES motionlab_geometry)
 
 # TIMEOUT: the hostile presets of json_reader_test.cpp (deep nesting, 100,000 keys) take well
