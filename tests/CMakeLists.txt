@@ -72,6 +72,11 @@ motionlab_test(bugs_tests LABEL core
     support/alloc_counter.cpp
   LIBRARIES motionlab_bugs)
 
+motionlab_test(geometry_tests LABEL core
+  SOURCES
+    geometry/contact_reference_test.cpp
+  LIBRARIES motionlab_geometry)
+
 # TIMEOUT: the hostile presets of json_reader_test.cpp (deep nesting, 100,000 keys) take well
 # under a second each, and seconds to minutes if the reader turns quadratic again.
 motionlab_test(preset_tests LABEL core TIMEOUT 20

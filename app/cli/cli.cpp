@@ -16,8 +16,9 @@ namespace {
 // The tool's help: usage, one line per command, the conventions every command shares.
 void printToolHelp(std::ostream& s) {
     s << "usage: motionlab-cli COMMAND PRESET [OPTIONS]\n\n"
-         "Key-pose motions through screws, smoothed by subdivision, and walking bugs (see\n"
-         "README.md, docs/presets.md, docs/subdivision.md and docs/bugs.md).\n"
+         "Key-pose motions through screws, smoothed by subdivision, their contacts with\n"
+         "obstacles, and walking bugs (see README.md, docs/presets.md, docs/subdivision.md,\n"
+         "docs/contact.md and docs/bugs.md).\n"
          "PRESET is a preset file, or - to read one from standard input.\n\n"
          "commands:\n";
     std::size_t width = 0;  // the longest name, and two spaces

@@ -11,6 +11,7 @@ const std::vector<Command>& commands() {
         analyzeCommand(),   // analyze.cpp
         validateCommand(),  // validate.cpp
         simulateCommand(),  // simulate.cpp
+        contactCommand(),   // contact.cpp
     };
     return table;
 }

@@ -19,5 +19,6 @@ Command refineCommand();
 Command analyzeCommand();
 Command validateCommand();
 Command simulateCommand();
+Command contactCommand();
 
 }  // namespace motionlab::cli
