@@ -9,6 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -18,12 +19,15 @@
 #include "bugs/step.h"
 #include "bugs/world.h"
 #include "drive/drive.h"
+#include "geometry/contact.h"
 #include "motion/analysis.h"
 #include "motion/motion.h"
 #include "motion/polyscrew.h"
 #include "motion/subdivision.h"
 #include "motion/timing.h"
 #include "preset/preset.h"
+#include "preset/scene_meshes.h"
+#include "support/contact_reference.h"
 #include "support/shell.h"
 #include "support/test_support.h"
 
@@ -390,7 +394,7 @@ TEST_F(CliTest, BadArgumentsExitWithTwoAndPrintNothingOnStdout) {
 TEST_F(CliTest, HelpIsAvailableForTheToolAndEveryCommand) {
     const RunResult top = run({"--help"});
     EXPECT_EQ(top.exitCode, 0);
-    for (const char* name : {"eval", "screws", "refine", "analyze", "validate"}) {
+    for (const char* name : {"eval", "screws", "refine", "analyze", "validate", "contact"}) {
         EXPECT_NE(top.out.find(name), std::string::npos);
         const RunResult r = run({name, "--help"});
         EXPECT_EQ(r.exitCode, 0) << name;
@@ -398,7 +402,7 @@ TEST_F(CliTest, HelpIsAvailableForTheToolAndEveryCommand) {
             << r.out;
     }
     EXPECT_NE(run({"eval", "--help"}).out.find("--samples"), std::string::npos);
-    for (const char* name : {"eval", "refine", "analyze"}) {
+    for (const char* name : {"eval", "refine", "analyze", "contact"}) {
         const std::string help = run({name, "--help"}).out;
         for (const char* option : {"--scheme NAME", "--levels N", "--s X"})
             EXPECT_NE(help.find(option), std::string::npos) << name << ": " << option;
@@ -1183,4 +1187,265 @@ TEST_F(CliStdinTest, AFileNamedDashIsReadThroughAPathThatIsNotADash) {
     const RunResult r = run({"validate", (dir_ / "-").string()});
     EXPECT_EQ(r.exitCode, 0) << r.err;
     EXPECT_EQ(r.out, dash.string() + ": valid, 2 key poses, open, screw, polyscrew\n");
+}
+
+// [SECTION] contact
+
+namespace {
+
+// A preset of key poses (a JSON array), the moving object (a shape's JSON, or empty for the
+// dart) and obstacles (a JSON array, or empty for no scene section), with extra motion fields.
+std::string contactPreset(const std::string& keyposes, const std::string& object,
+                          const std::string& obstacles, const std::string& motionFields = "") {
+    std::string text = R"({"format":"motionlab-preset","version":1,"motion":{"keyposes":)";
+    text += keyposes;
+    if (!object.empty()) text += R"(,"object":)" + object;
+    text += motionFields + "}";
+    if (!obstacles.empty()) text += R"(,"scene":{"obstacles":)" + obstacles + "}";
+    return text + "}\n";
+}
+
+// A unit box from x = 0 to 2, then to 10, not turning.
+const std::string kSlidingKeyPoses =
+    R"([{"position":[0,0,0],"rotation":[0,0,0,1]},{"position":[2,0,0],"rotation":[0,0,0,1]},)"
+    R"({"position":[10,0,0],"rotation":[0,0,0,1]}])";
+const std::string kUnitBox = R"({"shape":"box","size":[1,1,1]})";
+
+// A wall 1 thick and 4 by 4 across, its centre at x.
+std::string wallAt(double x) {
+    return R"({"shape":"box","size":[1,4,4],"position":[)" + json(x).dump() +
+           R"(,0,0],"rotation":[0,0,0,1]})";
+}
+
+// Three key poses turning about tilted axes, through a wall across x = 3.2.
+const std::string kTurningKeyPoses =
+    R"([{"position":[0,0,0],"rotation":[0,0,0,1]},)"
+    R"({"position":[2,0.5,0],"rotation":[0.1,0.2,0.5,0.8366600265340756]},)"
+    R"({"position":[4,0,0.3],"rotation":[0.2,-0.1,0.8660254037844386,0.4472135954999579]}])";
+const std::string kTurningObstacles =
+    R"([{"shape":"box","size":[0.6,3,3],"position":[3.2,0,0],"rotation":[0,0,0,1]}])";
+const std::string kSlab = R"({"shape":"box","size":[1,0.4,0.4]})";
+
+// The world point's distance to the mesh's surface, the mesh placed at pose.
+double surfaceDistance(const TriMesh& mesh, const Pose& pose, const Vec3& point) {
+    double best = 1e300;
+    for (const auto& t : mesh.triangles)
+        best = std::min(
+            best, test::pointTriangleDistance(point, pose.transformPoint(mesh.positions[t[0]]),
+                                              pose.transformPoint(mesh.positions[t[1]]),
+                                              pose.transformPoint(mesh.positions[t[2]])));
+    return best;
+}
+
+// A cube of side 1 as an OBJ file.
+const char* kCubeObj =
+    "# a unit cube\n"
+    "v -0.5 -0.5 -0.5\nv 0.5 -0.5 -0.5\nv 0.5 0.5 -0.5\nv -0.5 0.5 -0.5\n"
+    "v -0.5 -0.5 0.5\nv 0.5 -0.5 0.5\nv 0.5 0.5 0.5\nv -0.5 0.5 0.5\n"
+    "f 1 4 3\nf 1 3 2\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\n"
+    "f 4 8 7\nf 4 7 3\nf 1 5 8\nf 1 8 4\nf 2 3 7\nf 2 7 6\n";
+
+}  // namespace
+
+TEST_F(CliTest, ContactOfABoxSlidingIntoAWallIsTheClosedForm) {
+    // The box's front face (x + 0.5) meets the wall's face at x = 4.5 on segment 1, where the box
+    // is at 2 + 8 t: t = 1/4, u = (1 + 1/4) / 2 = 5/8.
+    const fs::path file =
+        writePreset("wall.json", contactPreset(kSlidingKeyPoses, kUnitBox, "[" + wallAt(5) + "]"));
+    const RunResult r = run({"contact", file.string()});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    // One line, the fields in the issue's order.
+    const std::regex shape(
+        R"re(\{"hit":true,"u":[^,]+,"segment":1,"t":[^,]+,"kind":"(vertex-face|face-vertex|edge-edge)",)re"
+        R"re("obstacle":0,"feature":\[\d+,\d+\],"point":\[[^\]]+\],"normal":\[[^\]]+\]\}\n)re");
+    EXPECT_TRUE(std::regex_match(r.out, shape)) << r.out;
+    const json c = json::parse(r.out);
+    EXPECT_NEAR(c.at("u").get<double>(), 0.625, 1e-12);
+    EXPECT_NEAR(c.at("t").get<double>(), 0.25, 1e-12);
+    const Vec3 point = vec3(c.at("point"));
+    EXPECT_NEAR(point.x, 4.5, 1e-12);
+    EXPECT_LE(std::abs(point.y), 0.5 + 1e-12);
+    EXPECT_LE(std::abs(point.z), 0.5 + 1e-12);
+    const Vec3 normal = vec3(c.at("normal"));
+    EXPECT_NEAR(std::abs(normal.x), 1.0, 1e-12);
+    EXPECT_NEAR(normal.y, 0.0, 1e-12);
+    EXPECT_NEAR(normal.z, 0.0, 1e-12);
+}
+
+TEST_F(CliTest, ContactWithoutATouchOrWithoutObstaclesIsNoHit) {
+    // The wall beside the path, and no scene at all.
+    const std::string beside =
+        R"([{"shape":"box","size":[1,4,4],"position":[5,3,0],"rotation":[0,0,0,1]}])";
+    for (const std::string& obstacles : {beside, std::string("[]"), std::string()}) {
+        const fs::path file =
+            writePreset("miss.json", contactPreset(kSlidingKeyPoses, kUnitBox, obstacles));
+        const RunResult r = run({"contact", file.string()});
+        EXPECT_EQ(r.exitCode, 0) << r.err;
+        EXPECT_EQ(r.out, "{\"hit\":false}\n") << obstacles;
+        const RunResult all = run({"contact", file.string(), "--all"});
+        EXPECT_EQ(all.exitCode, 0) << all.err;
+        EXPECT_EQ(all.out, "{\"contacts\":[]}\n") << obstacles;
+    }
+}
+
+TEST_F(CliTest, ContactAllListsEveryIntervalsStartInOrderOfU) {
+    // One segment from x = 0 to 10 through two walls, listed far one first: the box's front face
+    // (0.5 + 10 u) meets the near wall's face (2.5) at u = 0.2 and the far one's (6.5) at 0.6.
+    const std::string keys =
+        R"([{"position":[0,0,0],"rotation":[0,0,0,1]},{"position":[10,0,0],"rotation":[0,0,0,1]}])";
+    const fs::path file = writePreset(
+        "walls.json", contactPreset(keys, kUnitBox, "[" + wallAt(7) + "," + wallAt(3) + "]"));
+    const RunResult first = run({"contact", file.string()});
+    ASSERT_EQ(first.exitCode, 0) << first.err;
+    const RunResult r = run({"contact", file.string(), "--all"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    EXPECT_TRUE(r.out.starts_with("{\"contacts\":[\n{\"u\":")) << r.out;
+    const json contacts = json::parse(r.out).at("contacts");
+    ASSERT_GE(contacts.size(), 2u) << r.out;
+    for (std::size_t i = 1; i < contacts.size(); ++i)
+        EXPECT_LE(contacts[i - 1].at("u").get<double>(), contacts[i].at("u").get<double>());
+    // The first is the first contact, field for field but "hit".
+    json expected = json::parse(first.out);
+    expected.erase("hit");
+    EXPECT_EQ(contacts[0], expected);
+    EXPECT_EQ(contacts[0].at("obstacle").get<int>(), 1);
+    EXPECT_NEAR(contacts[0].at("u").get<double>(), 0.2, 1e-12);
+    bool far = false;
+    for (const json& c : contacts)
+        far = far || (c.at("obstacle").get<int>() == 0 &&
+                      std::abs(c.at("u").get<double>() - 0.6) <= 1e-12);
+    EXPECT_TRUE(far) << r.out;
+}
+
+TEST_F(CliTest, ContactFollowsSchemeAndLevelsAndTouchesAtTheUEvalSamples) {
+    const fs::path file =
+        writePreset("turning.json", contactPreset(kTurningKeyPoses, kSlab, kTurningObstacles));
+    const PresetLoadResult loaded = loadPreset(file);
+    ASSERT_TRUE(loaded.ok()) << loaded.error->toString();
+    const SceneMeshesResult scene = buildSceneMeshes(*loaded.preset, dir_, file.string());
+    ASSERT_TRUE(scene.ok()) << scene.error->toString();
+    ObstacleSet obstacles;
+    obstacles.assign(scene.meshes->obstacles, scene.meshes->poses);
+    std::vector<double> us;
+    for (const std::vector<std::string>& options : {std::vector<std::string>{},
+                                                    {"--scheme", "bspline", "--levels", "3"},
+                                                    {"--scheme", "fourpoint", "--levels", "2"}}) {
+        std::vector<std::string> call = {"contact", file.string()};
+        call.insert(call.end(), options.begin(), options.end());
+        const RunResult r = run(call);
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        const json c = json::parse(r.out);
+        ASSERT_TRUE(c.at("hit").get<bool>()) << r.out;
+        const double u = c.at("u").get<double>();
+        us.push_back(u);
+        // The solver in-process on the motion that eval samples, the same bit for bit.
+        MotionSpec spec = loaded.preset->motion;
+        if (!options.empty()) {
+            spec.subdivision.scheme = *schemeFromName(options[1]);
+            spec.subdivision.levels = std::stoi(options[3]);
+        }
+        Motion motion;
+        motion.update(spec);
+        ContactSolver solver;
+        const std::optional<Contact> expected =
+            solver.firstContact(motion.path(), scene.meshes->object, obstacles);
+        ASSERT_TRUE(expected);
+        EXPECT_EQ(u, expected->u);
+        EXPECT_EQ(c.at("segment").get<int>(), expected->segment);
+        EXPECT_EQ(c.at("t").get<double>(), expected->t);
+        EXPECT_EQ(c.at("kind").get<std::string>(), contactKindName(expected->kind));
+        EXPECT_EQ(vec3(c.at("point")), expected->point);
+        // eval's pose at that u puts the contact point on the object's surface; it is on the
+        // obstacle's too.
+        std::vector<std::string> eval = {"eval",         file.string(), "--times",
+                                         json(u).dump(), "--duration",  "1"};
+        eval.insert(eval.end(), options.begin(), options.end());
+        const RunResult e = run(eval);
+        ASSERT_EQ(e.exitCode, 0) << e.err;
+        const json sample = json::parse(e.out).at("samples").at(0);
+        ASSERT_EQ(sample.at("u").get<double>(), u);
+        const Pose pose =
+            Pose::fromPositionRotation(vec3(sample.at("position")), quat(sample.at("rotation")));
+        const Vec3 point = vec3(c.at("point"));
+        EXPECT_LE(surfaceDistance(scene.meshes->object, pose, point), 1e-9) << options.size();
+        EXPECT_LE(surfaceDistance(scene.meshes->obstacles[0], scene.meshes->poses[0], point), 1e-9);
+    }
+    // The options change the motion, and so the contact.
+    EXPECT_NE(us[0], us[1]);
+    EXPECT_NE(us[1], us[2]);
+}
+
+TEST_F(CliTest, ContactRefusesDecoupledMotionsPresetsWithoutMotionsAndBadOptions) {
+    const fs::path decoupled = writePreset(
+        "decoupled.json", contactPreset(kSlidingKeyPoses, kUnitBox, "[" + wallAt(5) + "]",
+                                        R"(,"interpolation":"decoupled")"));
+    const RunResult d = run({"contact", decoupled.string()});
+    EXPECT_EQ(d.exitCode, 2);
+    EXPECT_EQ(d.out, "");
+    EXPECT_NE(d.err.find(decoupled.string() + ": motion.interpolation: "), std::string::npos)
+        << d.err;
+    EXPECT_NE(d.err.find("decoupled"), std::string::npos) << d.err;
+    const RunResult bugs = run({"contact", preset("sumo-ring.json")});
+    EXPECT_EQ(bugs.exitCode, 2);
+    EXPECT_EQ(bugs.out, "");
+    EXPECT_NE(bugs.err.find("has no motion section"), std::string::npos) << bugs.err;
+    const std::string file = preset("default.json");
+    for (const std::vector<std::string>& call : std::vector<std::vector<std::string>>{
+             {"contact"},
+             {"contact", file, "--all=yes"},
+             {"contact", file, "--levels", "9"},
+             {"contact", file, "--scheme", "spline"},
+             {"contact", file, "--samples", "3"},
+         }) {
+        const RunResult r = run(call);
+        EXPECT_EQ(r.exitCode, 2) << call.back();
+        EXPECT_EQ(r.out, "") << call.back();
+        EXPECT_TRUE(r.err.starts_with("motionlab-cli contact: ")) << r.err;
+    }
+}
+
+TEST_F(CliTest, ContactNamesAMissingOrMalformedObjFileAndItsLine) {
+    const fs::path missing = writePreset(
+        "missing.json", contactPreset(kSlidingKeyPoses, R"({"mesh":"nowhere.obj"})", "[]"));
+    const RunResult m = run({"contact", missing.string()});
+    EXPECT_EQ(m.exitCode, 2);
+    EXPECT_EQ(m.out, "");
+    EXPECT_NE(m.err.find("motion.object"), std::string::npos) << m.err;
+    EXPECT_NE(m.err.find("nowhere.obj"), std::string::npos) << m.err;
+    // Face index 0 on line 4 (OBJ counts from 1).
+    std::ofstream(dir_ / "bad.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 0\n";
+    const fs::path bad = writePreset(
+        "bad.json",
+        contactPreset(kSlidingKeyPoses, kUnitBox,
+                      R"([{"mesh":"bad.obj","position":[5,0,0],"rotation":[0,0,0,1]}])"));
+    const RunResult b = run({"contact", bad.string()});
+    EXPECT_EQ(b.exitCode, 2);
+    EXPECT_EQ(b.out, "");
+    EXPECT_NE(b.err.find("scene.obstacles[0]"), std::string::npos) << b.err;
+    EXPECT_NE(b.err.find("bad.obj"), std::string::npos) << b.err;
+    EXPECT_NE(b.err.find("line 4"), std::string::npos) << b.err;
+}
+
+TEST_F(CliStdinTest, ContactReadsThePresetFromStandardInputAndItsObjFilesFromTheWorkingFolder) {
+    // A cube OBJ (the moving object) beside the preset: the file resolves it from the preset's
+    // folder, standard input from the working folder.
+    std::ofstream(dir_ / "cube.obj") << kCubeObj;
+    const fs::path file = writePreset(
+        "obj.json",
+        contactPreset(kSlidingKeyPoses, R"({"mesh":"cube.obj"})", "[" + wallAt(5) + "]"));
+    const RunResult fromFile = run({"contact", file.string()});
+    ASSERT_EQ(fromFile.exitCode, 0) << fromFile.err;
+    EXPECT_NEAR(json::parse(fromFile.out).at("u").get<double>(), 0.625, 1e-12);
+    const std::string cd = "cd " + test::shellQuote(dir_.string()) + " && ";
+    const RunResult piped = runFed(cd + "cat obj.json |", {"contact", "-"});
+    EXPECT_EQ(piped.exitCode, 0) << piped.err;
+    EXPECT_EQ(piped.out, fromFile.out);
+    // From elsewhere, standard input does not find cube.obj, and says so naming <stdin>.
+    const RunResult elsewhere = runWithInputFile(file, {"contact", "-"});
+    EXPECT_EQ(elsewhere.exitCode, 2);
+    EXPECT_EQ(elsewhere.out, "");
+    EXPECT_NE(elsewhere.err.find("<stdin>"), std::string::npos) << elsewhere.err;
+    EXPECT_NE(elsewhere.err.find("cube.obj"), std::string::npos) << elsewhere.err;
 }

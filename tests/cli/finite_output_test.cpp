@@ -308,6 +308,34 @@ BugWorldSpec extremeWorld(Extremes& x) {
     return spec;
 }
 
+// The preset with a moving box or sphere and two obstacles (a box and a sphere) at random key
+// poses, sizes and turns at and near the ends of their ranges.
+Preset withExtremeScene(Preset preset, std::uint64_t seed) {
+    Extremes x(seed);
+    auto shape = [&](bool box) {
+        ShapeSpec s;
+        s.kind = box ? ShapeKind::Box : ShapeKind::Sphere;
+        for (int c = 0; c < 3; ++c)
+            s.size[c] = x.in(kMinShapeLength, kMaxShapeLength);
+        s.radius = x.in(kMinShapeLength, kMaxShapeLength);
+        if (!box) s.subdivision = x.integer(0, 2);
+        return s;
+    };
+    preset.object = shape(x.chance(0.5));
+    SceneSpec scene;
+    const std::vector<KeyPose>& keys = preset.motion.keyPoses;
+    for (const bool box : {true, false}) {
+        ObstacleSpec o;
+        o.shape = shape(box);
+        o.position = keys[static_cast<std::size_t>(x.integer(0, static_cast<int>(keys.size()) - 1))]
+                         .position;
+        o.rotation = x.rotation();
+        scene.obstacles.push_back(o);
+    }
+    preset.scene = scene;
+    return preset;
+}
+
 class FiniteOutput : public ::testing::Test {
   protected:
     void SetUp() override {
@@ -338,12 +366,17 @@ TEST_F(FiniteOutput, EveryCommandPrintsFiniteNumbersForValidMotionsAtTheBounds) 
     for (int n = 0; n < kPresets; ++n) {
         Preset preset;
         preset.motion = extremeMotion(x);
+        // Screw motions get a box or sphere moving among obstacles at the key poses, of sizes
+        // at the ends of their ranges, for contact (drawn from their own generator, so that the
+        // motions are those of the other commands' runs before contact was added).
+        const bool screw = preset.motion.interpolation == Interpolation::Screw;
+        if (screw) preset = withExtremeScene(std::move(preset), 20261220 + n);
         const std::optional<PresetDiagnostic> invalid = validate(preset, "generated");
         ASSERT_FALSE(invalid.has_value()) << invalid->toString();
         const std::string file = save(preset, n);
         const std::string times = "0," + number(kMaxKeyTime) + "," + number(x.uniform(0, 10)) +
                                   ",1e-300," + number(x.uniform(0, kMaxKeyTime));
-        const std::vector<std::vector<std::string>> calls = {
+        std::vector<std::vector<std::string>> calls = {
             {"validate", file},
             {"eval", file, "--samples", "9"},
             {"eval", file, "--samples", "5", "--format", "csv"},
@@ -354,6 +387,10 @@ TEST_F(FiniteOutput, EveryCommandPrintsFiniteNumbersForValidMotionsAtTheBounds) 
             {"refine", file},
             {"analyze", file, "--samples", "7"},
         };
+        if (screw) {
+            calls.push_back({"contact", file});
+            calls.push_back({"contact", file, "--all"});
+        }
         for (const std::vector<std::string>& call : calls) {
             std::string where = "preset " + std::to_string(n) + ":";
             for (const std::string& a : call)
