@@ -24,3 +24,17 @@ if(MOTIONLAB_BUILD_TESTS)
     COMMAND preset_bench --benchmark_min_time=0.001 --benchmark_filter=MiB:1$)
   set_tests_properties(bench.preset_bench_smoke PROPERTIES LABELS bench)
 endif()
+
+# Contact compared with FCL (docs/benchmarks.md, "Contact: compared with FCL"). FCL is used here
+# only, never in core/. Both programs share the random cases and the reference of the tests
+# (tests/support/contact_reference.h).
+find_package(fcl REQUIRED)
+motionlab_benchmark(contact_fcl_bench motionlab_geometry fcl)
+target_include_directories(contact_fcl_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+add_executable(contact_fcl_compare contact_fcl_compare.cpp)
+target_include_directories(contact_fcl_compare PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(contact_fcl_compare PRIVATE motionlab_geometry motionlab_options fcl)
+if(MOTIONLAB_BUILD_TESTS)
+  add_test(NAME bench.contact_fcl_compare_smoke COMMAND contact_fcl_compare 3)
+  set_tests_properties(bench.contact_fcl_compare_smoke PROPERTIES LABELS bench)
+endif()
