@@ -74,6 +74,9 @@ motionlab_test(bugs_tests LABEL core
 
 motionlab_test(geometry_tests LABEL core
   SOURCES
+    geometry/mesh_test.cpp
+    geometry/shape_test.cpp
+    geometry/obj_file_test.cpp
     geometry/contact_reference_test.cpp
   LIBRARIES motionlab_geometry)
 
