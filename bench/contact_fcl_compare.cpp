@@ -91,9 +91,22 @@ void screwMotionDeviation(const test::ContactCase& c, double& position, double& 
 void runGroup(const char* title, std::uint64_t seed, int cases, int keyPoses) {
     test::Random random(seed);
     std::vector<Row> rows;
+    // FCL's primitives are split by the moving shape: its box is our box, its sphere is the true
+    // sphere, which our icosphere is inscribed in (so it touches a little earlier).
     rows.emplace_back().name = "this project (ContactSolver)";
-    for (const FclMethod m : kFclMethods)
-        rows.emplace_back().name = fclMethodName(m);
+    std::vector<std::size_t> boxRow, sphereRow;  // the row of each method, by moving shape
+    for (const FclMethod m : kFclMethods) {
+        const std::string name(fclMethodName(m));
+        boxRow.push_back(rows.size());
+        if (m == FclMethod::ScrewCAPrimitives) {
+            rows.emplace_back().name = name + ", box objects";
+            rows.emplace_back().name = name + ", sphere objects";
+            sphereRow.push_back(rows.size() - 1);
+        } else {
+            rows.emplace_back().name = name;
+            sphereRow.push_back(rows.size() - 1);
+        }
+    }
     ContactSolver solver;
     int touching = 0;
     double position = 0.0, angle = 0.0;
@@ -117,7 +130,8 @@ void runGroup(const char* title, std::uint64_t seed, int cases, int keyPoses) {
         rows[0].add(ours, truth, ours);
         const FclCase f = fclCase(c);
         for (std::size_t m = 0; m < kFclMethods.size(); ++m)
-            rows[m + 1].add(fclFirstContact(f, kFclMethods[m]), truth, ours);
+            rows[c.object.box ? boxRow[m] : sphereRow[m]].add(fclFirstContact(f, kFclMethods[m]),
+                                                              truth, ours);
         screwMotionDeviation(c, position, angle);
     }
     printRows(title, cases, touching, rows);

@@ -71,6 +71,8 @@ int runContact(const Arguments& args, std::ostream& out, std::ostream& err) {
     applyOverrides(overrides, preset->motion, err);
     if (!withinLimits(args, preset->motion, err)) return kExitUsage;
     const SceneMeshesResult scene = buildSceneMeshes(*preset, baseFolder(args), presetLabel(args));
+    for (const PresetDiagnostic& w : scene.warnings)
+        err << "warning: " << w.toString() << '\n';
     if (!scene.ok()) {
         err << "error: " << scene.error->toString() << '\n';
         return kExitUsage;

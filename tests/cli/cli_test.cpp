@@ -1414,7 +1414,7 @@ TEST_F(CliTest, ContactNamesAMissingOrMalformedObjFileAndItsLine) {
     EXPECT_EQ(m.out, "");
     EXPECT_NE(m.err.find("motion.object"), std::string::npos) << m.err;
     EXPECT_NE(m.err.find("nowhere.obj"), std::string::npos) << m.err;
-    // Face index 0 on line 4 (OBJ counts from 1).
+    // Vertex index 0 on line 4 (OBJ counts from 1).
     std::ofstream(dir_ / "bad.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 0\n";
     const fs::path bad = writePreset(
         "bad.json",
@@ -1424,8 +1424,8 @@ TEST_F(CliTest, ContactNamesAMissingOrMalformedObjFileAndItsLine) {
     EXPECT_EQ(b.exitCode, 2);
     EXPECT_EQ(b.out, "");
     EXPECT_NE(b.err.find("scene.obstacles[0]"), std::string::npos) << b.err;
-    EXPECT_NE(b.err.find("bad.obj"), std::string::npos) << b.err;
-    EXPECT_NE(b.err.find("line 4"), std::string::npos) << b.err;
+    // The OBJ file as resolved, and its line: "<folder>/bad.obj:4: ...".
+    EXPECT_NE(b.err.find((dir_ / "bad.obj").string() + ":4: "), std::string::npos) << b.err;
 }
 
 TEST_F(CliStdinTest, ContactReadsThePresetFromStandardInputAndItsObjFilesFromTheWorkingFolder) {
