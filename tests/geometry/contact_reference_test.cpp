@@ -173,12 +173,13 @@ struct Tally {
 };
 
 // Runs count seeded random cases (keyPoses as randomContactCase takes it) and checks each.
-Tally compareWithReference(std::uint64_t seed, int count, int keyPoses) {
+Tally compareWithReference(std::uint64_t seed, int count, int keyPoses,
+                           CaseMotion motion = CaseMotion::Screw) {
     Random random(seed);
     ContactSolver solver;
     Tally tally;
     for (int n = 0; n < count; ++n) {
-        const ContactCase c = randomContactCase(random, keyPoses);
+        const ContactCase c = randomContactCase(random, keyPoses, false, motion);
         const TriMesh object = c.object.mesh();
         std::vector<TriMesh> meshes;
         std::vector<RefObstacle> reference;
@@ -242,4 +243,17 @@ TEST(ContactReference, AgreesWithTheSolverOnRandomBoxesAndSpheresAlongPolyscrews
               << " touch in the reference, " << t.agreed << " agree (worst " << t.worstAgreement
               << "), " << t.earlierTouches << " exact earlier, " << t.touchesOnlyExact
               << " exact only\n";
+}
+
+TEST(ContactReference, AgreesWithTheSolverOnPureTranslationsAndPureRotations) {
+    for (const CaseMotion motion : {CaseMotion::Translation, CaseMotion::Rotation}) {
+        const Tally t =
+            compareWithReference(motion == CaseMotion::Translation ? 7 : 8, 100, 0, motion);
+        EXPECT_GE(t.referenceHits, t.cases / 4);
+        EXPECT_GE(t.agreed, t.referenceHits * 9 / 10);
+        std::cout << (motion == CaseMotion::Translation ? "translations: " : "rotations: ")
+                  << t.cases << " cases, " << t.referenceHits << " touch in the reference, "
+                  << t.agreed << " agree (worst " << t.worstAgreement << "), " << t.earlierTouches
+                  << " exact earlier, " << t.touchesOnlyExact << " exact only\n";
+    }
 }

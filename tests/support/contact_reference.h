@@ -302,12 +302,20 @@ struct ContactCase {
     std::vector<Pose> obstaclePoses;
 };
 
-// A random case: 2 to 4 key poses (each 0.5 to 2.5 from the last, turned up to 2 radians; with
-// 2 key poses a single screw), a box (sides 0.4 to 1.6) or a sphere (radius 0.3 to 0.8) moving,
-// 1 to 3 obstacles placed near the path (so that about half the cases touch), none touching the
-// object at the start. obstacleBoxesOnly: obstacles are boxes (as FCL's comparison uses them).
+// How the key poses of a random case differ.
+enum class CaseMotion {
+    Screw,        // moved 0.5 to 2.5 and turned up to 2 radians: general screws
+    Translation,  // moved, not turned: b = 0
+    Rotation,     // turned in place, up to 2 radians: d = 0, the axis through the origin
+};
+
+// A random case: 2 to 4 key poses (keyPoses 0; with 2, a single screw) as motion says, a box
+// (sides 0.4 to 1.6) or a sphere (radius 0.3 to 0.8) moving, 1 to 3 obstacles placed near the
+// path (so that about half the cases touch), none touching the object at the start.
+// obstacleBoxesOnly: obstacles are boxes (as FCL's comparison uses them).
 inline ContactCase randomContactCase(Random& random, int keyPoses = 0,
-                                     bool obstacleBoxesOnly = false) {
+                                     bool obstacleBoxesOnly = false,
+                                     CaseMotion motion = CaseMotion::Screw) {
     auto shape = [&](bool boxOnly) {
         RefShape s;
         s.box = boxOnly || random.uniform(0, 1) < 0.5;
@@ -324,8 +332,10 @@ inline ContactCase randomContactCase(Random& random, int keyPoses = 0,
         Pose pose = Pose::fromPositionRotation(random.vec(-1, 1), random.quat());
         c.keyPoses.push_back(pose);
         for (int i = 1; i < n; ++i) {
-            const Quat turn = axisAngle(random.unitVec(), random.uniform(0.0, 2.0));
-            const Vec3 step = random.unitVec() * random.uniform(0.5, 2.5);
+            const Vec3 axis = random.unitVec();
+            const double angle = random.uniform(0.0, 2.0), distance = random.uniform(0.5, 2.5);
+            const Quat turn = axisAngle(axis, motion == CaseMotion::Translation ? 0.0 : angle);
+            const Vec3 step = random.unitVec() * (motion == CaseMotion::Rotation ? 0.0 : distance);
             pose = Pose::fromPositionRotation(pose.O + step, turn * pose.rotation());
             c.keyPoses.push_back(pose);
         }
@@ -335,15 +345,30 @@ inline ContactCase randomContactCase(Random& random, int keyPoses = 0,
             RefShape s = shape(obstacleBoxesOnly);
             const Vec3 near = path.evaluate(random.uniform(0.2, 1.0)).O;
             const double reach = extent(c.object) + extent(s);
+            // Turning in place, only the corners sweep: obstacles within the reach of the
+            // bounding spheres, neither centre inside the other's sphere (so that neither shape
+            // holds the other); the start is checked triangle by triangle below.
+            const double distance =
+                motion == CaseMotion::Rotation
+                    ? random.uniform(std::max(extent(c.object), extent(s)), reach)
+                    : random.uniform(0.3, 1.3) * reach;
             c.obstacles.push_back(s);
-            c.obstaclePoses.push_back(Pose::fromPositionRotation(
-                near + random.unitVec() * random.uniform(0.3, 1.3) * reach, random.quat()));
+            c.obstaclePoses.push_back(
+                Pose::fromPositionRotation(near + random.unitVec() * distance, random.quat()));
         }
-        // No obstacle within reach of the object's start (a bounding-sphere test).
+        // No obstacle touching the object's start: apart by their bounding spheres, or (turning
+        // in place) by their triangles.
         bool free = true;
-        for (std::size_t j = 0; j < c.obstacles.size(); ++j)
-            free = free && glm::length(c.obstaclePoses[j].O - c.keyPoses[0].O) >
-                               extent(c.object) + extent(c.obstacles[j]);
+        std::vector<RefObstacle> placed;
+        for (std::size_t j = 0; j < c.obstacles.size(); ++j) {
+            free = free && (motion == CaseMotion::Rotation ||
+                            glm::length(c.obstaclePoses[j].O - c.keyPoses[0].O) >
+                                extent(c.object) + extent(c.obstacles[j]));
+            placed.push_back(referenceObstacle(c.obstacles[j].mesh(), c.obstaclePoses[j]));
+        }
+        std::vector<Vec3> scratch;
+        if (free && motion == CaseMotion::Rotation)
+            free = !overlapsAt(c.object.mesh(), c.keyPoses[0], placed, scratch);
         if (free) return c;
     }
 }
