@@ -1449,3 +1449,26 @@ TEST_F(CliStdinTest, ContactReadsThePresetFromStandardInputAndItsObjFilesFromThe
     EXPECT_NE(elsewhere.err.find("<stdin>"), std::string::npos) << elsewhere.err;
     EXPECT_NE(elsewhere.err.find("cube.obj"), std::string::npos) << elsewhere.err;
 }
+
+TEST_F(CliStdinTest, ContactAllOfANeedleTurningThroughATinySphereStaysWithinAGigabyte) {
+    // A box 1e6 long and 1e-6 thick at rest, then turning in place through a sphere of radius
+    // 1e-6 (sizes at the ends of their ranges): it starts touching, and --all lists that start
+    // (and any later one) within a bounded memory. The shell's limit makes running out of it an
+    // error (exit 1, "std::bad_alloc") instead of a machine that swaps.
+    const fs::path file = writePreset(
+        "needle.json",
+        contactPreset(
+            R"([{"position":[0,0,0],"rotation":[0,0,0,1]},)"
+            R"({"position":[0,0,0],"rotation":[0,0,0,1]},)"
+            R"({"position":[0,0,0],"rotation":[-0.9808960904272733,0,0,-0.1945324131976223]}])",
+            R"({"shape":"box","size":[2e-6,1e-6,1e6]})",
+            R"([{"shape":"sphere","radius":1e-6,"subdivision":2,"position":[0,0,0],)"
+            R"("rotation":[0.2909797103408376,-0.5831583677811524,-0.36769754595421095,)"
+            R"(0.6633668976939047]}])"));
+    const RunResult first = run({"contact", file.string()});
+    ASSERT_EQ(first.exitCode, 0) << first.err;
+    EXPECT_EQ(json::parse(first.out).at("u").get<double>(), 0.0);
+    const RunResult all = runFed("ulimit -v 1000000; true |", {"contact", file.string(), "--all"});
+    EXPECT_EQ(all.exitCode, 0) << all.err;
+    EXPECT_TRUE(all.out.starts_with("{\"contacts\":[\n{\"u\":0,")) << all.out.substr(0, 200);
+}

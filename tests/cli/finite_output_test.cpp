@@ -387,10 +387,7 @@ TEST_F(FiniteOutput, EveryCommandPrintsFiniteNumbersForValidMotionsAtTheBounds) 
             {"refine", file},
             {"analyze", file, "--samples", "7"},
         };
-        if (screw) {
-            calls.push_back({"contact", file});
-            calls.push_back({"contact", file, "--all"});
-        }
+        if (screw) calls.push_back({"contact", file});
         for (const std::vector<std::string>& call : calls) {
             std::string where = "preset " + std::to_string(n) + ":";
             for (const std::string& a : call)
