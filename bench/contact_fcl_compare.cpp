@@ -108,7 +108,7 @@ void runGroup(const char* title, std::uint64_t seed, int cases, int keyPoses) {
         }
     }
     ContactSolver solver;
-    int touching = 0;
+    int touching = 0, caMisses = 0, caMissesSeenByFcl = 0;
     double position = 0.0, angle = 0.0;
     for (int n = 0; n < cases; ++n) {
         const test::ContactCase c = test::randomContactCase(random, keyPoses, true);
@@ -129,12 +129,31 @@ void runGroup(const char* title, std::uint64_t seed, int cases, int keyPoses) {
         if (const auto contact = solver.firstContact(path, object, obstacles)) ours = contact->u;
         rows[0].add(ours, truth, ours);
         const FclCase f = fclCase(c);
-        for (std::size_t m = 0; m < kFclMethods.size(); ++m)
-            rows[c.object.box ? boxRow[m] : sphereRow[m]].add(fclFirstContact(f, kFclMethods[m]),
-                                                              truth, ours);
+        for (std::size_t m = 0; m < kFclMethods.size(); ++m) {
+            const std::optional<double> u = fclFirstContact(f, kFclMethods[m]);
+            rows[c.object.box ? boxRow[m] : sphereRow[m]].add(u, truth, ours);
+            // A miss of conservative advancement on meshes: does FCL's own discrete test see
+            // the overlap a little after the reference's contact?
+            if (kFclMethods[m] != FclMethod::ScrewCA || u || !truth) continue;
+            ++caMisses;
+            const fcl::Transform3d after = toFcl(path.evaluate(std::min(1.0, *truth + 1e-3)));
+            bool overlapping = false;
+            for (std::size_t j = 0; j < f.obstacleMeshes.size(); ++j) {
+                fcl::CollisionRequestd request;
+                fcl::CollisionResultd result;
+                overlapping = overlapping || fcl::collide(f.objectMesh.get(), after,
+                                                          f.obstacleMeshes[j].get(),
+                                                          f.obstaclePoses[j], request, result) > 0;
+            }
+            caMissesSeenByFcl += overlapping ? 1 : 0;
+        }
         screwMotionDeviation(c, position, angle);
     }
     printRows(title, cases, touching, rows);
+    std::printf(
+        "\nCCDM_SCREW + conservative advancement on meshes missed %d contacts; at u = reference + "
+        "0.001, FCL's own discrete collide() finds the overlap in %d of them\n",
+        caMisses, caMissesSeenByFcl);
     std::printf(
         "\nfcl::ScrewMotion against the screw between the same poses, t = 0.1 .. 1: largest "
         "position difference %.3g, largest frame-axis difference %.3g\n",
