@@ -141,9 +141,9 @@ void runGroup(const char* title, std::uint64_t seed, int cases, int keyPoses) {
             for (std::size_t j = 0; j < f.obstacleMeshes.size(); ++j) {
                 fcl::CollisionRequestd request;
                 fcl::CollisionResultd result;
-                overlapping = overlapping || fcl::collide(f.objectMesh.get(), after,
-                                                          f.obstacleMeshes[j].get(),
-                                                          f.obstaclePoses[j], request, result) > 0;
+                overlapping = overlapping ||
+                              fcl::collide(f.objectMesh.get(), after, f.obstacleMeshes[j].get(),
+                                           f.obstaclePoses[j], request, result) > 0;
             }
             caMissesSeenByFcl += overlapping ? 1 : 0;
         }

@@ -1472,3 +1472,32 @@ TEST_F(CliStdinTest, ContactAllOfANeedleTurningThroughATinySphereStaysWithinAGig
     EXPECT_EQ(all.exitCode, 0) << all.err;
     EXPECT_TRUE(all.out.starts_with("{\"contacts\":[\n{\"u\":0,")) << all.out.substr(0, 200);
 }
+
+TEST_F(CliTest, ContactOnTheShippedPresetsAgreesWithTheSamplingReference) {
+    // contact-box: a box screwing down through a plate; flying-bunny: the bunny's OBJ flying
+    // between the obstacles, which it never touches. The reference samples the motion eval
+    // samples, 200 poses a refined segment, with an exact triangle test, then bisects.
+    for (const char* name : {"contact-box.json", "flying-bunny.json"}) {
+        const std::string file = preset(name);
+        const RunResult r = run({"contact", file});
+        ASSERT_EQ(r.exitCode, 0) << name << ": " << r.err;
+        const json c = json::parse(r.out);
+        const PresetLoadResult loaded = loadPreset(file);
+        ASSERT_TRUE(loaded.ok()) << name;
+        const SceneMeshesResult scene =
+            buildSceneMeshes(*loaded.preset, kSourceDir / "presets", file);
+        ASSERT_TRUE(scene.ok()) << name;
+        std::vector<test::RefObstacle> obstacles;
+        for (std::size_t j = 0; j < scene.meshes->obstacles.size(); ++j)
+            obstacles.push_back(
+                test::referenceObstacle(scene.meshes->obstacles[j], scene.meshes->poses[j]));
+        const Motion motion = motionOf(file);
+        const std::optional<test::ReferenceContact> reference =
+            test::referenceFirstContact(motion.path(), scene.meshes->object, obstacles, 200);
+        EXPECT_EQ(c.at("hit").get<bool>(), reference.has_value()) << name << ": " << r.out;
+        if (reference && c.at("hit").get<bool>()) {
+            EXPECT_NEAR(c.at("u").get<double>(), reference->u, 1e-9) << name;
+        }
+    }
+    EXPECT_EQ(run({"contact", preset("flying-bunny.json")}).out, "{\"hit\":false}\n");
+}
