@@ -93,7 +93,9 @@ struct ContactSolver::Sink {
 
 // [SECTION] Scan
 
-void ContactSolver::prepareObject(const TriMesh& object) {
+bool ContactSolver::prepareObject(const TriMesh& object) {
+    for (const Vec3& p : object.positions)
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return false;
     edges_ = object.edges;
     if (object.edges.empty() && !object.triangles.empty()) {
         detail::deriveEdges(object.triangles, derivedEdges_);
@@ -106,6 +108,8 @@ void ContactSolver::prepareObject(const TriMesh& object) {
     Box3 bounds;
     for (const Vec3& p : object.positions)
         grow(bounds, p);
+    objectCentre_ = bounds.empty() ? Vec3(0.0) : 0.5 * (bounds.lo + bounds.hi);
+    objectRadius_ = bounds.empty() ? 0.0 : 0.5 * glm::length(bounds.hi - bounds.lo);
     // Items in the order of the cells of a grid over the object with about kChunk / 2 of them
     // a cell (a counting sort), so that a run of kChunk of them is compact whatever the mesh's
     // own order; then a sphere about the centre of each run's box that holds its points.
@@ -164,6 +168,7 @@ void ContactSolver::prepareObject(const TriMesh& object) {
         add(position(edges_[i][0]));
         add(position(edges_[i][1]));
     });
+    return true;
 }
 
 void ContactSolver::scanScrew(const Screw& screw, const TriMesh& object,
@@ -172,26 +177,45 @@ void ContactSolver::scanScrew(const Screw& screw, const TriMesh& object,
     const detail::ScrewRates rates = detail::screwRates(screw);
     const double b = rates.b;
     const std::size_t n = object.positions.size();
-    constexpr int kSub = kSubintervals;
+    constexpr int kSub = kSubintervals;  // the storage's stride
+    // Windows enough that in each the object moves by at most a quarter of its size (its
+    // centre's arc, plus its radius times the turn), from 1 to kSubintervals.
+    const HelixArc centre = detail::helixArc(rates, screw.start.transformPoint(objectCentre_));
+    const double travel =
+        std::sqrt(glm::dot(centre.axial, centre.axial) + glm::dot(centre.V, centre.V)) +
+        objectRadius_ * b;
+    const int windows = std::clamp(
+        static_cast<int>(std::ceil(4.0 * travel / std::max(objectRadius_, 1e-300))), 1, kSub);
     const std::span<const ObstacleSet::Node> triangleNodes = obstacles.triangleNodes_;
+    // The whole object's sweep over the screw first: a segment far from every obstacle costs
+    // no more than this.
+    {
+        Box3 sweep = detail::helixArcBox(centre, b, objectRadius_ * (1.0 + 1e-12));
+        detail::inflate(sweep, kDistanceTolerance * std::max({obstacles.scale_, boxScale(sweep),
+                                                              glm::length(sweep.hi - sweep.lo)}));
+        const bool near = !detail::forEachOverlap(triangleNodes, sweep, [&](int index) {
+            return !overlap(obstacles.triangles_[static_cast<std::size_t>(index)].box, sweep);
+        });
+        if (!near) return;
+    }
 
     // cm and sn at the windows' ends, shared by every helix of the screw; the arc of a point
-    // over a window turns by b/8 and lies within the box of its ends and its advance, inflated
-    // by its sagitta 2 |V| sin^2(b/32) / b.
+    // over a window turns by b/w and lies within the box of its ends and its advance, inflated
+    // by its sagitta 2 |V| sin^2(b/(4w)) / b.
     double cm[kSub + 1], sn[kSub + 1];
-    for (int k = 0; k <= kSub; ++k) {
-        const detail::HelixTrig trig = detail::helixTrig(b, static_cast<double>(k) / kSub);
+    for (int k = 0; k <= windows; ++k) {
+        const detail::HelixTrig trig = detail::helixTrig(b, static_cast<double>(k) / windows);
         cm[k] = trig.cm;
         sn[k] = trig.sn;
     }
-    const double subQuarter = std::sin(0.25 * b / kSub);
+    const double subQuarter = std::sin(0.25 * b / windows);
     const double sagittaPerSpeed = b > 0.0 ? 2.0 * subQuarter * subQuarter / b : 0.0;
     const auto windowBoxes = [&](const HelixArc& arc, double inflation, Box3* boxes) {
-        const Vec3 advance = arc.axial * (1.0 / kSub);
+        const Vec3 advance = arc.axial * (1.0 / windows);
         const double sagitta = glm::length(arc.V) * sagittaPerSpeed * (1.0 + 1e-12);
         Vec3 a = arc.x;
-        for (int k = 0; k < kSub; ++k) {
-            const Vec3 c = arc.x + (static_cast<double>(k + 1) / kSub) * arc.axial +
+        for (int k = 0; k < windows; ++k) {
+            const Vec3 c = arc.x + (static_cast<double>(k + 1) / windows) * arc.axial +
                            cm[k + 1] * arc.W + sn[k + 1] * arc.V;
             Box3& box = boxes[k];
             box = Box3{};
@@ -212,7 +236,7 @@ void ContactSolver::scanScrew(const Screw& screw, const TriMesh& object,
         Chunk& chunk = chunks_[c];
         const HelixArc arc = detail::helixArc(rates, screw.start.transformPoint(chunk.center));
         windowBoxes(arc, chunk.radius, &chunkBoxes_[c * kSub]);
-        for (int k = 0; k < kSub; ++k)
+        for (int k = 0; k < windows; ++k)
             grow(swept, chunkBoxes_[c * kSub + static_cast<std::size_t>(k)]);
     }
     const double scale =
@@ -236,7 +260,7 @@ void ContactSolver::scanScrew(const Screw& screw, const TriMesh& object,
     for (std::size_t c = 0; c < chunks_.size(); ++c) {
         Chunk& chunk = chunks_[c];
         chunk.windows = 0;
-        for (int k = 0; k < kSub; ++k) {
+        for (int k = 0; k < windows; ++k) {
             Box3& box = chunkBoxes_[c * kSub + static_cast<std::size_t>(k)];
             detail::inflate(box, margin);
             if (meetsObstacle(box)) chunk.windows |= 1u << k;
@@ -308,7 +332,7 @@ void ContactSolver::scanScrew(const Screw& screw, const TriMesh& object,
             f.beta = glm::dot(nrm, arc.V);
             f.b = b;
             f.scale = std::abs(glm::dot(nrm, arc.x)) + std::abs(tri.offset);
-            const double w1 = std::min(out.tMax, static_cast<double>(k + 1) / kSub);
+            const double w1 = std::min(out.tMax, static_cast<double>(k + 1) / windows);
             detail::forEachHelixPlaneRoot(f, w0, w1, [&](double t) {
                 const Vec3 x = arc.at(b, t);
                 if (!detail::pointInTriangle(x, tri.v0, tri.v1, tri.v2)) return true;
@@ -357,7 +381,7 @@ void ContactSolver::scanScrew(const Screw& screw, const TriMesh& object,
             f.beta = glm::dot(nrm, arc.V);
             f.b = b;
             f.scale = std::abs(glm::dot(nrm, arc.x)) + std::abs(offset);
-            const double w1 = std::min(out.tMax, static_cast<double>(k + 1) / kSub);
+            const double w1 = std::min(out.tMax, static_cast<double>(k + 1) / windows);
             detail::forEachHelixPlaneRoot(f, w0, w1, [&](double t) {
                 if (!detail::pointInTriangle(arc.at(b, t), p0, p1, p2)) return true;
                 const double curvature =
@@ -391,7 +415,7 @@ void ContactSolver::scanScrew(const Screw& screw, const TriMesh& object,
             const ObstacleSet::Edge& edge = obstacles.edges_[static_cast<std::size_t>(index)];
             if (!overlap(edge.box, box) || edge.p == edge.q) return true;
             const detail::EdgeEdgeFunction g = detail::edgeEdgeFunction(a0, a1, b, edge.p, edge.q);
-            const double w1 = std::min(out.tMax, static_cast<double>(k + 1) / kSub);
+            const double w1 = std::min(out.tMax, static_cast<double>(k + 1) / windows);
             detail::forEachEdgeEdgeRoot(g, w0, w1, [&](double t) {
                 const Vec3 A0 = a0.at(b, t), A1 = a1.at(b, t);
                 const Vec3 cross = glm::cross(A1 - A0, g.s);
@@ -424,8 +448,8 @@ void ContactSolver::scanScrew(const Screw& screw, const TriMesh& object,
     // The windows in time order: a contact in one makes every later window unnecessary. Within
     // a window, its chunks are shared between threads.
     const int wanted = threadCount_ > 0 ? threadCount_ : defaultThreadCount();
-    for (int k = 0; k < kSub; ++k) {
-        const double w0 = static_cast<double>(k) / kSub;
+    for (int k = 0; k < windows; ++k) {
+        const double w0 = static_cast<double>(k) / windows;
         if (w0 > sink.tMax) break;
         windowChunks_.clear();
         std::size_t items = 0;
@@ -527,12 +551,8 @@ bool ContactSolver::overlapsAt(const Pose& pose, const TriMesh& object,
     Box3 reach = all;
     detail::inflate(reach, tol);
     if (!overlap(reach, nodes[0].box)) return false;
-    // Without a contact to report, start from the triangle found last: along a run of events
-    // inside one contact interval it usually still crosses, and the answer is the same.
-    const std::size_t count = object.triangles.size();
-    const std::size_t first = contact == nullptr && lastOverlap_ < count ? lastOverlap_ : 0;
-    for (std::size_t step = 0; step < count; ++step) {
-        const std::size_t j = (first + step) % count;
+    // One moving triangle against the obstacle triangles near it.
+    const auto crosses = [&](std::size_t j) {
         const auto& tri = object.triangles[j];
         const Vec3 m[3] = {moving_[static_cast<std::size_t>(tri[0])].x,
                            moving_[static_cast<std::size_t>(tri[1])].x,
@@ -587,8 +607,26 @@ bool ContactSolver::overlapsAt(const Pose& pose, const TriMesh& object,
         if (found) {
             lastOverlap_ = j;
             if (contact) contact->t = contact->u = 0.0, contact->segment = 0;
-            return true;
         }
+        return found;
+    };
+    // Without a contact to report, the triangle found last first: along a run of events inside
+    // one contact interval it usually still crosses, and the answer is the same.
+    const std::size_t count = object.triangles.size();
+    if (contact == nullptr && lastOverlap_ < count && crosses(lastOverlap_)) return true;
+    // Then the runs of triangles whose sphere, placed at pose, meets an obstacle triangle.
+    for (const Chunk& chunk : chunks_) {
+        if (chunk.kind != ChunkKind::Triangles) continue;
+        Box3 box;
+        grow(box, pose.transformPoint(chunk.center));
+        detail::inflate(box, chunk.radius + tol);
+        const bool near = !detail::forEachOverlap(nodes, box, [&](int k) {
+            return !overlap(obstacles.triangles_[static_cast<std::size_t>(k)].box, box);
+        });
+        if (!near) continue;
+        for (int i = chunk.begin; i < chunk.end; ++i)
+            if (crosses(static_cast<std::size_t>(triangleOrder_[static_cast<std::size_t>(i)])))
+                return true;
     }
     return false;
 }
@@ -597,7 +635,7 @@ bool ContactSolver::overlapsAt(const Pose& pose, const TriMesh& object,
 
 std::optional<Contact> ContactSolver::firstContact(const Screw& screw, const TriMesh& object,
                                                    const ObstacleSet& obstacles) {
-    prepareObject(object);
+    if (!prepareObject(object)) return std::nullopt;
     Contact start;
     const bool startsTouching = overlapsAt(screw.start, object, obstacles, &start);
     Sink sink;
@@ -614,7 +652,7 @@ std::optional<Contact> ContactSolver::firstContact(const Screw& screw, const Tri
 
 std::optional<Contact> ContactSolver::firstContact(const Polyscrew& path, const TriMesh& object,
                                                    const ObstacleSet& obstacles) {
-    if (path.interpolation() != Interpolation::Screw) return std::nullopt;
+    if (path.interpolation() != Interpolation::Screw || !prepareObject(object)) return std::nullopt;
     const int m = path.segmentCount();
     if (m == 0) {
         Contact start;
@@ -622,7 +660,6 @@ std::optional<Contact> ContactSolver::firstContact(const Polyscrew& path, const 
             return start;
         return std::nullopt;
     }
-    prepareObject(object);
     Contact start;
     const bool startsTouching = overlapsAt(path.screw(0).start, object, obstacles, &start);
     for (int k = 0; k < m; ++k) {
@@ -643,14 +680,13 @@ std::optional<Contact> ContactSolver::firstContact(const Polyscrew& path, const 
 std::vector<Contact> ContactSolver::allContacts(const Polyscrew& path, const TriMesh& object,
                                                 const ObstacleSet& obstacles) {
     std::vector<Contact> starts;
-    if (path.interpolation() != Interpolation::Screw) return starts;
+    if (path.interpolation() != Interpolation::Screw || !prepareObject(object)) return starts;
     const int m = path.segmentCount();
     Contact start;
     const bool startsTouching =
         path.keyPoseCount() > 0 && overlapsAt(path.evaluate(0.0), object, obstacles, &start);
     if (startsTouching) starts.push_back(start);
     if (m == 0) return starts;
-    prepareObject(object);
     events_.clear();
     for (int k = 0; k < m; ++k) {
         const std::size_t before = events_.size();

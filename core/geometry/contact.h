@@ -90,7 +90,10 @@ struct ContactOptions {
 };
 
 // Finds contacts of object (in its own coordinates) moving along path with the obstacles.
-// Reuses its buffers: a second query of the same size allocates nothing.
+// Meshes must index their own positions (as buildMesh and the built-in shapes make them). An
+// object with a coordinate that is not a finite number has no contact, and such an obstacle is
+// left out, rather than poisoning every bound. Reuses its buffers: a second
+// firstContact of the same size allocates nothing.
 class ContactSolver {
   public:
     // The first contact along the whole path (segments in order), or none. A path that starts
@@ -118,12 +121,14 @@ class ContactSolver {
     // fills contact (t = 0) with the pair found.
     bool overlapsAt(const Pose& pose, const TriMesh& object, const ObstacleSet& obstacles,
                     Contact* contact);
-    // Once a query: the object's edges (derived when it has none) and its chunks.
-    void prepareObject(const TriMesh& object);
+    // Once a query: the object's edges (derived when it has none) and its chunks; false when
+    // a coordinate of the object is not a finite number.
+    bool prepareObject(const TriMesh& object);
 
     // Workspace, reused between queries.
     // A moving vertex over one screw: its helix x + t axial + cm W + sn V (contact_detail.h),
-    // and boxes that hold its arc over each window [k/8, (k+1)/8] of the screw.
+    // and boxes that hold its arc over each window [k/w, (k+1)/w] of the screw (w windows, 1
+    // to kSubintervals, as the screw moves the object further).
     static constexpr int kSubintervals = 8;
     struct MovingVertex {
         Vec3 x, axial, W, V;
@@ -148,6 +153,8 @@ class ContactSolver {
     std::vector<Box3> chunkBoxes_;   // kSubintervals per chunk
     std::vector<int> windowChunks_;  // the chunks of the current window
     std::span<const std::array<std::int32_t, 2>> edges_;
+    Vec3 objectCentre_{0.0};  // of the object's bounding box, and half its diagonal
+    double objectRadius_ = 0.0;
     // Threads: a window's chunks are shared out when they hold at least kParallelItems items.
     static constexpr int kMaxThreads = 16;
     static constexpr std::size_t kParallelItems = 2048;
