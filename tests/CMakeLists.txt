@@ -79,6 +79,7 @@ motionlab_test(geometry_tests LABEL core
     geometry/obj_file_test.cpp
     geometry/helix_roots_test.cpp
     geometry/contact_test.cpp
+    geometry/contact_reference_test.cpp
     support/alloc_counter.cpp
   LIBRARIES motionlab_geometry)
 
