@@ -47,9 +47,10 @@ void appendContactFields(std::string& text, const Contact& c) {
     text += ',';
     text += std::to_string(c.feature[1]);
     text += "],\"point\":";
-    appendVec3(text, c.point);
+    // + 0: a coordinate that is -0 (a sign flip of 0) is written as 0.
+    appendVec3(text, c.point + Vec3(0.0));
     text += ",\"normal\":";
-    appendVec3(text, c.normal);
+    appendVec3(text, c.normal + Vec3(0.0));
 }
 
 int runContact(const Arguments& args, std::ostream& out, std::ostream& err) {

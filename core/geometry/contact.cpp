@@ -174,6 +174,9 @@ bool ContactSolver::prepareObject(const TriMesh& object) {
 void ContactSolver::scanScrew(const Screw& screw, const TriMesh& object,
                               const ObstacleSet& obstacles, Sink& sink) {
     if (obstacles.triangleNodes_.empty() || object.positions.empty()) return;
+    // A segment that does not move (two equal key poses): no touch can begin or end on it, and
+    // a touch at its start was found where it began.
+    if (screw.omega == Vec3(0.0) && screw.v == Vec3(0.0)) return;
     const detail::ScrewRates rates = detail::screwRates(screw);
     const double b = rates.b;
     const std::size_t n = object.positions.size();

@@ -279,6 +279,7 @@ template <class OnRoot>
 bool forEachEdgeEdgeRoot(const EdgeEdgeFunction& g, double t0, double t1, OnRoot&& onRoot) {
     constexpr int kMaxPieces = 2000;
     constexpr double kMinWidth = 1e-13;
+    constexpr double kMinPlateau = 1e-3;
     struct Piece {
         double ta, tb, ga, gb;
     };
@@ -286,8 +287,19 @@ bool forEachEdgeEdgeRoot(const EdgeEdgeFunction& g, double t0, double t1, OnRoot
     int top = 0;
     const double tol = g.tolerance;
     if (!std::isfinite(g.lipschitz + g.curvatureBase + g.curvaturePerReach + tol)) return true;
+    // The pieces that are not split partition [t0, t1] and come in time order. Once a touch is
+    // reported, the run of pieces over which |g| stays within the tolerance is that same touch:
+    // nothing more is reported until a piece ends with |g| above it. (Where the tolerance is
+    // large against the geometry, a run spans many narrow pieces, each of which would
+    // otherwise report one more root of the same touch.)
+    bool runOpen = false;
+    const auto report = [&](double t) {
+        if (runOpen) return true;
+        runOpen = true;
+        return static_cast<bool>(onRoot(t));
+    };
     const double g0 = g(t0);
-    if (std::abs(g0) <= tol && !onRoot(t0)) return false;
+    if (std::abs(g0) <= tol && !report(t0)) return false;
     if (t1 <= t0) return true;
     const double g1 = g(t1);
     stack[top++] = Piece{t0, t1, g0, g1};
@@ -300,40 +312,50 @@ bool forEachEdgeEdgeRoot(const EdgeEdgeFunction& g, double t0, double t1, OnRoot
         const Piece piece = stack[--top];
         ++pieces;
         const double h = piece.tb - piece.ta;
+        bool settled = true;  // not split
+        bool ok = true;       // onRoot did not stop the search
         // No root in [ta, tb] when |g| cannot come down to the tolerance from both ends.
-        if (std::abs(piece.ga) + std::abs(piece.gb) - 2.0 * tol > g.lipschitz * h) continue;
-        const double tm = 0.5 * (piece.ta + piece.tb);
-        double dm = 0.0, c2 = 0.0;
-        const double gm = g.valueAndCurvature(tm, h, dm, c2);
-        // Nor when its Taylor bound about the midpoint keeps it away from zero.
-        if (std::abs(gm) - 0.5 * h * std::abs(dm) - 0.125 * h * h * c2 > tol) continue;
-        const bool signChange =
-            piece.ga != 0.0 && piece.gb != 0.0 && (piece.ga < 0.0) != (piece.gb < 0.0);
-        if (std::abs(dm) > 0.5 * c2 * h) {
-            // Monotone on [ta, tb], with the sign of dm: one root at most.
-            if (signChange) {
-                if (!onRoot(refined(piece))) return false;
-            } else if (piece.gb == 0.0) {
-                if (!onRoot(piece.tb)) return false;
-            } else if (std::abs(piece.gb) <= tol && piece.gb * dm > 0.0 &&
-                       std::abs(piece.ga) <= tol) {
-                // |g| grows from a minimum at ta within the tolerance: a touch there.
-                if (!onRoot(piece.ta)) return false;
+        if (std::abs(piece.ga) + std::abs(piece.gb) - 2.0 * tol <= g.lipschitz * h) {
+            const double tm = 0.5 * (piece.ta + piece.tb);
+            double dm = 0.0, c2 = 0.0;
+            const double gm = g.valueAndCurvature(tm, h, dm, c2);
+            const double reach = 0.5 * h * std::abs(dm) + 0.125 * h * h * c2;
+            const bool signChange =
+                piece.ga != 0.0 && piece.gb != 0.0 && (piece.ga < 0.0) != (piece.gb < 0.0);
+            if (std::abs(gm) - reach > tol) {
+                // Nor when its Taylor bound about the midpoint keeps it away from zero.
+            } else if (h >= kMinPlateau && std::abs(gm) + reach <= tol) {
+                // g within the tolerance of zero throughout a long piece (the edges stay
+                // coplanar for a while): a touch at its start. (A graze keeps |g| within the
+                // tolerance only over a few 1e-6 of t about its tangency: split below.)
+                ok = report(piece.ta);
+            } else if (std::abs(dm) > 0.5 * c2 * h) {
+                // Monotone on [ta, tb], with the sign of dm: one root at most.
+                if (signChange) {
+                    ok = report(refined(piece));
+                } else if (piece.gb == 0.0) {
+                    ok = report(piece.tb);
+                } else if (std::abs(piece.gb) <= tol && piece.gb * dm > 0.0 &&
+                           std::abs(piece.ga) <= tol) {
+                    // |g| grows from a minimum at ta within the tolerance: a touch there.
+                    ok = report(piece.ta);
+                }
+                // |g| still coming down at tb within the tolerance: the next piece decides.
+            } else if (h <= kMinWidth || top + 2 > static_cast<int>(std::size(stack))) {
+                // Not provably monotone and too narrow to split: a double root if g is ~0 here.
+                if (signChange) {
+                    ok = report(refined(piece));
+                } else if (std::abs(gm) <= tol) {
+                    ok = report(tm);
+                }
+            } else {
+                settled = false;
+                stack[top++] = Piece{tm, piece.tb, gm, piece.gb};
+                stack[top++] = Piece{piece.ta, tm, piece.ga, gm};
             }
-            // |g| still coming down at tb within the tolerance: the next piece decides.
-            continue;
         }
-        if (h <= kMinWidth || top + 2 > static_cast<int>(std::size(stack))) {
-            // Not provably monotone and too narrow to split: a double root if g is ~0 here.
-            if (signChange) {
-                if (!onRoot(refined(piece))) return false;
-            } else if (std::abs(gm) <= tol && !onRoot(tm)) {
-                return false;
-            }
-            continue;
-        }
-        stack[top++] = Piece{tm, piece.tb, gm, piece.gb};
-        stack[top++] = Piece{piece.ta, tm, piece.ga, gm};
+        if (!ok) return false;
+        if (settled && std::abs(piece.gb) > tol) runOpen = false;
     }
     return true;
 }
