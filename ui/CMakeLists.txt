@@ -10,6 +10,7 @@ add_library(motionlab_ui STATIC
   editor.cpp
   editor_bugs.cpp
   editor_files.cpp
+  editor_obstacles.cpp
   editor_panels.cpp
   editor_window.cpp
   file_browser.cpp

@@ -100,6 +100,7 @@ void Editor::rebuildMotion() {
     if (motion_.update(spec)) {
         analysis_ = analyzeMotion(motion_.path());
         speedsDirty_ = true;
+        contactDirty_ = true;
     }
     const std::vector<Pose> keys = toPoses(spec.keyPoses);
     raw_.update(keys, spec.closed, spec.interpolation,
@@ -144,12 +145,15 @@ void Editor::restoreView() {
     }
     viewAtOpen_.reset();
     viewAtOpenPending_ = true;
+    selectedObstacle_ = -1;
 }
 
 const std::vector<Vec3>& Editor::tracedPoints() const {
     static const std::vector<Vec3> corners = ObjectModel::corners();
     const std::optional<ViewSpec>& view = document_.preset().view;
-    return view && view->tracedPoints ? *view->tracedPoints : corners;
+    if (view && view->tracedPoints) return *view->tracedPoints;
+    // The corners of the object's bounding box: the dart's, or those of the preset's object.
+    return document_.preset().object && !objectCorners_.empty() ? objectCorners_ : corners;
 }
 
 std::vector<Vec3>& Editor::editTracedPoints() {
@@ -242,11 +246,36 @@ void Editor::frameAll() {
         samples_.push_back(k.position);
     for (const Pose& p : motion_.refinedPoses())
         samples_.push_back(p.O);
+    // The obstacles too, by their bounding boxes' corners.
+    updateSceneMeshes();
+    if (!obstacleVertices_.empty()) {
+        glm::vec3 lo = obstacleVertices_.front().position, hi = lo;
+        for (const MeshVertex& v : obstacleVertices_) {
+            lo = glm::min(lo, v.position);
+            hi = glm::max(hi, v.position);
+        }
+        samples_.push_back(Vec3(lo));
+        samples_.push_back(Vec3(hi));
+    }
     camera_.frame(samples_, 1.0 * view_.objectScale,
                   viewport_.width / std::max(viewport_.height, 1.0f));
 }
 
 void Editor::frameSelection() {
+    if (selectedObstacle_ >= 0 &&
+        selectedObstacle_ + 1 < static_cast<int>(obstacleFirstVertex_.size())) {
+        const std::size_t j = static_cast<std::size_t>(selectedObstacle_);
+        glm::dvec3 lo(1e300), hi(-1e300);
+        for (std::size_t v = obstacleFirstVertex_[j]; v < obstacleFirstVertex_[j + 1]; ++v) {
+            lo = glm::min(lo, glm::dvec3(obstacleVertices_[v].position));
+            hi = glm::max(hi, glm::dvec3(obstacleVertices_[v].position));
+        }
+        if (hi.x >= lo.x) {
+            camera_.frame(lo - glm::dvec3(1.0), hi + glm::dvec3(1.0),
+                          viewport_.width / std::max(viewport_.height, 1.0f));
+            return;
+        }
+    }
     if (document_.selection().empty()) {
         frameAll();
         return;
@@ -357,7 +386,20 @@ void Editor::frame(double dt) {
     timing_.assign(document_.motion(), playback_.duration);
     const double end = timing_.endTime();
     if (playback_.playing) {
+        const double before = playback_.time;
         playback_.time += dt * playback_.speed;
+        // Stop at contact: the playhead stops on the first contact's time when it passes it
+        // (also on the next lap of a loop); starting on it plays on.
+        if (playback_.stopAtContact && contact_ && view_.contact) {
+            const double at = timing_.time(contact_->u);
+            const bool passed =
+                (before < at && playback_.time >= at) ||
+                (playback_.loop && playback_.time > end && playback_.time - end >= at);
+            if (passed) {
+                playback_.time = at;
+                playback_.playing = false;
+            }
+        }
         if (playback_.time > end) {
             if (playback_.loop) {
                 playback_.time -= std::floor(playback_.time / end) * end;
@@ -369,6 +411,8 @@ void Editor::frame(double dt) {
     }
     playback_.time = std::clamp(playback_.time, 0.0, end);
     rebuildMotion();
+    updateSceneMeshes();
+    updateContact();
     buildScene();
     drawOverlay(ImGui::GetBackgroundDrawList());
     drawModals();
@@ -445,6 +489,7 @@ void Editor::handleShortcuts() {
         if (keyPressed(key::A)) {
             if (io.KeyAlt) {
                 document_.select(-1);
+                selectedObstacle_ = -1;
             } else {
                 document_.selectAll();
             }
@@ -456,13 +501,25 @@ void Editor::handleShortcuts() {
         if (keyPressed(key::Space)) playback_.playing = !playback_.playing;
         if (keyPressed(key::F)) frameSelection();
         if (keyPressed(key::Home)) frameAll();
-        if (keyPressed(key::Delete)) deleteSelection();
+        if (keyPressed(key::Delete)) {
+            if (selectedObstacle_ >= 0) {
+                deleteObstacle();
+            } else {
+                deleteSelection();
+            }
+        }
         handleViewKeys();
         const int n = static_cast<int>(document_.motion().keyPoses.size());
         if (n > 0 && keyPressed(key::Right)) document_.select((document_.selected() + 1) % n);
         if (n > 0 && keyPressed(key::Left)) document_.select((document_.selected() + n - 1) % n);
     } else {
-        if (keyPressed(key::D)) duplicateSelection();
+        if (keyPressed(key::D)) {
+            if (selectedObstacle_ >= 0) {
+                duplicateObstacle();
+            } else {
+                duplicateSelection();
+            }
+        }
         if (keyPressed(key::C)) copySelection();
         if (keyPressed(key::V)) paste();
     }
@@ -519,7 +576,14 @@ int Editor::keyPoseUnderMouse(const glm::vec2& mouse) const {
     KeyPoseTargets targets;
     targets.keyPoses = raw_.keyPoses();
     targets.frameLength = view_.frames ? 0.7 * view_.objectScale : 0.0;
-    targets.ghostScale = view_.keyPoseGhosts ? view_.objectScale : 0.0;
+    // The ghosts are picked by the dart's triangles; another object's ghosts are not picked
+    // (its origin, frame and label still are).
+    const bool dart =
+        !document_.preset().object || document_.preset().object->kind == ShapeKind::Dart;
+    const double dartScale =
+        trueSize() ? document_.preset().object.value_or(ShapeSpec{}).scale.value_or(1.0)
+                   : view_.objectScale;
+    targets.ghostScale = view_.keyPoseGhosts && dart ? dartScale : 0.0;
     if (view_.labels) targets.labels = keyLabelRects_;
     return pickKeyPose(mouse, targets, camera_, viewport_);
 }
@@ -620,6 +684,8 @@ void Editor::handleViewport() {
                                      : (many ? "Move key poses" : "Move key pose"));
         }
         if (r.cancelled) document_.cancelEdit();
+    } else if (selectedObstacle_ >= 0) {
+        gizmoTookPress = updateObstacleGizmo(input);
     }
 
     // A press not on the gizmo: a click (press and release within a few pixels) selects the
@@ -654,6 +720,8 @@ void Editor::handleViewport() {
             document_.toggleSelected(hit);
         } else if (hit >= 0) {
             document_.select(hit);
+        } else if (const int obstacle = obstacleUnderMouse(mouse); obstacle >= 0) {
+            selectObstacle(obstacle);
         }
     }
 }
@@ -680,7 +748,28 @@ void Editor::buildScene() {
         }
     };
     const int smoothCount = std::clamp(view_.smoothSamples, 16, 8192);
-    if (view_.smoothPath) {
+    if (view_.contactPath) {
+        // Free (green) up to the first contact, red after it; all green without one.
+        sampleMotion(motion_, smoothCount);
+        const double at = contact_ ? contact_->u : 2.0;
+        const std::uint32_t free = rgba(90, 215, 120), hit = rgba(240, 60, 50);
+        for (std::size_t i = 0; i + 1 < samples_.size(); ++i) {
+            const double u0 = static_cast<double>(i) / static_cast<double>(samples_.size() - 1);
+            const double u1 = static_cast<double>(i + 1) / static_cast<double>(samples_.size() - 1);
+            if (u1 <= at || u0 >= at) {
+                const std::uint32_t c = u1 <= at ? free : hit;
+                scene_.lines.push_back({glm::vec3(samples_[i]), c});
+                scene_.lines.push_back({glm::vec3(samples_[i + 1]), c});
+            } else {
+                // The sample interval that holds the contact is split at its pose.
+                const glm::vec3 p(motion_.evaluate(at).O);
+                scene_.lines.push_back({glm::vec3(samples_[i]), free});
+                scene_.lines.push_back({p, free});
+                scene_.lines.push_back({p, hit});
+                scene_.lines.push_back({glm::vec3(samples_[i + 1]), hit});
+            }
+        }
+    } else if (view_.smoothPath) {
         sampleMotion(motion_, smoothCount);
         addPolyline(scene_, samples_, rgba(255, 170, 60));
     }
@@ -711,7 +800,7 @@ void Editor::buildScene() {
             const Screw& s = rawPath.screw(k);
             samples_.resize(static_cast<std::size_t>(perSegment));
             for (const Vec3& local : tracedPoints()) {
-                sampleHelix(s, s.start.transformPoint(view_.objectScale * local), 0.0, 1.0,
+                sampleHelix(s, s.start.transformPoint(drawnObjectScale() * local), 0.0, 1.0,
                             samples_);
                 addPolyline(scene_, samples_, rgba(120, 200, 255, 200));
             }
@@ -722,25 +811,27 @@ void Editor::buildScene() {
         for (const Vec3& local : tracedPoints()) {
             for (std::size_t i = 0; i < samples_.size(); ++i) {
                 const double u = static_cast<double>(i) / static_cast<double>(samples_.size() - 1);
-                samples_[i] = motion_.evaluate(u).transformPoint(view_.objectScale * local);
+                samples_[i] = motion_.evaluate(u).transformPoint(drawnObjectScale() * local);
             }
             addPolyline(scene_, samples_, rgba(230, 120, 255, 200));
         }
     }
-    // A ghost at each key pose, then ghosts along the motion and the object at the playhead.
+    // The obstacles, a ghost at each key pose, ghosts along the motion, the object at the
+    // playhead and the pose of the first contact.
+    appendObstacles();
     if (view_.keyPoseGhosts) {
         for (std::size_t i = 0; i < keys.size(); ++i) {
             const bool sel = document_.isSelected(static_cast<int>(i));
-            ObjectModel::append(scene_, keys[i], view_.objectScale, sel ? 110 : 45);
+            appendObject(keys[i], sel ? 110 : 45);
         }
     }
     const int ghosts = std::clamp(view_.ghosts, 0, 256);
     for (int g = 0; g < ghosts; ++g) {
         const double u = ghosts == 1 ? 0.0 : static_cast<double>(g) / (ghosts - 1);
-        ObjectModel::append(scene_, motion_.evaluate(u), view_.objectScale, 60);
+        appendObject(motion_.evaluate(u), 60);
     }
-    if (view_.object)
-        ObjectModel::append(scene_, motion_.evaluate(playheadParameter()), view_.objectScale);
+    if (view_.object) appendObject(motion_.evaluate(playheadParameter()), 255);
+    appendContact();
 }
 
 void Editor::drawOverlay(ImDrawList* list) {
@@ -759,8 +850,11 @@ void Editor::drawOverlay(ImDrawList* list) {
     keyLabelRects_.assign(keys.size(), Rect{});
     placedLabels_.clear();
     if (view_.labels) drawOverlayLabels(list);
+    drawContactOverlay(list);
     if (document_.selected() >= 0 && !modal_.active())
         gizmo_.draw(list, gizmoPivot(), camera_, viewport_, gizmoSettings_);
+    else if (selectedObstacle_ >= 0 && !modal_.active())
+        gizmo_.draw(list, obstaclePivot(), camera_, viewport_, gizmoSettings_);
     drawSelectionOverlay(list);
     viewGizmo_.place(viewport_, toolbar_, ImGui::GetFontSize() / 13.0f);
     viewGizmo_.draw(list, camera_);

@@ -21,6 +21,8 @@
 #include "camera.h"
 #include "document.h"
 #include "file_browser.h"
+#include "geometry/contact.h"
+#include "geometry/mesh.h"
 #include "gizmo.h"
 #include "labels.h"
 #include "modal_transform.h"
@@ -63,6 +65,9 @@ struct ViewOptions {
     bool smoothHelices = false;       // helices of the smoothed motion
     int helixSamplesPerSegment = 24;  // raw polyscrew helices
     int smoothSamples = 1024;         // samples of the smoothed motion (paths, helices)
+    bool obstacles = true;            // the scene's obstacles
+    bool contact = true;              // the first contact's pose, point and timeline marker
+    bool contactPath = false;         // the smoothed path coloured: free, then red after contact
 };
 
 // The two workspaces: key-pose motions, and the bug playground. Each keeps its own state.
@@ -86,7 +91,8 @@ struct Playback {
     // Seconds for the whole motion at speed 1 when the key poses have no times (with times, the
     // motion ends at its timing map's end time).
     double duration = 4.0;
-    bool overTime = false;  // the plots show speeds per second (over time), not per unit u
+    bool overTime = false;       // the plots show speeds per second (over time), not per unit u
+    bool stopAtContact = false;  // playback stops when the playhead reaches the first contact
     // Key times dragged on the timeline snap to frames at this rate.
     static constexpr double kFramesPerSecond = 60.0;
 };
@@ -140,6 +146,37 @@ class Editor {
     // the settings, clamped so that the viewport keeps at least kMinViewportWidth).
     float sidePanelWidth() const { return sideWidth_; }
     static constexpr float kMinSidePanelWidth = 220.0f, kMinViewportWidth = 320.0f;  // at scale 1
+
+    // [SECTION] Obstacles and contact (editor_obstacles.cpp)
+    // The selected obstacle (the gizmo's and the Obstacles panel's), or -1. Selecting one clears
+    // the key pose selection and selecting a key pose clears it; it is not an edit.
+    int selectedObstacle() const { return selectedObstacle_; }
+    void selectObstacle(int obstacle);
+    // Adds an obstacle of this shape at the view's centre, selected (one undo step).
+    void addObstacle(const ShapeSpec& shape);
+    // Adds an obstacle of the OBJ file (stored relative to the document's folder when it is in
+    // it); a file that cannot be read shows the error and adds nothing. Returns whether added.
+    bool addMeshObstacle(const std::filesystem::path& file);
+    void duplicateObstacle();
+    void deleteObstacle();
+    // The moving object as contact sees it, in its own coordinates (the dart when the preset
+    // names none), and whether it is drawn at its true size: whenever the preset has an object
+    // or obstacles (what is drawn is what collides); otherwise the view's object size applies.
+    const TriMesh& objectMesh() const { return objectMesh_; }
+    bool trueSize() const;
+    double drawnObjectScale() const { return trueSize() ? 1.0 : view_.objectScale; }
+    // Obstacle j's mesh in world coordinates (empty when its mesh could not be built).
+    const TriMesh& obstacleWorldMesh(int j) const { return obstacleSet_.worldMesh(j); }
+    // Why obstacle j (or the object, j = -1) has no mesh: the builder's error, or "".
+    const std::string& meshError(int j) const;
+    // The first contact of the object along the motion (ContactSolver::firstContact on
+    // motion().path()), recomputed whenever the motion, the object or the obstacles change.
+    const std::optional<Contact>& contact() const { return contact_; }
+    // One line on the contact: "First contact at u 0.4000: vertex-face, obstacle 0",
+    // "no contact", or why none is computed (no obstacles, decoupled interpolation).
+    const std::string& contactStatus() const { return contactStatus_; }
+    // The obstacle under the mouse (the nearest triangle the ray through it hits), or -1.
+    int obstacleUnderMouse(const glm::vec2& mouse) const;
 
     // [SECTION] State, for the app and for tests
     Document& document() { return document_; }
@@ -261,6 +298,26 @@ class Editor {
     // camera is being navigated (the press belongs to it).
     bool navigateCamera(bool mayStart);
     void buildScene();
+    // Obstacles and contact (editor_obstacles.cpp).
+    // Rebuilds the object's and the obstacles' meshes when their specs or the document's folder
+    // changed (an OBJ is read again only when its spec changes), the obstacle set when any
+    // obstacle moved, and the contact when anything it depends on changed.
+    void updateSceneMeshes();
+    void updateContact();
+    void drawObstaclePanel();
+    void drawObjectPanel();
+    // The shape's fields (size, radius, subdivision, scale, file); edits go into the open edit.
+    bool drawShapeFields(ShapeSpec& shape, const char* undoLabel);
+    std::filesystem::path meshFolder() const;
+    // Appends the moving object at pose: its mesh (or the coloured dart), colour overriding
+    // the mesh's own when not 0, alpha < 255 for a ghost.
+    void appendObject(const Pose& pose, std::uint8_t alpha, std::uint32_t color = 0);
+    void appendObstacles();
+    void appendContact();
+    void drawContactOverlay(ImDrawList* list);
+    KeyPose obstaclePivot() const;
+    // Handles the gizmo on the selected obstacle; returns whether it took the press.
+    bool updateObstacleGizmo(const GizmoInput& input);
     void drawOverlay(ImDrawList* list);
     void drawOverlayLabels(ImDrawList* list);
     void drawModals();
@@ -403,6 +460,35 @@ class Editor {
     std::array<float, 60> frameSeconds_{};  // the last frames' dt, a ring
     std::size_t frameCount_ = 0;
     double editorSeconds_ = 0.0;  // the CPU time of the last frame()
+    // Obstacles and contact (editor_obstacles.cpp).
+    int selectedObstacle_ = -1;
+    struct BuiltShape {
+        ShapeSpec spec;
+        std::optional<TriMesh> mesh;
+        std::string error;
+    };
+    std::optional<BuiltShape> objectShape_;
+    std::filesystem::path meshFolderBuilt_;
+    TriMesh objectMesh_;
+    std::vector<Vec3> objectNormals_;  // per triangle, object coordinates
+    std::vector<Vec3> objectCorners_;  // of its bounding box: the default traced points
+    std::vector<BuiltShape> obstacleShapes_;
+    std::vector<ObstacleSpec> obstaclesBuilt_;  // what obstacleSet_ was assigned from
+    std::vector<TriMesh> obstacleMeshes_;       // local coordinates; empty when not built
+    std::vector<Pose> obstaclePoses_;
+    ObstacleSet obstacleSet_;
+    std::vector<MeshVertex> obstacleVertices_;      // world coordinates, for drawing and picking
+    std::vector<std::size_t> obstacleFirstVertex_;  // obstacle j's vertices start here (+ end)
+    int obstacleVerticesSelected_ = -2;             // the selection they were coloured for
+    ContactSolver contactSolver_;
+    std::optional<Contact> contact_;
+    std::string contactStatus_;
+    bool contactDirty_ = true;
+    std::string noError_;
+    // The obstacle being dragged with the gizmo, and its pose at the drag's start.
+    int obstacleDrag_ = -1;
+    // Euler angles shown while an obstacle's rotation field is dragged.
+    std::optional<Vec3> editingObstacleEuler_;
 };
 
 }  // namespace motionlab::ui

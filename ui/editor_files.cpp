@@ -77,7 +77,7 @@ fs::path Editor::browserFolder(FileBrowser::Mode mode) const {
     if (!settings_.browserFolder.empty()) return settings_.browserFolder;
     // Never saved and the browser never used: the shipped presets to open, the user's
     // documents to save (not the presets folder, which belongs to the program).
-    return mode == FileBrowser::Mode::Open ? options_.presetsFolder : documentsFolder();
+    return mode != FileBrowser::Mode::Save ? options_.presetsFolder : documentsFolder();
 }
 
 void Editor::newDocument() {
@@ -301,7 +301,9 @@ void Editor::drawModals() {
     std::optional<fs::path> chosen = browser_.draw();
     if (browsing && !browser_.visible()) rememberBrowserFolder(chosen);
     if (chosen) {
-        if (browser_.mode() == FileBrowser::Mode::Open) {
+        if (browser_.mode() == FileBrowser::Mode::OpenMesh) {
+            addMeshObstacle(*chosen);
+        } else if (browser_.mode() == FileBrowser::Mode::Open) {
             if (document_.dirty()) {
                 pendingOpen_ = *chosen;
                 pending_ = Pending::Open;

@@ -58,6 +58,12 @@ void Editor::drawSidePanel(const Rect& area) {
     const bool timingOpen = ImGui::CollapsingHeader("Timing", ImGuiTreeNodeFlags_DefaultOpen);
     noteItem("panel.timing");
     if (timingOpen) drawTimingPanel();
+    const bool obstaclesOpen = ImGui::CollapsingHeader("Obstacles", ImGuiTreeNodeFlags_DefaultOpen);
+    noteItem("panel.obstacles");
+    if (obstaclesOpen) drawObstaclePanel();
+    const bool objectOpen = ImGui::CollapsingHeader("Object");
+    noteItem("panel.object");
+    if (objectOpen) drawObjectPanel();
     const bool viewOpen = ImGui::CollapsingHeader("View");
     noteItem("panel.view");
     if (viewOpen) drawViewPanel();
@@ -387,9 +393,21 @@ void Editor::drawViewPanel() {
     check("Raw path", view_.rawPath, "view.rawPath", true);
     ImGui::SliderInt("Ghosts", &view_.ghosts, 0, 64);
     noteItem("view.ghosts");
+    check("Obstacles", view_.obstacles, "view.obstacles", false);
+    check("Contact", view_.contact, "view.contact", true);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("The pose of the first contact in red, its point and its time");
+    check("Contact path", view_.contactPath, "view.contactPath", true);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("The smoothed path green while free, red after the first contact");
     const double minScale = 0.05, maxScale = 50.0;
     ImGui::SliderScalar("Object size", ImGuiDataType_Double, &view_.objectScale, &minScale,
                         &maxScale, "%.2f", ImGuiSliderFlags_Logarithmic);
+    noteItem("view.objectScale");
+    if (ImGui::IsItemHovered() && trueSize())
+        ImGui::SetTooltip(
+            "Sizes the frames and the grid; the object is drawn at its true size because the\n"
+            "preset has an object or obstacles (what is drawn is what collides)");
     check("Keep perspective in axis views", view_.keepPerspective, "view.keepPerspective", false);
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip(
@@ -551,6 +569,18 @@ void Editor::drawBottomPanel(const Rect& area) {
     ImGui::SameLine(0.0f, 0.0f);
     ImGui::TextUnformatted(readout);
     noteItem("playback.readout");
+    ImGui::Checkbox("Stop at contact", &playback_.stopAtContact);
+    noteItem("playback.stopAtContact");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Playback stops when the playhead reaches the first contact");
+    ImGui::SameLine();
+    if (contact_) {
+        ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s (%.2f s)", contactStatus_.c_str(),
+                           timing_.time(contact_->u));
+    } else {
+        ImGui::TextDisabled("%s", contactStatus_.c_str());
+    }
+    noteItem("contact.status");
     drawTimeline(34.0f * scale);
     drawPlots();
     ImGui::End();
@@ -652,6 +682,18 @@ void Editor::drawTimeline(float height) {
         }
         items_.push_back(
             {"timeline.key." + std::to_string(j), Rect{x - m, markerY - m, 2.0f * m, 2.0f * m}});
+    }
+    // The first contact: a red band from its time to the end, a mark at its time.
+    if (contact_ && view_.contact) {
+        const float xc = timeX(timing_.time(contact_->u));
+        list->AddRectFilled(ImVec2(xc, p1.y - 4.0f * scale), ImVec2(p1.x, p1.y),
+                            IM_COL32(230, 50, 45, 150));
+        list->AddLine(ImVec2(xc, p0.y), ImVec2(xc, p1.y), IM_COL32(255, 60, 50, 255), 1.5f);
+        const ImVec2 q[3] = {ImVec2(xc - 5.0f * scale, p1.y), ImVec2(xc + 5.0f * scale, p1.y),
+                             ImVec2(xc, p1.y - 7.0f * scale)};
+        list->AddTriangleFilled(q[0], q[1], q[2], IM_COL32(255, 60, 50, 255));
+        items_.push_back(
+            {"timeline.contact", Rect{xc - 5.0f * scale, p0.y, 10.0f * scale, p1.y - p0.y}});
     }
     const float x = timeX(playback_.time);
     list->AddLine(ImVec2(x, p0.y), ImVec2(x, p1.y), IM_COL32(255, 90, 70, 255), 2.0f);

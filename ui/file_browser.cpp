@@ -13,8 +13,19 @@ namespace fs = std::filesystem;
 namespace {
 
 const char* title(FileBrowser::Mode mode) {
-    return mode == FileBrowser::Mode::Open ? "Open preset###file-browser"
-                                           : "Save preset as###file-browser";
+    switch (mode) {
+        case FileBrowser::Mode::Open:
+            return "Open preset###file-browser";
+        case FileBrowser::Mode::Save:
+            return "Save preset as###file-browser";
+        case FileBrowser::Mode::OpenMesh:
+            return "Add a mesh obstacle (OBJ)###file-browser";
+    }
+    return "###file-browser";
+}
+
+const char* extension(FileBrowser::Mode mode) {
+    return mode == FileBrowser::Mode::OpenMesh ? ".obj" : ".json";
 }
 
 }  // namespace
@@ -49,7 +60,7 @@ void FileBrowser::refresh() {
         std::error_code typeError;
         if (e.is_directory(typeError)) {
             entries_.push_back({name, true});
-        } else if (e.path().extension() == ".json") {
+        } else if (e.path().extension() == extension(mode_)) {
             entries_.push_back({name, false});
         }
     }
@@ -134,7 +145,10 @@ std::optional<fs::path> FileBrowser::draw() {
         }
     }
     if (entries_.empty())
-        ImGui::TextDisabled(error_.empty() ? "(no folders or .json files here)" : error_.c_str());
+        ImGui::TextDisabled(error_.empty()
+                                ? (mode_ == Mode::OpenMesh ? "(no folders or .obj files here)"
+                                                           : "(no folders or .json files here)")
+                                : error_.c_str());
     ImGui::EndChild();
     if (enterFolder) enter(*enterFolder);
 
@@ -144,7 +158,7 @@ std::optional<fs::path> FileBrowser::draw() {
     noteItem(1);
     if (ImGui::IsItemEdited()) confirmReplace_ = false;
     ImGui::SameLine();
-    const char* action = mode_ == Mode::Open ? "Open" : (confirmReplace_ ? "Replace" : "Save");
+    const char* action = mode_ != Mode::Save ? "Open" : (confirmReplace_ ? "Replace" : "Save");
     if (ImGui::Button(action, ImVec2(90.0f * em, 0.0f))) confirm = true;
     noteItem(2);
     ImGui::SameLine();

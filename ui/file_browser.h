@@ -15,7 +15,8 @@ namespace motionlab::ui {
 
 class FileBrowser {
   public:
-    enum class Mode { Open, Save };
+    // Open and Save list presets (.json); OpenMesh lists OBJ files (.obj), for an obstacle.
+    enum class Mode { Open, Save, OpenMesh };
 
     // Shows the browser from the next draw(), in folder (created folders are not needed: a
     // missing folder falls back to its nearest existing parent), with fileName pre-filled.
@@ -29,8 +30,8 @@ class FileBrowser {
     // asks first.
     std::optional<std::filesystem::path> draw();
 
-    // For tests and keyboard users: what the browser lists now (folders first, then .json
-    // files, each sorted by name).
+    // For tests and keyboard users: what the browser lists now (folders first, then the mode's
+    // files, .json or .obj, each sorted by name).
     struct Entry {
         std::string name;
         bool folder = false;
