@@ -98,6 +98,52 @@ void BM_EditorFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_EditorFrame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
+// The same frame with obstacles and a contact: the object a sphere of 642 vertices (1,280
+// triangles), 16 obstacles (boxes and spheres, 6,528 triangles) on the motion's ring, the first
+// contact drawn. Steady: the contact is cached; editing: a key pose moves every frame, so the
+// motion is re-subdivided and the first contact found again (ContactSolver::firstContact on
+// 2,048 segments).
+void BM_EditorFrameWithObstacles(benchmark::State& state) {
+    Headless h;
+    Preset p = flight(64);
+    ShapeSpec object;
+    object.kind = ShapeKind::Sphere;
+    object.radius = 0.8;
+    p.object = object;
+    p.scene.emplace();
+    for (int j = 0; j < 16; ++j) {
+        const double a = 2.0 * 3.141592653589793 * (j + 0.5) / 16.0;
+        ObstacleSpec o;
+        if (j % 2 == 0) {
+            o.shape.kind = ShapeKind::Box;
+            o.shape.size = Vec3(1.0, 6.0, 1.0);
+        } else {
+            o.shape.kind = ShapeKind::Sphere;
+            o.shape.radius = 1.0;
+        }
+        o.position = Vec3(20.0 * std::cos(a), 2.0, 20.0 * std::sin(a));
+        p.scene->obstacles.push_back(o);
+    }
+    h.editor_.document().reset(p);
+    h.editor_.document().select(10);
+    h.frame();
+    h.frame();
+    const bool editing = state.range(0) == 1;
+    double step = 1e-3;
+    for (auto _ : state) {
+        if (editing) {
+            h.editor_.document().mutablePreset().motion.keyPoses[10].position.x += step;
+            step = -step;
+        }
+        h.frame();
+        benchmark::DoNotOptimize(h.renderer_.triangleVertices);
+    }
+    state.counters["triangle_vertices"] = static_cast<double>(h.renderer_.triangleVertices);
+    state.counters["contact_u"] = h.editor_.contact() ? h.editor_.contact()->u : -1.0;
+    state.SetLabel(editing ? "editing (contact found again each frame)" : "steady");
+}
+BENCHMARK(BM_EditorFrameWithObstacles)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
 // The Bugs workspace playing a random world of state.range(0) bugs with six legs (the crowd of
 // docs/bugs.md, "Random worlds", in a ring): each frame takes one step (60 steps per second at
 // 60 frames per second) and builds the scene; the selected bug's gait charts are drawn.

@@ -166,7 +166,7 @@ class Editor {
     bool trueSize() const;
     double drawnObjectScale() const { return trueSize() ? 1.0 : view_.objectScale; }
     // Obstacle j's mesh in world coordinates (empty when its mesh could not be built).
-    const TriMesh& obstacleWorldMesh(int j) const { return obstacleSet_.worldMesh(j); }
+    const TriMesh& obstacleWorldMesh(int j) const;
     // Why obstacle j (or the object, j = -1) has no mesh: the builder's error, or "".
     const std::string& meshError(int j) const;
     // The first contact of the object along the motion (ContactSolver::firstContact on

@@ -92,6 +92,11 @@ const std::string& Editor::meshError(int j) const {
     return noError_;
 }
 
+const TriMesh& Editor::obstacleWorldMesh(int j) const {
+    static const TriMesh empty;
+    return j >= 0 && j < obstacleSet_.obstacleCount() ? obstacleSet_.worldMesh(j) : empty;
+}
+
 fs::path Editor::meshFolder() const {
     if (document_.hasPath()) return document_.path().parent_path();
     std::error_code ec;
