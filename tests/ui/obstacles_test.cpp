@@ -155,7 +155,7 @@ TEST_F(ObstaclesTest, ClickingAnObstacleSelectsItAndTheGizmoMovesItAsOneUndoStep
     const glm::vec2 handle =
         glm::floor(project(e, pivot.position + 0.7 * length * glm::dvec3(1, 0, 0)));
     h.drag(handle, handle + glm::vec2(60.0f, 0.0f));
-    const ObstacleSpec& moved = e.document().preset().scene->obstacles.front();
+    const ObstacleSpec moved = e.document().preset().scene->obstacles.front();
     EXPECT_GT(moved.position.x, 0.1);
     EXPECT_EQ(moved.position.y, 0.0);
     EXPECT_EQ(moved.position.z, -4.0);
