@@ -390,7 +390,7 @@ void Editor::frame(double dt) {
         playback_.time += dt * playback_.speed;
         // Stop at contact: the playhead stops on the first contact's time when it passes it
         // (also on the next lap of a loop); starting on it plays on.
-        if (playback_.stopAtContact && contact_ && view_.contact) {
+        if (playback_.stopAtContact && contact_) {
             const double at = timing_.time(contact_->u);
             const bool passed =
                 (before < at && playback_.time >= at) ||

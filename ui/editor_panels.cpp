@@ -573,13 +573,21 @@ void Editor::drawBottomPanel(const Rect& area) {
     noteItem("playback.stopAtContact");
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("Playback stops when the playhead reaches the first contact");
-    ImGui::SameLine();
+    // The contact's status line: beside the checkbox when it fits, else below it, wrapped.
+    char status[320];
     if (contact_) {
-        ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s (%.2f s)", contactStatus_.c_str(),
-                           timing_.time(contact_->u));
+        std::snprintf(status, sizeof status, "%s (%.2f s)", contactStatus_.c_str(),
+                      timing_.time(contact_->u));
     } else {
-        ImGui::TextDisabled("%s", contactStatus_.c_str());
+        std::snprintf(status, sizeof status, "%s", contactStatus_.c_str());
     }
+    sameLineIfFits(ImGui::CalcTextSize(status).x + 8.0f);
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::PushStyleColor(ImGuiCol_Text, contact_ ? IM_COL32(255, 120, 100, 255)
+                                                  : ImGui::GetColorU32(ImGuiCol_TextDisabled));
+    ImGui::TextUnformatted(status);
+    ImGui::PopStyleColor();
+    ImGui::PopTextWrapPos();
     noteItem("contact.status");
     drawTimeline(34.0f * scale);
     drawPlots();

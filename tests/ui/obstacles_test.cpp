@@ -281,8 +281,7 @@ TEST_F(ObstaclesTest, TheFirstContactIsShownAtTheExpectedUAndOnTheTimeline) {
     const double t = e.timing().time(e.contact()->u);
     EXPECT_NEAR(t, 0.4 * e.playback().duration, 1e-9);
     EXPECT_NEAR(mark->center().x,
-                timeline->x + timeline->width * static_cast<float>(t / e.timing().endTime()),
-                0.5);
+                timeline->x + timeline->width * static_cast<float>(t / e.timing().endTime()), 0.5);
     // Hidden with the Contact toggle.
     e.view().contact = false;
     h.frame();
@@ -300,7 +299,8 @@ TEST_F(ObstaclesTest, TheContactFollowsAKeyPoseDragEveryFrame) {
     h.frame();
     const KeyPose& k = e.document().motion().keyPoses[0];
     const double length = ui::Gizmo::handleLength(k, e.camera(), e.viewport(), e.gizmoSettings());
-    const glm::vec2 handle = glm::floor(project(e, k.position + 0.7 * length * glm::dvec3(1, 0, 0)));
+    const glm::vec2 handle =
+        glm::floor(project(e, k.position + 0.7 * length * glm::dvec3(1, 0, 0)));
     // Press on the X handle and move left in steps; at every frame of the drag the contact is
     // the one of the key pose as it is now.
     h.frame(h.state(handle));
