@@ -413,6 +413,7 @@ void Editor::frame(double dt) {
     rebuildMotion();
     updateSceneMeshes();
     updateContact();
+    drawTimelineContact();
     buildScene();
     drawOverlay(ImGui::GetBackgroundDrawList());
     drawModals();

@@ -313,6 +313,8 @@ class Editor {
     // the mesh's own when not 0, alpha < 255 for a ghost.
     void appendObject(const Pose& pose, std::uint8_t alpha, std::uint32_t color = 0);
     void appendObstacles();
+    // The first contact's mark on the timeline drawn this frame, after the contact is updated.
+    void drawTimelineContact();
     void appendContact();
     void drawContactOverlay(ImDrawList* list);
     KeyPose obstaclePivot() const;
@@ -485,6 +487,8 @@ class Editor {
     std::string contactStatus_;
     bool contactDirty_ = true;
     std::string noError_;
+    ImDrawList* timelineList_ = nullptr;  // where this frame's timeline was drawn
+    Rect timelineRect_;
     // The obstacle being dragged with the gizmo, and its pose at the drag's start.
     int obstacleDrag_ = -1;
     // Euler angles shown while an obstacle's rotation field is dragged.

@@ -691,22 +691,33 @@ void Editor::drawTimeline(float height) {
         items_.push_back(
             {"timeline.key." + std::to_string(j), Rect{x - m, markerY - m, 2.0f * m, 2.0f * m}});
     }
-    // The first contact: a red band from its time to the end, a mark at its time.
-    if (contact_ && view_.contact) {
-        const float xc = timeX(timing_.time(contact_->u));
-        list->AddRectFilled(ImVec2(xc, p1.y - 4.0f * scale), ImVec2(p1.x, p1.y),
-                            IM_COL32(230, 50, 45, 150));
-        list->AddLine(ImVec2(xc, p0.y), ImVec2(xc, p1.y), IM_COL32(255, 60, 50, 255), 1.5f);
-        const ImVec2 q[3] = {ImVec2(xc - 5.0f * scale, p1.y), ImVec2(xc + 5.0f * scale, p1.y),
-                             ImVec2(xc, p1.y - 7.0f * scale)};
-        list->AddTriangleFilled(q[0], q[1], q[2], IM_COL32(255, 60, 50, 255));
-        items_.push_back(
-            {"timeline.contact", Rect{xc - 5.0f * scale, p0.y, 10.0f * scale, p1.y - p0.y}});
-    }
+    // The first contact's mark is drawn once it is known for this frame (drawTimelineContact).
+    timelineList_ = list;
+    timelineRect_ = Rect{p0.x, p0.y, width, height};
     const float x = timeX(playback_.time);
     list->AddLine(ImVec2(x, p0.y), ImVec2(x, p1.y), IM_COL32(255, 90, 70, 255), 2.0f);
     list->AddTriangleFilled(ImVec2(x - 5.0f * scale, p0.y), ImVec2(x + 5.0f * scale, p0.y),
                             ImVec2(x, p0.y + 7.0f * scale), IM_COL32(255, 90, 70, 255));
+}
+
+void Editor::drawTimelineContact() {
+    ImDrawList* list = timelineList_;
+    timelineList_ = nullptr;
+    if (!list || !contact_ || !view_.contact) return;
+    // A red band from the first contact's time to the end, and a mark at its time.
+    const Rect& r = timelineRect_;
+    const float scale = ImGui::GetFontSize() / 13.0f;
+    const float xc =
+        r.x + r.width * static_cast<float>(timing_.time(contact_->u) / timing_.endTime());
+    const float bottom = r.y + r.height;
+    list->PushClipRect(ImVec2(r.x, r.y), ImVec2(r.x + r.width, bottom), true);
+    list->AddRectFilled(ImVec2(xc, bottom - 4.0f * scale), ImVec2(r.x + r.width, bottom),
+                        IM_COL32(230, 50, 45, 150));
+    list->AddLine(ImVec2(xc, r.y), ImVec2(xc, bottom), IM_COL32(255, 60, 50, 255), 1.5f);
+    list->AddTriangleFilled(ImVec2(xc - 5.0f * scale, bottom), ImVec2(xc + 5.0f * scale, bottom),
+                            ImVec2(xc, bottom - 7.0f * scale), IM_COL32(255, 60, 50, 255));
+    list->PopClipRect();
+    items_.push_back({"timeline.contact", Rect{xc - 5.0f * scale, r.y, 10.0f * scale, r.height}});
 }
 
 void Editor::drawPlots() {
