@@ -409,3 +409,72 @@ TEST_F(ObstaclesTest, WithoutObstaclesTheObjectKeepsTheViewsSizeAndNothingIsTest
     h.frame();
     EXPECT_EQ(h.renderer().triangleVertices, 3u * 10u);
 }
+
+TEST_F(ObstaclesTest, MeshOpensTheFileBrowserOnObjFilesAndAddsTheChosenOne) {
+    {
+        std::ofstream obj(dir_ / "tet.obj");
+        obj << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+    }
+    {
+        std::ofstream other(dir_ / "notes.txt");
+        other << "not a mesh\n";
+    }
+    HeadlessEditor h({}, {1280.0f, 1600.0f});
+    ui::Editor& e = h.editor();
+    ASSERT_TRUE(e.open(write("scene.json", contactPreset())));
+    ASSERT_TRUE(h.clickItem("obstacle.addMesh"));
+    h.frame();
+    ASSERT_TRUE(e.fileBrowser().visible());
+    EXPECT_EQ(e.fileBrowser().mode(), ui::FileBrowser::Mode::OpenMesh);
+    EXPECT_EQ(e.fileBrowser().folder(), dir_);
+    // It lists the OBJ file, not the preset or the text file.
+    ASSERT_EQ(e.fileBrowser().entries().size(), 1u);
+    EXPECT_EQ(e.fileBrowser().entries()[0].name, "tet.obj");
+    e.fileBrowser().setFileName("tet.obj");
+    ASSERT_TRUE(h.clickItem("browser.confirm"));
+    h.frame();
+    EXPECT_FALSE(e.errorMessage().has_value());
+    ASSERT_EQ(e.document().preset().scene->obstacles.size(), 2u);
+    const ObstacleSpec& added = e.document().preset().scene->obstacles[1];
+    EXPECT_EQ(added.shape.kind, ShapeKind::Mesh);
+    EXPECT_EQ(added.shape.mesh, "tet.obj");
+    EXPECT_EQ(e.selectedObstacle(), 1);
+    EXPECT_EQ(e.obstacleWorldMesh(1).triangles.size(), 4u);
+    EXPECT_EQ(e.document().undoLabel(), "Add obstacle");
+}
+
+TEST_F(ObstaclesTest, TheObjectPanelChoosesTheMovingObjectAndItIsWhatCollides) {
+    HeadlessEditor h({}, {1280.0f, 1600.0f});
+    ui::Editor& e = h.editor();
+    Preset p = contactPreset();
+    p.object.reset();  // the dart: 1.6 long along its K axis, which the motion does not turn
+    ASSERT_TRUE(e.open(write("object.json", p)));
+    bareView(e);
+    h.frame();
+    EXPECT_EQ(e.objectMesh().triangles.size(), makeDart().triangles.size());
+    ASSERT_TRUE(e.contact().has_value());
+    const double dartU = e.contact()->u;
+    // The dart reaches across x by its wings (0.6 either side): contact at centre x = -1.1.
+    EXPECT_NEAR(dartU, (-1.1 + 5.0) / 10.0, 1e-9);
+
+    ASSERT_TRUE(h.clickItem("panel.object"));
+    EXPECT_TRUE(e.itemRect("object.shape").has_value());
+    // A sphere, as the panel's list sets it (one undo step).
+    e.document().apply("Change object shape",
+                       [](Preset& q) { q.object = ShapeSpec::sphere(0.25, 2); });
+    h.frame();
+    ASSERT_EQ(e.objectMesh().triangles.size(), 320u);
+    // Its vertex furthest along +x touches the face x = -0.5 first.
+    double reach = -1.0;
+    for (const Vec3& v : e.objectMesh().positions)
+        reach = std::max(reach, v.x);
+    EXPECT_LE(reach, 0.25 + 1e-12);
+    ASSERT_TRUE(e.contact().has_value());
+    EXPECT_NEAR(e.contact()->u, (-0.5 - reach + 5.0) / 10.0, 1e-9);
+    // Drawn at its true size: the playhead's sphere, the contact's, and the obstacle.
+    EXPECT_EQ(h.renderer().triangleVertices, 3u * (320u + 320u + 12u));
+    e.undo();
+    h.frame();
+    EXPECT_FALSE(e.document().preset().object.has_value());
+    EXPECT_NEAR(e.contact()->u, dartU, 1e-12);
+}
