@@ -307,7 +307,19 @@ void Editor::appendObstacles() {
 
 void Editor::appendContact() {
     if (!view_.contact || !contact_) return;
-    appendObject(motion_.evaluate(contact_->u), 255, kContactColor);
+    const Pose pose = motion_.evaluate(contact_->u);
+    appendObject(pose, 255, kContactColor);
+    // Its edges in a lighter red, so that the pose reads through the ghosts drawn over it.
+    const double scale = trueSize() ? 1.0 : view_.objectScale;
+    const std::uint32_t edge = rgba(255, 120, 105);
+    for (const auto& e : objectMesh_.edges) {
+        scene_.lines.push_back({toFloat(pose.transformPoint(
+                                    scale * objectMesh_.positions[static_cast<std::size_t>(e[0])])),
+                                edge});
+        scene_.lines.push_back({toFloat(pose.transformPoint(
+                                    scale * objectMesh_.positions[static_cast<std::size_t>(e[1])])),
+                                edge});
+    }
     const double size = 0.15 * view_.objectScale;
     addMarker(scene_, contact_->point, size, rgba(255, 235, 80));
     scene_.lines.push_back({toFloat(contact_->point), rgba(255, 235, 80)});
