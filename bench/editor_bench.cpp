@@ -100,12 +100,18 @@ BENCHMARK(BM_EditorFrame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // The same frame with obstacles and a contact: the object a sphere of 642 vertices (1,280
 // triangles), 16 obstacles (boxes and spheres, 6,528 triangles) on the motion's ring, the first
-// contact drawn. Steady: the contact is cached; editing: a key pose moves every frame, so the
-// motion is re-subdivided and the first contact found again (ContactSolver::firstContact on
-// 2,048 segments).
+// contact drawn. 0, steady: the contact is cached; 1, editing: a key pose moves every frame, so
+// the motion is re-subdivided and the first contact found again (ContactSolver::firstContact on
+// 2,048 segments); 2, editing the first 9 key poses as an open polyscrew (8 segments), the size
+// of the drag goal.
 void BM_EditorFrameWithObstacles(benchmark::State& state) {
     Headless h;
     Preset p = flight(64);
+    if (state.range(0) == 2) {
+        p.motion.keyPoses.resize(9);
+        p.motion.closed = false;
+        p.motion.subdivision = SubdivisionSettings{Scheme::Polyscrew, 0, 0.5};
+    }
     ShapeSpec object;
     object.kind = ShapeKind::Sphere;
     object.radius = 0.8;
@@ -125,14 +131,14 @@ void BM_EditorFrameWithObstacles(benchmark::State& state) {
         p.scene->obstacles.push_back(o);
     }
     h.editor_.document().reset(p);
-    h.editor_.document().select(10);
+    h.editor_.document().select(4);
     h.frame();
     h.frame();
-    const bool editing = state.range(0) == 1;
+    const bool editing = state.range(0) >= 1;
     double step = 1e-3;
     for (auto _ : state) {
         if (editing) {
-            h.editor_.document().mutablePreset().motion.keyPoses[10].position.x += step;
+            h.editor_.document().mutablePreset().motion.keyPoses[4].position.x += step;
             step = -step;
         }
         h.frame();
@@ -140,9 +146,10 @@ void BM_EditorFrameWithObstacles(benchmark::State& state) {
     }
     state.counters["triangle_vertices"] = static_cast<double>(h.renderer_.triangleVertices);
     state.counters["contact_u"] = h.editor_.contact() ? h.editor_.contact()->u : -1.0;
+    state.counters["segments"] = h.editor_.motion().path().segmentCount();
     state.SetLabel(editing ? "editing (contact found again each frame)" : "steady");
 }
-BENCHMARK(BM_EditorFrameWithObstacles)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EditorFrameWithObstacles)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 // The Bugs workspace playing a random world of state.range(0) bugs with six legs (the crowd of
 // docs/bugs.md, "Random worlds", in a ring): each frame takes one step (60 steps per second at
