@@ -309,6 +309,11 @@ class Editor {
     // The shape's fields (size, radius, subdivision, scale, file); edits go into the open edit.
     bool drawShapeFields(ShapeSpec& shape, const char* undoLabel);
     std::filesystem::path meshFolder() const;
+    // Names every relative OBJ file of the object and the obstacles for newFolder instead of
+    // oldFolder (relative when inside it, else absolute), as one undo step; false when nothing
+    // changed.
+    bool rebaseMeshPaths(const std::filesystem::path& oldFolder,
+                         const std::filesystem::path& newFolder);
     // Appends the moving object at pose: its mesh (or the coloured dart), colour overriding
     // the mesh's own when not 0, alpha < 255 for a ghost.
     void appendObject(const Pose& pose, std::uint8_t alpha, std::uint32_t color = 0);

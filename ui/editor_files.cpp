@@ -116,7 +116,11 @@ void Editor::save() {
 }
 
 bool Editor::saveTo(const fs::path& file) {
+    // OBJ files named relative to the old folder are named again for the new one (one undo
+    // step), so that the saved preset still finds them; undone if the save fails.
+    const bool rebased = rebaseMeshPaths(meshFolder(), file.parent_path());
     if (std::optional<PresetDiagnostic> error = document_.saveAs(file, viewToSave())) {
+        if (rebased) document_.undo();
         showError("Could not save the preset; the file on disk is unchanged.\n\n" +
                   error->toString());
         return false;

@@ -103,6 +103,34 @@ fs::path Editor::meshFolder() const {
     return fs::current_path(ec);
 }
 
+namespace {
+
+// The name a preset in folder gives the file: relative when inside the folder, else absolute.
+std::string meshName(const fs::path& file, const fs::path& folder) {
+    const fs::path relative = file.lexically_relative(folder);
+    if (!relative.empty() && *relative.begin() != "..") return relative.generic_string();
+    return file.generic_string();
+}
+
+}  // namespace
+
+bool Editor::rebaseMeshPaths(const fs::path& oldFolder, const fs::path& newFolder) {
+    std::error_code ec;
+    const fs::path from = fs::absolute(oldFolder, ec).lexically_normal();
+    const fs::path to = fs::absolute(newFolder, ec).lexically_normal();
+    if (from == to) return false;
+    const auto rebase = [&](ShapeSpec& s) {
+        if (s.kind != ShapeKind::Mesh || fs::path(s.mesh).is_absolute()) return;
+        s.mesh = meshName((from / s.mesh).lexically_normal(), to);
+    };
+    return document_.apply("Name the mesh files for the new folder", [&](Preset& p) {
+        if (p.object) rebase(*p.object);
+        if (p.scene)
+            for (ObstacleSpec& o : p.scene->obstacles)
+                rebase(o.shape);
+    });
+}
+
 void Editor::selectObstacle(int obstacle) {
     const Preset& p = document_.preset();
     const int n = p.scene ? static_cast<int>(p.scene->obstacles.size()) : 0;
@@ -410,16 +438,13 @@ void Editor::addObstacle(const ShapeSpec& shape) {
 
 bool Editor::addMeshObstacle(const fs::path& file) {
     // The file as the preset will name it: relative to the document's folder when inside it.
-    fs::path name = file;
-    if (document_.hasPath()) {
-        const fs::path folder = document_.path().parent_path();
-        std::error_code ec;
-        const fs::path relative = fs::relative(file, folder, ec);
-        if (!ec && !relative.empty() && *relative.begin() != "..") name = relative;
-    }
+    std::error_code ec;
+    const fs::path absolute = fs::absolute(file, ec).lexically_normal();
     ShapeSpec shape;
     shape.kind = ShapeKind::Mesh;
-    shape.mesh = name.generic_string();
+    shape.mesh = document_.hasPath()
+                     ? meshName(absolute, fs::absolute(document_.path().parent_path(), ec))
+                     : absolute.generic_string();
     const MeshBuildResult built = buildMesh(shape, meshFolder());
     if (!built.ok()) {
         showError("The mesh was not added.\n\n" + built.error);

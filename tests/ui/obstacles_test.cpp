@@ -478,3 +478,33 @@ TEST_F(ObstaclesTest, TheObjectPanelChoosesTheMovingObjectAndItIsWhatCollides) {
     EXPECT_FALSE(e.document().preset().object.has_value());
     EXPECT_NEAR(e.contact()->u, dartU, 1e-12);
 }
+
+TEST_F(ObstaclesTest, SaveAsElsewhereNamesTheObjFilesForTheNewFolder) {
+    fs::create_directories(dir_ / "a" / "meshes");
+    fs::create_directories(dir_ / "b");
+    {
+        std::ofstream obj(dir_ / "a" / "meshes" / "tri.obj");
+        obj << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    }
+    Preset p = contactPreset();
+    p.scene->obstacles.push_back(
+        ObstacleSpec{ShapeSpec::meshFile("meshes/tri.obj"), Vec3(0.0, 5.0, 0.0), Quat(1, 0, 0, 0)});
+    HeadlessEditor h;
+    ui::Editor& e = h.editor();
+    ASSERT_TRUE(e.open(write("a/scene.json", p)));
+    h.frame();
+    ASSERT_TRUE(e.meshError(1).empty()) << e.meshError(1);
+    // Saved next to it: the name stays.
+    ASSERT_TRUE(e.saveTo(dir_ / "a" / "copy.json"));
+    EXPECT_EQ(e.document().preset().scene->obstacles[1].shape.mesh, "meshes/tri.obj");
+    // Saved in a folder beside it: the file is named by its absolute path, and still found.
+    ASSERT_TRUE(e.saveTo(dir_ / "b" / "moved.json"));
+    const std::string named = e.document().preset().scene->obstacles[1].shape.mesh;
+    EXPECT_EQ(fs::path(named), (dir_ / "a" / "meshes" / "tri.obj").lexically_normal());
+    const PresetLoadResult loaded = loadPreset(dir_ / "b" / "moved.json");
+    ASSERT_TRUE(loaded.ok());
+    EXPECT_EQ(loaded.preset->scene->obstacles[1].shape.mesh, named);
+    h.frame();
+    EXPECT_TRUE(e.meshError(1).empty()) << e.meshError(1);
+    EXPECT_EQ(e.obstacleWorldMesh(1).triangles.size(), 1u);
+}
