@@ -577,14 +577,16 @@ int Editor::keyPoseUnderMouse(const glm::vec2& mouse) const {
     KeyPoseTargets targets;
     targets.keyPoses = raw_.keyPoses();
     targets.frameLength = view_.frames ? 0.7 * view_.objectScale : 0.0;
-    // The ghosts are picked by the dart's triangles; another object's ghosts are not picked
-    // (its origin, frame and label still are).
+    // The ghosts are picked by the triangles drawn: the dart's (at its drawn scale), or the
+    // object's mesh at its true size.
     const bool dart =
         !document_.preset().object || document_.preset().object->kind == ShapeKind::Dart;
-    const double dartScale =
-        trueSize() ? document_.preset().object.value_or(ShapeSpec{}).scale.value_or(1.0)
-                   : view_.objectScale;
-    targets.ghostScale = view_.keyPoseGhosts && dart ? dartScale : 0.0;
+    const double ghostScale =
+        !dart        ? 1.0
+        : trueSize() ? document_.preset().object.value_or(ShapeSpec{}).scale.value_or(1.0)
+                     : view_.objectScale;
+    targets.ghostScale = view_.keyPoseGhosts ? ghostScale : 0.0;
+    if (!dart) targets.ghostTriangles = objectTriangleCorners_;
     if (view_.labels) targets.labels = keyLabelRects_;
     return pickKeyPose(mouse, targets, camera_, viewport_);
 }

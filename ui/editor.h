@@ -477,8 +477,9 @@ class Editor {
     std::optional<BuiltShape> objectShape_;
     std::filesystem::path meshFolderBuilt_;
     TriMesh objectMesh_;
-    std::vector<Vec3> objectNormals_;  // per triangle, object coordinates
-    std::vector<Vec3> objectCorners_;  // of its bounding box: the default traced points
+    std::vector<Vec3> objectNormals_;          // per triangle, object coordinates
+    std::vector<Vec3> objectCorners_;          // of its bounding box: the default traced points
+    std::vector<Vec3> objectTriangleCorners_;  // three a triangle, for picking its ghosts
     std::vector<BuiltShape> obstacleShapes_;
     std::vector<ObstacleSpec> obstaclesBuilt_;  // what obstacleSet_ was assigned from
     std::vector<TriMesh> obstacleMeshes_;       // local coordinates; empty when not built

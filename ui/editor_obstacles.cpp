@@ -151,6 +151,11 @@ void Editor::updateSceneMeshes() {
         objectShape_ = BuiltShape{objectSpec, std::move(built.mesh), std::move(built.error)};
         objectMesh_ = objectShape_->mesh.value_or(TriMesh{});
         objectNormals_.clear();
+        objectTriangleCorners_.clear();
+        for (const auto& t : objectMesh_.triangles)
+            for (const std::int32_t v : t)
+                objectTriangleCorners_.push_back(
+                    objectMesh_.positions[static_cast<std::size_t>(v)]);
         for (const auto& t : objectMesh_.triangles) {
             objectNormals_.push_back(
                 faceNormal(objectMesh_.positions[static_cast<std::size_t>(t[0])],

@@ -61,14 +61,22 @@ int pickKeyPose(const glm::vec2& mouse, const KeyPoseTargets& targets, const Orb
                     d = std::min(d, distanceToSegment(mouse, origin, tip));
             }
         }
+        const auto ghostTriangle = [&](const Vec3& ta, const Vec3& tb, const Vec3& tc) {
+            glm::vec2 a, b, c;
+            if (!camera.project(pose.transformPoint(targets.ghostScale * ta), viewport, a) ||
+                !camera.project(pose.transformPoint(targets.ghostScale * tb), viewport, b) ||
+                !camera.project(pose.transformPoint(targets.ghostScale * tc), viewport, c))
+                return;
+            d = std::min(d, distanceToTriangle(mouse, a, b, c));
+        };
         if (targets.ghostScale > 0.0 && d > 0.0f) {
-            for (const ObjectModel::Triangle& t : ObjectModel::triangles()) {
-                glm::vec2 a, b, c;
-                if (!camera.project(pose.transformPoint(targets.ghostScale * t.a), viewport, a) ||
-                    !camera.project(pose.transformPoint(targets.ghostScale * t.b), viewport, b) ||
-                    !camera.project(pose.transformPoint(targets.ghostScale * t.c), viewport, c))
-                    continue;
-                d = std::min(d, distanceToTriangle(mouse, a, b, c));
+            if (targets.ghostTriangles.empty()) {
+                for (const ObjectModel::Triangle& t : ObjectModel::triangles())
+                    ghostTriangle(t.a, t.b, t.c);
+            } else {
+                const std::span<const Vec3> g = targets.ghostTriangles;
+                for (std::size_t k = 0; k + 2 < g.size() && d > 0.0f; k += 3)
+                    ghostTriangle(g[k], g[k + 1], g[k + 2]);
             }
         }
         if (d > radius) continue;

@@ -22,6 +22,9 @@ struct KeyPoseTargets {
     double frameLength = 0.0;
     // Scale of the object ghost drawn at each key pose; 0 when none is drawn.
     double ghostScale = 0.0;
+    // The ghost's triangles as corner triples in object coordinates (three points a triangle);
+    // empty: the dart's (ObjectModel::triangles()).
+    std::span<const Vec3> ghostTriangles;
     // Each key pose's number label on screen, by key pose (an empty rectangle when it is not
     // drawn); empty when no labels are drawn.
     std::span<const Rect> labels;
@@ -30,7 +33,7 @@ struct KeyPoseTargets {
 // The key pose a click at mouse selects, or -1. Each key pose is as far from the mouse as the
 // nearest of its shapes on screen (0 inside its label or its ghost); the nearest key pose within
 // radius wins, the one nearer the camera when two are as near. Allocates nothing; projects every
-// origin, arrow and ghost triangle (about 40 points a key pose).
+// origin, arrow and ghost triangle (about 40 points a key pose with the dart).
 int pickKeyPose(const glm::vec2& mouse, const KeyPoseTargets& targets, const OrbitCamera& camera,
                 const Rect& viewport, float radius = kPickRadius);
 

@@ -508,3 +508,29 @@ TEST_F(ObstaclesTest, SaveAsElsewhereNamesTheObjFilesForTheNewFolder) {
     EXPECT_TRUE(e.meshError(1).empty()) << e.meshError(1);
     EXPECT_EQ(e.obstacleWorldMesh(1).triangles.size(), 1u);
 }
+
+TEST_F(ObstaclesTest, AKeyPoseGhostOfTheObjectsMeshIsPickedByItsTriangles) {
+    // A long box as the object: a point on its ghost far from the key pose's origin, arrows and
+    // label picks the key pose.
+    Preset p = contactPreset();
+    p.object = ShapeSpec::box(Vec3(1.0, 1.0, 6.0));
+    p.scene->obstacles.front().position = Vec3(0.0, 10.0, 0.0);
+    HeadlessEditor h;
+    ui::Editor& e = h.editor();
+    ASSERT_TRUE(e.open(write("ghost.json", p)));
+    e.view().frames = false;
+    e.view().labels = false;
+    e.document().select(1);
+    h.frame();
+    const glm::vec2 onGhost = glm::floor(project(e, Vec3(-5.0, 0.1, 2.6)));
+    const glm::vec2 origin = project(e, Vec3(-5.0, 0.1, 0.0));
+    ASSERT_GT(glm::length(onGhost - origin), 20.0f);
+    h.click(onGhost);
+    EXPECT_EQ(e.document().selected(), 0);
+    // Without the ghosts drawn, the same click picks nothing.
+    e.document().select(1);
+    e.view().keyPoseGhosts = false;
+    h.frame();
+    h.click(onGhost);
+    EXPECT_EQ(e.document().selected(), 1);
+}
