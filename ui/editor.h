@@ -475,7 +475,8 @@ class Editor {
         std::string error;
     };
     std::optional<BuiltShape> objectShape_;
-    std::filesystem::path meshFolderBuilt_;
+    std::filesystem::path meshFolderBuilt_, meshFolderDocument_;
+    bool meshFolderKnown_ = false;
     TriMesh objectMesh_;
     std::vector<Vec3> objectNormals_;          // per triangle, object coordinates
     std::vector<Vec3> objectCorners_;          // of its bounding box: the default traced points

@@ -140,11 +140,20 @@ void Editor::selectObstacle(int obstacle) {
 
 void Editor::updateSceneMeshes() {
     const Preset& preset = document_.preset();
-    const fs::path folder = meshFolder();
-    const bool folderChanged = folder != meshFolderBuilt_;
-    meshFolderBuilt_ = folder;
+    // The folder OBJ files are resolved in: the document's (looked up again only when its path
+    // changes, so that a frame allocates nothing here).
+    bool folderChanged = false;
+    if (!meshFolderKnown_ || document_.path() != meshFolderDocument_) {
+        meshFolderDocument_ = document_.path();
+        fs::path folder = meshFolder();
+        folderChanged = !meshFolderKnown_ || folder != meshFolderBuilt_;
+        meshFolderBuilt_ = std::move(folder);
+        meshFolderKnown_ = true;
+    }
+    const fs::path& folder = meshFolderBuilt_;
     // The object: the dart at scale 1 when the preset names none (as buildSceneMeshes).
-    const ShapeSpec objectSpec = preset.object.value_or(ShapeSpec{});
+    static const ShapeSpec dart;
+    const ShapeSpec& objectSpec = preset.object ? *preset.object : dart;
     if (!objectShape_ || objectShape_->spec != objectSpec ||
         (folderChanged && objectSpec.kind == ShapeKind::Mesh)) {
         MeshBuildResult built = buildMesh(objectSpec, folder);
@@ -305,7 +314,8 @@ void Editor::updateContact() {
 // [SECTION] Drawing
 
 void Editor::appendObject(const Pose& pose, std::uint8_t alpha, std::uint32_t color) {
-    const ShapeSpec& spec = objectShape_ ? objectShape_->spec : ShapeSpec{};
+    static const ShapeSpec dartSpec;
+    const ShapeSpec& spec = objectShape_ ? objectShape_->spec : dartSpec;
     if (spec.kind == ShapeKind::Dart && color == 0) {
         // The dart keeps its colours (red right wing, blue fin): the same triangles as makeDart.
         const double scale = trueSize() ? spec.scale.value_or(1.0) : view_.objectScale;
