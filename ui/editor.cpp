@@ -216,11 +216,13 @@ std::optional<ViewSpec> Editor::viewToSave() const {
 void Editor::undo() {
     if (gizmo_.dragging() || keyTimeEditing_) return;
     document_.undo();
+    clampObstacleSelection();  // dropped when the step took it away
 }
 
 void Editor::redo() {
     if (gizmo_.dragging() || keyTimeEditing_) return;
     document_.redo();
+    clampObstacleSelection();  // dropped when the step took it away
 }
 
 double Editor::suggestedObjectScale() const {

@@ -303,6 +303,8 @@ class Editor {
     // changed (an OBJ is read again only when its spec changes), the obstacle set when any
     // obstacle moved, and the contact when anything it depends on changed.
     void updateSceneMeshes();
+    // Drops the obstacle selection when its index is gone (after an undo, a redo, a load).
+    void clampObstacleSelection();
     void updateContact();
     void drawObstaclePanel();
     void drawObjectPanel();

@@ -131,6 +131,12 @@ bool Editor::rebaseMeshPaths(const fs::path& oldFolder, const fs::path& newFolde
     });
 }
 
+void Editor::clampObstacleSelection() {
+    const Preset& p = document_.preset();
+    const int n = p.scene ? static_cast<int>(p.scene->obstacles.size()) : 0;
+    if (selectedObstacle_ >= n) selectedObstacle_ = -1;
+}
+
 void Editor::selectObstacle(int obstacle) {
     const Preset& p = document_.preset();
     const int n = p.scene ? static_cast<int>(p.scene->obstacles.size()) : 0;
@@ -411,6 +417,7 @@ KeyPose Editor::obstaclePivot() const {
 }
 
 bool Editor::updateObstacleGizmo(const GizmoInput& input) {
+    clampObstacleSelection();
     if (selectedObstacle_ < 0) return false;
     const GizmoResult r = gizmo_.update(input, obstaclePivot(), camera_, viewport_, gizmoSettings_);
     if (r.started) {

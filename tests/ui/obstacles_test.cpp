@@ -202,9 +202,16 @@ TEST_F(ObstaclesTest, ThePanelAddsDuplicatesAndDeletesAndASaveWritesTheScene) {
     ASSERT_TRUE(loaded.preset->scene.has_value());
     EXPECT_EQ(*loaded.preset->scene, *e.document().preset().scene);
 
-    // Each was one undo step: four undos give back the preset without a scene.
-    for (int i = 0; i < 4; ++i)
+    // Each was one undo step: four undos give back the preset without a scene. The selection
+    // of an obstacle an undo takes away is dropped (the third undo removes obstacle 1).
+    for (int i = 0; i < 4; ++i) {
         e.undo();
+        const int n = e.document().preset().scene
+                          ? static_cast<int>(e.document().preset().scene->obstacles.size())
+                          : 0;
+        EXPECT_LT(e.selectedObstacle(), n) << "undo " << i;
+        h.frame();
+    }
     EXPECT_FALSE(e.document().preset().scene.has_value());
     h.frame();
     EXPECT_EQ(e.selectedObstacle(), -1);
