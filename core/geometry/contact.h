@@ -35,16 +35,19 @@ struct Contact {
     // VertexFace: (moving vertex, obstacle triangle); FaceVertex: (moving triangle, obstacle
     // vertex); EdgeEdge: (moving edge, obstacle edge), indices into TriMesh::edges.
     std::array<int, 2> feature{0, 0};
-    Vec3 point{0.0};   // world contact point at t
-    Vec3 normal{0.0};  // world unit normal: of the face touched, or the two edges' cross product
+    Vec3 point{0.0};  // world contact point at t
+    // World unit normal pointing from the obstacle towards the object: of the face touched, or
+    // the two edges' cross product.
+    Vec3 normal{0.0};
 };
 
-// The static obstacles, in world coordinates, with a bounding volume hierarchy over their
-// triangles. Build once, query many times.
+// The static obstacles, in world coordinates, with bounding volume hierarchies over their
+// triangles, edges and vertices. Build once (O(n log n)), query many times.
 class ObstacleSet {
   public:
     ObstacleSet() = default;
-    // meshes[j] placed at poses[j].
+    // meshes[j] placed at poses[j] (as many as the shorter span); edges are derived for a mesh
+    // that has none.
     void assign(std::span<const TriMesh> meshes, std::span<const Pose> poses);
     int obstacleCount() const { return static_cast<int>(obstacles_.size()); }
     const TriMesh& worldMesh(int obstacle) const { return obstacles_[obstacle]; }
@@ -62,12 +65,14 @@ class ObstacleSet {
     // The primitives in hierarchy order, with what the solver reads of them, in world
     // coordinates.
     struct Triangle {
+        Box3 box;
         Vec3 v0, v1, v2;
         Vec3 normal;    // unit (zero for a degenerate triangle)
         double offset;  // normal . X = offset on the plane
         int obstacle, index;
     };
     struct Edge {
+        Box3 box;
         Vec3 p, q;
         int obstacle, index;
     };
@@ -88,7 +93,10 @@ struct ContactOptions {
 };
 
 // Finds contacts of object (in its own coordinates) moving along path with the obstacles.
-// Reuses its buffers: a second query of the same size allocates nothing.
+// Meshes must index their own positions (as buildMesh and the built-in shapes make them). An
+// object with a coordinate that is not a finite number has no contact, and such an obstacle is
+// left out, rather than poisoning every bound. Reuses its buffers: a second
+// firstContact of the same size allocates nothing.
 class ContactSolver {
   public:
     // The first contact along the whole path (segments in order), or none. A path that starts
@@ -103,6 +111,10 @@ class ContactSolver {
     std::optional<Contact> firstContact(const Screw& screw, const TriMesh& object,
                                         const ObstacleSet& obstacles);
 
+    // The threads a query may use (default 1; 0: OpenMP's default, every core). The result does
+    // not depend on it. More than one pays only on idle cores (docs/benchmarks.md).
+    void setThreadCount(int threads) { threadCount_ = threads; }
+
   private:
     struct Sink;
     // Every event of one screw for t in [0, tMax] goes to sink, which may lower its tMax.
@@ -112,24 +124,49 @@ class ContactSolver {
     // fills contact (t = 0) with the pair found.
     bool overlapsAt(const Pose& pose, const TriMesh& object, const ObstacleSet& obstacles,
                     Contact* contact);
-    std::span<const std::array<std::int32_t, 2>> objectEdges(const TriMesh& object);
+    // Once a query: the object's edges (derived when it has none) and its chunks; false when
+    // a coordinate of the object is not a finite number.
+    bool prepareObject(const TriMesh& object);
 
     // Workspace, reused between queries.
     // A moving vertex over one screw: its helix x + t axial + cm W + sn V (contact_detail.h),
-    // a box that holds its arc, and what bounds the arc over each of kSubintervals equal parts
-    // of [0, 1]: its points at their ends (samples_) and the arcs' common sagitta and margin.
+    // and boxes that hold its arc over each window [k/w, (k+1)/w] of the screw (w windows, 1
+    // to kSubintervals, as the screw moves the object further).
     static constexpr int kSubintervals = 8;
     struct MovingVertex {
         Vec3 x, axial, W, V;
-        Box3 box;
-        double subInflation = 0.0;
     };
     std::vector<MovingVertex> moving_;
-    std::vector<Vec3> samples_;  // (kSubintervals + 1) per moving vertex
-    // The sub-intervals (bits) where the arcs of the vertices overlap box.
-    unsigned subintervalMask(std::span<const std::int32_t> vertices, const Box3& box) const;
-    std::vector<std::array<std::int32_t, 2>> derivedEdges_;  // when the object has no edges
+    std::vector<Box3> subBoxes_;        // kSubintervals per moving vertex, where needed_
+    std::vector<std::uint8_t> needed_;  // per moving vertex
+    // Runs of kChunk nearby vertices, triangles or edges of the object with a sphere (in
+    // object coordinates) that holds them: the broad phase drops a run for a window at once.
+    static constexpr int kChunk = 64;
+    enum class ChunkKind { Vertices, Triangles, Edges };
+    struct Chunk {
+        Vec3 center{0.0};
+        double radius = 0.0;
+        ChunkKind kind = ChunkKind::Vertices;
+        int begin = 0, end = 0;
+        unsigned windows = 0;  // bit k: its sweep over window k may meet an obstacle
+    };
+    std::vector<Chunk> chunks_;
+    std::vector<std::int32_t> vertexOrder_, triangleOrder_, edgeOrder_;  // the runs' items
+    std::vector<std::size_t> cellCounts_;
+    std::vector<Box3> chunkBoxes_;   // kSubintervals per chunk
+    std::vector<int> windowChunks_;  // the chunks of the current window
+    std::span<const std::array<std::int32_t, 2>> edges_;
+    Vec3 objectCentre_{0.0};  // of the object's bounding box, and half its diagonal
+    double objectRadius_ = 0.0;
+    // Threads: a window's chunks are shared out when they hold at least kParallelItems items.
+    static constexpr int kMaxThreads = 16;
+    static constexpr std::size_t kParallelItems = 2048;
+    int threadCount_ = 1;
+    std::vector<std::vector<Contact>> threadEvents_;
+    std::vector<std::vector<int>> threadCandidates_;
+    std::vector<std::array<std::int32_t, 2>> derivedEdges_;  // when the object has none
     std::vector<Contact> events_;
+    std::size_t lastOverlap_ = 0;  // the moving triangle overlapsAt found last
 };
 
 // [SECTION] The root finder, exposed for tests.
@@ -148,7 +185,7 @@ struct HelixPlaneFunction {
 
     // From section 5's coefficients (b != 0 for the cosine to mean anything; C >= 0).
     static HelixPlaneFunction fromCosineForm(double A, double B, double C, double b, double c);
-    // Section 5's A, C and c (A and C are infinite for b = 0).
+    // Section 5's A, C and c (meaningless for b = 0, a pure translation).
     double A() const { return f0 - alpha / b; }
     double C() const { return std::hypot(alpha, beta) / std::abs(b); }
     double c() const { return std::atan2(-beta, alpha); }
