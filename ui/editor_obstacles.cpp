@@ -214,9 +214,13 @@ void Editor::updateSceneMeshes() {
         }
         return;
     }
+    // Only placements changed (a drag): the meshes stay, and nothing is copied.
+    bool sameShapes = !folderChanged && obstacles.size() == obstaclesBuilt_.size();
+    for (std::size_t j = 0; sameShapes && j < obstacles.size(); ++j)
+        sameShapes = obstacles[j].shape == obstaclesBuilt_[j].shape;
     std::vector<BuiltShape> shapes;
-    shapes.reserve(obstacles.size());
-    for (std::size_t j = 0; j < obstacles.size(); ++j) {
+    if (!sameShapes) shapes.reserve(obstacles.size());
+    for (std::size_t j = 0; !sameShapes && j < obstacles.size(); ++j) {
         const ShapeSpec& spec = obstacles[j].shape;
         const bool reusable = !(folderChanged && spec.kind == ShapeKind::Mesh);
         BuiltShape* found = nullptr;
@@ -239,14 +243,16 @@ void Editor::updateSceneMeshes() {
             shapes.push_back(BuiltShape{spec, std::move(built.mesh), std::move(built.error)});
         }
     }
-    obstacleShapes_ = std::move(shapes);
-    obstaclesBuilt_ = obstacles;
-    obstacleMeshes_.resize(obstacles.size());
-    obstaclePoses_.resize(obstacles.size());
-    for (std::size_t j = 0; j < obstacles.size(); ++j) {
-        obstacleMeshes_[j] = obstacleShapes_[j].mesh.value_or(TriMesh{});
-        obstaclePoses_[j] = obstacles[j].pose();
+    if (!sameShapes) {
+        obstacleShapes_ = std::move(shapes);
+        obstacleMeshes_.resize(obstacles.size());
+        for (std::size_t j = 0; j < obstacles.size(); ++j)
+            obstacleMeshes_[j] = obstacleShapes_[j].mesh.value_or(TriMesh{});
     }
+    obstaclesBuilt_ = obstacles;
+    obstaclePoses_.resize(obstacles.size());
+    for (std::size_t j = 0; j < obstacles.size(); ++j)
+        obstaclePoses_[j] = obstacles[j].pose();
     obstacleSet_.assign(obstacleMeshes_, obstaclePoses_);
     // The flat-shaded triangles, in world coordinates.
     obstacleVertices_.clear();
