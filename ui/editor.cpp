@@ -727,6 +727,7 @@ void Editor::handleViewport() {
             document_.select(hit);
         } else if (const int obstacle = obstacleUnderMouse(mouse); obstacle >= 0) {
             selectObstacle(obstacle);
+            revealObstacle_ = true;
         }
     }
 }

@@ -500,6 +500,8 @@ class Editor {
     Rect timelineRect_;
     // The obstacle being dragged with the gizmo, and its pose at the drag's start.
     int obstacleDrag_ = -1;
+    // An obstacle picked in the viewport: the side panel opens and scrolls to its fields.
+    bool revealObstacle_ = false;
     // Euler angles shown while an obstacle's rotation field is dragged.
     std::optional<Vec3> editingObstacleEuler_;
 };

@@ -627,6 +627,10 @@ void Editor::drawObstaclePanel() {
     const std::size_t j = static_cast<std::size_t>(selectedObstacle_);
     const ObstacleSpec current = preset.scene->obstacles[j];
     ImGui::Text("Obstacle %d: %s", selectedObstacle_, shapeLabel(current.shape.kind));
+    if (revealObstacle_) {
+        ImGui::SetScrollHereY(0.25f);
+        revealObstacle_ = false;
+    }
     if (const std::string& error = meshError(selectedObstacle_); !error.empty()) {
         ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(255, 140, 120, 255));
         ImGui::TextWrapped("%s", error.c_str());

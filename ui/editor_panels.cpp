@@ -58,6 +58,7 @@ void Editor::drawSidePanel(const Rect& area) {
     const bool timingOpen = ImGui::CollapsingHeader("Timing", ImGuiTreeNodeFlags_DefaultOpen);
     noteItem("panel.timing");
     if (timingOpen) drawTimingPanel();
+    if (revealObstacle_) ImGui::SetNextItemOpen(true);
     const bool obstaclesOpen = ImGui::CollapsingHeader("Obstacles", ImGuiTreeNodeFlags_DefaultOpen);
     noteItem("panel.obstacles");
     if (obstaclesOpen) drawObstaclePanel();
