@@ -27,16 +27,16 @@ constexpr Shortcut kShortcuts[] = {
     {"L", "gizmo in the key pose's local frame / the world frame"},
     {"Ctrl (while dragging)", "snap to the grid step / angle step"},
     {"Esc or right click", "cancel a gizmo drag"},
-    {"Left click", "select a key pose (its dot, number, arrows or ghost) or grab a handle"},
+    {"Left click", "select a key pose (dot, number, arrows, ghost), an obstacle, or a handle"},
     {"Shift+click", "add a key pose to the selection, or take it out"},
     {"Left drag on empty space", "box select (Shift: add, Ctrl: remove)"},
     {"A / Alt+A", "select all / none"},
     {"Left / Right arrow", "select the previous / next key pose"},
-    {"Delete", "delete the selected key poses"},
+    {"Delete", "delete the selected key poses (or obstacle)"},
     {"Ctrl+C / Ctrl+V", "copy / paste key poses (after the active one)"},
-    {"Ctrl+D", "duplicate the selected key poses"},
+    {"Ctrl+D", "duplicate the selected key poses (or obstacle)"},
     {"Space", "play / pause"},
-    {"F", "frame the selected key poses"},
+    {"F", "frame the selected key poses (or obstacle)"},
     {"Home", "frame everything"},
     {"Middle drag, Alt+left drag", "orbit"},
     {"Shift+middle drag, Alt+middle drag", "pan"},
@@ -77,7 +77,7 @@ fs::path Editor::browserFolder(FileBrowser::Mode mode) const {
     if (!settings_.browserFolder.empty()) return settings_.browserFolder;
     // Never saved and the browser never used: the shipped presets to open, the user's
     // documents to save (not the presets folder, which belongs to the program).
-    return mode == FileBrowser::Mode::Open ? options_.presetsFolder : documentsFolder();
+    return mode != FileBrowser::Mode::Save ? options_.presetsFolder : documentsFolder();
 }
 
 void Editor::newDocument() {
@@ -116,7 +116,11 @@ void Editor::save() {
 }
 
 bool Editor::saveTo(const fs::path& file) {
+    // OBJ files named relative to the old folder are named again for the new one (one undo
+    // step), so that the saved preset still finds them; undone if the save fails.
+    const bool rebased = rebaseMeshPaths(meshFolder(), file.parent_path());
     if (std::optional<PresetDiagnostic> error = document_.saveAs(file, viewToSave())) {
+        if (rebased) document_.undo();
         showError("Could not save the preset; the file on disk is unchanged.\n\n" +
                   error->toString());
         return false;
@@ -301,7 +305,9 @@ void Editor::drawModals() {
     std::optional<fs::path> chosen = browser_.draw();
     if (browsing && !browser_.visible()) rememberBrowserFolder(chosen);
     if (chosen) {
-        if (browser_.mode() == FileBrowser::Mode::Open) {
+        if (browser_.mode() == FileBrowser::Mode::OpenMesh) {
+            addMeshObstacle(*chosen);
+        } else if (browser_.mode() == FileBrowser::Mode::Open) {
             if (document_.dirty()) {
                 pendingOpen_ = *chosen;
                 pending_ = Pending::Open;

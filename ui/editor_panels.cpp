@@ -58,6 +58,13 @@ void Editor::drawSidePanel(const Rect& area) {
     const bool timingOpen = ImGui::CollapsingHeader("Timing", ImGuiTreeNodeFlags_DefaultOpen);
     noteItem("panel.timing");
     if (timingOpen) drawTimingPanel();
+    if (revealObstacle_) ImGui::SetNextItemOpen(true);
+    const bool obstaclesOpen = ImGui::CollapsingHeader("Obstacles", ImGuiTreeNodeFlags_DefaultOpen);
+    noteItem("panel.obstacles");
+    if (obstaclesOpen) drawObstaclePanel();
+    const bool objectOpen = ImGui::CollapsingHeader("Object");
+    noteItem("panel.object");
+    if (objectOpen) drawObjectPanel();
     const bool viewOpen = ImGui::CollapsingHeader("View");
     noteItem("panel.view");
     if (viewOpen) drawViewPanel();
@@ -387,9 +394,21 @@ void Editor::drawViewPanel() {
     check("Raw path", view_.rawPath, "view.rawPath", true);
     ImGui::SliderInt("Ghosts", &view_.ghosts, 0, 64);
     noteItem("view.ghosts");
+    check("Obstacles", view_.obstacles, "view.obstacles", false);
+    check("Contact", view_.contact, "view.contact", true);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("The pose of the first contact in red, its point and its time");
+    check("Contact path", view_.contactPath, "view.contactPath", true);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("The smoothed path green while free, red after the first contact");
     const double minScale = 0.05, maxScale = 50.0;
     ImGui::SliderScalar("Object size", ImGuiDataType_Double, &view_.objectScale, &minScale,
                         &maxScale, "%.2f", ImGuiSliderFlags_Logarithmic);
+    noteItem("view.objectScale");
+    if (ImGui::IsItemHovered() && trueSize())
+        ImGui::SetTooltip(
+            "Sizes the frames and the grid; the object is drawn at its true size because the\n"
+            "preset has an object or obstacles (what is drawn is what collides)");
     check("Keep perspective in axis views", view_.keepPerspective, "view.keepPerspective", false);
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip(
@@ -551,6 +570,26 @@ void Editor::drawBottomPanel(const Rect& area) {
     ImGui::SameLine(0.0f, 0.0f);
     ImGui::TextUnformatted(readout);
     noteItem("playback.readout");
+    ImGui::Checkbox("Stop at contact", &playback_.stopAtContact);
+    noteItem("playback.stopAtContact");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Playback stops when the playhead reaches the first contact");
+    // The contact's status line: beside the checkbox when it fits, else below it, wrapped.
+    char status[320];
+    if (contact_) {
+        std::snprintf(status, sizeof status, "%s (%.2f s)", contactStatus_.c_str(),
+                      timing_.time(contact_->u));
+    } else {
+        std::snprintf(status, sizeof status, "%s", contactStatus_.c_str());
+    }
+    sameLineIfFits(ImGui::CalcTextSize(status).x + 8.0f);
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::PushStyleColor(ImGuiCol_Text, contact_ ? IM_COL32(255, 120, 100, 255)
+                                                  : ImGui::GetColorU32(ImGuiCol_TextDisabled));
+    ImGui::TextUnformatted(status);
+    ImGui::PopStyleColor();
+    ImGui::PopTextWrapPos();
+    noteItem("contact.status");
     drawTimeline(34.0f * scale);
     drawPlots();
     ImGui::End();
@@ -653,10 +692,33 @@ void Editor::drawTimeline(float height) {
         items_.push_back(
             {"timeline.key." + std::to_string(j), Rect{x - m, markerY - m, 2.0f * m, 2.0f * m}});
     }
+    // The first contact's mark is drawn once it is known for this frame (drawTimelineContact).
+    timelineList_ = list;
+    timelineRect_ = Rect{p0.x, p0.y, width, height};
     const float x = timeX(playback_.time);
     list->AddLine(ImVec2(x, p0.y), ImVec2(x, p1.y), IM_COL32(255, 90, 70, 255), 2.0f);
     list->AddTriangleFilled(ImVec2(x - 5.0f * scale, p0.y), ImVec2(x + 5.0f * scale, p0.y),
                             ImVec2(x, p0.y + 7.0f * scale), IM_COL32(255, 90, 70, 255));
+}
+
+void Editor::drawTimelineContact() {
+    ImDrawList* list = timelineList_;
+    timelineList_ = nullptr;
+    if (!list || !contact_ || !view_.contact) return;
+    // A red band from the first contact's time to the end, and a mark at its time.
+    const Rect& r = timelineRect_;
+    const float scale = ImGui::GetFontSize() / 13.0f;
+    const float xc =
+        r.x + r.width * static_cast<float>(timing_.time(contact_->u) / timing_.endTime());
+    const float bottom = r.y + r.height;
+    list->PushClipRect(ImVec2(r.x, r.y), ImVec2(r.x + r.width, bottom), true);
+    list->AddRectFilled(ImVec2(xc, bottom - 4.0f * scale), ImVec2(r.x + r.width, bottom),
+                        IM_COL32(230, 50, 45, 150));
+    list->AddLine(ImVec2(xc, r.y), ImVec2(xc, bottom), IM_COL32(255, 60, 50, 255), 1.5f);
+    list->AddTriangleFilled(ImVec2(xc - 5.0f * scale, bottom), ImVec2(xc + 5.0f * scale, bottom),
+                            ImVec2(xc, bottom - 7.0f * scale), IM_COL32(255, 60, 50, 255));
+    list->PopClipRect();
+    items_.push_back({"timeline.contact", Rect{xc - 5.0f * scale, r.y, 10.0f * scale, r.height}});
 }
 
 void Editor::drawPlots() {
