@@ -117,6 +117,11 @@ std::string presetLabel(const Arguments& args) {
     return args.preset == kStandardInputArgument ? "<stdin>" : args.preset;
 }
 
+std::filesystem::path presetFolder(const Arguments& args) {
+    if (args.preset == kStandardInputArgument) return std::filesystem::current_path();
+    return std::filesystem::path(args.preset).parent_path();
+}
+
 std::optional<Preset> load(const Arguments& args, std::ostream& err) {
     PresetLoadResult result = args.preset == kStandardInputArgument
                                   ? loadPreset(stdin, presetLabel(args))

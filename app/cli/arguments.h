@@ -9,6 +9,7 @@
 #pragma once
 
 #include <exception>
+#include <filesystem>
 #include <functional>
 #include <initializer_list>
 #include <iosfwd>
@@ -96,6 +97,10 @@ inline constexpr std::string_view kStandardInputArgument = "-";
 
 // args.preset as messages name it: "<stdin>" for "-", else the path as given.
 std::string presetLabel(const Arguments& args);
+
+// The folder that OBJ files named by the preset are resolved against: the preset's own folder,
+// or the working folder for standard input.
+std::filesystem::path presetFolder(const Arguments& args);
 
 // Loads args.preset (standard input for "-", read to its end), printing its warnings on err; on
 // failure prints the error and returns nothing. Messages name the file by presetLabel.

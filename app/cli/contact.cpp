@@ -23,13 +23,6 @@ namespace {
 
 using text::appendNumber;
 
-// The folder that OBJ files named by the preset are resolved against: the preset's own folder,
-// or the working folder for standard input.
-std::filesystem::path baseFolder(const Arguments& args) {
-    if (args.preset == kStandardInputArgument) return std::filesystem::current_path();
-    return std::filesystem::path(args.preset).parent_path();
-}
-
 // "u":U,"segment":k,...,"normal":[x,y,z], the fields of one contact after "hit".
 void appendContactFields(std::string& text, const Contact& c) {
     text += "\"u\":";
@@ -71,7 +64,8 @@ int runContact(const Arguments& args, std::ostream& out, std::ostream& err) {
     }
     applyOverrides(overrides, preset->motion, err);
     if (!withinLimits(args, preset->motion, err)) return kExitUsage;
-    const SceneMeshesResult scene = buildSceneMeshes(*preset, baseFolder(args), presetLabel(args));
+    const SceneMeshesResult scene =
+        buildSceneMeshes(*preset, presetFolder(args), presetLabel(args));
     for (const PresetDiagnostic& w : scene.warnings)
         err << "warning: " << w.toString() << '\n';
     if (!scene.ok()) {

@@ -10,6 +10,7 @@
 #include "motion_options.h"
 #include "output.h"
 #include "preset/preset.h"
+#include "preset/scene_meshes.h"
 #include "text/format.h"
 
 namespace motionlab::cli {
@@ -48,13 +49,44 @@ std::string describeBugs(const BugWorldSpec& bugs) {
     return text;
 }
 
+// "; a box and 3 obstacles (1,236 triangles)": what validate says of the shapes, or nothing when
+// the preset names none.
+std::string describeShapes(const Preset& preset, const SceneMeshes& meshes) {
+    if (!preset.object && !preset.scene) return {};
+    std::size_t triangles = preset.object ? meshes.object.triangles.size() : 0;
+    for (const TriMesh& mesh : meshes.obstacles)
+        triangles += mesh.triangles.size();
+    std::string text = "; ";
+    if (preset.object) {
+        text += "a ";
+        text += shapeKindName(preset.object->kind);
+        text += " object and ";
+    }
+    text += std::to_string(meshes.obstacles.size());
+    text += meshes.obstacles.size() == 1 ? " obstacle (" : " obstacles (";
+    text += std::to_string(triangles);
+    text += " triangles)";
+    return text;
+}
+
 int runValidate(const Arguments& args, std::ostream& out, std::ostream& err) {
     const std::optional<Preset> preset = load(args, err);
     if (!preset) return kExitUsage;
+    // The meshes too: a missing or malformed OBJ file makes the preset unusable.
+    const SceneMeshesResult scene =
+        buildSceneMeshes(*preset, presetFolder(args), presetLabel(args));
+    for (const PresetDiagnostic& w : scene.warnings)
+        err << "warning: " << w.toString() << '\n';
+    if (!scene.ok()) {
+        err << "error: " << scene.error->toString() << '\n';
+        return kExitUsage;
+    }
+    const std::string shapes = describeShapes(*preset, *scene.meshes);
     if (!preset->hasMotion()) {
         std::string text = presetLabel(args);
         text += ": valid, no motion, ";
         text += describeBugs(preset->bugs.value());
+        text += shapes;
         text += '\n';
         return write(out, err, text) ? kExitOk : kExitFailure;
     }
@@ -75,6 +107,7 @@ int runValidate(const Arguments& args, std::ostream& out, std::ostream& err) {
         text += "; and ";
         text += describeBugs(*preset->bugs);
     }
+    text += shapes;
     text += "\n";
     return write(out, err, text) ? kExitOk : kExitFailure;
 }

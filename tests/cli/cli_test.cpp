@@ -1501,3 +1501,31 @@ TEST_F(CliTest, ContactOnTheShippedPresetsAgreesWithTheSamplingReference) {
     }
     EXPECT_EQ(run({"contact", preset("flying-bunny.json")}).out, "{\"hit\":false}\n");
 }
+
+TEST_F(CliTest, ValidateReadsTheMeshesAndNamesAMissingOrMalformedObjFile) {
+    // Valid: the shapes are counted (a box of 12 triangles and two walls of 12).
+    const fs::path good = writePreset(
+        "good.json",
+        contactPreset(kSlidingKeyPoses, kUnitBox, "[" + wallAt(5) + "," + wallAt(9) + "]"));
+    const RunResult g = run({"validate", good.string()});
+    ASSERT_EQ(g.exitCode, 0) << g.err;
+    EXPECT_NE(g.out.find("; a box object and 2 obstacles (36 triangles)"), std::string::npos)
+        << g.out;
+    // The JSON is valid but its OBJ file is not there: not a usable preset.
+    const fs::path missing = writePreset(
+        "missing.json", contactPreset(kSlidingKeyPoses, R"({"mesh":"nowhere.obj"})", "[]"));
+    const RunResult m = run({"validate", missing.string()});
+    EXPECT_EQ(m.exitCode, 2);
+    EXPECT_EQ(m.out, "");
+    EXPECT_NE(m.err.find("motion.object"), std::string::npos) << m.err;
+    EXPECT_NE(m.err.find("nowhere.obj"), std::string::npos) << m.err;
+    std::ofstream(dir_ / "bad.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 0\n";
+    const fs::path bad = writePreset(
+        "bad.json",
+        contactPreset(kSlidingKeyPoses, kUnitBox,
+                      R"([{"mesh":"bad.obj","position":[5,0,0],"rotation":[0,0,0,1]}])"));
+    const RunResult b = run({"validate", bad.string()});
+    EXPECT_EQ(b.exitCode, 2);
+    EXPECT_NE(b.err.find("scene.obstacles[0]"), std::string::npos) << b.err;
+    EXPECT_NE(b.err.find((dir_ / "bad.obj").string() + ":4: "), std::string::npos) << b.err;
+}

@@ -578,3 +578,59 @@ TEST(Contact, NonFiniteCoordinatesGiveNoContact) {
     const Pose far[] = {at(Vec3(0, 0, 5)), at(Vec3(0, 3, 5))};
     EXPECT_FALSE(first(far, testBox(Vec3(1)), scene.set()));
 }
+
+TEST(Contact, ASegmentThatDoesNotMoveChangesNothing) {
+    // The slabs' cube of AllContactsListsEachIntervalsStartInOrder, held still for one segment
+    // first: the same starts, in the u of a three-pose path.
+    Scene scene;
+    scene.add(testBox(Vec3(0.5, 4, 4)), at(Vec3(2.25, 0, 0)));
+    scene.add(testBox(Vec3(0.5, 4, 4)), at(Vec3(5.25, 0, 0)));
+    const ObstacleSet slabs = scene.set();
+    const Pose keys[] = {at(Vec3(0)), at(Vec3(0)), at(Vec3(8, 0, 0))};
+    const Polyscrew path(keys, false);
+    ContactSolver solver;
+    const std::vector<Contact> all = solver.allContacts(path, testBox(Vec3(1)), slabs);
+    ASSERT_EQ(all.size(), 2u);
+    EXPECT_NEAR(all[0].u, 0.5 + 0.5 * 1.5 / 8, 1e-12);
+    EXPECT_EQ(all[0].segment, 1);
+    EXPECT_NEAR(all[1].u, 0.5 + 0.5 * 4.5 / 8, 1e-12);
+    // Held still inside the first slab, then out through the second: 0, then the second slab.
+    const Pose inside[] = {at(Vec3(2.25, 0, 0)), at(Vec3(2.25, 0, 0)), at(Vec3(8, 0, 0))};
+    const std::vector<Contact> again =
+        solver.allContacts(Polyscrew(inside, false), testBox(Vec3(1)), slabs);
+    ASSERT_EQ(again.size(), 2u);
+    EXPECT_EQ(again[0].u, 0.0);
+    EXPECT_NEAR(again[1].u, 0.5 + 0.5 * (4.5 - 2.25) / (8 - 2.25), 1e-12);
+}
+
+TEST(Contact, EdgesThatStayCoplanarAreOneTouchNotThousands) {
+    // The edge-edge function of a moving edge that stays in the plane of a static one is zero
+    // throughout: one root at the start of the window, however finely it is split.
+    const Screw slide = makeScrew(at(Vec3(0)), at(Vec3(1, 0, 0)));
+    const detail::ScrewRates rates = detail::screwRates(slide);
+    const detail::HelixArc a0 = detail::helixArc(rates, Vec3(0, 0, 0));
+    const detail::HelixArc a1 = detail::helixArc(rates, Vec3(0, 1, 0));
+    const detail::EdgeEdgeFunction g =
+        detail::edgeEdgeFunction(a0, a1, rates.b, Vec3(0.5, -1, 0), Vec3(0.5, 2, 0));
+    std::vector<double> roots;
+    detail::forEachEdgeEdgeRoot(g, 0.0, 1.0, [&](double t) {
+        roots.push_back(t);
+        return true;
+    });
+    ASSERT_EQ(roots.size(), 1u);
+    EXPECT_EQ(roots[0], 0.0);
+    // A crossing that is not coplanar still has its one root: the edge lifted by 1 across a
+    // static edge at height 0.5, moving up through it.
+    const Screw lift = makeScrew(at(Vec3(0)), at(Vec3(0, 0, 1)));
+    const detail::ScrewRates up = detail::screwRates(lift);
+    const detail::EdgeEdgeFunction h = detail::edgeEdgeFunction(
+        detail::helixArc(up, Vec3(0, -1, 0)), detail::helixArc(up, Vec3(0, 1, 0)), up.b,
+        Vec3(-1, 0, 0.5), Vec3(1, 0, 0.5));
+    roots.clear();
+    detail::forEachEdgeEdgeRoot(h, 0.0, 1.0, [&](double t) {
+        roots.push_back(t);
+        return true;
+    });
+    ASSERT_EQ(roots.size(), 1u);
+    EXPECT_NEAR(roots[0], 0.5, 1e-12);
+}
