@@ -9,7 +9,6 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -1256,10 +1255,19 @@ TEST_F(CliTest, ContactOfABoxSlidingIntoAWallIsTheClosedForm) {
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_EQ(r.err, "");
     // One line, the fields in the issue's order.
-    const std::regex shape(
-        R"re(\{"hit":true,"u":[^,]+,"segment":1,"t":[^,]+,"kind":"(vertex-face|face-vertex|edge-edge)",)re"
-        R"re("obstacle":0,"feature":\[\d+,\d+\],"point":\[[^\]]+\],"normal":\[[^\]]+\]\}\n)re");
-    EXPECT_TRUE(std::regex_match(r.out, shape)) << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+    EXPECT_TRUE(r.out.ends_with("}\n")) << r.out;
+    const nlohmann::ordered_json ordered = nlohmann::ordered_json::parse(r.out);
+    std::vector<std::string> keys;
+    for (const auto& [key, value] : ordered.items())
+        keys.push_back(key);
+    EXPECT_EQ(keys, (std::vector<std::string>{"hit", "u", "segment", "t", "kind", "obstacle",
+                                              "feature", "point", "normal"}));
+    EXPECT_EQ(ordered.at("segment"), 1);
+    EXPECT_EQ(ordered.at("obstacle"), 0);
+    const std::string kind = ordered.at("kind").get<std::string>();
+    EXPECT_TRUE(kind == "vertex-face" || kind == "face-vertex" || kind == "edge-edge") << kind;
+    EXPECT_EQ(ordered.at("feature").size(), 2u);
     const json c = json::parse(r.out);
     EXPECT_NEAR(c.at("u").get<double>(), 0.625, 1e-12);
     EXPECT_NEAR(c.at("t").get<double>(), 0.25, 1e-12);
@@ -1468,7 +1476,13 @@ TEST_F(CliStdinTest, ContactAllOfANeedleTurningThroughATinySphereStaysWithinAGig
     const RunResult first = run({"contact", file.string()});
     ASSERT_EQ(first.exitCode, 0) << first.err;
     EXPECT_EQ(json::parse(first.out).at("u").get<double>(), 0.0);
-    const RunResult all = runFed("ulimit -v 1000000; true |", {"contact", file.string(), "--all"});
+#if defined(__SANITIZE_ADDRESS__)
+    // AddressSanitizer reserves terabytes of address space for its shadow: no limit there.
+    const char* const limit = "true |";
+#else
+    const char* const limit = "ulimit -v 1000000; true |";
+#endif
+    const RunResult all = runFed(limit, {"contact", file.string(), "--all"});
     EXPECT_EQ(all.exitCode, 0) << all.err;
     EXPECT_TRUE(all.out.starts_with("{\"contacts\":[\n{\"u\":0,")) << all.out.substr(0, 200);
 }
