@@ -18,18 +18,6 @@ using namespace motionlab;
 
 namespace {
 
-void addEdges(TriMesh& mesh) {
-    mesh.edges.clear();
-    for (const auto& t : mesh.triangles)
-        for (int i = 0; i < 3; ++i) {
-            const std::int32_t a = t[static_cast<std::size_t>(i)];
-            const std::int32_t b = t[static_cast<std::size_t>((i + 1) % 3)];
-            mesh.edges.push_back({std::min(a, b), std::max(a, b)});
-        }
-    std::sort(mesh.edges.begin(), mesh.edges.end());
-    mesh.edges.erase(std::unique(mesh.edges.begin(), mesh.edges.end()), mesh.edges.end());
-}
-
 // A UV sphere of radius 1: rings x segments vertices plus the two poles.
 TriMesh uvSphere(int rings, int segments) {
     TriMesh m;
@@ -53,7 +41,7 @@ TriMesh uvSphere(int rings, int segments) {
             m.triangles.push_back({ring(r, s), ring(r + 1, s + 1), ring(r, s + 1)});
         }
     }
-    addEdges(m);
+    m.deriveEdges();
     return m;
 }
 
@@ -68,7 +56,7 @@ TriMesh box(double side) {
         m.triangles.push_back({f[0], f[1], f[2]});
         m.triangles.push_back({f[0], f[2], f[3]});
     }
-    addEdges(m);
+    m.deriveEdges();
     return m;
 }
 

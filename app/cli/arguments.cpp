@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <ostream>
 #include <system_error>
+#include <utility>
 
 #include "text/format.h"
 
@@ -120,6 +121,18 @@ std::string presetLabel(const Arguments& args) {
 std::filesystem::path presetFolder(const Arguments& args) {
     if (args.preset == kStandardInputArgument) return std::filesystem::current_path();
     return std::filesystem::path(args.preset).parent_path();
+}
+
+std::optional<SceneMeshes> loadMeshes(const Arguments& args, const Preset& preset,
+                                      std::ostream& err) {
+    SceneMeshesResult scene = buildSceneMeshes(preset, presetFolder(args), presetLabel(args));
+    for (const PresetDiagnostic& w : scene.warnings)
+        err << "warning: " << w.toString() << '\n';
+    if (!scene.ok()) {
+        err << "error: " << scene.error->toString() << '\n';
+        return std::nullopt;
+    }
+    return std::move(scene.meshes);
 }
 
 std::optional<Preset> load(const Arguments& args, std::ostream& err) {

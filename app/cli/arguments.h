@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "preset/preset.h"
+#include "preset/scene_meshes.h"
 
 namespace motionlab::cli {
 
@@ -105,6 +106,12 @@ std::filesystem::path presetFolder(const Arguments& args);
 // Loads args.preset (standard input for "-", read to its end), printing its warnings on err; on
 // failure prints the error and returns nothing. Messages name the file by presetLabel.
 std::optional<Preset> load(const Arguments& args, std::ostream& err);
+
+// Builds the meshes of the preset's object and obstacles (buildSceneMeshes, OBJ files resolved
+// against presetFolder), printing their warnings on err; on failure prints the error (the
+// preset, the field, the OBJ file and line) and returns nothing.
+std::optional<SceneMeshes> loadMeshes(const Arguments& args, const Preset& preset,
+                                      std::ostream& err);
 
 // [SECTION] Help
 

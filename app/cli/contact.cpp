@@ -64,15 +64,9 @@ int runContact(const Arguments& args, std::ostream& out, std::ostream& err) {
     }
     applyOverrides(overrides, preset->motion, err);
     if (!withinLimits(args, preset->motion, err)) return kExitUsage;
-    const SceneMeshesResult scene =
-        buildSceneMeshes(*preset, presetFolder(args), presetLabel(args));
-    for (const PresetDiagnostic& w : scene.warnings)
-        err << "warning: " << w.toString() << '\n';
-    if (!scene.ok()) {
-        err << "error: " << scene.error->toString() << '\n';
-        return kExitUsage;
-    }
-    const SceneMeshes& meshes = *scene.meshes;
+    const std::optional<SceneMeshes> scene = loadMeshes(args, *preset, err);
+    if (!scene) return kExitUsage;
+    const SceneMeshes& meshes = *scene;
 
     Motion motion;
     motion.update(preset->motion);

@@ -73,15 +73,9 @@ int runValidate(const Arguments& args, std::ostream& out, std::ostream& err) {
     const std::optional<Preset> preset = load(args, err);
     if (!preset) return kExitUsage;
     // The meshes too: a missing or malformed OBJ file makes the preset unusable.
-    const SceneMeshesResult scene =
-        buildSceneMeshes(*preset, presetFolder(args), presetLabel(args));
-    for (const PresetDiagnostic& w : scene.warnings)
-        err << "warning: " << w.toString() << '\n';
-    if (!scene.ok()) {
-        err << "error: " << scene.error->toString() << '\n';
-        return kExitUsage;
-    }
-    const std::string shapes = describeShapes(*preset, *scene.meshes);
+    const std::optional<SceneMeshes> scene = loadMeshes(args, *preset, err);
+    if (!scene) return kExitUsage;
+    const std::string shapes = describeShapes(*preset, *scene);
     if (!preset->hasMotion()) {
         std::string text = presetLabel(args);
         text += ": valid, no motion, ";

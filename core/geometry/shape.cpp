@@ -43,35 +43,11 @@ std::optional<FieldError> checkLength(std::string field, double v) {
                                             ", found " + text::formatNumber(v)};
 }
 
-std::string quatText(const Quat& q) {
-    std::string text = "[";
-    for (const double c : {q.x, q.y, q.z, q.w}) {
-        if (text.size() > 1) text += ", ";
-        text += text::formatNumber(c);
-    }
-    text += ']';
-    return text;
-}
-
 std::optional<FieldError> checkObstacle(const ObstacleSpec& obstacle, std::size_t index) {
     const std::string path = text::elementPath("obstacles", index);
     if (std::optional<FieldError> e = validate(obstacle.shape))
         return FieldError{text::joinPath(path, e->field), e->message};
-    const Vec3& p = obstacle.position;
-    for (int c = 0; c < 3; ++c)
-        if (!(std::abs(p[c]) <= kMaxCoordinate))  // false for NaN
-            return FieldError{text::elementPath(path + ".position", static_cast<std::size_t>(c)),
-                              "expected a number " + rangeText(-kMaxCoordinate, kMaxCoordinate) +
-                                  ", found " + text::formatNumber(p[c])};
-    const Quat& q = obstacle.rotation;
-    if (q.w == 0.0 && q.x == 0.0 && q.y == 0.0 && q.z == 0.0)
-        return FieldError{
-            path + ".rotation",
-            "must not be the zero quaternion; expected a unit quaternion [x, y, z, w]"};
-    if (!isUnit(q, kUnitQuaternionTolerance))
-        return FieldError{path + ".rotation",
-                          "expected a unit quaternion [x, y, z, w], found " + quatText(q)};
-    return std::nullopt;
+    return validatePlacement(obstacle.position, obstacle.rotation, path);
 }
 
 }  // namespace

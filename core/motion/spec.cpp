@@ -38,26 +38,6 @@ std::string quatText(const Quat& q) {
     return text;
 }
 
-std::optional<FieldError> checkKeyPose(const KeyPose& keyPose, std::size_t index) {
-    const std::string path = text::elementPath("keyposes", index);
-    const Vec3& p = keyPose.position;
-    for (int c = 0; c < 3; ++c)
-        if (!(std::abs(p[c]) <= kMaxCoordinate))  // false for NaN
-            return FieldError{text::elementPath(path + ".position", static_cast<std::size_t>(c)),
-                              "expected a number from " + text::formatNumber(-kMaxCoordinate) +
-                                  " to " + text::formatNumber(kMaxCoordinate) + ", found " +
-                                  text::formatNumber(p[c])};
-    const Quat& q = keyPose.rotation;
-    if (q.w == 0.0 && q.x == 0.0 && q.y == 0.0 && q.z == 0.0)
-        return FieldError{
-            path + ".rotation",
-            "must not be the zero quaternion; expected a unit quaternion [x, y, z, w]"};
-    if (!isUnit(q, kUnitQuaternionTolerance))
-        return FieldError{path + ".rotation",
-                          "expected a unit quaternion [x, y, z, w], found " + quatText(q)};
-    return std::nullopt;
-}
-
 // Either every key pose has a time or none has; times are in [0, kMaxKeyTime] and strictly
 // increasing.
 std::optional<FieldError> checkTimes(const std::vector<KeyPose>& keyPoses) {
@@ -100,13 +80,34 @@ std::optional<Scheme> schemeFromName(std::string_view name) {
     return valueOf(kSchemeNames, name);
 }
 
+std::optional<FieldError> validatePlacement(const Vec3& position, const Quat& rotation,
+                                            const std::string& path) {
+    for (int c = 0; c < 3; ++c)
+        if (!(std::abs(position[c]) <= kMaxCoordinate))  // false for NaN
+            return FieldError{text::elementPath(path + ".position", static_cast<std::size_t>(c)),
+                              "expected a number from " + text::formatNumber(-kMaxCoordinate) +
+                                  " to " + text::formatNumber(kMaxCoordinate) + ", found " +
+                                  text::formatNumber(position[c])};
+    const Quat& q = rotation;
+    if (q.w == 0.0 && q.x == 0.0 && q.y == 0.0 && q.z == 0.0)
+        return FieldError{
+            path + ".rotation",
+            "must not be the zero quaternion; expected a unit quaternion [x, y, z, w]"};
+    if (!isUnit(q, kUnitQuaternionTolerance))
+        return FieldError{path + ".rotation",
+                          "expected a unit quaternion [x, y, z, w], found " + quatText(q)};
+    return std::nullopt;
+}
+
 std::optional<FieldError> validate(const MotionSpec& spec) {
     if (spec.keyPoses.size() < static_cast<std::size_t>(kMinKeyPoses))
         return FieldError{"keyposes", "expected at least " + std::to_string(kMinKeyPoses) +
                                           " key poses, found " +
                                           std::to_string(spec.keyPoses.size())};
     for (std::size_t i = 0; i < spec.keyPoses.size(); ++i)
-        if (auto e = checkKeyPose(spec.keyPoses[i], i)) return e;
+        if (auto e = validatePlacement(spec.keyPoses[i].position, spec.keyPoses[i].rotation,
+                                       text::elementPath("keyposes", i)))
+            return e;
     if (auto e = checkTimes(spec.keyPoses)) return e;
     if (!known(kInterpolationNames, spec.interpolation))
         return FieldError{"interpolation",

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -96,5 +97,12 @@ struct MotionSpec {
 // nothing; its field is the path inside the preset's "motion" section ("keyposes[2].rotation",
 // "levels"). O(key poses); allocates only for an error.
 std::optional<FieldError> validate(const MotionSpec& spec);
+
+// The rules of a placement, a key pose's or an obstacle's: every coordinate of position within
+// +-kMaxCoordinate (NaN is outside) and a unit rotation (not zero; within
+// kUnitQuaternionTolerance). The first problem, its field under path ("keyposes[2].rotation",
+// "obstacles[0].position[1]"), or nothing.
+std::optional<FieldError> validatePlacement(const Vec3& position, const Quat& rotation,
+                                            const std::string& path);
 
 }  // namespace motionlab

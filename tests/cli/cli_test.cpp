@@ -54,7 +54,7 @@ std::string readFile(const fs::path& p) {
 }
 
 class CliTest : public ::testing::Test {
-  protected:
+  public:
     void SetUp() override {
         dir_ = fs::temp_directory_path() /
                ("motionlab-cli-test-" + std::to_string(::getpid()) + "-" +
@@ -93,7 +93,9 @@ class CliTest : public ::testing::Test {
     static std::string preset(const std::string& name) {
         return (kSourceDir / "presets" / name).string();
     }
+    const fs::path& dir() const { return dir_; }
 
+  protected:
     fs::path dir_;
 };
 
@@ -1414,26 +1416,31 @@ TEST_F(CliTest, ContactRefusesDecoupledMotionsPresetsWithoutMotionsAndBadOptions
     }
 }
 
-TEST_F(CliTest, ContactNamesAMissingOrMalformedObjFileAndItsLine) {
-    const fs::path missing = writePreset(
+// A missing OBJ (the moving object's) and a malformed one (an obstacle's, vertex index 0 on line
+// 4: OBJ counts from 1) make command fail with the preset's field, the OBJ file and its line.
+void expectObjErrors(CliTest& t, const std::string& command) {
+    const fs::path missing = t.writePreset(
         "missing.json", contactPreset(kSlidingKeyPoses, R"({"mesh":"nowhere.obj"})", "[]"));
-    const RunResult m = run({"contact", missing.string()});
-    EXPECT_EQ(m.exitCode, 2);
-    EXPECT_EQ(m.out, "");
+    const RunResult m = t.run({command, missing.string()});
+    EXPECT_EQ(m.exitCode, 2) << command;
+    EXPECT_EQ(m.out, "") << command;
     EXPECT_NE(m.err.find("motion.object"), std::string::npos) << m.err;
     EXPECT_NE(m.err.find("nowhere.obj"), std::string::npos) << m.err;
-    // Vertex index 0 on line 4 (OBJ counts from 1).
-    std::ofstream(dir_ / "bad.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 0\n";
-    const fs::path bad = writePreset(
+    std::ofstream(t.dir() / "bad.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 0\n";
+    const fs::path bad = t.writePreset(
         "bad.json",
         contactPreset(kSlidingKeyPoses, kUnitBox,
                       R"([{"mesh":"bad.obj","position":[5,0,0],"rotation":[0,0,0,1]}])"));
-    const RunResult b = run({"contact", bad.string()});
-    EXPECT_EQ(b.exitCode, 2);
-    EXPECT_EQ(b.out, "");
+    const RunResult b = t.run({command, bad.string()});
+    EXPECT_EQ(b.exitCode, 2) << command;
+    EXPECT_EQ(b.out, "") << command;
     EXPECT_NE(b.err.find("scene.obstacles[0]"), std::string::npos) << b.err;
     // The OBJ file as resolved, and its line: "<folder>/bad.obj:4: ...".
-    EXPECT_NE(b.err.find((dir_ / "bad.obj").string() + ":4: "), std::string::npos) << b.err;
+    EXPECT_NE(b.err.find((t.dir() / "bad.obj").string() + ":4: "), std::string::npos) << b.err;
+}
+
+TEST_F(CliTest, ContactNamesAMissingOrMalformedObjFileAndItsLine) {
+    expectObjErrors(*this, "contact");
 }
 
 TEST_F(CliStdinTest, ContactReadsThePresetFromStandardInputAndItsObjFilesFromTheWorkingFolder) {
@@ -1525,21 +1532,6 @@ TEST_F(CliTest, ValidateReadsTheMeshesAndNamesAMissingOrMalformedObjFile) {
     ASSERT_EQ(g.exitCode, 0) << g.err;
     EXPECT_NE(g.out.find("; a box object and 2 obstacles (36 triangles)"), std::string::npos)
         << g.out;
-    // The JSON is valid but its OBJ file is not there: not a usable preset.
-    const fs::path missing = writePreset(
-        "missing.json", contactPreset(kSlidingKeyPoses, R"({"mesh":"nowhere.obj"})", "[]"));
-    const RunResult m = run({"validate", missing.string()});
-    EXPECT_EQ(m.exitCode, 2);
-    EXPECT_EQ(m.out, "");
-    EXPECT_NE(m.err.find("motion.object"), std::string::npos) << m.err;
-    EXPECT_NE(m.err.find("nowhere.obj"), std::string::npos) << m.err;
-    std::ofstream(dir_ / "bad.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 0\n";
-    const fs::path bad = writePreset(
-        "bad.json",
-        contactPreset(kSlidingKeyPoses, kUnitBox,
-                      R"([{"mesh":"bad.obj","position":[5,0,0],"rotation":[0,0,0,1]}])"));
-    const RunResult b = run({"validate", bad.string()});
-    EXPECT_EQ(b.exitCode, 2);
-    EXPECT_NE(b.err.find("scene.obstacles[0]"), std::string::npos) << b.err;
-    EXPECT_NE(b.err.find((dir_ / "bad.obj").string() + ":4: "), std::string::npos) << b.err;
+    // The JSON is valid but an OBJ file is missing or malformed: not a usable preset.
+    expectObjErrors(*this, "validate");
 }

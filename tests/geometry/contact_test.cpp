@@ -32,9 +32,7 @@ Pose at(const Vec3& position, const Quat& rotation = Quat(1, 0, 0, 0)) {
 
 // The rigid motion "rotate by angle about the line (point, axis)".
 Pose turnAbout(const Vec3& point, const Vec3& axis, double angle) {
-    Pose d = Pose::fromPositionRotation(Vec3(0), axisAngle(axis, angle));
-    d.O = point - d.transformVector(point);
-    return d;
+    return test::screwDisplacement(point, axis, angle);
 }
 
 // The rotation that takes the cube's diagonal (1, 1, 1) to +z.

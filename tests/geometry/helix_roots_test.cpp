@@ -16,15 +16,9 @@
 using namespace motionlab;
 using motionlab::test::axisAngle;
 using motionlab::test::Random;
+using motionlab::test::screwDisplacement;
 
 namespace {
-
-// The rigid motion "rotate by angle about the line (point, axis), then move distance along it".
-Pose screwDisplacement(const Vec3& point, const Vec3& axis, double angle, double distance) {
-    Pose d = Pose::fromPositionRotation(Vec3(0), axisAngle(axis, angle));
-    d.O = point - d.transformVector(point) + distance * glm::normalize(axis);
-    return d;
-}
 
 enum class Family { Generic, SmallAngle, Translation, Rotation, HalfTurn };
 

@@ -15,15 +15,9 @@ using namespace motionlab;
 using motionlab::test::axisAngle;
 using motionlab::test::poseDistance;
 using motionlab::test::Random;
+using motionlab::test::screwDisplacement;
 
 namespace {
-
-// The rigid motion "rotate by angle about the line (point, axis), then move distance along it".
-Pose screwDisplacement(const Vec3& point, const Vec3& axis, double angle, double distance) {
-    Pose d = Pose::fromPositionRotation(Vec3(0), axisAngle(axis, angle));
-    d.O = point - d.transformVector(point) + distance * glm::normalize(axis);
-    return d;
-}
 
 double scaleOf(const Pose& a, const Pose& b) {
     return std::max({1.0, glm::length(a.O), glm::length(b.O)});

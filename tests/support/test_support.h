@@ -52,6 +52,15 @@ inline Quat axisAngle(const Vec3& axis, double angle) {
     return Quat(std::cos(angle / 2), s * k.x, s * k.y, s * k.z);
 }
 
+// The rigid motion "rotate by angle about the line (point, axis), then move distance along it":
+// the displacement of a screw with that axis, angle and distance.
+inline Pose screwDisplacement(const Vec3& point, const Vec3& axis, double angle,
+                              double distance = 0.0) {
+    Pose d = Pose::fromPositionRotation(Vec3(0), axisAngle(axis, angle));
+    d.O = point - d.transformVector(point) + distance * glm::normalize(axis);
+    return d;
+}
+
 // The distance between two rotations as quaternions, whichever sign each has: the 1-norm of
 // a - b or of a + b, the smaller.
 inline double quatDistance(const Quat& a, const Quat& b) {
