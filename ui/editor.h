@@ -10,6 +10,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
@@ -310,6 +311,25 @@ class Editor {
     void drawObjectPanel();
     // The shape's fields (size, radius, subdivision, scale, file); edits go into the open edit.
     bool drawShapeFields(ShapeSpec& shape, const char* undoLabel);
+    // A placement's position and rotation fields (a key pose's, an obstacle's): position x, y, z,
+    // then the rotation as Euler angles in degrees about world X, then Y, then Z. ids holds the
+    // six ImGui ids, item the prefix of the names noteItem records ("key" gives "key.x",
+    // "key.rx"), undo the two undo labels; editingEuler keeps the angles being dragged, so that
+    // they do not jump through the quaternion. target gives the position and rotation to edit in
+    // the document's preset.
+    struct PlacementFields {
+        std::array<const char*, 6> ids;
+        const char* item;
+        const char* positionUndo;
+        const char* rotationUndo;
+    };
+    struct PlacementTarget {
+        Vec3* position;
+        Quat* rotation;
+    };
+    void drawPlacementFields(const PlacementFields& fields, const Vec3& position,
+                             const Quat& rotation, std::optional<Vec3>& editingEuler,
+                             const std::function<PlacementTarget(Preset&)>& target);
     std::filesystem::path meshFolder() const;
     // Names every relative OBJ file of the object and the obstacles for newFolder instead of
     // oldFolder (relative when inside it, else absolute), as one undo step; false when nothing

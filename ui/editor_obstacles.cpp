@@ -640,39 +640,16 @@ void Editor::drawObstaclePanel() {
     ShapeSpec shape = current.shape;
     if (drawShapeFields(shape, "Edit obstacle shape"))
         doc.mutablePreset().scene->obstacles[j].shape = shape;
-    ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x / 3.0f - 4.0f);
-    static constexpr std::array<const char*, 3> kPositionIds = {"##ox", "##oy", "##oz"};
-    for (int c = 0; c < 3; ++c) {
-        double v = current.position[c];
-        if (c > 0) ImGui::SameLine(0, 4);
-        if (dragDouble(kPositionIds[static_cast<std::size_t>(c)], v, 0.01f,
-                       c == 0 ? "x %.3f" : (c == 1 ? "y %.3f" : "z %.3f"))) {
-            doc.beginEdit();
-            doc.mutablePreset().scene->obstacles[j].position[c] = v;
-        }
-        trackEdit(doc, "Edit obstacle position");
-        noteItem(std::string("obstacle.") + "xyz"[c]);
-    }
-    Vec3 euler = editingObstacleEuler_.value_or(eulerFromQuat(current.rotation) * kDegrees);
-    bool anyActive = false;
-    static constexpr std::array<const char*, 3> kEulerIds = {"##orx", "##ory", "##orz"};
-    for (int c = 0; c < 3; ++c) {
-        if (c > 0) ImGui::SameLine(0, 4);
-        double v = euler[c];
-        if (dragDouble(kEulerIds[static_cast<std::size_t>(c)], v, 0.5f,
-                       c == 0 ? "rx %.1f" : (c == 1 ? "ry %.1f" : "rz %.1f"))) {
-            euler[c] = v;
-            editingObstacleEuler_ = euler;
-            doc.beginEdit();
-            doc.mutablePreset().scene->obstacles[j].rotation = quatFromEuler(euler / kDegrees);
-        }
-        anyActive = anyActive || ImGui::IsItemActive();
-        noteItem(std::string("obstacle.r") + "xyz"[c]);
-        if (ImGui::IsItemActivated()) editingObstacleEuler_ = euler;
-        trackEdit(doc, "Edit obstacle rotation");
-    }
-    if (!anyActive) editingObstacleEuler_.reset();
-    ImGui::PopItemWidth();
+    static constexpr PlacementFields kObstacleFields = {
+        {"##ox", "##oy", "##oz", "##orx", "##ory", "##orz"},
+        "obstacle",
+        "Edit obstacle position",
+        "Edit obstacle rotation"};
+    drawPlacementFields(kObstacleFields, current.position, current.rotation, editingObstacleEuler_,
+                        [j](Preset& p) {
+                            ObstacleSpec& o = p.scene->obstacles[j];
+                            return PlacementTarget{&o.position, &o.rotation};
+                        });
     ImGui::PopID();
 }
 

@@ -166,41 +166,13 @@ void Editor::drawKeyPosePanel() {
     } else {
         ImGui::Text("Key pose %d", selected);
     }
-    ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x / 3.0f - 4.0f);
-    static constexpr std::array<const char*, 3> kPositionIds = {"##px", "##py", "##pz"};
-    for (int c = 0; c < 3; ++c) {
-        double v = current.position[c];
-        if (c > 0) ImGui::SameLine(0, 4);
-        if (dragDouble(kPositionIds[static_cast<std::size_t>(c)], v, 0.01f,
-                       c == 0 ? "x %.3f" : (c == 1 ? "y %.3f" : "z %.3f"))) {
-            doc.beginEdit();
-            doc.mutablePreset().motion.keyPoses[static_cast<std::size_t>(selected)].position[c] = v;
-        }
-        trackEdit(doc, "Edit position");
-        noteItem(std::string("key.") + "xyz"[c]);
-    }
-    // Rotation as Euler angles in degrees (about world X, then Y, then Z), stored as a quaternion.
-    Vec3 euler = editingEuler_.value_or(eulerFromQuat(current.rotation) * kDegrees);
-    bool anyActive = false;
-    static constexpr std::array<const char*, 3> kEulerIds = {"##rx", "##ry", "##rz"};
-    for (int c = 0; c < 3; ++c) {
-        if (c > 0) ImGui::SameLine(0, 4);
-        double v = euler[c];
-        if (dragDouble(kEulerIds[static_cast<std::size_t>(c)], v, 0.5f,
-                       c == 0 ? "rx %.1f" : (c == 1 ? "ry %.1f" : "rz %.1f"))) {
-            euler[c] = v;
-            editingEuler_ = euler;
-            doc.beginEdit();
-            doc.mutablePreset().motion.keyPoses[static_cast<std::size_t>(selected)].rotation =
-                quatFromEuler(euler / kDegrees);
-        }
-        anyActive = anyActive || ImGui::IsItemActive();
-        noteItem(std::string("key.r") + "xyz"[c]);
-        if (ImGui::IsItemActivated()) editingEuler_ = euler;
-        trackEdit(doc, "Edit rotation");
-    }
-    if (!anyActive) editingEuler_.reset();
-    ImGui::PopItemWidth();
+    static constexpr PlacementFields kKeyPoseFields = {
+        {"##px", "##py", "##pz", "##rx", "##ry", "##rz"}, "key", "Edit position", "Edit rotation"};
+    drawPlacementFields(kKeyPoseFields, current.position, current.rotation, editingEuler_,
+                        [selected](Preset& p) {
+                            KeyPose& key = p.motion.keyPoses[static_cast<std::size_t>(selected)];
+                            return PlacementTarget{&key.position, &key.rotation};
+                        });
     ImGui::PushTextWrapPos(0.0f);
     ImGui::TextDisabled("Rotation in degrees about world X, then Y, then Z.");
     ImGui::PopTextWrapPos();
@@ -794,6 +766,44 @@ void Editor::drawPlots() {
          linearSpeed_, IM_COL32(255, 170, 60, 255));
     plot("##angular", "plot.angular", perSecond ? "angular speed (rad/s)" : "angular speed (rad/u)",
          angularSpeed_, IM_COL32(120, 200, 255, 255));
+}
+
+void Editor::drawPlacementFields(const PlacementFields& fields, const Vec3& position,
+                                 const Quat& rotation, std::optional<Vec3>& editingEuler,
+                                 const std::function<PlacementTarget(Preset&)>& target) {
+    Document& doc = document_;
+    const std::string item = fields.item;
+    ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x / 3.0f - 4.0f);
+    for (int c = 0; c < 3; ++c) {
+        double v = position[c];
+        if (c > 0) ImGui::SameLine(0, 4);
+        if (dragDouble(fields.ids[static_cast<std::size_t>(c)], v, 0.01f,
+                       c == 0 ? "x %.3f" : (c == 1 ? "y %.3f" : "z %.3f"))) {
+            doc.beginEdit();
+            (*target(doc.mutablePreset()).position)[c] = v;
+        }
+        trackEdit(doc, fields.positionUndo);
+        noteItem(item + "." + "xyz"[c]);
+    }
+    Vec3 euler = editingEuler.value_or(eulerFromQuat(rotation) * kDegrees);
+    bool anyActive = false;
+    for (int c = 0; c < 3; ++c) {
+        if (c > 0) ImGui::SameLine(0, 4);
+        double v = euler[c];
+        if (dragDouble(fields.ids[static_cast<std::size_t>(3 + c)], v, 0.5f,
+                       c == 0 ? "rx %.1f" : (c == 1 ? "ry %.1f" : "rz %.1f"))) {
+            euler[c] = v;
+            editingEuler = euler;
+            doc.beginEdit();
+            *target(doc.mutablePreset()).rotation = quatFromEuler(euler / kDegrees);
+        }
+        anyActive = anyActive || ImGui::IsItemActive();
+        noteItem(item + ".r" + "xyz"[c]);
+        if (ImGui::IsItemActivated()) editingEuler = euler;
+        trackEdit(doc, fields.rotationUndo);
+    }
+    if (!anyActive) editingEuler.reset();
+    ImGui::PopItemWidth();
 }
 
 }  // namespace motionlab::ui

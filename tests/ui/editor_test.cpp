@@ -17,6 +17,7 @@ using namespace motionlab;
 using motionlab::test::HeadlessEditor;
 using motionlab::test::poseDistance;
 using motionlab::test::rotationAngle;
+using motionlab::test::typeIntoField;
 using ui::GizmoHandle;
 namespace fs = std::filesystem;
 
@@ -49,20 +50,6 @@ glm::vec2 project(ui::Editor& e, const glm::dvec3& w) {
     glm::vec2 p;
     EXPECT_TRUE(e.camera().project(w, e.viewport(), p));
     return p;
-}
-
-// Types text into the drag field at p as a user does: Ctrl+click turns it into a text field,
-// Ctrl+A selects what it shows, the text replaces it and Enter commits it.
-void typeIntoField(HeadlessEditor& h, const glm::vec2& p, const std::string& text) {
-    h.frame(h.state(p, false, {ui::key::LeftControl}));
-    h.frame(h.state(p, true, {ui::key::LeftControl}));
-    h.frame(h.state(p, false, {ui::key::LeftControl}));
-    h.press({ui::key::LeftControl, ui::key::A});
-    ui::ReplayFrame typing = h.state(p);
-    typing.text = text;
-    h.frame(typing);
-    h.press({ui::key::Enter});
-    h.frame();
 }
 
 // The drag plane the gizmo documents for an axis handle: through the pivot, containing the

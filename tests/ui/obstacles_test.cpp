@@ -17,6 +17,7 @@
 
 using namespace motionlab;
 using motionlab::test::HeadlessEditor;
+using motionlab::test::typeIntoField;
 namespace fs = std::filesystem;
 
 namespace {
@@ -540,4 +541,40 @@ TEST_F(ObstaclesTest, AKeyPoseGhostOfTheObjectsMeshIsPickedByItsTriangles) {
     h.frame();
     h.click(onGhost);
     EXPECT_EQ(e.document().selected(), 1);
+}
+
+TEST_F(ObstaclesTest, TypingAPositionOrARotationMovesTheObstacleAndTheContact) {
+    // The wall of contactPreset (1 x 2 x 2) moved to x = -2.5: the faces meet when the moving
+    // unit box's centre is at -3.5. Turned 90 degrees about z it is 2 wide along x: at -4.
+    HeadlessEditor h;
+    ASSERT_TRUE(h.editor().open(write("typed.json", contactPreset())));
+    ui::Editor& e = h.editor();
+    e.selectObstacle(0);
+    h.frame();
+    const std::optional<ui::Rect> x = e.itemRect("obstacle.x");
+    ASSERT_TRUE(x);
+    typeIntoField(h, x->center(), "-2.5");
+    EXPECT_EQ(e.document().preset().scene->obstacles[0].position.x, -2.5);
+    EXPECT_EQ(e.document().undoLabel(), "Edit obstacle position");
+    h.frame();
+    ASSERT_TRUE(e.contact());
+    EXPECT_NEAR(e.contact()->u, (-3.5 + 5.0) / 10.0, 1e-9);
+
+    const std::optional<ui::Rect> rz = e.itemRect("obstacle.rz");
+    ASSERT_TRUE(rz);
+    typeIntoField(h, rz->center(), "90");
+    const Quat q = e.document().preset().scene->obstacles[0].rotation;
+    EXPECT_NEAR(std::abs(q.w), std::sqrt(0.5), 1e-12);
+    EXPECT_NEAR(std::abs(q.z), std::sqrt(0.5), 1e-12);
+    EXPECT_EQ(e.document().undoLabel(), "Edit obstacle rotation");
+    h.frame();
+    ASSERT_TRUE(e.contact());
+    EXPECT_NEAR(e.contact()->u, (-4.0 + 5.0) / 10.0, 1e-9);
+
+    e.document().undo();
+    e.document().undo();
+    h.frame();
+    EXPECT_EQ(e.document().preset().scene->obstacles[0].position, Vec3(0.0));
+    ASSERT_TRUE(e.contact());
+    EXPECT_NEAR(e.contact()->u, expectedContactU(-5.0), 1e-9);
 }

@@ -96,4 +96,18 @@ class HeadlessEditor {
     glm::vec2 mouse_{640.0f, 360.0f};
 };
 
+// Types text into the drag field at p as a user does: Ctrl+click turns it into a text field,
+// Ctrl+A selects what it shows, the text replaces it and Enter commits it.
+inline void typeIntoField(HeadlessEditor& h, const glm::vec2& p, const std::string& text) {
+    h.frame(h.state(p, false, {ui::key::LeftControl}));
+    h.frame(h.state(p, true, {ui::key::LeftControl}));
+    h.frame(h.state(p, false, {ui::key::LeftControl}));
+    h.press({ui::key::LeftControl, ui::key::A});
+    ui::ReplayFrame typing = h.state(p);
+    typing.text = text;
+    h.frame(typing);
+    h.press({ui::key::Enter});
+    h.frame();
+}
+
 }  // namespace motionlab::test
