@@ -328,20 +328,12 @@ void ContactSolver::scanScrew(const Screw& screw, const TriMesh& object,
                 obstacles.triangles_[static_cast<std::size_t>(index)];
             if (!overlap(tri.box, query)) return true;
             const Vec3& nrm = tri.normal;
-            HelixPlaneFunction f;
-            f.f0 = glm::dot(nrm, arc.x) - tri.offset;
-            f.B = glm::dot(nrm, arc.axial);
-            f.alpha = glm::dot(nrm, arc.W);
-            f.beta = glm::dot(nrm, arc.V);
-            f.b = b;
-            f.scale = std::abs(glm::dot(nrm, arc.x)) + std::abs(tri.offset);
+            const HelixPlaneFunction f = detail::planeDistance(arc, b, nrm, tri.offset);
             const double w1 = std::min(out.tMax, static_cast<double>(k + 1) / windows);
             detail::forEachHelixPlaneRoot(f, w0, w1, [&](double t) {
                 const Vec3 x = arc.at(b, t);
                 if (!detail::pointInTriangle(x, tri.v0, tri.v1, tri.v2)) return true;
-                const double curvature =
-                    -b * (f.alpha * std::cos(b * t) + f.beta * std::sin(b * t));
-                const double side = sideBefore(f.derivative(t), curvature);
+                const double side = sideBefore(f.derivative(t), f.secondDerivative(t));
                 Contact c;
                 c.t = t;
                 c.kind = ContactKind::VertexFace;
@@ -377,19 +369,11 @@ void ContactSolver::scanScrew(const Screw& screw, const TriMesh& object,
                 obstacles.vertices_[static_cast<std::size_t>(index)];
             if (!detail::contains(box, vertex.x)) return true;
             const HelixArc arc = detail::helixArc(rates, vertex.x).inverse();
-            HelixPlaneFunction f;
-            f.f0 = glm::dot(nrm, arc.x) - offset;
-            f.B = glm::dot(nrm, arc.axial);
-            f.alpha = glm::dot(nrm, arc.W);
-            f.beta = glm::dot(nrm, arc.V);
-            f.b = b;
-            f.scale = std::abs(glm::dot(nrm, arc.x)) + std::abs(offset);
+            const HelixPlaneFunction f = detail::planeDistance(arc, b, nrm, offset);
             const double w1 = std::min(out.tMax, static_cast<double>(k + 1) / windows);
             detail::forEachHelixPlaneRoot(f, w0, w1, [&](double t) {
                 if (!detail::pointInTriangle(arc.at(b, t), p0, p1, p2)) return true;
-                const double curvature =
-                    -b * (f.alpha * std::cos(b * t) + f.beta * std::sin(b * t));
-                const double side = sideBefore(f.derivative(t), curvature);
+                const double side = sideBefore(f.derivative(t), f.secondDerivative(t));
                 Contact c;
                 c.t = t;
                 c.kind = ContactKind::FaceVertex;

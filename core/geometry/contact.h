@@ -192,6 +192,7 @@ struct HelixPlaneFunction {
 
     double operator()(double t) const;
     double derivative(double t) const;
+    double secondDerivative(double t) const;
 };
 // f for the point p (world, at t = 0) moved by screw, against the plane n.X = h (n unit).
 HelixPlaneFunction helixPlaneFunction(const Screw& screw, const Vec3& p, const Vec3& n, double h);

@@ -137,6 +137,17 @@ inline HelixArc helixArc(const ScrewRates& r, const Vec3& x) {
     h.W = glm::cross(h.V, r.K);
     return h;
 }
+// The signed distance of the arc's point to the plane n.X = h (n unit) as a function of t.
+inline HelixPlaneFunction planeDistance(const HelixArc& arc, double b, const Vec3& n, double h) {
+    HelixPlaneFunction f;
+    f.f0 = glm::dot(n, arc.x) - h;
+    f.B = glm::dot(n, arc.axial);
+    f.alpha = glm::dot(n, arc.W);
+    f.beta = glm::dot(n, arc.V);
+    f.b = b;
+    f.scale = std::abs(glm::dot(n, arc.x)) + std::abs(h);
+    return f;
+}
 // A box that holds the arc for t in [0, 1] (b <= pi): the arc across the axis lies within its
 // sagitta of its chord, and the advance along the axis is added as a Minkowski sum.
 Box3 helixArcBox(const HelixArc& h, double b, double margin);

@@ -63,17 +63,13 @@ double HelixPlaneFunction::derivative(double t) const {
     return B - alpha * std::sin(b * t) + beta * std::cos(b * t);
 }
 
+double HelixPlaneFunction::secondDerivative(double t) const {
+    return -b * (alpha * std::cos(b * t) + beta * std::sin(b * t));
+}
+
 HelixPlaneFunction helixPlaneFunction(const Screw& screw, const Vec3& p, const Vec3& n, double h) {
     const detail::ScrewRates rates = detail::screwRates(screw);
-    const detail::HelixArc arc = detail::helixArc(rates, p);
-    HelixPlaneFunction f;
-    f.f0 = glm::dot(n, p) - h;
-    f.B = glm::dot(n, arc.axial);
-    f.alpha = glm::dot(n, arc.W);
-    f.beta = glm::dot(n, arc.V);
-    f.b = rates.b;
-    f.scale = std::abs(glm::dot(n, p)) + std::abs(h);
-    return f;
+    return detail::planeDistance(detail::helixArc(rates, p), rates.b, n, h);
 }
 
 int helixPlaneRoots(const HelixPlaneFunction& f, double t0, double t1, std::span<double> out) {

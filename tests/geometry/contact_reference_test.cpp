@@ -222,38 +222,29 @@ Tally compareWithReference(std::uint64_t seed, int count, int keyPoses,
     return tally;
 }
 
+// The comparison is not vacuous (the cases are placed so that many touch) and nearly every
+// touch agrees to 1e-9 (the others are earlier exact touches, checked as real in
+// compareWithReference); prints the tally.
+void expectMostlyAgreement(const char* what, const Tally& t) {
+    EXPECT_GE(t.referenceHits, t.cases / 4) << what;
+    EXPECT_GE(t.agreed, t.referenceHits * 9 / 10) << what;
+    std::cout << what << ": " << t.cases << " cases, " << t.referenceHits
+              << " touch in the reference, " << t.agreed << " agree (worst " << t.worstAgreement
+              << "), " << t.earlierTouches << " exact earlier, " << t.touchesOnlyExact
+              << " exact only\n";
+}
+
 }  // namespace
 
 TEST(ContactReference, AgreesWithTheSolverOnRandomBoxesAndSpheresAlongSingleScrews) {
-    const Tally t = compareWithReference(12, 300, 2);
-    // The cases are placed so that many touch: the comparison is not vacuous.
-    EXPECT_GE(t.referenceHits, t.cases / 4);
-    EXPECT_GE(t.agreed, t.referenceHits * 9 / 10);
-    std::cout << "single screws: " << t.cases << " cases, " << t.referenceHits
-              << " touch in the reference, " << t.agreed << " agree (worst " << t.worstAgreement
-              << "), " << t.earlierTouches << " exact earlier, " << t.touchesOnlyExact
-              << " exact only\n";
+    expectMostlyAgreement("single screws", compareWithReference(12, 300, 2));
 }
 
 TEST(ContactReference, AgreesWithTheSolverOnRandomBoxesAndSpheresAlongPolyscrews) {
-    const Tally t = compareWithReference(1212, 300, 0);
-    EXPECT_GE(t.referenceHits, t.cases / 4);
-    EXPECT_GE(t.agreed, t.referenceHits * 9 / 10);
-    std::cout << "polyscrews: " << t.cases << " cases, " << t.referenceHits
-              << " touch in the reference, " << t.agreed << " agree (worst " << t.worstAgreement
-              << "), " << t.earlierTouches << " exact earlier, " << t.touchesOnlyExact
-              << " exact only\n";
+    expectMostlyAgreement("polyscrews", compareWithReference(1212, 300, 0));
 }
 
 TEST(ContactReference, AgreesWithTheSolverOnPureTranslationsAndPureRotations) {
-    for (const CaseMotion motion : {CaseMotion::Translation, CaseMotion::Rotation}) {
-        const Tally t =
-            compareWithReference(motion == CaseMotion::Translation ? 7 : 8, 100, 0, motion);
-        EXPECT_GE(t.referenceHits, t.cases / 4);
-        EXPECT_GE(t.agreed, t.referenceHits * 9 / 10);
-        std::cout << (motion == CaseMotion::Translation ? "translations: " : "rotations: ")
-                  << t.cases << " cases, " << t.referenceHits << " touch in the reference, "
-                  << t.agreed << " agree (worst " << t.worstAgreement << "), " << t.earlierTouches
-                  << " exact earlier, " << t.touchesOnlyExact << " exact only\n";
-    }
+    expectMostlyAgreement("translations", compareWithReference(7, 100, 0, CaseMotion::Translation));
+    expectMostlyAgreement("rotations", compareWithReference(8, 100, 0, CaseMotion::Rotation));
 }
