@@ -8,11 +8,12 @@
 #   math    types, quaternions, poses, SE(3), parallel   (GLM, OpenMP)
 #   motion  key poses, screws, subdivision, analysis     <- math, text
 #   bugs    the walking-bug world                        <- math, text
-#   geometry meshes, shapes, OBJ files, contact          <- motion (tinyobjloader inside)
+#   geometry meshes, shapes, OBJ files, contact, sweeps, Twister <- motion (tinyobjloader,
+#            OpenVDB inside)
 #   preset  the file format of motion, bugs and the view <- motion, bugs, geometry
 #   drive   paths and recordings that steer bugs         <- bugs, motion
 #
-# Later rooms: sweeps and Twister in geometry; export <- preset, geometry.
+# Later rooms: export <- preset, geometry.
 
 set(MOTIONLAB_CORE_INCLUDE_ROOT ${CMAKE_CURRENT_BINARY_DIR}/include)
 
@@ -53,7 +54,7 @@ motionlab_core_library(bugs
 
 motionlab_core_library(geometry
   SOURCES mesh.cpp shape.cpp obj_file.cpp contact.cpp helix_roots.cpp edge_roots.cpp
-          obstacle_bvh.cpp triangle_tests.cpp
+          obstacle_bvh.cpp triangle_tests.cpp sweep.cpp twister.cpp
   DEPENDS motionlab_motion motionlab_text
   PRIVATE_DEPENDS tinyobjloader::tinyobjloader_double)
 

@@ -9,6 +9,7 @@ MOTIONLAB_PACKAGES=(
   libglm-dev nlohmann-json3-dev
   googletest libgtest-dev libbenchmark-dev
   libtinyobjloader-dev libfcl-dev libccd-dev libeigen3-dev
+  libopenvdb-dev libboost-dev libtbb-dev
   libimgui-dev libglfw3-dev libstb-dev libgl-dev libgl1-mesa-dri
   xvfb xauth
   clang libclang-rt-14-dev libomp-dev

@@ -342,4 +342,33 @@ ObjReadResult readObjMesh(const std::filesystem::path& file, double scale) {
     }
 }
 
+std::string objText(const TriMesh& mesh, std::string_view comment) {
+    std::string out;
+    out.reserve(40 * mesh.positions.size() + 24 * mesh.triangles.size() + comment.size() + 16);
+    while (!comment.empty()) {
+        const std::size_t end = comment.find('\n');
+        out += "# ";
+        out += comment.substr(0, end);
+        out += '\n';
+        comment = end == std::string_view::npos ? std::string_view{} : comment.substr(end + 1);
+    }
+    for (const Vec3& p : mesh.positions) {
+        out += 'v';
+        for (int axis = 0; axis < 3; ++axis) {
+            out += ' ';
+            text::appendNumber(out, p[axis]);
+        }
+        out += '\n';
+    }
+    for (const auto& t : mesh.triangles) {
+        out += 'f';
+        for (const std::int32_t index : t) {
+            out += ' ';
+            out += std::to_string(index + 1);
+        }
+        out += '\n';
+    }
+    return out;
+}
+
 }  // namespace motionlab

@@ -44,4 +44,12 @@ ObjReadResult parseObjMesh(std::string_view text, const std::string& label, doub
 // unreadable file, or one larger than kMaxObjFileBytes, is an error. Never throws.
 ObjReadResult readObjMesh(const std::filesystem::path& file, double scale = 1.0);
 
+// The mesh as OBJ text: the comment lines ("# " before each line of comment, none when empty),
+// then one "v x y z" per position (each coordinate in the shortest form that reads back exactly)
+// and one "f a b c" per triangle (1-based). parseObjMesh reads it back to the same triangles (when
+// every vertex is used) and positions within a few ulps (tinyobjloader's number parser is not
+// correctly rounded; strtod reads every coordinate back exactly). Write it with
+// replaceFileAtomically (preset/atomic_file.h).
+std::string objText(const TriMesh& mesh, std::string_view comment = {});
+
 }  // namespace motionlab

@@ -10,6 +10,7 @@
 
 #include "bugs/spec.h"
 #include "geometry/shape.h"
+#include "geometry/twister.h"
 #include "motion/spec.h"
 #include "preset/diagnostic.h"
 #include "preset/view.h"
@@ -37,6 +38,8 @@ struct Preset {
     std::optional<ShapeSpec> object;
     // The "scene" section: static obstacles (docs/presets.md, "Objects and obstacles").
     std::optional<SceneSpec> scene;
+    // The "twister" section: a mesh and the handles that warp it (docs/twister.md).
+    std::optional<TwisterSpec> twister;
 
     bool hasMotion() const { return !motion.keyPoses.empty(); }
 };

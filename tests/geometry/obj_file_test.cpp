@@ -5,11 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "geometry/obj_file.h"
+#include "geometry/shape.h"
 #include "support/mesh_support.h"
 #include "support/test_support.h"
 
@@ -271,4 +273,29 @@ TEST(ObjFile, TheShippedBunnyIsNineClosedOutwardShellsAboutOneAndAHalfLong) {
     EXPECT_NEAR(box.hi.z - box.lo.z, 1.5, 0.1);           // nose to tail along Z
     EXPECT_GT(box.hi.y - box.lo.y, box.hi.x - box.lo.x);  // taller than wide (the ears)
     EXPECT_NEAR(box.hi.z + box.lo.z, 0.0, 1e-6);          // centred
+}
+
+TEST(ObjText, ReadsBackToTheSamePositionsAndTriangles) {
+    TriMesh mesh = makeIcosphere(0.7, 2);
+    mesh.positions[3] = Vec3(0.1, 1.0 / 3.0, -1e-17);  // digits that a fixed format would lose
+    const std::string text = objText(mesh, "a sphere\nsecond line");
+    EXPECT_EQ(text.rfind("# a sphere\n# second line\nv ", 0), 0u);
+    const ObjReadResult read = parseObjMesh(text, "sphere.obj");
+    ASSERT_TRUE(read.ok()) << read.error;
+    ASSERT_EQ(read.mesh->positions.size(), mesh.positions.size());
+    // tinyobjloader parses to within a few ulps; strtod, correctly rounded, reads back exactly.
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i)
+        for (int axis = 0; axis < 3; ++axis)
+            EXPECT_NEAR(read.mesh->positions[i][axis], mesh.positions[i][axis], 1e-15) << i;
+    EXPECT_EQ(read.mesh->triangles, mesh.triangles);
+    std::size_t at = text.find("\nv ");
+    for (const Vec3& p : mesh.positions) {
+        char* end = nullptr;
+        const char* s = text.c_str() + at + 3;
+        for (int axis = 0; axis < 3; ++axis) {
+            EXPECT_EQ(std::strtod(s, &end), p[axis]);
+            s = end;
+        }
+        at = text.find('\n', at + 1);
+    }
 }
