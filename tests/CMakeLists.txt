@@ -80,6 +80,7 @@ motionlab_test(geometry_tests LABEL core
     geometry/helix_roots_test.cpp
     geometry/contact_test.cpp
     geometry/contact_reference_test.cpp
+    geometry/twister_test.cpp
     support/alloc_counter.cpp
   LIBRARIES motionlab_geometry)
 

@@ -28,28 +28,46 @@ struct TwisterHandle {
     double radius = 1.0;  // r_h > 0
 };
 
-// The warp of a set of handles. assign() computes the twists once; apply() allocates nothing.
+// The first problem of a set of handles (at most kMaxTwisterHandles; each grab and current pose
+// valid (Pose::isValid), each radius finite and above 0), its field "handles[1].radius",
+// "handles[0].grab", "handles[0].pose"; or none.
+std::optional<FieldError> validate(std::span<const TwisterHandle> handles);
+
+// The warp of a set of handles (docs/twister.md): with d_h = |p - c_h| and phi as above,
+//   w_h(p) = phi(d_h / r_h) prod_{k != h} d_k^2 / sum_j prod_{k != j} d_k^2,
+// which is phi(d / r) for one handle and phi(d_1 / r_1) d_2^2 / (d_1^2 + d_2^2) for two. At a
+// grab point w_h = 1 and the others 0, and every weight's gradient vanishes there, so the grab
+// point moves to the handle's current position and the warp's Jacobian there is the rotation of
+// H_h G_h^-1. Points beyond every radius do not move (bit for bit). Handles grabbed at the same
+// point share the weight there (each phi(0) / count). assign() computes the twists once;
+// apply() allocates nothing.
 class TwisterWarp {
   public:
-    void assign(std::span<const TwisterHandle> handles);
+    // Takes the handles (validate(handles)) and computes their twists; on an error keeps no
+    // handle (the identity warp) and returns it. Allocates only when the count grows.
+    std::optional<FieldError> assign(std::span<const TwisterHandle> handles);
     int handleCount() const { return static_cast<int>(handles_.size()); }
     const std::vector<TwisterHandle>& handles() const { return handles_; }
 
     // The weights w_h(p), as many as handles (out.size() >= handleCount()).
     void weights(const Vec3& p, std::span<double> out) const;
-    // Where the warp moves p.
+    // Where the warp moves p: exp(sum_h w_h(p) xi_h) p. About 60 flops per handle, one sincos.
     Vec3 apply(const Vec3& p) const;
     // out[i] = apply(in[i]) (in and out the same size; they may be the same span), on up to
-    // threadCount() threads. Allocates nothing.
+    // threadCount() threads (fewer than 4096 points: on the caller). The result does not depend on
+    // the number of threads. Allocates nothing.
     void apply(std::span<const Vec3> in, std::span<Vec3> out) const;
     // Threads of apply over spans (OpenMP); 0 or less: as many as the machine has.
     void setThreadCount(int threads) { threads_ = threads; }
     int threadCount() const;
 
-  private:
+    // The twist xi_h = log(H_h G_h^-1) of each handle: exp(xi_h) G_h = H_h.
     struct Twist {
         Vec3 omega{0.0}, v{0.0};  // world coordinates: velocity of x is omega x x + v
     };
+    const std::vector<Twist>& twists() const { return twists_; }
+
+  private:
     std::vector<TwisterHandle> handles_;
     std::vector<Twist> twists_;
     int threads_ = 0;
@@ -78,7 +96,13 @@ struct TwisterSpec {
 };
 
 // The first problem of the section (field relative to it: "mesh.radius", "handles[1].radius",
-// "handles[0].grab.rotation"), or none.
+// "handles[0].grab.rotation", "handles[0].pose.position[2]"), or none: the mesh passes
+// validate(ShapeSpec), at most kMaxTwisterHandles handles, each grab and current placement
+// passes validatePlacement (motion/spec.h), each radius from kMinShapeLength to kMaxShapeLength.
 std::optional<FieldError> validate(const TwisterSpec& twister);
+
+// The section's handles as the warp takes them (TwisterHandleSpec::handle, in order). Build the
+// mesh with buildMesh(twister.mesh, presetFolder) (geometry/shape.h).
+std::vector<TwisterHandle> twisterHandles(const TwisterSpec& twister);
 
 }  // namespace motionlab
