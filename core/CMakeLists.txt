@@ -61,6 +61,7 @@ motionlab_core_library(geometry
 motionlab_core_library(preset
   SOURCES diagnostic.cpp preset.cpp motion_section.cpp bugs_section.cpp view.cpp view_section.cpp
           json.cpp json_reader.cpp file.cpp atomic_file.cpp scene_section.cpp scene_meshes.cpp
+          twister_section.cpp
   DEPENDS motionlab_motion motionlab_bugs motionlab_geometry
   PRIVATE_DEPENDS motionlab_text nlohmann_json::nlohmann_json)
 

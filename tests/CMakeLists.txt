@@ -96,6 +96,7 @@ motionlab_test(preset_tests LABEL core TIMEOUT 20
     preset/view_section_test.cpp
     preset/scene_section_test.cpp
     preset/scene_meshes_test.cpp
+    preset/twister_section_test.cpp
     preset/file_test.cpp
     preset/shipped_presets_test.cpp
     preset/fuzz_test.cpp

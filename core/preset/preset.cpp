@@ -15,6 +15,7 @@
 #include "preset/json_reader.h"
 #include "preset/motion_section.h"
 #include "preset/scene_section.h"
+#include "preset/twister_section.h"
 #include "preset/view_section.h"
 #include "text/format.h"
 
@@ -47,6 +48,10 @@ bool hasScene(const Preset& preset) {
     return preset.scene.has_value();
 }
 
+bool hasTwister(const Preset& preset) {
+    return preset.twister.has_value();
+}
+
 // A top-level section of the document: its key, how it is read into and written from a Preset,
 // and whether a Preset has it (a section it does not have is not written). To add a section,
 // write its functions and add a row here; the header and the other sections do not change.
@@ -60,10 +65,11 @@ struct PresetSection {
     bool (*present)(const Preset& preset);
     bool content = true;
 };
-constexpr std::array<PresetSection, 4> kSections{{
+constexpr std::array<PresetSection, 5> kSections{{
     {"motion", preset_sections::parseMotion, preset_sections::writeMotion, hasMotion},
     {"bugs", preset_sections::parseBugs, preset_sections::writeBugs, hasBugs},
     {"scene", preset_sections::parseScene, preset_sections::writeScene, hasScene, false},
+    {"twister", preset_sections::parseTwister, preset_sections::writeTwister, hasTwister},
     {"view", preset_sections::parseView, preset_sections::writeView, hasView, false},
 }};
 
@@ -103,7 +109,7 @@ Preset parseDocument(const JsonValue& root) {
     if (!anySection)
         document.required("motion",
                           "an object (a preset holds a \"motion\" section, a \"bugs\" section, "
-                          "or both)");
+                          "a \"twister\" section, or several)");
     document.warnUnknownFields();
     return preset;
 }
@@ -153,9 +159,10 @@ std::optional<PresetDiagnostic> validate(const Preset& preset, const std::string
     const auto diagnostic = [&](std::string_view section, const FieldError& error) {
         return PresetDiagnostic{fileLabel, text::joinPath(section, error.field), error.message};
     };
-    if (!preset.hasMotion() && !preset.bugs)
+    if (!preset.hasMotion() && !preset.bugs && !preset.twister)
         return PresetDiagnostic{fileLabel, "motion",
-                                "a preset holds a \"motion\" section, a \"bugs\" section, or both"};
+                                "a preset holds a \"motion\" section, a \"bugs\" section, a "
+                                "\"twister\" section, or several"};
     if (preset.hasMotion()) {
         if (const std::optional<FieldError> error = validate(preset.motion))
             return diagnostic("motion", *error);
@@ -171,6 +178,10 @@ std::optional<PresetDiagnostic> validate(const Preset& preset, const std::string
     if (preset.scene) {
         if (const std::optional<FieldError> error = validate(*preset.scene))
             return diagnostic("scene", *error);
+    }
+    if (preset.twister) {
+        if (const std::optional<FieldError> error = validate(*preset.twister))
+            return diagnostic("twister", *error);
     }
     if (preset.view) {
         if (const std::optional<FieldError> error = validate(*preset.view))

@@ -20,9 +20,9 @@ namespace motionlab {
 // The preset format version this build reads and writes.
 inline constexpr int kPresetVersion = 1;
 
-// The whole document a preset file holds: a motion, a bug world, or both, and optionally how
-// the editor shows it. Each section is parsed and written by its own section functions; later
-// ones (contact) are added the same way.
+// The whole document a preset file holds: a motion, a bug world, a Twister warp, or several, and
+// optionally how the editor shows it. Each section is parsed and written by its own section
+// functions; later ones (contact) are added the same way.
 struct Preset {
     std::string name;
     // The "motion" section. A preset without one has no key poses here (a motion section always
@@ -63,9 +63,10 @@ PresetLoadResult loadPreset(std::FILE* stream, const std::string& fileLabel);
 
 // The rules of a valid preset, section by section: a motion (if it has one) passes
 // validate(MotionSpec), its object validate(ShapeSpec), a bug world validate(BugWorldSpec), a
-// scene validate(SceneSpec), a view validate(ViewSpec), and it has at least a motion or a bug
-// world. OBJ files are not opened here (buildSceneMeshes, preset/scene_meshes.h, reads them).
-// The first problem as a diagnostic that names fileLabel and the field's full path
+// scene validate(SceneSpec), a twister validate(TwisterSpec), a view validate(ViewSpec), and it
+// has at least a motion, a bug world or a twister. OBJ files are not opened here (buildSceneMeshes,
+// preset/scene_meshes.h, reads them). The first problem as a diagnostic that names fileLabel and
+// the field's full path
 // ("motion.keyposes[2].rotation", "bugs.physics.repulsion_radius", "scene.obstacles[1].size[0]",
 // "view.ghosts"), or nothing. What
 // the reader checks after reading each section, and what an editor checks before it accepts an
