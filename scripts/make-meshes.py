@@ -9,6 +9,9 @@ ears, a tail and four feet, each a closed ellipsoid (its own "o" object) of lati
 rings, with counter-clockwise triangles seen from outside. The parts overlap where they join,
 as separate closed shells do. Conventions as in the editor: nose along +Z, up +Y; the bunny is
 centred on its bounding box and is about 1.5 long.
+
+presets/meshes/bar.obj is a long box cut into many squares, so that a space warp can bend it
+(presets/twister-bar.json; a box of 12 triangles cannot bend).
 """
 
 import math
@@ -117,13 +120,59 @@ def bunny_obj():
     return "\n".join(lines) + "\n"
 
 
+def bar_obj(length=4.0, thickness=0.4, segments=80, across=4):
+    """A bar along X, centred on the origin: the surface of a box length x thickness x
+    thickness cut into segments along X and across along Y and Z, so that it can bend
+    (presets/twister-bar.json). Vertices are the lattice points on the box's surface, shared
+    between faces; every square is two triangles, counter-clockwise seen from outside."""
+    counts = (segments, across, across)
+    sizes = (length, thickness, thickness)
+    index = {}
+    vertices = []
+
+    def vertex(i, j, k):
+        key = (i, j, k)
+        if key not in index:
+            index[key] = len(vertices)
+            vertices.append(tuple(round(n * s / c - s / 2.0, 6) + 0.0
+                                  for n, s, c in zip(key, sizes, counts)))
+        return index[key]
+
+    triangles = []
+    for axis in range(3):  # the two faces across this axis
+        u, v = (axis + 1) % 3, (axis + 2) % 3  # (u, v, axis) is right-handed
+        for high in (False, True):
+            for a in range(counts[u]):
+                for b in range(counts[v]):
+                    corners = []
+                    for da, db in ((0, 0), (1, 0), (1, 1), (0, 1)):
+                        key = [0, 0, 0]
+                        key[axis] = counts[axis] if high else 0
+                        key[u], key[v] = a + da, b + db
+                        corners.append(vertex(*key))
+                    if not high:  # seen from -axis: the other way round
+                        corners.reverse()
+                    triangles.append((corners[0], corners[1], corners[2]))
+                    triangles.append((corners[0], corners[2], corners[3]))
+    assert signed_volume(vertices, triangles) > 0.0  # closed and outward
+    lines = [
+        "# A bar made by scripts/make-meshes.py: %g x %g x %g along X, %d segments along it and %d"
+        % (length, thickness, thickness, segments, across),
+        f"# across, {len(vertices)} vertices, {len(triangles)} triangles (presets/twister-bar.json).",
+    ]
+    lines += ["v " + " ".join(number(c) for c in p) for p in vertices]
+    lines += ["f " + " ".join(str(i + 1) for i in t) for t in triangles]
+    return "\n".join(lines) + "\n"
+
+
 def main():
     folder = os.path.join(ROOT, "presets", "meshes")
     os.makedirs(folder, exist_ok=True)
-    path = os.path.join(folder, "bunny.obj")
-    with open(path, "w", encoding="utf-8", newline="\n") as f:
-        f.write(bunny_obj())
-    print(os.path.relpath(path, ROOT))
+    for name, text in (("bunny.obj", bunny_obj()), ("bar.obj", bar_obj())):
+        path = os.path.join(folder, name)
+        with open(path, "w", encoding="utf-8", newline="\n") as f:
+            f.write(text)
+        print(os.path.relpath(path, ROOT))
 
 
 if __name__ == "__main__":

@@ -529,6 +529,56 @@ def check_clearance(file_name, least):
     assert clearance >= least, f"{file_name}: the bunny comes within {clearance:.3f}"
 
 
+# [Twister] The space warp of docs/twister.md: a mesh and the handles that warp it.
+
+def twister_handle(grab, pose, radius, grab_rotation=(0.0, 0.0, 0.0, 1.0),
+                   rotation=(0.0, 0.0, 0.0, 1.0)):
+    """A handle as a save writes it: its grab pose, its current pose, its radius."""
+    return {"grab": {"position": [float(c) for c in grab],
+                     "rotation": clean(normalize(list(grab_rotation)))},
+            "pose": {"position": [float(c) for c in pose],
+                     "rotation": clean(normalize(list(rotation)))},
+            "radius": float(radius)}
+
+
+def twister_document(name, mesh, handles):
+    document = {"format": "motionlab-preset", "version": 1, "name": name,
+                "twister": {"mesh": mesh, "handles": handles}}
+    return readable(document) + "\n"
+
+
+def twister_bar():
+    """The bar of presets/meshes/bar.obj (4 long along X, 0.4 thick, 80 segments along its
+    length) bent into a bow by two handles at the centres of its end faces, each turned 30
+    degrees about Z (the left end clockwise, the right end anticlockwise) and moved to where the
+    ends of an arc of length 4 and 60 degrees would be: x = +-R sin 30, y = R (1 - cos 30) with
+    R = 4 / (pi / 3). Each radius, 4, reaches the far end, so the whole bar bends."""
+    radius = 4.0 / (math.pi / 3.0)
+    x = round(radius * math.sin(math.radians(30.0)), 3)
+    y = round(radius * (1.0 - math.cos(math.radians(30.0))), 3)
+    handles = [
+        twister_handle([-2.0, 0.0, 0.0], [-x, y, 0.0], 4.0,
+                       rotation=axis_angle([0.0, 0.0, 1.0], -30.0)),
+        twister_handle([2.0, 0.0, 0.0], [x, y, 0.0], 4.0,
+                       rotation=axis_angle([0.0, 0.0, 1.0], 30.0)),
+    ]
+    return twister_document("twister bar", {"mesh": "meshes/bar.obj"}, handles)
+
+
+def twister_spork():
+    """After the paper's sphere turned into a spork: a unit sphere (subdivision 5, 10,242
+    vertices) whose top is grabbed at its pole and pulled up 1.5 while it turns a quarter turn
+    about the pulling direction, drawing out a twisted lobe; a second handle at the bottom pole
+    holds (its pose is its grab pose), so the lower half stays put."""
+    handles = [
+        twister_handle([0.0, 1.0, 0.0], [0.0, 2.5, 0.0], 1.4,
+                       rotation=axis_angle([0.0, 1.0, 0.0], 90.0)),
+        twister_handle([0.0, -1.0, 0.0], [0.0, -1.0, 0.0], 1.4),
+    ]
+    return twister_document("twister spork", {"shape": "sphere", "radius": 1.0,
+                                              "subdivision": 5}, handles)
+
+
 def main():
     presets = {
         "default.json": preset_text("screws", default_motion()),
@@ -553,6 +603,9 @@ def main():
         # Objects and obstacles (docs/presets.md): the bunny's flight and a first contact.
         "flying-bunny.json": flying_bunny(),
         "contact-box.json": contact_box(),
+        # Twister (docs/twister.md): a bar bent and a sphere twisted.
+        "twister-bar.json": twister_bar(),
+        "twister-spork.json": twister_spork(),
     }
     folder = os.path.join(ROOT, "presets")
     os.makedirs(folder, exist_ok=True)

@@ -20,5 +20,6 @@ Command analyzeCommand();
 Command validateCommand();
 Command simulateCommand();
 Command contactCommand();
+Command warpCommand();
 
 }  // namespace motionlab::cli

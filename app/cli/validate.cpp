@@ -69,17 +69,35 @@ std::string describeShapes(const Preset& preset, const SceneMeshes& meshes) {
     return text;
 }
 
+// "; a twister of a sphere (642 vertices) and 2 handles": what validate says of the twister
+// section, or nothing when the preset has none.
+std::string describeTwister(const Preset& preset, const SceneMeshes& meshes) {
+    if (!preset.twister) return {};
+    std::string text = "; a twister of a ";
+    text += shapeKindName(preset.twister->mesh.kind);
+    text += " (";
+    text += std::to_string(meshes.twister.positions.size());
+    text += " vertices) and ";
+    const std::size_t handles = preset.twister->handles.size();
+    text += std::to_string(handles);
+    text += handles == 1 ? " handle" : " handles";
+    return text;
+}
+
 int runValidate(const Arguments& args, std::ostream& out, std::ostream& err) {
     const std::optional<Preset> preset = load(args, err);
     if (!preset) return kExitUsage;
     // The meshes too: a missing or malformed OBJ file makes the preset unusable.
     const std::optional<SceneMeshes> scene = loadMeshes(args, *preset, err);
     if (!scene) return kExitUsage;
-    const std::string shapes = describeShapes(*preset, *scene);
+    const std::string shapes = describeShapes(*preset, *scene) + describeTwister(*preset, *scene);
     if (!preset->hasMotion()) {
         std::string text = presetLabel(args);
-        text += ": valid, no motion, ";
-        text += describeBugs(preset->bugs.value());
+        text += ": valid, no motion";
+        if (preset->bugs) {
+            text += ", ";
+            text += describeBugs(*preset->bugs);
+        }
         text += shapes;
         text += '\n';
         return write(out, err, text) ? kExitOk : kExitFailure;

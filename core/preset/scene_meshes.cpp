@@ -91,6 +91,10 @@ SceneMeshesResult buildSceneMeshes(const Preset& preset, const std::filesystem::
                 meshes.poses.push_back(obstacles[i].pose());
             }
         }
+        if (preset.twister && !take(preset.twister->mesh, "twister.mesh", meshes.twister)) {
+            result.objFilesRead = builder.filesRead();
+            return result;
+        }
         result.meshes = std::move(meshes);
         result.objFilesRead = builder.filesRead();
     } catch (const std::bad_alloc&) {

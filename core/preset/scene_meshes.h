@@ -18,6 +18,8 @@ struct SceneMeshes {
     TriMesh object;                  // the moving object in its own coordinates (the dart if unset)
     std::vector<TriMesh> obstacles;  // each obstacle's mesh in its own coordinates
     std::vector<Pose> poses;         // each obstacle's placement
+    // The "twister" section's mesh in its own coordinates, unwarped (empty without a twister).
+    TriMesh twister;
 };
 
 struct SceneMeshesResult {
@@ -32,10 +34,10 @@ struct SceneMeshesResult {
 
 // Builds every mesh of the preset (buildMesh, geometry/shape.h), OBJ files resolved relative to
 // baseFolder (the preset's folder; the working folder for standard input). An error names
-// fileLabel (the preset), the field ("motion.object.mesh", "scene.obstacles[2].mesh") and, in
-// its message, the OBJ file and line. An OBJ file named by several shapes with the same scale is
-// read once per call. A shape's own fields are checked by validate() (a shape that fails it is
-// an error at its field). Never throws.
+// fileLabel (the preset), the field ("motion.object.mesh", "scene.obstacles[2].mesh",
+// "twister.mesh.mesh") and, in its message, the OBJ file and line. An OBJ file named by several
+// shapes with the same scale is read once per call. A shape's own fields are checked by validate()
+// (a shape that fails it is an error at its field). Never throws.
 SceneMeshesResult buildSceneMeshes(const Preset& preset, const std::filesystem::path& baseFolder,
                                    const std::string& fileLabel);
 

@@ -4,6 +4,7 @@
 // [SECTION] Motion presets
 // [SECTION] Objects and obstacles
 // [SECTION] Bug presets
+// [SECTION] Twister presets
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,6 +18,7 @@
 #include "bugs/make_world.h"
 #include "bugs/step.h"
 #include "geometry/shape.h"
+#include "geometry/twister.h"
 #include "math/quaternion.h"
 #include "motion/motion.h"
 #include "preset/preset.h"
@@ -412,4 +414,126 @@ TEST(ShippedBugPresets, ForestBugsWalkTheirLoopsAmongTheTrees) {
             EXPECT_GE(moves[i], 3) << "walker " << i;
         }
     EXPECT_GT(closestBark, 1.0);  // the trees keep the bodies off their bark
+}
+
+// [SECTION] Twister presets
+
+namespace {
+
+// The volume a closed, outward mesh encloses (the divergence theorem over its triangles).
+double enclosedVolume(const std::vector<Vec3>& positions, const TriMesh& mesh) {
+    double volume = 0.0;
+    for (const auto& t : mesh.triangles)
+        volume += glm::dot(positions[t[0]], glm::cross(positions[t[1]], positions[t[2]]));
+    return volume / 6.0;
+}
+
+struct WarpedPreset {
+    Preset preset;
+    TriMesh mesh;              // unwarped
+    std::vector<Vec3> warped;  // its positions, warped
+    std::vector<TwisterHandle> handles;
+};
+
+WarpedPreset warpShipped(const std::string& name) {
+    WarpedPreset w;
+    w.preset = loadShipped(name);
+    if (!w.preset.twister) {
+        ADD_FAILURE() << name << " has no twister";
+        return w;
+    }
+    const SceneMeshesResult built = buildSceneMeshes(w.preset, kPresetFolder, name);
+    if (!built.ok()) {
+        ADD_FAILURE() << built.error->toString();
+        return w;
+    }
+    EXPECT_TRUE(built.warnings.empty());
+    w.mesh = built.meshes->twister;
+    w.handles = twisterHandles(*w.preset.twister);
+    TwisterWarp warp;
+    EXPECT_FALSE(warp.assign(w.handles).has_value());
+    w.warped.resize(w.mesh.positions.size());
+    warp.apply(w.mesh.positions, w.warped);
+    return w;
+}
+
+// The index of the vertex nearest p.
+std::size_t nearestVertex(const std::vector<Vec3>& positions, const Vec3& p) {
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < positions.size(); ++i)
+        if (glm::length(positions[i] - p) < glm::length(positions[best] - p)) best = i;
+    return best;
+}
+
+}  // namespace
+
+TEST(ShippedTwisterPresets, TwisterBarBendsTheBarItsEndsMovedAndTurnedToTheHandles) {
+    const WarpedPreset w = warpShipped("twister-bar.json");
+    ASSERT_EQ(w.handles.size(), 2u);
+    EXPECT_EQ(w.preset.twister->mesh, ShapeSpec::meshFile("meshes/bar.obj"));
+    ASSERT_GE(w.mesh.positions.size(), 1000u);  // enough vertices along it to bend
+    for (const TwisterHandle& handle : w.handles) {
+        // The centre of each end face is a vertex and the grab point: it lands on the handle.
+        const std::size_t end = nearestVertex(w.mesh.positions, handle.grab.O);
+        ASSERT_EQ(w.mesh.positions[end], handle.grab.O);
+        EXPECT_LT(glm::length(w.warped[end] - handle.current.O), 1e-12);
+        // The end face turns with the handle: a corner of the face 0.28 from its centre keeps its
+        // place relative to the centre, turned by the handle's rotation, to second order.
+        const Vec3 corner = handle.grab.O + Vec3(0.0, 0.2, 0.2);
+        const std::size_t c = nearestVertex(w.mesh.positions, corner);
+        ASSERT_EQ(w.mesh.positions[c], corner);
+        const Vec3 turned = handle.current.transformVector(Vec3(0.0, 0.2, 0.2));
+        EXPECT_LT(glm::length((w.warped[c] - w.warped[end]) - turned), 0.02);
+    }
+    // A bow: both ends rise 0.512 above the middle's old height, the middle sinks; the ends are
+    // above the middle by more than the arc's own sagitta.
+    const std::size_t middle = nearestVertex(w.mesh.positions, Vec3(0.0, -0.2, 0.0));
+    ASSERT_EQ(w.mesh.positions[middle], Vec3(0.0, -0.2, 0.0));
+    EXPECT_LT(w.warped[middle].y, -0.2);
+    EXPECT_GT(w.handles[0].current.O.y - w.warped[middle].y, 0.5 + 0.2);
+    EXPECT_NEAR(w.warped[middle].x, 0.0, 1e-12);  // the setup is mirror-symmetric
+    // Bending roughly keeps the volume (0.64): within 5 %.
+    const double before = enclosedVolume(w.mesh.positions, w.mesh);
+    EXPECT_NEAR(before, 4.0 * 0.4 * 0.4, 1e-9);
+    EXPECT_NEAR(enclosedVolume(w.warped, w.mesh) / before, 1.0, 0.05);
+}
+
+TEST(ShippedTwisterPresets, TwisterSporkPullsATwistedLobeOutOfTheSphereAndHoldsItsLowerHalf) {
+    const WarpedPreset w = warpShipped("twister-spork.json");
+    ASSERT_EQ(w.handles.size(), 2u);
+    const TwisterHandle& pull = w.handles[0];
+    const TwisterHandle& hold = w.handles[1];
+    EXPECT_EQ(hold.current, hold.grab);
+    EXPECT_GT(glm::length(pull.current.O - pull.grab.O), 1.0);
+    // The pole is a vertex and the pulling handle's grab point: it lands on the handle.
+    const std::size_t pole = nearestVertex(w.mesh.positions, pull.grab.O);
+    ASSERT_LT(glm::length(w.mesh.positions[pole] - pull.grab.O), 1e-12);
+    EXPECT_LT(glm::length(w.warped[pole] - pull.current.O), 1e-12);
+    // Its neighbours (0.04 away) turn with the handle (a quarter turn about the pulling
+    // direction).
+    int neighbours = 0;
+    for (std::size_t i = 0; i < w.mesh.positions.size(); ++i) {
+        const Vec3 offset = w.mesh.positions[i] - w.mesh.positions[pole];
+        const double distance = glm::length(offset);
+        if (distance == 0.0 || distance > 0.05) continue;
+        ++neighbours;
+        const Vec3 turned = pull.current.transformVector(pull.grab.inverseTransformVector(offset));
+        // To first order: the error is of the order of distance^2.
+        EXPECT_LT(glm::length((w.warped[i] - w.warped[pole]) - turned), 4.0 * distance * distance);
+        // A quarter turn about Y: seen from above, the offset is perpendicular to where it was.
+        EXPECT_LT(std::abs(turned.x * offset.x + turned.z * offset.z), 1e-12);
+    }
+    EXPECT_GE(neighbours, 5);
+    // Every vertex farther than the pulling handle's radius from its grab point stays, bit for
+    // bit: the lower half and more.
+    std::size_t still = 0;
+    for (std::size_t i = 0; i < w.mesh.positions.size(); ++i) {
+        if (glm::length(w.mesh.positions[i] - pull.grab.O) < pull.radius) continue;
+        EXPECT_EQ(w.warped[i], w.mesh.positions[i]);
+        ++still;
+    }
+    EXPECT_GT(still, w.mesh.positions.size() / 2);
+    // The lobe adds volume: the sphere's 4.19 grows by more than a quarter.
+    const double before = enclosedVolume(w.mesh.positions, w.mesh);
+    EXPECT_GT(enclosedVolume(w.warped, w.mesh), 1.25 * before);
 }

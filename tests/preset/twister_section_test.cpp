@@ -10,6 +10,7 @@
 #include <string>
 
 #include "preset/preset.h"
+#include "preset/scene_meshes.h"
 #include "support/preset_support.h"
 
 using namespace motionlab;
@@ -230,4 +231,26 @@ TEST(PresetTwister, ValidateNamesTheTwistersFields) {
     EXPECT_FALSE(validate(preset, "p.json").has_value());
     preset.twister->mesh = ShapeSpec::box(Vec3(1.0, std::numeric_limits<double>::quiet_NaN(), 1.0));
     EXPECT_EQ(validate(preset, "p.json")->path, "twister.mesh.size[1]");
+}
+
+TEST(PresetTwister, ItsMeshIsBuiltWithTheSceneAndAMissingObjNamesTheField) {
+    Preset preset;
+    preset.twister = awkwardTwister(ShapeSpec::sphere(1.0, 2));
+    const SceneMeshesResult built = buildSceneMeshes(preset, kPresetFolder, "p.json");
+    ASSERT_TRUE(built.ok()) << built.error->toString();
+    EXPECT_EQ(built.meshes->twister.positions.size(), 162u);  // 10 4^2 + 2
+    EXPECT_EQ(built.meshes->twister.triangles.size(), 320u);
+
+    preset.twister->mesh = ShapeSpec::meshFile("meshes/no-such-file.obj");
+    const SceneMeshesResult missing = buildSceneMeshes(preset, kPresetFolder, "p.json");
+    ASSERT_FALSE(missing.ok());
+    EXPECT_EQ(missing.error->file, "p.json");
+    EXPECT_EQ(missing.error->path, "twister.mesh.mesh");
+    EXPECT_TRUE(contains(missing.error->message, "no-such-file.obj")) << missing.error->message;
+
+    Preset none;
+    none.motion.keyPoses = {KeyPose{}, KeyPose{Vec3(1.0, 0.0, 0.0), Quat(1.0, 0.0, 0.0, 0.0)}};
+    const SceneMeshesResult without = buildSceneMeshes(none, kPresetFolder, "p.json");
+    ASSERT_TRUE(without.ok());
+    EXPECT_TRUE(without.meshes->twister.positions.empty());
 }
