@@ -106,6 +106,16 @@ TEST(TwisterFalloff, IsOneMinusXSquaredCubedBelowOneAndZeroBeyond) {
     EXPECT_EQ(twisterFalloff(std::numeric_limits<double>::infinity()), 0.0);
 }
 
+TEST(TwisterFalloff, VanishesToThirdOrderAtOneSoTheWarpHasNoCreaseAtTheRadius) {
+    // phi(1 - h) = (2h - h^2)^3 ~ 8 h^3: phi, phi' and phi'' are all 0 at 1.
+    for (double h : {1e-2, 1e-3, 1e-4})
+        EXPECT_NEAR(twisterFalloff(1.0 - h) / (h * h * h), 8.0 * std::pow(1.0 - h / 2.0, 3), 1e-6)
+            << h;
+    // And flat at 0: phi(h) = 1 - 3 h^2 + O(h^4), no linear term.
+    for (double h : {1e-2, 1e-3})
+        EXPECT_NEAR((1.0 - twisterFalloff(h)) / (h * h), 3.0, 4.0 * h * h) << h;
+}
+
 TEST(TwisterWeights, OneHandleIsTheFalloffOfTheDistanceOverTheRadius) {
     TwisterHandle handle{Pose::fromPositionRotation(Vec3(1, 2, 3), Quat(1, 0, 0, 0)), Pose{}, 2.0};
     const TwisterWarp warp = warpOf({handle});
