@@ -82,6 +82,12 @@ struct TwisterHandleSpec {
     double radius = 1.0;
 
     bool operator==(const TwisterHandleSpec&) const = default;
+    // The spec of a handle (rotations as Pose::rotation gives them: unit, w >= 0), as an editor
+    // stores a handle it has moved; handle() of it gives back the poses to rounding.
+    static TwisterHandleSpec fromHandle(const TwisterHandle& handle) {
+        return {handle.grab.O, handle.grab.rotation(), handle.current.O, handle.current.rotation(),
+                handle.radius};
+    }
     TwisterHandle handle() const {
         return {Pose::fromPositionRotation(grabPosition, grabRotation),
                 Pose::fromPositionRotation(position, rotation), radius};

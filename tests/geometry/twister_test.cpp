@@ -488,3 +488,17 @@ TEST(TwisterSpec, HandlesBecomeTheWarpsHandles) {
     EXPECT_LT(quatDistance(handles[0].current.rotation(), h.rotation), 1e-15);
     EXPECT_EQ(handles[0].radius, 2.5);
 }
+
+TEST(TwisterSpec, AHandleRoundTripsThroughItsSpec) {
+    Random random(71);
+    for (const TwisterHandle& handle : randomHandles(random, 20)) {
+        const TwisterHandleSpec spec = TwisterHandleSpec::fromHandle(handle);
+        EXPECT_EQ(spec.grabPosition, handle.grab.O);
+        EXPECT_EQ(spec.position, handle.current.O);
+        EXPECT_EQ(spec.radius, handle.radius);
+        EXPECT_GE(spec.rotation.w, 0.0);
+        const TwisterHandle back = spec.handle();
+        EXPECT_LT(poseDistance(back.grab, handle.grab), 1e-14);
+        EXPECT_LT(poseDistance(back.current, handle.current), 1e-14);
+    }
+}
