@@ -386,6 +386,7 @@ TEST(TwisterWarp, ApplyOverASpanIsApplyPerPointOnOneOrTwoThreads) {
         warp.apply(in, out);  // warm-up: OpenMP starts its threads
         std::fill(out.begin(), out.end(), Vec3(0.0));
         {
+            // The counter sees the calling thread's allocations (with 2 threads, its half).
             const AllocationScope scope;
             warp.apply(in, out);
             EXPECT_EQ(scope.count(), 0u) << threads << " threads";
