@@ -1,7 +1,7 @@
 // Randomised robustness of the preset reader: mutated presets (flipped, inserted, deleted and
 // replaced bytes, spliced fields, extreme numbers) never throw and never crash; each is either a
-// valid preset whose key poses are unit and finite (or whose bug world passes validate()), or an
-// error that names the file.
+// valid preset whose key poses are unit and finite (or whose bug world passes validate(), or whose
+// Twister handles make a warp), or an error that names the file.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "bugs/world.h"
+#include "geometry/twister.h"
 #include "math/quaternion.h"
 #include "preset/preset.h"
 #include "support/preset_support.h"
@@ -144,4 +145,46 @@ TEST(PresetFuzz, MutatedBugPresetsLoadAsValidWorldsOrFailCleanly) {
     }
     EXPECT_GT(loaded, 50);
     EXPECT_GT(failed, 500);
+}
+
+TEST(PresetFuzz, MutatedTwisterPresetsLoadAsValidWarpsOrFailCleanly) {
+    const std::string original = readShipped("twister-spork.json");
+    ASSERT_FALSE(original.empty());
+    std::mt19937_64 engine(2031);
+    const auto below = [&](std::size_t n) { return static_cast<std::size_t>(engine() % n); };
+    int loaded = 0, failed = 0;
+    for (int round = 0; round < 2000; ++round) {
+        std::string text = original;
+        const int edits = 1 + static_cast<int>(below(3));
+        for (int e = 0; e < edits && !text.empty(); ++e) {
+            const std::size_t at = below(text.size());
+            if (below(2) == 0) {
+                text.replace(at, std::min<std::size_t>(1 + below(6), text.size() - at),
+                             kFragments[below(kFragments.size())]);
+            } else {
+                text[at] = static_cast<char>(engine() & 0xff);
+            }
+        }
+        PresetLoadResult r;
+        ASSERT_NO_THROW(r = parsePreset(text, "fuzz.json"));
+        if (r.ok()) {
+            ++loaded;
+            ASSERT_FALSE(validate(*r.preset, "fuzz.json").has_value());
+            if (!r.preset->twister) continue;  // a mutated key that made the section unknown
+            // Whatever loads is a warp that takes its handles and moves points to finite places.
+            TwisterWarp warp;
+            ASSERT_FALSE(warp.assign(twisterHandles(*r.preset->twister)).has_value());
+            for (const Vec3& p : {Vec3(0.0, 1.0, 0.0), Vec3(0.3, 0.9, 0.1), Vec3(0.0, -1.0, 0.0)}) {
+                const Vec3 q = warp.apply(p);
+                ASSERT_TRUE(std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z));
+            }
+        } else {
+            ++failed;
+            ASSERT_EQ(r.error->file, "fuzz.json");
+            ASSERT_FALSE(r.error->message.empty());
+        }
+    }
+    // A small file of few harmless bytes: most mutations break it, some load.
+    EXPECT_GT(loaded, 20);
+    EXPECT_GT(failed, 1000);
 }
