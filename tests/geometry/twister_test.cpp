@@ -281,6 +281,26 @@ TEST(TwisterWarp, WithNoHandlesIsTheIdentity) {
     EXPECT_EQ(warp.apply(Vec3(1, 2, 3)), Vec3(1, 2, 3));
 }
 
+TEST(TwisterWarp, APullOfMoreThanAbout0_58OfTheRadiusFoldsTheSpaceAheadOfIt) {
+    // One handle pulled by L along x: on the x axis p' = p + L phi(x / r), monotonic exactly when
+    // L max|phi'| / r <= 1, max|phi'| = 6 x (1 - x^2)^2 at x^2 = 1/5, 96 / (25 sqrt 5) = 1.7173.
+    const double r = 2.0, critical = r * 25.0 * std::sqrt(5.0) / 96.0;
+    EXPECT_NEAR(critical / r, 0.58, 0.005);
+    for (const double pull : {0.97 * critical, 1.03 * critical}) {
+        TwisterHandle handle{Pose{}, Pose{}, r};
+        handle.current.O = Vec3(pull, 0.0, 0.0);
+        const TwisterWarp warp = warpOf({handle});
+        bool monotonic = true;
+        double previous = -1e300;
+        for (int i = 0; i <= 4000; ++i) {
+            const double x = warp.apply(Vec3(r * i / 4000.0, 0.0, 0.0)).x;
+            monotonic = monotonic && x > previous;
+            previous = x;
+        }
+        EXPECT_EQ(monotonic, pull < critical) << "pull " << pull;
+    }
+}
+
 // [SECTION] Grab points
 
 TEST(TwisterWarp, MovesEachGrabPointExactlyToItsHandlesPosition) {
