@@ -12,6 +12,7 @@ add_library(motionlab_ui STATIC
   editor_files.cpp
   editor_obstacles.cpp
   editor_panels.cpp
+  editor_twister.cpp
   editor_window.cpp
   file_browser.cpp
   gizmo.cpp

@@ -57,9 +57,16 @@ bool Editor::open(const std::filesystem::path& file) {
     // A new document: neither workspace's old view applies.
     motionCamera_.reset();
     bugsCamera_.reset();
+    twisterCamera_.reset();
+    twisterFramed_ = false;
+    selectedHandle_ = -1;
     steering_ = draggingBug_ = false;
-    workspace_ = document_.preset().bugs && document_.motion().keyPoses.empty() ? Workspace::Bugs
-                                                                                : Workspace::Motion;
+    // A preset with a twister and nothing else opens in Twister.
+    const Preset& opened = document_.preset();
+    const bool noMotion = opened.motion.keyPoses.empty();
+    workspace_ = opened.bugs && noMotion                      ? Workspace::Bugs
+                 : opened.twister && noMotion && !opened.bugs ? Workspace::Twister
+                                                              : Workspace::Motion;
     restoreView();
     if (!warnings.empty()) {
         std::string text = error_ ? *error_ + "\n\n" : std::string();
@@ -217,12 +224,14 @@ void Editor::undo() {
     if (gizmo_.dragging() || keyTimeEditing_) return;
     document_.undo();
     clampObstacleSelection();  // dropped when the step took it away
+    clampHandleSelection();
 }
 
 void Editor::redo() {
     if (gizmo_.dragging() || keyTimeEditing_) return;
     document_.redo();
     clampObstacleSelection();  // dropped when the step took it away
+    clampHandleSelection();
 }
 
 double Editor::suggestedObjectScale() const {
@@ -364,6 +373,19 @@ void Editor::frame(double dt) {
         maybeAutosave(elapsed);
         return;
     }
+    if (workspace_ == Workspace::Twister) {
+        // No bottom panel: the viewport takes the height.
+        viewport_.height = std::max(displaySize_.y - top, 1.0f);
+        drawTwisterSidePanel(Rect{0.0f, top, sideWidth, displaySize_.y - top});
+        drawSplitter(Rect{0.0f, top, sideWidth, displaySize_.y - top});
+        if (document_.preset().twister) drawTwisterToolbar();
+        handleShortcuts();
+        runTwisterFrame();
+        drawModals();
+        drawHelp();
+        maybeAutosave(elapsed);
+        return;
+    }
     drawSidePanel(Rect{0.0f, top, sideWidth, displaySize_.y - top});
     drawSplitter(Rect{0.0f, top, sideWidth, displaySize_.y - top});
     drawBottomPanel(Rect{sideWidth, top + viewport_.height, viewport_.width, bottomHeight});
@@ -459,6 +481,7 @@ void Editor::handleShortcuts() {
     if (ctrl && keyPressed(key::Q)) requestQuit();
     if (ctrl && keyPressed(key::Num0 + 1)) setWorkspace(Workspace::Motion);
     if (ctrl && keyPressed(key::Num0 + 2)) setWorkspace(Workspace::Bugs);
+    if (ctrl && keyPressed(key::Num0 + 3)) setWorkspace(Workspace::Twister);
     if (io.WantTextInput) return;
     if (ctrl && keyPressed(key::Z)) {
         if (shift) {
@@ -473,6 +496,10 @@ void Editor::handleShortcuts() {
     if (ImGui::IsAnyItemActive() || ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId)) return;
     if (workspace_ == Workspace::Bugs) {
         if (!ctrl) handleBugsKeys();
+        return;
+    }
+    if (workspace_ == Workspace::Twister) {
+        if (!ctrl) handleTwisterKeys();
         return;
     }
     if (!ctrl) {

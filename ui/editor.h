@@ -24,6 +24,7 @@
 #include "file_browser.h"
 #include "geometry/contact.h"
 #include "geometry/mesh.h"
+#include "geometry/twister.h"
 #include "gizmo.h"
 #include "labels.h"
 #include "modal_transform.h"
@@ -71,8 +72,12 @@ struct ViewOptions {
     bool contactPath = false;         // the smoothed path coloured: free, then red after contact
 };
 
-// The two workspaces: key-pose motions, and the bug playground. Each keeps its own state.
-enum class Workspace { Motion, Bugs };
+// The workspaces: key-pose motions, the bug playground, and the Twister space warp. Each keeps
+// its own state and camera.
+enum class Workspace { Motion, Bugs, Twister };
+
+// What a left click on the Twister's mesh does: select a handle, or add one where it hits.
+enum class TwisterTool { Select, AddHandle };
 
 // What a click in the Bugs viewport does.
 enum class BugTool { Select, AddBug, AddTree };
@@ -179,6 +184,40 @@ class Editor {
     // The obstacle under the mouse (the nearest triangle the ray through it hits), or -1.
     int obstacleUnderMouse(const glm::vec2& mouse) const;
 
+    // [SECTION] The Twister workspace (editor_twister.cpp, docs/editor.md "The Twister
+    // workspace"): the preset's twister section, its mesh warped by its handles.
+    // The rest mesh (its shape built), and why it could not be built ("" when it was).
+    const TriMesh& twisterMesh() const { return twisterMesh_; }
+    const std::string& twisterMeshError() const { return twisterMeshError_; }
+    // The mesh's vertices warped by the handles (TwisterWarp::apply), one per rest vertex;
+    // recomputed in a reused buffer whenever the mesh or a handle changes.
+    const std::vector<Vec3>& warpedPositions() const { return twisterWarped_; }
+    // The selected handle (the gizmo's and the panel's), or -1. Selecting is not an edit.
+    int selectedHandle() const { return selectedHandle_; }
+    void selectHandle(int handle);
+    TwisterTool& twisterTool() { return twisterTool_; }
+    // Adds a handle grabbed at point (world, on the rest mesh), current pose = grab pose, world
+    // aligned, radius suggestedHandleRadius(); selected; one undo step. False when the document
+    // has no twister section or already has kMaxTwisterHandles handles.
+    bool addHandle(const Vec3& point);
+    // The rest-mesh point under the mouse: the nearest warped triangle the ray through it hits,
+    // mapped back to the rest mesh by its barycentric coordinates.
+    std::optional<Vec3> twisterMeshPointUnderMouse(const glm::vec2& mouse) const;
+    // A third of the rest mesh's bounding-box diagonal (1 without a mesh).
+    double suggestedHandleRadius() const;
+    void removeHandle();  // the selected one (one undo step)
+    void resetHandle();   // the selected one's current pose back to its grab pose
+    // Gives the document a twister section (this shape, no handles) when it has none; one undo
+    // step.
+    void addTwister(const ShapeSpec& mesh = ShapeSpec::sphere(1.0, 3));
+    // Makes the twister's mesh the OBJ file (named relative to the document's folder when in it);
+    // a file that cannot be read shows the error and changes nothing.
+    bool setTwisterMeshFile(const std::filesystem::path& file);
+    // Writes the warped mesh as OBJ (objText, replaceFileAtomically); an error is shown and
+    // returned false.
+    bool exportWarpedMesh(const std::filesystem::path& file);
+    void frameTwister();
+
     // [SECTION] State, for the app and for tests
     Document& document() { return document_; }
     const Document& document() const { return document_; }
@@ -241,6 +280,7 @@ class Editor {
     // The commands of the menus and shortcuts.
     void newDocument();                   // asks first when there are unsaved changes
     void newBugWorld(BugTemplate which);  // the same, with a bug world from a template
+    void newTwister();                    // the same, with a twister section alone
     void openWithBrowser();               // the file browser, then (asking first) the file
     void save();                          // Save As when the document has no file yet
     void saveAsWithBrowser();
@@ -256,7 +296,7 @@ class Editor {
     void deleteSelection();
 
   private:
-    enum class Pending { None, New, NewBugs, Open, Quit };
+    enum class Pending { None, New, NewBugs, NewTwister, Open, Quit };
 
     void rebuildMotion();
     double suggestedObjectScale() const;
@@ -331,9 +371,9 @@ class Editor {
                              const Quat& rotation, std::optional<Vec3>& editingEuler,
                              const std::function<PlacementTarget(Preset&)>& target);
     std::filesystem::path meshFolder() const;
-    // Names every relative OBJ file of the object and the obstacles for newFolder instead of
-    // oldFolder (relative when inside it, else absolute), as one undo step; false when nothing
-    // changed.
+    // Names every relative OBJ file of the object, the obstacles and the twister for newFolder
+    // instead of oldFolder (relative when inside it, else absolute), as one undo step; false when
+    // nothing changed.
     bool rebaseMeshPaths(const std::filesystem::path& oldFolder,
                          const std::filesystem::path& newFolder);
     // Appends the moving object at pose: its mesh (or the coloured dart), colour overriding
@@ -386,6 +426,24 @@ class Editor {
     void drawBugsOverlay(ImDrawList* list);
     void frameBugWorld();
     int pickBug(const glm::vec2& mouse) const;
+    // The Twister workspace (editor_twister.cpp).
+    void runTwisterFrame();
+    void updateTwister();
+    void drawTwisterSidePanel(const Rect& area);
+    void drawTwisterHandlePanel();
+    void drawTwisterToolbar();
+    void handleTwisterKeys();
+    void handleTwisterViewport();
+    void buildTwisterScene();
+    void drawTwisterOverlay(ImDrawList* list);
+    // The handle whose radius sphere's silhouette is within a few pixels of mouse, or -1.
+    int radiusSilhouetteUnderMouse(const glm::vec2& mouse) const;
+    // The handle whose current origin is drawn within the pick radius of mouse, or -1.
+    int handleUnderMouse(const glm::vec2& mouse) const;
+    KeyPose handlePivot() const;
+    void clampHandleSelection();
+    // The selected handle's radius times factor, as one undo step.
+    void scaleHandleRadius(double factor);
 
     EditorOptions options_;
     Document document_;
@@ -524,6 +582,27 @@ class Editor {
     bool revealObstacle_ = false;
     // Euler angles shown while an obstacle's rotation field is dragged.
     std::optional<Vec3> editingObstacleEuler_;
+    // The Twister workspace (editor_twister.cpp).
+    std::optional<OrbitCamera> twisterCamera_;  // the view the Twister workspace left
+    bool twisterFramed_ = false;
+    TwisterTool twisterTool_ = TwisterTool::Select;
+    int selectedHandle_ = -1;
+    int handleDrag_ = -1;  // the handle being dragged with the gizmo
+    int radiusDrag_ = -1;  // the handle whose radius is being dragged on its silhouette
+    std::optional<ShapeSpec> twisterShapeBuilt_;  // what twisterMesh_ was built from
+    std::filesystem::path twisterDocumentBuilt_;  // the document path it was resolved for
+    TriMesh twisterMesh_;
+    std::string twisterMeshError_;
+    Box3 twisterBounds_;
+    std::vector<TwisterHandleSpec> twisterHandlesBuilt_;  // what the warp was assigned from
+    bool twisterWarpDirty_ = true;
+    std::vector<TwisterHandle> twisterHandles_;
+    TwisterWarp twisterWarp_;
+    std::vector<Vec3> twisterWarped_;          // per vertex, warped
+    std::vector<Vec3> twisterVertexNormals_;   // per vertex, of the warped mesh
+    std::vector<Vec3> twisterFaceNormals_;     // per triangle, of the warped mesh
+    std::vector<MeshVertex> twisterVertices_;  // three a triangle, for drawing
+    std::optional<Vec3> editingGrabEuler_, editingHandleEuler_;
 };
 
 }  // namespace motionlab::ui

@@ -116,19 +116,26 @@ float dragSpeed(double value) {
 }  // namespace
 
 void Editor::setWorkspace(Workspace workspace) {
-    if (workspace == workspace_) return;
+    if (workspace == workspace_ || gizmo_.dragging() || radiusDrag_ >= 0) return;
     // Each workspace keeps its own view: the camera is swapped, not reframed.
-    (workspace_ == Workspace::Motion ? motionCamera_ : bugsCamera_) = camera_;
+    const auto cameraOf = [this](Workspace w) -> std::optional<OrbitCamera>& {
+        return w == Workspace::Motion ? motionCamera_
+               : w == Workspace::Bugs ? bugsCamera_
+                                      : twisterCamera_;
+    };
+    cameraOf(workspace_) = camera_;
     workspace_ = workspace;
     steering_ = false;
     if (draggingBug_) document_.cancelEdit();
     draggingBug_ = false;
-    const std::optional<OrbitCamera>& saved =
-        workspace == Workspace::Motion ? motionCamera_ : bugsCamera_;
+    leftPressedInViewport_ = boxSelecting_ = false;
+    const std::optional<OrbitCamera>& saved = cameraOf(workspace);
     if (saved) {
         camera_ = *saved;
     } else if (workspace == Workspace::Bugs) {
         bugsFramed_ = false;
+    } else if (workspace == Workspace::Twister) {
+        twisterFramed_ = false;
     } else {
         framedOnce_ = false;
     }

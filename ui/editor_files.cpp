@@ -50,8 +50,21 @@ constexpr Shortcut kShortcuts[] = {
     {"Ctrl+S / Ctrl+Shift+S", "save / save as"},
     {"Ctrl+Q", "quit (asks first when there are unsaved changes)"},
     {"Esc", "close an open menu"},
-    {"Ctrl+1 / Ctrl+2", "the Motion / the Bugs workspace"},
+    {"Ctrl+1 / Ctrl+2 / Ctrl+3", "the Motion / the Bugs / the Twister workspace"},
     {"F1", "this help"},
+};
+
+// The Twister workspace's own keys (the camera, undo and files work as in Motion).
+constexpr Shortcut kTwisterShortcuts[] = {
+    {"Left click", "select a handle (its dot, current or grab point)"},
+    {"H, then left click on the mesh", "add a handle grabbed there (Esc: cancel)"},
+    {"G / R", "gizmo: move / rotate the selected handle"},
+    {"L", "gizmo in the handle's local frame / the world frame"},
+    {"Drag a sphere's outline", "resize that handle's radius"},
+    {"[ / ]", "the selected handle's radius smaller / larger by 10 %"},
+    {"Left / Right arrow", "select the previous / next handle"},
+    {"Delete", "remove the selected handle"},
+    {"F, Home", "frame the mesh and the handles"},
 };
 
 // The Bugs workspace's own keys (the camera, undo and files work as in Motion).
@@ -173,6 +186,21 @@ void Editor::afterDiscardConfirmed(Pending what) {
             restoreView();
             break;
         }
+        case Pending::NewTwister: {
+            Preset preset;
+            preset.name = "untitled";
+            preset.twister.emplace();
+            preset.twister->mesh = ShapeSpec::sphere(1.0, 3);
+            document_.reset(std::move(preset));
+            setWorkspace(Workspace::Twister);
+            motionCamera_.reset();
+            bugsCamera_.reset();
+            twisterCamera_.reset();
+            twisterFramed_ = false;
+            selectedHandle_ = -1;
+            restoreView();
+            break;
+        }
         case Pending::Open:
             if (pendingOpen_) openNow(*pendingOpen_);
             pendingOpen_.reset();
@@ -208,6 +236,9 @@ void Editor::drawMenuBar() {
             noteItem("menu.new.crowd");
             if (ImGui::MenuItem("Forest")) newBugWorld(BugTemplate::Forest);
             noteItem("menu.new.forest");
+            ImGui::Separator();
+            if (ImGui::MenuItem("Twister")) newTwister();
+            noteItem("menu.new.twister");
             ImGui::EndMenu();
         }
         if (ImGui::MenuItem("Open...", "Ctrl+O")) openWithBrowser();
@@ -253,6 +284,10 @@ void Editor::drawMenuBar() {
             ImGui::Separator();
             if (ImGui::MenuItem("Select all", "A", false, n > 0)) document_.selectAll();
             if (ImGui::MenuItem("Select none", "Alt+A", false, count > 0)) document_.select(-1);
+        } else if (workspace_ == Workspace::Twister) {
+            const bool has = selectedHandle_ >= 0;
+            if (ImGui::MenuItem("Reset handle", nullptr, false, has)) resetHandle();
+            if (ImGui::MenuItem("Remove handle", "Delete", false, has)) removeHandle();
         } else {
             const int s = playground_.selected();
             if (ImGui::MenuItem("Delete bug", "Delete", false, s >= 0 && document_.preset().bugs))
@@ -291,6 +326,9 @@ void Editor::drawMenuBar() {
     if (ImGui::MenuItem("Bugs", "Ctrl+2", workspace_ == Workspace::Bugs))
         setWorkspace(Workspace::Bugs);
     noteItem("workspace.bugs");
+    if (ImGui::MenuItem("Twister", "Ctrl+3", workspace_ == Workspace::Twister))
+        setWorkspace(Workspace::Twister);
+    noteItem("workspace.twister");
     const std::string title = document_.title();
     ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(title.c_str()).x - 16.0f);
     ImGui::TextDisabled("%s", title.c_str());
@@ -306,7 +344,13 @@ void Editor::drawModals() {
     if (browsing && !browser_.visible()) rememberBrowserFolder(chosen);
     if (chosen) {
         if (browser_.mode() == FileBrowser::Mode::OpenMesh) {
-            addMeshObstacle(*chosen);
+            if (workspace_ == Workspace::Twister) {
+                setTwisterMeshFile(*chosen);
+            } else {
+                addMeshObstacle(*chosen);
+            }
+        } else if (browser_.mode() == FileBrowser::Mode::SaveMesh) {
+            exportWarpedMesh(*chosen);
         } else if (browser_.mode() == FileBrowser::Mode::Open) {
             if (document_.dirty()) {
                 pendingOpen_ = *chosen;
@@ -441,6 +485,12 @@ void Editor::drawHelp() {
                     noteItem("help.action." + std::to_string(row++));
                 }
             };
+            if (workspace_ == Workspace::Twister) {
+                rows(kTwisterShortcuts);
+                ImGui::TableNextRow();
+                ImGui::TableNextColumn();
+                ImGui::TextDisabled("Motion workspace");
+            }
             if (workspace_ == Workspace::Bugs) {
                 rows(kBugShortcuts);
                 ImGui::TableNextRow();

@@ -11,6 +11,7 @@
 
 #include "editor.h"
 #include "math/quaternion.h"
+#include "picking.h"
 #include "widgets.h"
 
 namespace motionlab::ui {
@@ -48,22 +49,6 @@ const char* shapeLabel(ShapeKind kind) {
             return "mesh";
     }
     return "?";
-}
-
-// The parameter of the ray's hit on triangle abc (either side), or a negative number.
-double rayTriangle(const Ray& ray, const Vec3& a, const Vec3& b, const Vec3& c) {
-    const Vec3 e1 = b - a, e2 = c - a;
-    const Vec3 p = glm::cross(ray.direction, e2);
-    const double det = glm::dot(e1, p);
-    if (std::abs(det) < 1e-300) return -1.0;
-    const double inv = 1.0 / det;
-    const Vec3 s = ray.origin - a;
-    const double u = glm::dot(s, p) * inv;
-    if (u < 0.0 || u > 1.0) return -1.0;
-    const Vec3 q = glm::cross(s, e1);
-    const double v = glm::dot(ray.direction, q) * inv;
-    if (v < 0.0 || u + v > 1.0) return -1.0;
-    return glm::dot(e2, q) * inv;
 }
 
 std::vector<ObstacleSpec>& obstaclesOf(Preset& preset) {
@@ -125,6 +110,7 @@ bool Editor::rebaseMeshPaths(const fs::path& oldFolder, const fs::path& newFolde
     };
     return document_.apply("Name the mesh files for the new folder", [&](Preset& p) {
         if (p.object) rebase(*p.object);
+        if (p.twister) rebase(p.twister->mesh);
         if (p.scene)
             for (ObstacleSpec& o : p.scene->obstacles)
                 rebase(o.shape);
@@ -401,11 +387,11 @@ int Editor::obstacleUnderMouse(const glm::vec2& mouse) const {
     double nearest = std::numeric_limits<double>::infinity();
     for (std::size_t j = 0; j + 1 < obstacleFirstVertex_.size(); ++j) {
         for (std::size_t v = obstacleFirstVertex_[j]; v < obstacleFirstVertex_[j + 1]; v += 3) {
-            const double t = rayTriangle(ray, Vec3(obstacleVertices_[v].position),
-                                         Vec3(obstacleVertices_[v + 1].position),
-                                         Vec3(obstacleVertices_[v + 2].position));
-            if (t > 0.0 && t < nearest) {
-                nearest = t;
+            const std::optional<TriangleHit> hit = intersectTriangle(
+                ray, Vec3(obstacleVertices_[v].position), Vec3(obstacleVertices_[v + 1].position),
+                Vec3(obstacleVertices_[v + 2].position));
+            if (hit && hit->t < nearest) {
+                nearest = hit->t;
                 best = static_cast<int>(j);
             }
         }

@@ -78,6 +78,7 @@ bool Editor::needsContinuousFrames() const {
     // A typed transform, and a notice until it fades.
     if (modal_.active() || !notice_.empty()) return true;
     if (steering_ || draggingBug_ || pathDrag_) return true;
+    if (radiusDrag_ >= 0) return true;
     // A widget held with the mouse (a field, a slider, the timeline); a text field being typed
     // in needs no frames between key presses.
     if (ImGui::GetCurrentContext() && ImGui::IsAnyItemActive() && !ImGui::GetIO().WantTextInput)

@@ -20,18 +20,23 @@ const char* title(FileBrowser::Mode mode) {
             return "Save preset as###file-browser";
         case FileBrowser::Mode::OpenMesh:
             return "Add a mesh obstacle (OBJ)###file-browser";
+        case FileBrowser::Mode::SaveMesh:
+            return "Export mesh as (OBJ)###file-browser";
     }
     return "###file-browser";
 }
 
 const char* extension(FileBrowser::Mode mode) {
-    return mode == FileBrowser::Mode::OpenMesh ? ".obj" : ".json";
+    return mode == FileBrowser::Mode::OpenMesh || mode == FileBrowser::Mode::SaveMesh ? ".obj"
+                                                                                      : ".json";
 }
 
 }  // namespace
 
-void FileBrowser::show(Mode mode, const fs::path& folder, const std::string& fileName) {
+void FileBrowser::show(Mode mode, const fs::path& folder, const std::string& fileName,
+                       std::string title) {
     mode_ = mode;
+    title_ = title.empty() ? std::string() : std::move(title) + "###file-browser";
     std::error_code ec;
     fs::path f =
         fs::absolute(folder.empty() ? fs::current_path(ec) : folder, ec).lexically_normal();
@@ -90,7 +95,7 @@ void FileBrowser::setFileName(const std::string& name) {
 std::optional<fs::path> FileBrowser::chosenPath() const {
     if (fileName_.empty()) return std::nullopt;
     fs::path p = fs::path(fileName_).is_absolute() ? fs::path(fileName_) : folder_ / fileName_;
-    if (mode_ == Mode::Save && !p.has_extension()) p += ".json";
+    if (saving() && !p.has_extension()) p += extension(mode_);
     return p.lexically_normal();
 }
 
@@ -108,7 +113,7 @@ std::optional<Rect> FileBrowser::itemRect(std::string_view id) const {
 std::optional<fs::path> FileBrowser::draw() {
     items_.fill(std::nullopt);
     if (requested_) {
-        ImGui::OpenPopup(title(mode_));
+        ImGui::OpenPopup(title_.empty() ? title(mode_) : title_.c_str());
         requested_ = false;
         visible_ = true;
     }
@@ -120,7 +125,7 @@ std::optional<fs::path> FileBrowser::draw() {
         ImVec2(std::min(620.0f * em, display.x - 16.0f), std::min(440.0f * em, display.y - 16.0f)),
         ImGuiCond_Appearing);
     bool open = true;
-    if (!ImGui::BeginPopupModal(title(mode_), &open)) {
+    if (!ImGui::BeginPopupModal(title_.empty() ? title(mode_) : title_.c_str(), &open)) {
         visible_ = false;
         return chosen;
     }
@@ -145,10 +150,10 @@ std::optional<fs::path> FileBrowser::draw() {
         }
     }
     if (entries_.empty())
-        ImGui::TextDisabled(error_.empty()
-                                ? (mode_ == Mode::OpenMesh ? "(no folders or .obj files here)"
-                                                           : "(no folders or .json files here)")
-                                : error_.c_str());
+        ImGui::TextDisabled(error_.empty() ? (std::string_view(extension(mode_)) == ".obj"
+                                                  ? "(no folders or .obj files here)"
+                                                  : "(no folders or .json files here)")
+                                           : error_.c_str());
     ImGui::EndChild();
     if (enterFolder) enter(*enterFolder);
 
@@ -158,7 +163,7 @@ std::optional<fs::path> FileBrowser::draw() {
     noteItem(1);
     if (ImGui::IsItemEdited()) confirmReplace_ = false;
     ImGui::SameLine();
-    const char* action = mode_ != Mode::Save ? "Open" : (confirmReplace_ ? "Replace" : "Save");
+    const char* action = !saving() ? "Open" : (confirmReplace_ ? "Replace" : "Save");
     if (ImGui::Button(action, ImVec2(90.0f * em, 0.0f))) confirm = true;
     noteItem(2);
     ImGui::SameLine();
@@ -176,7 +181,7 @@ std::optional<fs::path> FileBrowser::draw() {
                 folder_ = *p;
                 fileName_.clear();
                 refresh();
-            } else if (mode_ == Mode::Save && fs::exists(*p, ec) && !confirmReplace_) {
+            } else if (saving() && fs::exists(*p, ec) && !confirmReplace_) {
                 confirmReplace_ = true;
             } else {
                 chosen = p;

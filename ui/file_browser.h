@@ -15,19 +15,22 @@ namespace motionlab::ui {
 
 class FileBrowser {
   public:
-    // Open and Save list presets (.json); OpenMesh lists OBJ files (.obj), for an obstacle.
-    enum class Mode { Open, Save, OpenMesh };
+    // Open and Save list presets (.json); OpenMesh lists OBJ files (.obj), for an obstacle or
+    // the Twister's mesh; SaveMesh lists them to export a mesh.
+    enum class Mode { Open, Save, OpenMesh, SaveMesh };
 
     // Shows the browser from the next draw(), in folder (created folders are not needed: a
     // missing folder falls back to its nearest existing parent), with fileName pre-filled.
-    void show(Mode mode, const std::filesystem::path& folder, const std::string& fileName = "");
+    void show(Mode mode, const std::filesystem::path& folder, const std::string& fileName = "",
+              std::string title = "");
     bool visible() const { return visible_ || requested_; }
     Mode mode() const { return mode_; }
+    bool saving() const { return mode_ == Mode::Save || mode_ == Mode::SaveMesh; }
     const std::filesystem::path& folder() const { return folder_; }
 
     // Draws the modal; returns the chosen file once, on the frame the user confirms. In Save
-    // mode ".json" is added to a name without an extension, and replacing an existing file
-    // asks first.
+    // mode ".json" is added to a name without an extension (".obj" in SaveMesh mode), and
+    // replacing an existing file asks first.
     std::optional<std::filesystem::path> draw();
 
     // For tests and keyboard users: what the browser lists now (folders first, then the mode's
@@ -54,6 +57,7 @@ class FileBrowser {
     std::filesystem::path folder_;
     std::vector<Entry> entries_;
     std::string fileName_;
+    std::string title_;  // the modal's title; empty: the mode's own
     std::string error_;
     bool requested_ = false;
     bool visible_ = false;

@@ -3,6 +3,7 @@
 // at every zoom. Pure geometry on the camera's projection; no ImGui.
 #pragma once
 
+#include <optional>
 #include <span>
 
 #include <glm/vec2.hpp>
@@ -36,5 +37,14 @@ struct KeyPoseTargets {
 // origin, arrow and ghost triangle (about 40 points a key pose with the dart).
 int pickKeyPose(const glm::vec2& mouse, const KeyPoseTargets& targets, const OrbitCamera& camera,
                 const Rect& viewport, float radius = kPickRadius);
+
+// Where a ray meets the triangle abc (from either side): t along the ray (> 0, in units of its
+// direction) and the barycentric u, v of the point a + u (b - a) + v (c - a); nothing when it
+// misses, hits behind the origin, or the triangle is degenerate.
+struct TriangleHit {
+    double t = 0.0, u = 0.0, v = 0.0;
+};
+std::optional<TriangleHit> intersectTriangle(const Ray& ray, const Vec3& a, const Vec3& b,
+                                             const Vec3& c);
 
 }  // namespace motionlab::ui

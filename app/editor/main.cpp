@@ -37,6 +37,8 @@ static_assert(ui::key::Delete == GLFW_KEY_DELETE && ui::key::Home == GLFW_KEY_HO
 static_assert(ui::key::Escape == GLFW_KEY_ESCAPE && ui::key::Keypad7 == GLFW_KEY_KP_7);
 static_assert(ui::key::Period == GLFW_KEY_PERIOD && ui::key::B == GLFW_KEY_B &&
               ui::key::T == GLFW_KEY_T);
+static_assert(ui::key::H == GLFW_KEY_H && ui::key::LeftBracket == GLFW_KEY_LEFT_BRACKET &&
+              ui::key::RightBracket == GLFW_KEY_RIGHT_BRACKET);
 static_assert(ui::key::LeftControl == GLFW_KEY_LEFT_CONTROL &&
               ui::key::RightAlt == GLFW_KEY_RIGHT_ALT);
 static_assert(ui::key::Right == GLFW_KEY_RIGHT && ui::key::Up == GLFW_KEY_UP &&
