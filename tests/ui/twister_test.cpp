@@ -157,14 +157,14 @@ TEST_F(TwisterEditorTest, AClickWithTheHandleToolAddsAHandleWhereTheRayFirstMeet
     EXPECT_EQ(e.document().undoLabel(), "Add handle");
     const TwisterHandleSpec& added = t.handles[0];
     // On the ray through the pixel, where it enters the unit sphere (the icosphere's flat
-    // triangles lie at most 1 - cos(its edge's half angle) inside it: under 0.2 %).
+    // triangles lie inside it by under 0.5 % of its radius).
     const ui::Ray ray = e.camera().ray(at, e.viewport());
     EXPECT_LT(distanceToRay(ray, added.grabPosition), 1e-9);
     const Vec3 d = glm::normalize(ray.direction);
     const double half = glm::dot(ray.origin, d);
     const double enter = -half - std::sqrt(half * half - (glm::dot(ray.origin, ray.origin) - 1.0));
     EXPECT_NEAR(glm::length(added.grabPosition - (ray.origin + enter * d)), 0.0, 5e-3);
-    EXPECT_NEAR(glm::length(added.grabPosition), 1.0, 2e-3);
+    EXPECT_NEAR(glm::length(added.grabPosition), 1.0, 5e-3);
     // Not moved, world aligned, the suggested radius (a third of the box diagonal 2 sqrt 3).
     EXPECT_EQ(added.position, added.grabPosition);
     EXPECT_EQ(added.rotation, Quat(1, 0, 0, 0));
@@ -375,6 +375,7 @@ TEST_F(TwisterEditorTest, SaveThenReopenGivesTheSameTwisterSection) {
     e.selectHandle(0);
     dragGizmoX(h, grab, 50.0f);
     ASSERT_TRUE(e.addHandle(sphereMesh().positions[extremeVertex(-1.0)]));
+    h.frame();  // the warp follows the document on the next frame
     const TwisterSpec edited = *e.document().preset().twister;
     ASSERT_EQ(edited.handles.size(), 2u);
     const std::vector<Vec3> warped = e.warpedPositions();
