@@ -394,6 +394,9 @@ int Editor::radiusSilhouetteUnderMouse(const glm::vec2& mouse) const {
         const TwisterHandleSpec& h = spec->handles[j];
         const double pixel = camera_.pixelSize(h.grabPosition, viewport_);
         if (!(pixel > 0.0)) continue;
+        const Vec3 toSphere = h.grabPosition - camera_.eye();
+        if (!camera_.orthographic && !(glm::dot(toSphere, toSphere) > h.radius * h.radius))
+            continue;  // the camera is inside the sphere: it has no silhouette
         const double off = std::abs(distanceToRay(ray, h.grabPosition) - h.radius) / pixel;
         const bool selected = static_cast<int>(j) == selectedHandle_;
         if (off < kSilhouettePixels && (selected || off < bestPixels)) {
@@ -567,7 +570,7 @@ void Editor::buildTwisterScene() {
         scene_.shapes(Shape::Sphere)
             .push_back(ShapeInstance{toFloat(h.grabPosition), glm::vec3(r, 0.0f, 0.0f),
                                      glm::vec3(0.0f, r, 0.0f), glm::vec3(0.0f, 0.0f, r),
-                                     handleColor(index, selected ? 46 : 26)});
+                                     handleColor(index, selected ? 38 : 12)});
     }
 }
 
@@ -586,20 +589,49 @@ void Editor::drawTwisterOverlay(ImDrawList* list) {
         for (std::size_t j = 0; j < spec->handles.size(); ++j) {
             const TwisterHandleSpec& h = spec->handles[j];
             const int index = static_cast<int>(j);
-            glm::vec2 c;
-            if (!camera_.project(h.grabPosition, viewport_, c)) continue;
-            const double pixel = camera_.pixelSize(h.grabPosition, viewport_);
-            // The sphere's silhouette, bright when it can be (or is being) dragged.
-            if (pixel > 0.0) {
-                const float r = static_cast<float>(h.radius / pixel);
+            // The sphere's silhouette, bright when it can be (or is being) dragged: the circle
+            // where the rays tangent to it touch it (the rays radiusSilhouetteUnderMouse picks).
+            [&] {
                 const bool hot = index == hoveredRadius;
-                list->AddCircle(ImVec2(c.x, c.y), r, handleColor(index, hot ? 255 : 110), 96,
-                                hot ? 2.5f : 1.0f);
-                if (index == selectedHandle_) {
-                    noteItem("viewport.radius." + std::to_string(j));
-                    items_.back().rect = Rect{c.x - r, c.y - r, 2.0f * r, 2.0f * r};
+                const std::uint32_t color = handleColor(index, hot ? 255 : 110);
+                const float thickness = hot ? 2.5f : 1.0f;
+                Vec3 centre = h.grabPosition, axis = camera_.forward();
+                double rho = h.radius;
+                if (!camera_.orthographic) {
+                    const Vec3 toSphere = h.grabPosition - camera_.eye();
+                    const double d2 = glm::dot(toSphere, toSphere), r2 = h.radius * h.radius;
+                    if (!(d2 > r2)) return;  // the camera is inside: no silhouette
+                    centre = camera_.eye() + toSphere * (1.0 - r2 / d2);
+                    rho = h.radius * std::sqrt(1.0 - r2 / d2);
+                    axis = toSphere / std::sqrt(d2);
                 }
-            }
+                const Vec3 u = glm::normalize(glm::cross(
+                    axis, std::abs(axis.y) < 0.9 ? Vec3(0.0, 1.0, 0.0) : Vec3(1.0, 0.0, 0.0)));
+                const Vec3 v = glm::cross(axis, u);
+                constexpr int kSegments = 96;
+                std::array<ImVec2, kSegments> points;
+                int shown = 0;
+                for (int k = 0; k < kSegments; ++k) {
+                    const double a = 2.0 * 3.141592653589793 * k / kSegments;
+                    glm::vec2 q;
+                    if (!camera_.project(centre + rho * (std::cos(a) * u + std::sin(a) * v),
+                                         viewport_, q))
+                        break;
+                    points[static_cast<std::size_t>(shown++)] = ImVec2(q.x, q.y);
+                }
+                if (shown == kSegments) {
+                    list->AddPolyline(points.data(), shown, color, ImDrawFlags_Closed, thickness);
+                    if (index == selectedHandle_) {
+                        ImVec2 lo = points[0], hi = points[0];
+                        for (const ImVec2& q : points) {
+                            lo = ImVec2(std::min(lo.x, q.x), std::min(lo.y, q.y));
+                            hi = ImVec2(std::max(hi.x, q.x), std::max(hi.y, q.y));
+                        }
+                        noteItem("viewport.radius." + std::to_string(j));
+                        items_.back().rect = Rect{lo.x, lo.y, hi.x - lo.x, hi.y - lo.y};
+                    }
+                }
+            }();
             glm::vec2 p;
             if (camera_.project(h.position, viewport_, p)) {
                 const bool sel = index == selectedHandle_;
@@ -733,7 +765,7 @@ void Editor::drawTwisterHandlePanel() {
             const TwisterHandleSpec& h = twister.handles[static_cast<std::size_t>(j)];
             const bool moved = h.position != h.grabPosition || h.rotation != h.grabRotation;
             char label[160];
-            std::snprintf(label, sizeof label, "%d  at %6.2f %6.2f %6.2f  r %.2f%s##handle%d", j,
+            std::snprintf(label, sizeof label, "%d %6.2f %6.2f %6.2f  r %.2f%s##handle%d", j,
                           shownValue(h.grabPosition.x, 2), shownValue(h.grabPosition.y, 2),
                           shownValue(h.grabPosition.z, 2), h.radius, moved ? "  moved" : "", j);
             ImGui::PushStyleColor(ImGuiCol_Text, handleColor(j));
