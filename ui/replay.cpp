@@ -42,15 +42,26 @@ int keyFromName(const std::string& raw) {
         std::isdigit(static_cast<unsigned char>(name[6])))
         return key::Keypad0 + (name[6] - '0');
     static const std::pair<const char*, int> kNames[] = {
-        {"ctrl", key::LeftControl}, {"shift", key::LeftShift},
-        {"alt", key::LeftAlt},      {"space", key::Space},
-        {"escape", key::Escape},    {"enter", key::Enter},
-        {"tab", key::Tab},          {"backspace", key::Backspace},
-        {"delete", key::Delete},    {"home", key::Home},
-        {"end", key::End},          {"left", key::Left},
-        {"right", key::Right},      {"up", key::Up},
-        {"down", key::Down},        {"f1", key::F1},
-        {"period", key::Period},    {"minus", key::Minus},
+        {"ctrl", key::LeftControl},
+        {"shift", key::LeftShift},
+        {"alt", key::LeftAlt},
+        {"space", key::Space},
+        {"escape", key::Escape},
+        {"enter", key::Enter},
+        {"tab", key::Tab},
+        {"backspace", key::Backspace},
+        {"delete", key::Delete},
+        {"home", key::Home},
+        {"end", key::End},
+        {"left", key::Left},
+        {"right", key::Right},
+        {"up", key::Up},
+        {"down", key::Down},
+        {"f1", key::F1},
+        {"period", key::Period},
+        {"minus", key::Minus},
+        {"leftbracket", key::LeftBracket},
+        {"rightbracket", key::RightBracket},
     };
     for (const auto& [n, code] : kNames)
         if (name == n) return code;

@@ -15,6 +15,8 @@
 
 #include "bugs/make_world.h"
 #include "bugs/step.h"
+#include "geometry/obj_file.h"
+#include "geometry/twister.h"
 #include "support/image.h"
 #include "support/shell.h"
 #include "ui_harness.h"
@@ -478,4 +480,113 @@ TEST_F(EditorEndToEnd, ThePlotsRightEdgesAreInsideTheWindowAt800x600And1600x900)
             EXPECT_EQ(pickedIn(image, ui::Rect{right + 2.0f, plot.y, 40.0f, plot.height}, pick), 0);
         }
     }
+}
+
+TEST_F(EditorEndToEnd, TheTwisterReplaySelectsAHandleDragsItSavesAndExportsTheWarpedMesh) {
+    ASSERT_EQ(std::system("command -v xvfb-run >/dev/null 2>&1"), 0)
+        << "xvfb-run is missing: scripts/deps.sh installs it";
+    // A twister alone (it opens in the Twister workspace): a sphere, one handle at +x.
+    Preset p;
+    p.name = "e2e twister";
+    p.twister.emplace();
+    p.twister->mesh = ShapeSpec::sphere(1.0, 3);
+    TwisterHandleSpec handle;
+    handle.grabPosition = handle.position = Vec3(1.0, 0.0, 0.0);
+    handle.radius = 1.0;
+    p.twister->handles = {handle};
+    const fs::path preset = dir_ / "twister.json";
+    ASSERT_FALSE(savePreset(preset, p).has_value());
+    const fs::path untouched = dir_ / "untouched.json";
+    ASSERT_FALSE(savePreset(untouched, p).has_value());
+
+    // The same editor headless at the same size: where the handle's dot and its gizmo's X axis
+    // are, and where the drag takes the handle and the mesh.
+    test::HeadlessEditor h({}, glm::vec2(kWidth, kHeight));
+    ui::Editor& e = h.editor();
+    ASSERT_TRUE(e.open(preset));
+    ASSERT_EQ(e.workspace(), ui::Workspace::Twister);
+    h.frame();
+    glm::vec2 dot;
+    ASSERT_TRUE(e.camera().project(handle.position, e.viewport(), dot));
+    dot = glm::floor(dot);
+    h.click(dot);
+    ASSERT_EQ(e.selectedHandle(), 0);
+    KeyPose pivot;
+    pivot.position = handle.position;
+    const double length =
+        ui::Gizmo::handleLength(pivot, e.camera(), e.viewport(), e.gizmoSettings());
+    glm::vec2 from;
+    ASSERT_TRUE(e.camera().project(handle.position + 0.7 * length * glm::dvec3(1, 0, 0),
+                                   e.viewport(), from));
+    from = glm::floor(from);
+    const glm::vec2 to = from + glm::vec2(120.0f, 0.0f);
+    h.drag(from, to);
+    const TwisterHandleSpec expected = e.document().preset().twister->handles[0];
+    ASSERT_GT(expected.position.x, 1.3);
+    h.frame();
+    const std::vector<Vec3> warped = e.warpedPositions();
+
+    // The script: click the dot, drag the X axis, save, export through the file browser (its
+    // name comes filled in: twister-warped.obj beside the preset).
+    nlohmann::json frames = nlohmann::json::array();
+    frames.push_back({{"repeat", 2}, {"mouse", {dot.x, dot.y}}});
+    frames.push_back({{"buttons", {"left"}}});
+    frames.push_back({{"repeat", 2}});
+    frames.push_back({{"repeat", 2}, {"mouse", {from.x, from.y}}});
+    frames.push_back({{"buttons", {"left"}}});
+    frames.push_back(
+        {{"repeat", 8}, {"mouse", {to.x, to.y}}, {"glide", true}, {"buttons", {"left"}}});
+    frames.push_back({{"repeat", 2}});
+    frames.push_back({{"keys", {"ctrl", "s"}}});
+    frames.push_back({{"repeat", 2}});
+    frames.push_back({{"item", "twister.export"}, {"repeat", 2}});
+    frames.push_back({{"item", "twister.export"}, {"buttons", {"left"}}});
+    frames.push_back({{"item", "twister.export"}, {"repeat", 3}});
+    frames.push_back({{"item", "browser.confirm"}, {"repeat", 2}});
+    frames.push_back({{"item", "browser.confirm"}, {"buttons", {"left"}}});
+    frames.push_back({{"item", "browser.confirm"}});
+    frames.push_back({{"repeat", 3}});
+    const nlohmann::json script = {
+        {"format", "motionlab-replay"}, {"version", 1}, {"frames", frames}};
+    std::ofstream(dir_ / "twist.json") << script.dump(2);
+
+    std::string output;
+    ASSERT_EQ(runEditor({preset.string(), "--replay", (dir_ / "twist.json").string(),
+                         "--screenshot", (dir_ / "after.png").string()},
+                        &output),
+              0)
+        << output;
+    ASSERT_EQ(
+        runEditor({untouched.string(), "--screenshot", (dir_ / "before.png").string()}, &output), 0)
+        << output;
+
+    // The saved handle is where the headless drag put it; the grab pose stayed.
+    const PresetLoadResult saved = loadPreset(preset);
+    ASSERT_TRUE(saved.ok()) << saved.error->toString();
+    ASSERT_TRUE(saved.preset->twister.has_value());
+    ASSERT_EQ(saved.preset->twister->handles.size(), 1u);
+    const TwisterHandleSpec got = saved.preset->twister->handles[0];
+    EXPECT_NEAR(got.position.x, expected.position.x, 1e-9);
+    EXPECT_EQ(got.position.y, 0.0);
+    EXPECT_EQ(got.position.z, 0.0);
+    EXPECT_EQ(got.grabPosition, handle.grabPosition);
+    EXPECT_EQ(got.radius, 1.0);
+    // The exported OBJ holds the warped mesh: the grab vertex at the handle.
+    const ObjReadResult obj = readObjMesh(dir_ / "twister-warped.obj");
+    ASSERT_TRUE(obj.ok()) << obj.error << "\n" << output;
+    ASSERT_EQ(obj.mesh->positions.size(), warped.size());
+    double worst = 0.0;
+    for (std::size_t i = 0; i < warped.size(); ++i)
+        worst = std::max(worst, glm::length(obj.mesh->positions[i] - warped[i]));
+    EXPECT_LT(worst, 1e-9);
+
+    // The screenshots: the mesh is drawn, and it changed where the handle pulled it.
+    const Image after = readPng(dir_ / "after.png"), still = readPng(dir_ / "before.png");
+    ASSERT_EQ(after.width, kWidth);
+    ASSERT_EQ(still.height, kHeight);
+    EXPECT_GT(contrast(still, e.viewport()), 8.0);
+    glm::vec2 pulled;
+    ASSERT_TRUE(
+        e.camera().project(0.5 * (handle.position + expected.position), e.viewport(), pulled));
+    EXPECT_GT(changedPixels(after, still, pulled, 20), 40);
 }
