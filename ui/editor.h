@@ -196,6 +196,8 @@ class Editor {
     int selectedHandle() const { return selectedHandle_; }
     void selectHandle(int handle);
     TwisterTool& twisterTool() { return twisterTool_; }
+    // Whether the warped mesh's edges are drawn (the toolbar's Edges; a view option).
+    bool& showTwisterEdges() { return twisterEdges_; }
     // Adds a handle grabbed at point (world, on the rest mesh), current pose = grab pose, world
     // aligned, radius suggestedHandleRadius(); selected; one undo step. False when the document
     // has no twister section or already has kMaxTwisterHandles handles.
@@ -586,6 +588,7 @@ class Editor {
     std::optional<OrbitCamera> twisterCamera_;  // the view the Twister workspace left
     bool twisterFramed_ = false;
     TwisterTool twisterTool_ = TwisterTool::Select;
+    bool twisterEdges_ = false;  // draw the warped mesh's edges (a view option, not an edit)
     int selectedHandle_ = -1;
     int handleDrag_ = -1;  // the handle being dragged with the gizmo
     int radiusDrag_ = -1;  // the handle whose radius is being dragged on its silhouette

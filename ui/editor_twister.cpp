@@ -548,6 +548,14 @@ void Editor::buildTwisterScene() {
     }
     scene_.triangles.insert(scene_.triangles.end(), twisterVertices_.begin(),
                             twisterVertices_.end());
+    // The warped mesh's edges, to see a twist on a smooth surface.
+    if (twisterEdges_ && twisterWarped_.size() == twisterMesh_.positions.size()) {
+        const std::uint32_t edge = rgba(70, 58, 40, 150);
+        for (const auto& e : twisterMesh_.edges) {
+            scene_.lines.push_back({toFloat(twisterWarped_[static_cast<std::size_t>(e[0])]), edge});
+            scene_.lines.push_back({toFloat(twisterWarped_[static_cast<std::size_t>(e[1])]), edge});
+        }
+    }
     if (!spec) return;
     for (std::size_t j = 0; j < spec->handles.size(); ++j) {
         const TwisterHandleSpec& h = spec->handles[j];
@@ -570,7 +578,7 @@ void Editor::buildTwisterScene() {
         scene_.shapes(Shape::Sphere)
             .push_back(ShapeInstance{toFloat(h.grabPosition), glm::vec3(r, 0.0f, 0.0f),
                                      glm::vec3(0.0f, r, 0.0f), glm::vec3(0.0f, 0.0f, r),
-                                     handleColor(index, selected ? 38 : 12)});
+                                     handleColor(index, selected ? 24 : 10)});
     }
 }
 
@@ -869,6 +877,10 @@ void Editor::drawTwisterToolbar() {
     ImGui::Checkbox("Local", &local);
     noteItem("twistertool.local");
     gizmoSettings_.space = local ? GizmoSpace::Local : GizmoSpace::World;
+    row.item(checkWidth("Edges"));
+    ImGui::Checkbox("Edges", &twisterEdges_);
+    noteItem("twistertool.edges");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Draw the warped mesh's edges");
     row.separator(buttonWidth("Reset"));
     row.item(buttonWidth("Reset"));
     ImGui::BeginDisabled(selectedHandle_ < 0);

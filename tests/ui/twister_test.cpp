@@ -428,3 +428,27 @@ TEST_F(TwisterEditorTest, AnObjThatCannotBeReadShowsTheErrorAndKeepsTheMesh) {
     EXPECT_EQ(e.twisterMesh().positions.size(), 3u);
     EXPECT_EQ(e.document().undoLabel(), "Change twister mesh");
 }
+
+TEST_F(TwisterEditorTest, TheWarpedMeshIsDrawnWithItsTrianglesAndOptionallyItsEdges) {
+    const Vec3 grab = sphereMesh().positions[extremeVertex(1.0)];
+    TwisterHandleSpec h0 = handleAt(grab, 1.0);
+    h0.position = grab + Vec3(0.5, 0.0, 0.0);
+    HeadlessEditor h;
+    ui::Editor& e = h.editor();
+    showTwister(h, twisterPreset({h0}));
+    // Every triangle once, opaque, at the warped positions.
+    const ui::SceneGeometry& scene = e.scene();
+    ASSERT_EQ(scene.triangles.size(), 3 * sphereMesh().triangles.size());
+    const auto& tri = sphereMesh().triangles.front();
+    EXPECT_EQ(scene.triangles[0].position,
+              glm::vec3(e.warpedPositions()[static_cast<std::size_t>(tri[0])]));
+    // One translucent sphere of the handle's radius about its grab point.
+    ASSERT_EQ(scene.shapes(ui::Shape::Sphere).size(), 1u);
+    EXPECT_EQ(scene.shapes(ui::Shape::Sphere)[0].origin, glm::vec3(grab));
+    EXPECT_EQ(scene.shapes(ui::Shape::Sphere)[0].x.x, 1.0f);
+    EXPECT_LT(scene.shapes(ui::Shape::Sphere)[0].color >> 24, 255u);
+    const std::size_t lines = scene.lines.size();
+    e.showTwisterEdges() = true;
+    h.frame();
+    EXPECT_EQ(scene.lines.size(), lines + 2 * sphereMesh().edges.size());
+}
