@@ -1,6 +1,7 @@
 // One editor frame's CPU time: ImGui UI, draw lists and the viewport's vertex building, with
 // the null renderer, for 64 key poses refined by 5 levels, helices of 8 points and 32 ghosts;
-// and one frame of the Bugs workspace playing a random world (a step and the scene).
+// one frame of the Bugs workspace playing a random world (a step and the scene); and one of the
+// Twister workspace on a large mesh.
 #include <benchmark/benchmark.h>
 #include <imgui.h>
 
@@ -180,6 +181,53 @@ void BM_BugsFrame(benchmark::State& state) {
     state.counters["steps"] = static_cast<double>(h.editor_.playground().world().step);
 }
 BENCHMARK(BM_BugsFrame)->Arg(2000)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+// The Twister workspace on a sphere of subdivision state.range(0) (7: 163,842 vertices, 327,680
+// triangles; 5: 10,242 vertices, the spork preset's) with two handles at its poles. Second
+// argument 1, dragging: handle 0's current pose moves every frame, so the mesh
+// is warped again (TwisterWarp::apply on every vertex, the machine's threads), its normals and
+// drawn vertices rebuilt, and the scene filled; 0, steady: the warp is cached and the frame only
+// copies the drawn vertices into the scene. (Wall time counts the warp's threads; CPU time only
+// the calling thread's.)
+void BM_TwisterFrame(benchmark::State& state) {
+    Headless h;
+    Preset p;
+    p.name = "twister benchmark";
+    p.twister.emplace();
+    p.twister->mesh = ShapeSpec::sphere(1.0, static_cast<int>(state.range(0)));
+    TwisterHandleSpec top, bottom;
+    top.grabPosition = top.position = Vec3(0.0, 1.0, 0.0);
+    top.position.y = 1.5;
+    top.rotation = quatFromEuler(Vec3(0.0, 0.8, 0.0));
+    top.radius = 1.4;
+    bottom.grabPosition = bottom.position = Vec3(0.0, -1.0, 0.0);
+    bottom.radius = 1.4;
+    p.twister->handles = {top, bottom};
+    h.editor_.document().reset(p);
+    h.editor_.setWorkspace(ui::Workspace::Twister);
+    h.frame();
+    h.frame();
+    const bool dragging = state.range(1) == 1;
+    double step = 1e-3;
+    for (auto _ : state) {
+        if (dragging) {
+            h.editor_.document().mutablePreset().twister->handles[0].position.x += step;
+            step = -step;
+        }
+        h.frame();
+        benchmark::DoNotOptimize(h.editor_.warpedPositions().data());
+    }
+    state.counters["vertices"] = static_cast<double>(h.editor_.warpedPositions().size());
+    state.counters["triangle_vertices"] = static_cast<double>(h.renderer_.triangleVertices);
+    state.SetLabel(dragging ? "dragging (warped again each frame)" : "steady");
+}
+BENCHMARK(BM_TwisterFrame)
+    ->Args({5, 0})
+    ->Args({5, 1})
+    ->Args({7, 0})
+    ->Args({7, 1})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
