@@ -59,7 +59,7 @@ bool Editor::open(const std::filesystem::path& file) {
     bugsCamera_.reset();
     twisterCamera_.reset();
     twisterFramed_ = false;
-    selectedHandle_ = -1;
+    selectedHandle_ = handleDrag_ = radiusDrag_ = -1;
     steering_ = draggingBug_ = false;
     // A preset with a twister and nothing else opens in Twister.
     const Preset& opened = document_.preset();

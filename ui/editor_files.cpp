@@ -197,7 +197,7 @@ void Editor::afterDiscardConfirmed(Pending what) {
             bugsCamera_.reset();
             twisterCamera_.reset();
             twisterFramed_ = false;
-            selectedHandle_ = -1;
+            selectedHandle_ = handleDrag_ = radiusDrag_ = -1;
             restoreView();
             break;
         }

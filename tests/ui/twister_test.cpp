@@ -452,3 +452,34 @@ TEST_F(TwisterEditorTest, TheWarpedMeshIsDrawnWithItsTrianglesAndOptionallyItsEd
     h.frame();
     EXPECT_EQ(scene.lines.size(), lines + 2 * sphereMesh().edges.size());
 }
+
+TEST_F(TwisterEditorTest, FileNewTwisterStartsATwisterAloneThatTakesEdits) {
+    HeadlessEditor h;
+    ui::Editor& e = h.editor();
+    ASSERT_TRUE(h.clickItem("menu.file"));
+    h.frame();
+    const std::optional<ui::Rect> item = e.itemRect("menu.new");
+    ASSERT_TRUE(item.has_value());
+    h.hover(item->center());
+    h.frame();
+    ASSERT_TRUE(h.clickItem("menu.new.twister"));
+    EXPECT_EQ(e.workspace(), ui::Workspace::Twister);
+    const Preset& p = e.document().preset();
+    ASSERT_TRUE(p.twister.has_value());
+    EXPECT_TRUE(p.motion.keyPoses.empty());
+    EXPECT_FALSE(p.bugs.has_value());
+    EXPECT_TRUE(p.twister->handles.empty());
+    EXPECT_FALSE(e.document().dirty());
+    h.frame();
+    EXPECT_EQ(e.twisterMesh().positions.size(), sphereMesh().positions.size());
+    ASSERT_TRUE(e.addHandle(Vec3(0.0, 1.0, 0.0)));
+    EXPECT_TRUE(e.document().dirty());
+    // Delete removes the selected handle, one undo step.
+    h.hover(glm::vec2(e.viewport().x + 100.0f, e.viewport().y + 100.0f));
+    h.press({ui::key::Delete});
+    EXPECT_TRUE(e.document().preset().twister->handles.empty());
+    EXPECT_EQ(e.document().undoLabel(), "Remove handle");
+    EXPECT_EQ(e.selectedHandle(), -1);
+    e.undo();
+    EXPECT_EQ(e.document().preset().twister->handles.size(), 1u);
+}
