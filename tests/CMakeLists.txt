@@ -132,6 +132,7 @@ motionlab_test(ui_tests LABEL ui
     ui/viewport_test.cpp
     ui/obstacles_test.cpp
     ui/twister_test.cpp
+    support/alloc_counter.cpp
   LIBRARIES motionlab_ui)
 # The playground's recording is checked against motionlab-cli simulate.
 target_compile_definitions(ui_tests PRIVATE MOTIONLAB_CLI_PATH="$<TARGET_FILE:motionlab-cli>")

@@ -192,6 +192,11 @@ class Editor {
     // The mesh's vertices warped by the handles (TwisterWarp::apply), one per rest vertex;
     // recomputed in a reused buffer whenever the mesh or a handle changes.
     const std::vector<Vec3>& warpedPositions() const { return twisterWarped_; }
+    // Brings the mesh and its warp up to date with the document's twister section (each Twister
+    // frame does it): the mesh is built again only when its shape changes, the warp, normals and
+    // drawn vertices only when a handle does. Once the buffers have the mesh's size, an update
+    // allocates nothing.
+    void updateTwister();
     // The selected handle (the gizmo's and the panel's), or -1. Selecting is not an edit.
     int selectedHandle() const { return selectedHandle_; }
     void selectHandle(int handle);
@@ -430,7 +435,6 @@ class Editor {
     int pickBug(const glm::vec2& mouse) const;
     // The Twister workspace (editor_twister.cpp).
     void runTwisterFrame();
-    void updateTwister();
     void drawTwisterSidePanel(const Rect& area);
     void drawTwisterHandlePanel();
     void drawTwisterToolbar();

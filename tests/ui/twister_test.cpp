@@ -16,6 +16,7 @@
 #include "geometry/shape.h"
 #include "geometry/twister.h"
 #include "preset/preset.h"
+#include "support/alloc_counter.h"
 #include "ui_harness.h"
 
 using namespace motionlab;
@@ -482,4 +483,29 @@ TEST_F(TwisterEditorTest, FileNewTwisterStartsATwisterAloneThatTakesEdits) {
     EXPECT_EQ(e.selectedHandle(), -1);
     e.undo();
     EXPECT_EQ(e.document().preset().twister->handles.size(), 1u);
+}
+
+TEST_F(TwisterEditorTest, AnUpdateAfterAHandleMovesAllocatesNothing) {
+    const Vec3 grab = sphereMesh().positions[extremeVertex(1.0)];
+    HeadlessEditor h;
+    ui::Editor& e = h.editor();
+    showTwister(h, twisterPreset({handleAt(grab, 1.0), handleAt(-grab, 1.0)}));
+    Vec3& position = e.document().mutablePreset().twister->handles[0].position;
+    position.x += 0.1;
+    e.updateTwister();  // warm-up
+    const Vec3 start = position;
+    const std::vector<Vec3> first = e.warpedPositions();
+    std::size_t allocations = 0;
+    for (int i = 0; i < 10; ++i) {
+        position.x += i % 2 == 0 ? 0.05 : -0.05;
+        const test::AllocationScope scope;
+        e.updateTwister();
+        allocations += scope.count();
+    }
+    EXPECT_EQ(allocations, 0u);
+    EXPECT_LT(glm::length(e.warpedPositions()[extremeVertex(1.0)] - position), 1e-12);
+    // Back where it was: the same warp, bit for bit.
+    position = start;
+    e.updateTwister();
+    EXPECT_EQ(e.warpedPositions(), first);
 }
