@@ -695,6 +695,12 @@ void Editor::drawTwisterSidePanel(const Rect& area) {
     }
     if (ImGui::CollapsingHeader("Mesh", ImGuiTreeNodeFlags_DefaultOpen)) {
         const ShapeSpec current = doc.preset().twister->mesh;
+        // Room for the label and the OBJ button on the same row.
+        const ImGuiStyle& style = ImGui::GetStyle();
+        ImGui::SetNextItemWidth(std::max(ImGui::GetContentRegionAvail().x - labelWidth("Shape") -
+                                             buttonWidth("OBJ...") -
+                                             2.0f * style.ItemInnerSpacing.x - style.ItemSpacing.x,
+                                         60.0f));
         const bool open = ImGui::BeginCombo("Shape##twister", shapeName(current.kind));
         noteItem("twister.shape");
         if (open) {
