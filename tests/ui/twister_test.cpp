@@ -509,3 +509,30 @@ TEST_F(TwisterEditorTest, AnUpdateAfterAHandleMovesAllocatesNothing) {
     e.updateTwister();
     EXPECT_EQ(e.warpedPositions(), first);
 }
+
+TEST_F(TwisterEditorTest, SaveAsElsewhereNamesTheTwistersObjAgainSoItIsStillFound) {
+    fs::create_directories(dir_ / "a");
+    fs::create_directories(dir_ / "b");
+    std::ofstream(dir_ / "a" / "tri.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    Preset p;
+    p.name = "obj twister";
+    p.twister.emplace();
+    p.twister->mesh = ShapeSpec::meshFile("tri.obj");
+    const fs::path first = dir_ / "a" / "t.json";
+    ASSERT_FALSE(savePreset(first, p).has_value());
+    HeadlessEditor h;
+    ui::Editor& e = h.editor();
+    ASSERT_TRUE(e.open(first)) << e.errorMessage().value_or("");
+    h.frame();
+    ASSERT_EQ(e.twisterMesh().positions.size(), 3u) << e.twisterMeshError();
+    const fs::path second = dir_ / "b" / "t.json";
+    ASSERT_TRUE(e.saveTo(second));
+    // Outside the new folder: named by its absolute path, and found from there.
+    const std::string named = e.document().preset().twister->mesh.mesh;
+    EXPECT_TRUE(fs::path(named).is_absolute()) << named;
+    HeadlessEditor again;
+    ASSERT_TRUE(again.editor().open(second)) << again.editor().errorMessage().value_or("");
+    again.frame();
+    EXPECT_EQ(again.editor().twisterMesh().positions.size(), 3u)
+        << again.editor().twisterMeshError();
+}
