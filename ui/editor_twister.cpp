@@ -415,7 +415,7 @@ void Editor::handleTwisterKeys() {
     if (keyPressed(key::L))
         gizmoSettings_.space =
             gizmoSettings_.space == GizmoSpace::World ? GizmoSpace::Local : GizmoSpace::World;
-    if (keyPressed(key::H))
+    if (keyPressed(key::H) && !gizmo_.dragging() && radiusDrag_ < 0)
         twisterTool_ =
             twisterTool_ == TwisterTool::AddHandle ? TwisterTool::Select : TwisterTool::AddHandle;
     if (keyPressed(key::Escape) && !gizmo_.dragging() && radiusDrag_ < 0)
@@ -471,7 +471,8 @@ void Editor::handleTwisterViewport() {
     input.cancel = cancel;
     bool gizmoTookPress = false;
     clampHandleSelection();
-    if (selectedHandle_ >= 0 && twisterTool_ == TwisterTool::Select) {
+    // The gizmo only with the select tool, but a drag under way always runs to its end.
+    if (selectedHandle_ >= 0 && (twisterTool_ == TwisterTool::Select || gizmo_.dragging())) {
         const GizmoResult r =
             gizmo_.update(input, handlePivot(), camera_, viewport_, gizmoSettings_);
         if (r.started) {
