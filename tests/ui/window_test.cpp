@@ -70,6 +70,9 @@ constexpr const char* kMotionTools[] = {"tool.move", "tool.rotate", "tool.local"
                                         "tool.side", "tool.top",    "tool.all"};
 constexpr const char* kBugTools[] = {"bugtool.select", "bugtool.bug", "bugtool.tree",
                                      "bugtool.play",   "bugtool.top", "bugtool.all"};
+constexpr const char* kTwisterTools[] = {
+    "twistertool.select", "twistertool.handle", "twistertool.move",  "twistertool.rotate",
+    "twistertool.local",  "twistertool.edges",  "twistertool.reset", "twistertool.all"};
 
 }  // namespace
 
@@ -110,6 +113,19 @@ TEST(WindowSizes, EveryToolbarButtonIsInsideTheViewportAtEverySizeAndScale) {
         ASSERT_TRUE(bugToolbar);
         EXPECT_TRUE(inside(*bugToolbar, e.viewport()));
         for (const char* id : kBugTools) {
+            const std::optional<ui::Rect> r = e.itemRect(id);
+            ASSERT_TRUE(r) << id;
+            EXPECT_TRUE(inside(*r, e.viewport())) << id;
+        }
+        // And the Twister's.
+        ASSERT_TRUE(e.open(kPresets / "twister-spork.json"));
+        ASSERT_EQ(e.workspace(), ui::Workspace::Twister);
+        for (int i = 0; i < 3; ++i)
+            h.frame();
+        const std::optional<ui::Rect> twisterToolbar = e.itemRect("toolbar");
+        ASSERT_TRUE(twisterToolbar);
+        EXPECT_TRUE(inside(*twisterToolbar, e.viewport()));
+        for (const char* id : kTwisterTools) {
             const std::optional<ui::Rect> r = e.itemRect(id);
             ASSERT_TRUE(r) << id;
             EXPECT_TRUE(inside(*r, e.viewport())) << id;
