@@ -12,6 +12,7 @@ add_library(motionlab_ui STATIC
   editor_files.cpp
   editor_obstacles.cpp
   editor_panels.cpp
+  editor_sweep.cpp
   editor_window.cpp
   file_browser.cpp
   gizmo.cpp
@@ -22,6 +23,7 @@ add_library(motionlab_ui STATIC
   replay.cpp
   scene.cpp
   selection.cpp
+  sweep_job.cpp
   view_gizmo.cpp
 )
 target_include_directories(motionlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

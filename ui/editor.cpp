@@ -101,6 +101,7 @@ void Editor::rebuildMotion() {
         analysis_ = analyzeMotion(motion_.path());
         speedsDirty_ = true;
         contactDirty_ = true;
+        sweepInputChanged_ = true;
     }
     const std::vector<Pose> keys = toPoses(spec.keyPoses);
     raw_.update(keys, spec.closed, spec.interpolation,
@@ -415,6 +416,7 @@ void Editor::frame(double dt) {
     rebuildMotion();
     updateSceneMeshes();
     updateContact();
+    updateSweep(elapsed);
     drawTimelineContact();
     buildScene();
     drawOverlay(ImGui::GetBackgroundDrawList());
@@ -838,6 +840,7 @@ void Editor::buildScene() {
     }
     if (view_.object) appendObject(motion_.evaluate(playheadParameter()), 255);
     appendContact();
+    appendSweep();
 }
 
 void Editor::drawOverlay(ImDrawList* list) {
@@ -857,6 +860,7 @@ void Editor::drawOverlay(ImDrawList* list) {
     placedLabels_.clear();
     if (view_.labels) drawOverlayLabels(list);
     drawContactOverlay(list);
+    drawSweepOverlay(list);
     if (document_.selected() >= 0 && !modal_.active())
         gizmo_.draw(list, gizmoPivot(), camera_, viewport_, gizmoSettings_);
     else if (selectedObstacle_ >= 0 && !modal_.active())

@@ -5,6 +5,7 @@
 //
 // [SECTION] Options and state     what the editor shows and how playback runs
 // [SECTION] Editor                frame(), render(), files, quitting
+// [SECTION] Swept volume          the background sweep of the object along the motion
 #pragma once
 
 #include <array>
@@ -24,6 +25,7 @@
 #include "file_browser.h"
 #include "geometry/contact.h"
 #include "geometry/mesh.h"
+#include "geometry/sweep.h"
 #include "gizmo.h"
 #include "labels.h"
 #include "modal_transform.h"
@@ -33,6 +35,7 @@
 #include "playground.h"
 #include "renderer.h"
 #include "scene.h"
+#include "sweep_job.h"
 #include "view_gizmo.h"
 
 struct ImDrawList;
@@ -69,6 +72,11 @@ struct ViewOptions {
     bool obstacles = true;            // the scene's obstacles
     bool contact = true;              // the first contact's pose, point and timeline marker
     bool contactPath = false;         // the smoothed path coloured: free, then red after contact
+    // The swept volume (Editor::sweepResult()): like obstacles and contact an editor setting,
+    // not written to the view section. Off by default: it takes seconds at fine voxels.
+    bool sweep = false;
+    int sweepVoxels = 64;          // voxels across the motion's extent (Editor::kMinSweepVoxels..)
+    double sweepAdaptivity = 0.0;  // of the boundary mesh, 0 to 1
 };
 
 // The two workspaces: key-pose motions, and the bug playground. Each keeps its own state.
@@ -140,6 +148,9 @@ class Editor {
     double secondsUntilDue() const;
     // The frame-time readout in the viewport's bottom left corner (View menu).
     bool& showFrameTime() { return showFrameTime_; }
+    // True while background work runs that a scripted screenshot waits for (the swept volume,
+    // waiting to start or running).
+    bool backgroundBusy() const { return workspace_ == Workspace::Motion && sweepPending(); }
     // Where the workspace's toolbar was drawn in the last frame (also the item probe "toolbar"),
     // for overlays to keep clear of.
     const Rect& toolbarRect() const { return toolbar_; }
@@ -178,6 +189,36 @@ class Editor {
     const std::string& contactStatus() const { return contactStatus_; }
     // The obstacle under the mouse (the nearest triangle the ray through it hits), or -1.
     int obstacleUnderMouse(const glm::vec2& mouse) const;
+
+    // [SECTION] Swept volume (editor_sweep.cpp)
+    // While view().sweep is on, the region the object (as drawn, objectMesh() at
+    // drawnObjectScale()) sweeps along motion().path() is computed in the background by
+    // sweepVolume with a voxel of the motion's extent over view().sweepVoxels: started once the
+    // motion, the object and the sweep's settings have not changed for kSweepDelay seconds (at
+    // once when the sweep is switched on), and cancelled as soon as one of them changes. The
+    // frame never waits for it; shutdown() and the destructor cancel it and join the worker.
+    static constexpr double kSweepDelay = 0.2;
+    static constexpr int kMinSweepVoxels = 32, kMaxSweepVoxels = 256;
+    // The swept volume drawn: the latest finished sweep's result, kept (drawn dimmer) while a
+    // newer one computes; nothing before the first, after an error, or when the object has no
+    // mesh.
+    const std::optional<SweepResult>& sweepResult() const { return sweepResult_; }
+    // The result drawn is of an older motion, object or settings than the current ones.
+    bool sweepStale() const { return sweepResult_ && sweepResultInput_ != sweepInput_; }
+    // The sweep is on and its current input has no result yet (waiting to start, or running).
+    bool sweepPending() const { return view_.sweep && sweepResultInput_ != sweepInput_; }
+    // The fraction of the running sweep done, in [0, 1].
+    double sweepProgress() const { return sweepJob_.progress(); }
+    // Why the current input has no swept volume (the object's mesh could not be built, or
+    // sweepVolume's error), as a sentence; "" otherwise.
+    const std::string& sweepError() const { return sweepError_; }
+    // The settings the latest sweep was started with (the voxel it used), and how many started.
+    const SweepSettings& sweepSettings() const { return sweepSettings_; }
+    int sweepStarts() const { return sweepStarts_; }
+    // The largest side of the box the object's bounding box sweeps through along path, sampled
+    // at the path's key poses and 1024 parameters between (what "across the motion's extent"
+    // measures); 0 when the object is empty.
+    static double sweepExtent(const Polyscrew& path, const TriMesh& object);
 
     // [SECTION] State, for the app and for tests
     Document& document() { return document_; }
@@ -344,6 +385,15 @@ class Editor {
     void drawTimelineContact();
     void appendContact();
     void drawContactOverlay(ImDrawList* list);
+    // The swept volume (editor_sweep.cpp): notes changes of its input, takes a finished result,
+    // starts or cancels the background sweep; then the panel, the translucent boundary, the
+    // viewport's progress readout.
+    void updateSweep(double dt);
+    void startSweep();
+    void buildSweepVertices();
+    void drawSweepPanel();
+    void appendSweep();
+    void drawSweepOverlay(ImDrawList* list);
     KeyPose obstaclePivot() const;
     // Handles the gizmo on the selected obstacle; returns whether it took the press.
     bool updateObstacleGizmo(const GizmoInput& input);
@@ -524,6 +574,24 @@ class Editor {
     bool revealObstacle_ = false;
     // Euler angles shown while an obstacle's rotation field is dragged.
     std::optional<Vec3> editingObstacleEuler_;
+    // The swept volume (editor_sweep.cpp). Its input (the motion, the object, the settings) is
+    // numbered: sweepInput_ grows with every change, and each sweep and result keeps the number
+    // of the input it was made from.
+    BackgroundSweep sweepJob_;
+    std::uint64_t sweepInput_ = 1;
+    std::uint64_t sweepStartedInput_ = 0;  // of the sweep running or last started
+    std::uint64_t sweepResultInput_ = 0;   // of sweepResult_ or sweepError_
+    bool sweepInputChanged_ = true;        // set when the motion or the object is rebuilt
+    bool sweepWasOn_ = false;
+    double sweepQuietSeconds_ = 0.0;  // since the input last changed
+    int sweepVoxelsSeen_ = 0;
+    double sweepAdaptivitySeen_ = -1.0, sweepScaleSeen_ = 0.0;
+    SweepSettings sweepSettings_;
+    int sweepStarts_ = 0;
+    std::optional<SweepResult> sweepResult_;
+    std::string sweepError_;
+    std::vector<MeshVertex> sweepVertices_;  // the boundary's flat-shaded triangles
+    bool sweepVerticesStale_ = false;        // the colour they were made with
 };
 
 }  // namespace motionlab::ui

@@ -186,6 +186,7 @@ void Editor::afterDiscardConfirmed(Pending what) {
 }
 
 void Editor::shutdown() {
+    sweepJob_.stop();
     if (!options_.autosaveFolder.empty()) autosave_.remove();
     if (!options_.settingsFile.empty()) settings_.save(options_.settingsFile);
 }

@@ -190,6 +190,7 @@ void Editor::updateSceneMeshes() {
                         objectCorners_.emplace_back(x, y, z);
         }
         contactDirty_ = true;
+        sweepInputChanged_ = true;
     }
 
     // The obstacles: a shape is built again only when its spec is new (moving one, or adding

@@ -65,6 +65,9 @@ void Editor::drawSidePanel(const Rect& area) {
     const bool objectOpen = ImGui::CollapsingHeader("Object");
     noteItem("panel.object");
     if (objectOpen) drawObjectPanel();
+    const bool sweepOpen = ImGui::CollapsingHeader("Swept volume");
+    noteItem("panel.sweep");
+    if (sweepOpen) drawSweepPanel();
     const bool viewOpen = ImGui::CollapsingHeader("View");
     noteItem("panel.view");
     if (viewOpen) drawViewPanel();

@@ -78,6 +78,8 @@ bool Editor::needsContinuousFrames() const {
     // A typed transform, and a notice until it fades.
     if (modal_.active() || !notice_.empty()) return true;
     if (steering_ || draggingBug_ || pathDrag_) return true;
+    // The swept volume waiting to start or running (it is swapped in on a frame).
+    if (workspace_ == Workspace::Motion && sweepPending()) return true;
     // A widget held with the mouse (a field, a slider, the timeline); a text field being typed
     // in needs no frames between key presses.
     if (ImGui::GetCurrentContext() && ImGui::IsAnyItemActive() && !ImGui::GetIO().WantTextInput)
