@@ -22,6 +22,12 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(OpenMP REQUIRED)
 # tinyobjloader reads OBJ meshes (core/geometry), in double precision.
 find_package(tinyobjloader REQUIRED)
+# OpenVDB (with TBB, which it is built on) holds the level sets of swept volumes; only
+# core/geometry/sweep_vdb.cpp includes it. Debian's libopenvdb-dev has no CMake package of its
+# own that works without Blosc and Imath finds, so the two libraries are linked directly (their
+# headers are in /usr/include).
+find_library(OPENVDB_LIBRARY openvdb REQUIRED)
+find_library(TBB_LIBRARY tbb REQUIRED)
 # Dear ImGui, GLFW and stb come as Debian packages with pkg-config files.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET GLOBAL imgui)

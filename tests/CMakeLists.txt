@@ -78,6 +78,7 @@ motionlab_test(geometry_tests LABEL core
     geometry/shape_test.cpp
     geometry/obj_file_test.cpp
     geometry/helix_roots_test.cpp
+    geometry/sweep_test.cpp
     geometry/contact_test.cpp
     geometry/contact_reference_test.cpp
     support/alloc_counter.cpp

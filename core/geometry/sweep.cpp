@@ -1,26 +1,205 @@
-// Swept volumes: sample poses and the sweep (stub until the sweep lands).
+// Swept volumes: the settings, the sample poses and the checks made before anything large is
+// allocated. The level sets themselves are in sweep_vdb.cpp, the only file that sees OpenVDB.
 #include "geometry/sweep.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <new>
+
+#include "geometry/sweep_vdb.h"
+#include "math/quaternion.h"
+#include "motion/limits.h"
+#include "text/format.h"
 
 namespace motionlab {
 
-std::string validate(const SweepSettings&) {
+namespace {
+
+bool finite(double x) {
+    return std::isfinite(x);
+}
+
+// The length of the longest path any vertex of the object takes along segment k, t in [0, 1].
+// Screw: the vertex p (world, at the segment's start) moves on a helix at the constant speed
+// |omega x p + v| = sqrt((rho b)^2 + d^2), rho its distance from the axis. The speed is a convex
+// function of p, so over the vertices' convex hull it is largest at a vertex.
+// Decoupled: the origin moves on a straight line and the frame turns at a constant rate, so a
+// vertex at distance r from the object's origin travels at most |delta c| + angle * r.
+double longestPath(const Polyscrew& path, const TriMesh& object, int k) {
+    const std::vector<Pose>& keys = path.keyPoses();
+    const std::size_t n = keys.size();
+    const Pose& a = keys[static_cast<std::size_t>(k)];
+    const Pose& b = keys[(static_cast<std::size_t>(k) + 1) % n];
+    if (path.interpolation() == Interpolation::Decoupled) {
+        double rMax = 0.0;
+        for (const Vec3& p : object.positions)
+            rMax = std::max(rMax, glm::length(p));
+        const double angle = 2.0 * makeSlerpArc(a.rotation(), b.rotation()).omega;
+        return glm::length(b.O - a.O) + angle * rMax;
+    }
+    const Screw& screw = path.screw(k);
+    double longest = 0.0;
+    for (const Vec3& local : object.positions) {
+        const Vec3 p = a.transformPoint(local);
+        longest = std::max(longest, glm::length(glm::cross(screw.omega, p) + screw.v));
+    }
+    return longest;
+}
+
+// Samples of one segment: ceil(length / maxStep), at least 1, saturating at SIZE_MAX.
+std::size_t segmentSamples(double length, double maxStep) {
+    const double n = std::ceil(length / maxStep);
+    if (!(n < 1e18)) return std::numeric_limits<std::size_t>::max();
+    return std::max<std::size_t>(1, static_cast<std::size_t>(n));
+}
+
+std::size_t saturatingAdd(std::size_t a, std::size_t b) {
+    return a > std::numeric_limits<std::size_t>::max() - b ? std::numeric_limits<std::size_t>::max()
+                                                           : a + b;
+}
+
+// The voxels of the box lo..hi grown by the band on every side, as a double (no overflow).
+double voxelCount(const Box3& box, double voxel, int halfWidth) {
+    double count = 1.0;
+    for (int axis = 0; axis < 3; ++axis) {
+        const double extent = box.hi[axis] - box.lo[axis];
+        count *= std::floor(extent / voxel) + 2.0 * (halfWidth + 1) + 1.0;
+    }
+    return count;
+}
+
+// The smallest voxel, found by bisection, at which box holds at most limit voxels.
+double voxelThatFits(const Box3& box, double voxel, int halfWidth, double limit) {
+    double lo = voxel, hi = voxel;
+    while (voxelCount(box, hi, halfWidth) > limit && hi < 1e300)
+        hi *= 2.0;
+    for (int i = 0; i < 60; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (voxelCount(box, mid, halfWidth) > limit ? lo : hi) = mid;
+    }
+    return hi;
+}
+
+std::string number(double x) {
+    return text::formatNumber(x);
+}
+
+}  // namespace
+
+std::string validate(const SweepSettings& settings) {
+    if (!finite(settings.voxel) || settings.voxel <= 0.0)
+        return "voxel: must be a finite number > 0, got " + number(settings.voxel);
+    if (!finite(settings.adaptivity) || settings.adaptivity < 0.0 || settings.adaptivity > 1.0)
+        return "adaptivity: must be in [0, 1], got " + number(settings.adaptivity);
+    if (settings.halfWidth < 2 || settings.halfWidth > 16)
+        return "halfWidth: must be an integer from 2 to 16, got " +
+               std::to_string(settings.halfWidth);
+    if (!finite(settings.stepVoxels) || settings.stepVoxels <= 0.0 || settings.stepVoxels > 1.0)
+        return "stepVoxels: must be in (0, 1], got " + number(settings.stepVoxels);
     return "";
 }
 
-void sweepPoses(const Polyscrew&, const TriMesh&, double, std::vector<Pose>& poses) {
+std::size_t sweepPoseCount(const Polyscrew& path, const TriMesh& object, double maxStep) {
+    if (!finite(maxStep) || maxStep <= 0.0) return std::numeric_limits<std::size_t>::max();
+    std::size_t count = 1;
+    for (int k = 0; k < path.segmentCount(); ++k)
+        count = saturatingAdd(count, segmentSamples(longestPath(path, object, k), maxStep));
+    return count;
+}
+
+void sweepPoses(const Polyscrew& path, const TriMesh& object, double maxStep,
+                std::vector<Pose>& poses) {
     poses.clear();
+    if (!finite(maxStep) || maxStep <= 0.0) return;
+    if (path.segmentCount() == 0) {
+        poses.push_back(path.evaluate(0.0));
+        return;
+    }
+    for (int k = 0; k < path.segmentCount(); ++k) {
+        const std::size_t n = segmentSamples(longestPath(path, object, k), maxStep);
+        // Key pose k exactly, then the inner samples uniform in t.
+        poses.push_back(path.keyPoses()[static_cast<std::size_t>(k)]);
+        for (std::size_t j = 1; j < n; ++j)
+            poses.push_back(
+                path.evaluateSegment(k, static_cast<double>(j) / static_cast<double>(n)));
+    }
+    poses.push_back(path.closed() ? path.keyPoses().front() : path.keyPoses().back());
 }
 
-std::size_t sweepPoseCount(const Polyscrew&, const TriMesh&, double) {
-    return 0;
-}
-
-SweepResult sweepVolume(const TriMesh&, const Polyscrew&, const SweepSettings& settings,
-                        const SweepProgress&) {
+SweepResult sweepVolume(const TriMesh& object, const Polyscrew& path, const SweepSettings& settings,
+                        const SweepProgress& progress) {
     SweepResult result;
     result.voxel = settings.voxel;
-    result.error = "swept volumes are not built yet";
-    return result;
+    try {
+        if (std::string problem = validate(settings); !problem.empty()) {
+            result.error = std::move(problem);
+            return result;
+        }
+        if (object.empty() || object.positions.empty()) {
+            result.error = "object: the mesh has no triangles";
+            return result;
+        }
+        for (const std::array<std::int32_t, 3>& t : object.triangles) {
+            for (std::int32_t i : t) {
+                if (i < 0 || static_cast<std::size_t>(i) >= object.positions.size()) {
+                    result.error = "object: a triangle's index is out of range";
+                    return result;
+                }
+            }
+        }
+        for (const Vec3& p : object.positions) {
+            if (!finite(p.x) || !finite(p.y) || !finite(p.z)) {
+                result.error = "object: a vertex is not finite";
+                return result;
+            }
+        }
+
+        const double maxStep = settings.stepVoxels * settings.voxel;
+        const std::size_t count = sweepPoseCount(path, object, maxStep);
+        if (count > kMaxSweepSamples) {
+            // The count scales as 1 / voxel (plus one per segment): scale the voxel accordingly.
+            const double fits = settings.voxel * (count == std::numeric_limits<std::size_t>::max()
+                                                      ? 1e300
+                                                      : static_cast<double>(count) /
+                                                            static_cast<double>(kMaxSweepSamples));
+            result.error =
+                "voxel: the sweep needs " +
+                (count == std::numeric_limits<std::size_t>::max() ? std::string("more than 10^18")
+                                                                  : std::to_string(count)) +
+                " sample poses at voxel " + number(settings.voxel) + ", more than the limit of " +
+                std::to_string(kMaxSweepSamples) + "; a voxel of at least " + number(fits * 1.01) +
+                " fits";
+            return result;
+        }
+        std::vector<Pose> poses;
+        poses.reserve(count);
+        sweepPoses(path, object, maxStep, poses);
+
+        // The bounding box of the sweep: the union of the placed meshes' boxes (the band is added
+        // by voxelCount).
+        Box3 box;
+        for (const Pose& pose : poses)
+            for (const Vec3& p : object.positions)
+                box.add(pose.transformPoint(p));
+        const double voxels = voxelCount(box, settings.voxel, settings.halfWidth);
+        if (voxels > static_cast<double>(kMaxSweepVoxels)) {
+            const double fits = voxelThatFits(box, settings.voxel, settings.halfWidth,
+                                              static_cast<double>(kMaxSweepVoxels));
+            result.error = "voxel: the sweep's bounding box holds " + number(std::round(voxels)) +
+                           " voxels at voxel " + number(settings.voxel) +
+                           ", more than the limit of " + std::to_string(kMaxSweepVoxels) +
+                           "; a voxel of at least " + number(fits * 1.001) + " fits";
+            return result;
+        }
+        return detail::sweepLevelSets(object, poses, settings, progress);
+    } catch (const std::bad_alloc&) {
+        result = SweepResult{};
+        result.voxel = settings.voxel;
+        result.error = "out of memory while sweeping";
+        return result;
+    }
 }
 
 }  // namespace motionlab

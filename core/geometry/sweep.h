@@ -23,6 +23,10 @@ struct SweepSettings {
                               // consecutive samples, in voxels (0 < s <= 1)
 };
 
+// Sample poses of one sweep at most: 1,000,000 (a pose is 96 bytes; the level sets of a million
+// samples take minutes). sweepVolume refuses more, naming the voxel that fits.
+inline constexpr std::size_t kMaxSweepSamples = 1'000'000;
+
 // The first problem of the settings ("voxel", "adaptivity", "halfWidth", "stepVoxels"), or "".
 std::string validate(const SweepSettings& settings);
 

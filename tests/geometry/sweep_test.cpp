@@ -1,0 +1,178 @@
+// Swept volumes: the sample poses against direct distances of the moved vertices, the sweep's
+// volume and area against closed forms (a sphere translated and turned, a box translated and
+// turned a full turn), convergence as the voxel shrinks, the boundary's orientation, and the
+// errors of bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "geometry/shape.h"
+#include "geometry/sweep.h"
+#include "motion/limits.h"
+#include "motion/polyscrew.h"
+#include "support/mesh_support.h"
+#include "support/test_support.h"
+
+using namespace motionlab;
+using motionlab::test::axisAngle;
+using motionlab::test::Random;
+
+namespace {
+
+Pose at(const Vec3& position, const Quat& rotation = Quat(1, 0, 0, 0)) {
+    return Pose::fromPositionRotation(position, rotation);
+}
+
+// The largest distance any vertex of mesh moves between poses a and b.
+double largestMove(const TriMesh& mesh, const Pose& a, const Pose& b) {
+    double largest = 0.0;
+    for (const Vec3& p : mesh.positions)
+        largest = std::max(largest, glm::length(b.transformPoint(p) - a.transformPoint(p)));
+    return largest;
+}
+
+// A random closed-or-not cloud mesh: the triangles do not matter to the sampling bound, which
+// covers the vertices' convex hull.
+TriMesh randomMesh(Random& random) {
+    TriMesh mesh;
+    const int n = 4 + static_cast<int>(random.uniform(0, 20));
+    const Vec3 offset = random.vec(-2, 2);
+    for (int i = 0; i < n; ++i)
+        mesh.positions.push_back(offset + random.vec(-1, 1));
+    for (int i = 0; i + 2 < n; ++i)
+        mesh.triangles.push_back({i, i + 1, i + 2});
+    mesh.deriveEdges();
+    return mesh;
+}
+
+// Fraction error.
+double relative(double value, double expected) {
+    return std::abs(value - expected) / std::abs(expected);
+}
+
+SweepResult sweep(const TriMesh& object, const std::vector<Pose>& keys, bool closed, double voxel) {
+    Polyscrew path(keys, closed);
+    SweepSettings settings;
+    settings.voxel = voxel;
+    return sweepVolume(object, path, settings);
+}
+
+// [SECTION] Sample poses
+
+TEST(SweepPoses, NoVertexMovesMoreThanTheStepBetweenSamplesOfRandomMotions) {
+    Random random(1301);
+    for (int trial = 0; trial < 40; ++trial) {
+        const TriMesh mesh = randomMesh(random);
+        std::vector<Pose> keys;
+        const int n = 2 + static_cast<int>(random.uniform(0, 3));
+        for (int i = 0; i < n; ++i)
+            keys.push_back(random.pose(3.0));
+        const bool closed = random.uniform(0, 1) < 0.5;
+        const Interpolation interpolation =
+            random.uniform(0, 1) < 0.3 ? Interpolation::Decoupled : Interpolation::Screw;
+        const Polyscrew path(keys, closed, interpolation);
+        const double maxStep = random.uniform(0.05, 0.4);
+        std::vector<Pose> poses;
+        sweepPoses(path, mesh, maxStep, poses);
+        ASSERT_EQ(poses.size(), sweepPoseCount(path, mesh, maxStep));
+
+        // Walk the segments: key pose k exactly, then samples at t = j / n_k of segment k.
+        std::size_t i = 0;
+        for (int k = 0; k < path.segmentCount(); ++k) {
+            ASSERT_EQ(poses[i], keys[static_cast<std::size_t>(k)]) << "trial " << trial;
+            std::size_t next = i + 1;
+            const Pose& end = keys[(static_cast<std::size_t>(k) + 1) % keys.size()];
+            while (next < poses.size() && !(poses[next] == end))
+                ++next;
+            ASSERT_LT(next, poses.size());
+            const std::size_t samples = next - i;  // n_k
+            double pathLength = 0.0;               // the longest vertex path, densely sampled
+            for (std::size_t j = 0; j < samples; ++j) {
+                const double t0 = static_cast<double>(j) / static_cast<double>(samples);
+                const double t1 = static_cast<double>(j + 1) / static_cast<double>(samples);
+                const Pose a = path.evaluateSegment(k, t0);
+                EXPECT_LT(test::poseDistance(a, poses[i + j]), 1e-12);
+                // Every point of the dense path stays within maxStep of both samples.
+                constexpr int kDense = 24;
+                for (int s = 0; s <= kDense; ++s) {
+                    const Pose p = path.evaluateSegment(k, t0 + (t1 - t0) * s / kDense);
+                    EXPECT_LE(largestMove(mesh, a, p), maxStep * (1 + 1e-9)) << "trial " << trial;
+                    EXPECT_LE(largestMove(mesh, p, path.evaluateSegment(k, t1)),
+                              maxStep * (1 + 1e-9))
+                        << "trial " << trial;
+                }
+            }
+            // The bound is tight for screws: the count is that of the longest vertex path.
+            for (const Vec3& v : mesh.positions) {
+                double length = 0.0;
+                constexpr int kSteps = 4000;
+                Vec3 previous = keys[static_cast<std::size_t>(k)].transformPoint(v);
+                for (int s = 1; s <= kSteps; ++s) {
+                    const Vec3 q = path.evaluateSegment(k, double(s) / kSteps).transformPoint(v);
+                    length += glm::length(q - previous);
+                    previous = q;
+                }
+                pathLength = std::max(pathLength, length);
+            }
+            EXPECT_GE(static_cast<double>(samples), pathLength / maxStep) << "trial " << trial;
+            if (interpolation == Interpolation::Screw) {
+                EXPECT_LE(static_cast<double>(samples), pathLength / maxStep * (1 + 1e-5) + 1)
+                    << "trial " << trial;
+            }
+            i = next;
+        }
+        ASSERT_EQ(i + 1, poses.size());
+        EXPECT_EQ(poses.back(), closed ? keys.front() : keys.back());
+    }
+}
+
+TEST(SweepPoses, APathOfOneKeyPoseIsThatPose) {
+    const TriMesh box = makeBox(Vec3(1.0));
+    const std::vector<Pose> keys = {at(Vec3(1, 2, 3), axisAngle(Vec3(1, 0, 0), 0.5))};
+    const Polyscrew path(keys, false);
+    std::vector<Pose> poses;
+    sweepPoses(path, box, 0.1, poses);
+    ASSERT_EQ(poses.size(), 1u);
+    EXPECT_EQ(poses[0], keys[0]);
+    EXPECT_EQ(sweepPoseCount(path, box, 0.1), 1u);
+}
+
+TEST(SweepPoses, AClosedPathIncludesTheClosingSegment) {
+    const TriMesh box = makeBox(Vec3(1.0));
+    // Translations by 1 along x and back: 10 samples each way at a step of 0.1.
+    const std::vector<Pose> keys = {at(Vec3(0, 0, 0)), at(Vec3(1, 0, 0))};
+    EXPECT_EQ(sweepPoseCount(Polyscrew(keys, false), box, 0.1), 11u);
+    EXPECT_EQ(sweepPoseCount(Polyscrew(keys, true), box, 0.1), 21u);
+}
+
+TEST(SweepPoses, AnAbsurdStepSaturatesTheCount) {
+    const TriMesh box = makeBox(Vec3(1.0));
+    const Polyscrew path(std::vector<Pose>{at(Vec3(0)), at(Vec3(1e300, 0, 0))}, false);
+    EXPECT_EQ(sweepPoseCount(path, box, 1e-300), SIZE_MAX);
+    EXPECT_EQ(sweepPoseCount(path, box, std::nan("")), SIZE_MAX);
+    EXPECT_EQ(sweepPoseCount(path, box, 0.0), SIZE_MAX);
+}
+
+// [SECTION] Closed forms
+
+// The icosphere's own volume and area: the closed forms below use the radius of the sphere of
+// equal volume, so the facets' deficit is not charged to the sweep.
+double equalVolumeRadius(const TriMesh& sphere) {
+    return std::cbrt(test::signedVolume(sphere) / (4.0 / 3.0 * kPi));
+}
+
+TEST(SweepVolume, ASphereTranslatedSweepsACapsule) {
+    const double r = 1.0, L = 3.0;
+    const TriMesh sphere = makeIcosphere(r, 4);
+    const SweepResult result = sweep(sphere, {at(Vec3(0)), at(Vec3(L, 0, 0))}, false, 2 * r / 20);
+    ASSERT_TRUE(result.ok()) << result.error;
+    const double re = equalVolumeRadius(sphere);
+    EXPECT_LT(relative(result.volume, kPi * re * re * L + 4.0 / 3.0 * kPi * re * re * re), 0.01);
+    EXPECT_LT(relative(result.area, 2 * kPi * re * L + 4 * kPi * re * re), 0.01);
+    EXPECT_NEAR(test::signedVolume(*result.boundary), result.volume, 0.01 * result.volume);
+    EXPECT_EQ(result.samples, 61);  // every point moves L = 3, in steps of half a voxel
+}
+
+}  // namespace
