@@ -130,6 +130,8 @@ motionlab_test(ui_tests LABEL ui
     ui/labels_test.cpp
     ui/viewport_test.cpp
     ui/obstacles_test.cpp
+    ui/sweep_job_test.cpp
+    ui/editor_sweep_test.cpp
   LIBRARIES motionlab_ui)
 # The playground's recording is checked against motionlab-cli simulate.
 target_compile_definitions(ui_tests PRIVATE MOTIONLAB_CLI_PATH="$<TARGET_FILE:motionlab-cli>")

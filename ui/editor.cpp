@@ -29,7 +29,8 @@ glm::vec2 toGlm(const ImVec2& v) {
 
 }  // namespace
 
-Editor::Editor(EditorOptions options) : options_(std::move(options)) {
+Editor::Editor(EditorOptions options)
+    : options_(std::move(options)), sweepJob_(options_.sweep ? options_.sweep : sweepVolume) {
     if (!options_.settingsFile.empty()) settings_ = AppSettings::load(options_.settingsFile);
     autosave_.folder = options_.autosaveFolder;
     if (!options_.autosaveFolder.empty() && autosave_.exists()) recoveryPrompt_ = true;

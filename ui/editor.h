@@ -75,7 +75,7 @@ struct ViewOptions {
     // The swept volume (Editor::sweepResult()): like obstacles and contact an editor setting,
     // not written to the view section. Off by default: it takes seconds at fine voxels.
     bool sweep = false;
-    int sweepVoxels = 64;          // voxels across the motion's extent (Editor::kMinSweepVoxels..)
+    int sweepVoxels = 128;         // voxels across the motion's extent (Editor::kMinSweepVoxels..)
     double sweepAdaptivity = 0.0;  // of the boundary mesh, 0 to 1
 };
 
@@ -111,6 +111,8 @@ struct EditorOptions {
     std::filesystem::path settingsFile;               // empty: no settings are read or written
     std::filesystem::path autosaveFolder;             // empty: no autosave, no recovery prompt
     double autosaveSeconds = 30.0;
+    // What computes the swept volume in the background: sweepVolume (tests substitute one).
+    SweepFunction sweep = sweepVolume;
 };
 
 // [SECTION] Editor
@@ -207,6 +209,8 @@ class Editor {
     bool sweepStale() const { return sweepResult_ && sweepResultInput_ != sweepInput_; }
     // The sweep is on and its current input has no result yet (waiting to start, or running).
     bool sweepPending() const { return view_.sweep && sweepResultInput_ != sweepInput_; }
+    // A sweep runs in the background now (false while waiting for kSweepDelay).
+    bool sweepRunning() const { return sweepJob_.running(); }
     // The fraction of the running sweep done, in [0, 1].
     double sweepProgress() const { return sweepJob_.progress(); }
     // Why the current input has no swept volume (the object's mesh could not be built, or

@@ -11,12 +11,14 @@
 
 #include <algorithm>
 #include <charconv>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "app_settings.h"
@@ -62,7 +64,8 @@ const char* kUsage =
     "\n"
     "The key-pose motion editor. With no PRESET it opens presets/default.json.\n"
     "\n"
-    "  --screenshot FILE.png  run the frames, write the last one to FILE.png, and exit\n"
+    "  --screenshot FILE.png  run the frames, write the last one to FILE.png, and exit (once\n"
+    "                         the swept volume, when shown, has finished computing)\n"
     "  --frames N             run N frames, then exit (default with --screenshot: the replay's\n"
     "                         length plus 2, or 3)\n"
     "  --size WxH             window size in pixels (default 1280x720)\n"
@@ -291,6 +294,9 @@ int main(int argc, char** argv) {
         // Idle when still: interactive runs wait for events while the editor needs no frames
         // (up to half a second, or until the autosave is due); scripted runs draw every frame.
         ui::FramePacer pacer;
+        // A screenshot waits for background work (the swept volume) for up to this long.
+        constexpr double kScreenshotWaitSeconds = 120.0;
+        double waitedSince = -1.0;
         for (long frame = 0; frames < 0 || frame < frames; ++frame) {
             const double wait =
                 scripted ? 0.0
@@ -338,6 +344,9 @@ int main(int argc, char** argv) {
                 }
                 ui::applyReplayFrame(input, io, itemCenter);
             }
+            // A sweep that ends in this frame is drawn in it, but the panels drawn before it
+            // still show it running: a screenshot then takes one more frame.
+            const bool busyBefore = editor.backgroundBusy();
             ImGui::NewFrame();
             editor.frame(dt);
             ImGui::Render();
@@ -354,6 +363,19 @@ int main(int argc, char** argv) {
             editor.render(renderer);
             glViewport(0, 0, width, height);
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+            if (args->screenshot && frame == frames - 1 &&
+                (busyBefore || editor.backgroundBusy())) {
+                // The last frame comes once the sweep is done: one more frame a few ms later.
+                if (waitedSince < 0.0) waitedSince = glfwGetTime();
+                if (glfwGetTime() - waitedSince < kScreenshotWaitSeconds) {
+                    ++frames;
+                    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+                } else {
+                    std::cerr << "motionlab: the swept volume is still computing after "
+                              << kScreenshotWaitSeconds
+                              << " s; the screenshot shows its progress\n";
+                }
+            }
             if (args->screenshot && frame == frames - 1) {
                 if (writePng(*args->screenshot, width, height)) {
                     std::cout << "motionlab: wrote " << args->screenshot->string() << "\n";
