@@ -479,3 +479,68 @@ TEST_F(EditorEndToEnd, ThePlotsRightEdgesAreInsideTheWindowAt800x600And1600x900)
         }
     }
 }
+
+TEST_F(EditorEndToEnd, TheScreenshotWaitsForTheSweptVolumeAndShowsIt) {
+    ASSERT_EQ(std::system("command -v xvfb-run >/dev/null 2>&1"), 0)
+        << "xvfb-run is missing: scripts/deps.sh installs it";
+    // A sphere of radius 1 translated from x = -3 to x = 3, no ghosts along the motion.
+    Preset p;
+    p.name = "sphere sweep";
+    p.motion.keyPoses = {KeyPose{Vec3(-3.0, 0.0, 0.0), Quat(1, 0, 0, 0)},
+                         KeyPose{Vec3(3.0, 0.0, 0.0), Quat(1, 0, 0, 0)}};
+    p.motion.subdivision = SubdivisionSettings{Scheme::Polyscrew, 0, 0.5};
+    p.object = ShapeSpec::sphere(1.0, 2);  // 320 triangles: a few seconds at 128 voxels
+    p.view = ViewSpec{};
+    p.view->ghosts = 0;
+    const fs::path preset = dir_ / "sphere.json";
+    ASSERT_FALSE(savePreset(preset, p).has_value());
+    // Where the tube between the key poses is drawn: the same editor, headless.
+    test::HeadlessEditor h({}, glm::vec2(kWidth, kHeight));
+    ui::Editor& e = h.editor();
+    ASSERT_TRUE(e.open(preset));
+    h.frame();
+    glm::vec2 tube;
+    ASSERT_TRUE(e.camera().project(Vec3(0.0, 0.6, 0.0), e.viewport(), tube));
+
+    // Two runs: one opens the Swept volume panel and ticks its box, one only opens the panel.
+    const auto script = [&](bool tick, const fs::path& file) {
+        nlohmann::json frames = nlohmann::json::array();
+        const auto click = [&](const char* item) {
+            frames.push_back({{"repeat", 2}, {"item", item}});
+            frames.push_back({{"item", item}, {"buttons", {"left"}}});
+            frames.push_back({{"item", item}});
+        };
+        frames.push_back({{"repeat", 2}, {"mouse", {5, 700}}});
+        click("panel.keyposes");  // folded, so that the Swept volume panel is on screen
+        click("panel.timing");
+        click("panel.sweep");
+        if (tick) click("sweep.shown");
+        frames.push_back({{"repeat", 2}, {"mouse", {5, 700}}});
+        std::ofstream(file) << nlohmann::json{
+            {"format", "motionlab-replay"},
+            {"version", 1},
+            {"frames", frames}}.dump(2);
+    };
+    script(true, dir_ / "on.json");
+    script(false, dir_ / "off.json");
+    std::string output;
+    ASSERT_EQ(runEditor({preset.string(), "--replay", (dir_ / "on.json").string(), "--screenshot",
+                         (dir_ / "on.png").string()},
+                        &output),
+              0)
+        << output;
+    ASSERT_EQ(runEditor({preset.string(), "--replay", (dir_ / "off.json").string(), "--screenshot",
+                         (dir_ / "off.png").string()},
+                        &output),
+              0)
+        << output;
+    const Image on = readPng(dir_ / "on.png"), off = readPng(dir_ / "off.png");
+    ASSERT_EQ(on.width, kWidth);
+    ASSERT_EQ(off.width, kWidth);
+    // The sweep takes far longer than the script's frames: the tube is drawn only because the
+    // screenshot waited for it, in its green-blue over the floor's grey.
+    EXPECT_GT(changedPixels(on, off, tube, 8), 200);
+    const auto greenish = [](const unsigned char* c) { return c[1] > c[0] + 30; };
+    EXPECT_GT(pickedPixels(on, tube, 8, greenish), 200);
+    EXPECT_LT(pickedPixels(off, tube, 8, greenish), 20);
+}
