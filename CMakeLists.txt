@@ -28,6 +28,8 @@ find_package(tinyobjloader REQUIRED)
 # headers are in /usr/include).
 find_library(OPENVDB_LIBRARY openvdb REQUIRED)
 find_library(TBB_LIBRARY tbb REQUIRED)
+# Imath's half type appears in OpenVDB's value types (its samplers reference it).
+find_library(IMATH_LIBRARY NAMES Imath-3_1 Imath REQUIRED)
 # Dear ImGui, GLFW and stb come as Debian packages with pkg-config files.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET GLOBAL imgui)

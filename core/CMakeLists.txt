@@ -56,7 +56,8 @@ motionlab_core_library(geometry
   SOURCES mesh.cpp shape.cpp obj_file.cpp contact.cpp helix_roots.cpp edge_roots.cpp
           obstacle_bvh.cpp triangle_tests.cpp sweep.cpp sweep_vdb.cpp twister.cpp
   DEPENDS motionlab_motion motionlab_text
-  PRIVATE_DEPENDS tinyobjloader::tinyobjloader_double ${OPENVDB_LIBRARY} ${TBB_LIBRARY})
+  PRIVATE_DEPENDS tinyobjloader::tinyobjloader_double ${OPENVDB_LIBRARY} ${TBB_LIBRARY}
+                  ${IMATH_LIBRARY})
 
 motionlab_core_library(preset
   SOURCES diagnostic.cpp preset.cpp motion_section.cpp bugs_section.cpp view.cpp view_section.cpp

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <limits>
 #include <new>
+#include <tuple>
 
 #include "geometry/sweep_vdb.h"
 #include "math/quaternion.h"
@@ -80,6 +81,72 @@ double voxelThatFits(const Box3& box, double voxel, int halfWidth, double limit)
         (voxelCount(box, mid, halfWidth) > limit ? lo : hi) = mid;
     }
     return hi;
+}
+
+// The object as a solid: its triangles without the pairs that cancel (the same three vertices in
+// opposite orders: a flat sheet with both faces, such as the dart's fin, which bounds no volume),
+// or the error naming an edge that shows it open (an edge of an odd number of triangles).
+std::string solidTriangles(const TriMesh& object, TriMesh& solid) {
+    using Key = std::array<std::int32_t, 4>;  // sorted vertices, then +1 or -1 for the order
+    std::vector<Key> keys;
+    keys.reserve(object.triangles.size());
+    for (const std::array<std::int32_t, 3>& t : object.triangles) {
+        std::array<std::int32_t, 3> s = t;
+        // The order's parity: even rotations of (a, b, c) keep it, a swap flips it.
+        int parity = 1;
+        if (s[0] > s[1]) std::swap(s[0], s[1]), parity = -parity;
+        if (s[1] > s[2]) std::swap(s[1], s[2]), parity = -parity;
+        if (s[0] > s[1]) std::swap(s[0], s[1]), parity = -parity;
+        keys.push_back({s[0], s[1], s[2], parity});
+    }
+    std::vector<std::size_t> order(keys.size());
+    for (std::size_t i = 0; i < order.size(); ++i)
+        order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return std::tie(keys[a][0], keys[a][1], keys[a][2]) <
+               std::tie(keys[b][0], keys[b][1], keys[b][2]);
+    });
+    solid.positions = object.positions;
+    solid.triangles.clear();
+    solid.edges.clear();
+    for (std::size_t i = 0; i < order.size();) {
+        std::size_t j = i;
+        int net = 0;
+        while (j < order.size() && keys[order[j]][0] == keys[order[i]][0] &&
+               keys[order[j]][1] == keys[order[i]][1] && keys[order[j]][2] == keys[order[i]][2])
+            net += keys[order[j++]][3];
+        // What is left after the opposite orders cancel: |net| triangles of one order.
+        for (std::size_t k = i; k < j; ++k) {
+            if (net == 0) break;
+            if (keys[order[k]][3] * net > 0) {
+                solid.triangles.push_back(object.triangles[order[k]]);
+                net -= keys[order[k]][3];
+            }
+        }
+        i = j;
+    }
+    solid.deriveEdges();
+    std::vector<std::array<std::int32_t, 2>> uses;
+    uses.reserve(solid.triangles.size() * 3);
+    for (const std::array<std::int32_t, 3>& t : solid.triangles)
+        for (int k = 0; k < 3; ++k)
+            uses.push_back({std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])});
+    std::sort(uses.begin(), uses.end());
+    for (std::size_t i = 0; i < uses.size();) {
+        std::size_t j = i;
+        while (j < uses.size() && uses[j] == uses[i])
+            ++j;
+        if ((j - i) % 2 != 0)
+            return "object: the mesh is not closed: its edge from vertex " +
+                   std::to_string(uses[i][0]) + " to vertex " + std::to_string(uses[i][1]) +
+                   " borders " + std::to_string(j - i) +
+                   " triangle(s); a swept volume needs a closed mesh (an open sheet sweeps a "
+                   "surface, not a volume)";
+        i = j;
+    }
+    if (solid.triangles.empty())
+        return "object: the mesh encloses no volume (its faces cancel in pairs)";
+    return "";
 }
 
 std::string number(double x) {
@@ -156,6 +223,12 @@ SweepResult sweepVolume(const TriMesh& object, const Polyscrew& path, const Swee
             }
         }
 
+        TriMesh solid;
+        if (std::string problem = solidTriangles(object, solid); !problem.empty()) {
+            result.error = std::move(problem);
+            return result;
+        }
+
         const double maxStep = settings.stepVoxels * settings.voxel;
         const std::size_t count = sweepPoseCount(path, object, maxStep);
         if (count > kMaxSweepSamples) {
@@ -193,7 +266,7 @@ SweepResult sweepVolume(const TriMesh& object, const Polyscrew& path, const Swee
                            "; a voxel of at least " + number(fits * 1.001) + " fits";
             return result;
         }
-        return detail::sweepLevelSets(object, poses, settings, progress);
+        return detail::sweepLevelSets(solid, poses, settings, progress);
     } catch (const std::bad_alloc&) {
         result = SweepResult{};
         result.voxel = settings.voxel;

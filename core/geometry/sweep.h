@@ -15,12 +15,19 @@
 
 namespace motionlab {
 
+// How each sample's level set is made (docs/sweep.md, docs/benchmarks.md):
+// ResampleObject builds the object's level set once and samples it (trilinear) at the world
+// voxels near the placed object; MeshPerSample runs tools::meshToLevelSet on the placed mesh at
+// every sample (exact distances to the triangles, many times slower).
+enum class SweepMethod { ResampleObject, MeshPerSample };
+
 struct SweepSettings {
     double voxel = 0.05;      // a voxel's edge, world units; > 0 and finite
     double adaptivity = 0.0;  // of the boundary mesh, in [0, 1]: 0 keeps every voxel's faces
     int halfWidth = 3;        // the narrow band's half-width, in voxels (2 to 16)
     double stepVoxels = 0.5;  // the most any point of the object moves between two
                               // consecutive samples, in voxels (0 < s <= 1)
+    SweepMethod method = SweepMethod::ResampleObject;
 };
 
 // Sample poses of one sweep at most: 1,000,000 (a pose is 96 bytes; the level sets of a million

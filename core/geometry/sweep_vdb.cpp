@@ -17,8 +17,10 @@
 
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/Composite.h>
+#include <openvdb/tools/Interpolation.h>
 #include <openvdb/tools/LevelSetMeasure.h>
 #include <openvdb/tools/MeshToVolume.h>
+#include <openvdb/tools/SignedFloodFill.h>
 #include <openvdb/tools/VolumeToMesh.h>
 #include <tbb/parallel_for.h>
 
@@ -44,17 +46,88 @@ FloatGrid::Ptr placedLevelSet(const TriMesh& object, const Pose& pose,
     return openvdb::tools::meshToLevelSet<FloatGrid>(transform, points, triangles, halfWidth);
 }
 
-// The union of the level sets of poses[begin, end), in order; nullptr when cancelled.
-FloatGrid::Ptr unionOfRange(const TriMesh& object, std::span<const Pose> poses, std::size_t begin,
-                            std::size_t end, const openvdb::math::Transform& transform,
-                            float halfWidth, const std::vector<openvdb::Vec3I>& triangles,
+// The object's level set is sampled this many times finer than the world grid: trilinear
+// interpolation rounds the object's sharp edges by a fraction of its spacing, and a finer
+// object grid leaves that much less (docs/sweep.md).
+constexpr int kObjectRefinement = 2;
+
+// The object's level set, built once in its own coordinates, and its band voxels as flat data
+// for the resampling sweep.
+struct ObjectLevelSet {
+    FloatGrid::Ptr grid;                 // object coordinates, voxel h / kObjectRefinement
+    std::vector<openvdb::Coord> voxels;  // the active voxels with |phi| < (halfWidth + 1) h
+    bool hasInterior = false;            // some voxel centre is inside the object
+};
+
+ObjectLevelSet makeObjectLevelSet(const TriMesh& object, double voxel, int halfWidth,
+                                  const std::vector<openvdb::Vec3I>& triangles) {
+    ObjectLevelSet level;
+    std::vector<openvdb::Vec3s> points;
+    const openvdb::math::Transform::Ptr transform =
+        openvdb::math::Transform::createLinearTransform(voxel / kObjectRefinement);
+    level.grid =
+        placedLevelSet(object, Pose::identity(), *transform,
+                       static_cast<float>((halfWidth + 2) * kObjectRefinement), points, triangles);
+    const float within = static_cast<float>((halfWidth + 1) * voxel);
+    for (auto it = level.grid->tree().cbeginValueOn(); it; ++it) {
+        if (!it.isVoxelValue()) continue;
+        const float value = *it;
+        if (value < 0.0f) level.hasInterior = true;
+        if (std::abs(value) < within) level.voxels.push_back(it.getCoord());
+    }
+    return level;
+}
+
+// Writes min(current, phi) into sum at the world voxels within the band of the object placed at
+// pose, phi the object's level set sampled (trilinear) at the world voxel's centre taken back to
+// object coordinates. Each world voxel is written once, from the object voxel nearest to its
+// centre's preimage: the object grid is at least sqrt(3) times finer, so every world voxel has
+// an object voxel within half a world voxel of its preimage, which rounds to it; and that
+// object voxel is in the list whenever the world voxel is in the band.
+void resampleInto(const ObjectLevelSet& level, const Pose& pose, double voxel, float background,
+                  FloatGrid::Accessor& sum, FloatGrid::ConstAccessor& object) {
+    const Pose inverse = pose.inverse();
+    const double objectVoxel = voxel / kObjectRefinement;
+    for (const openvdb::Coord& c : level.voxels) {
+        const Vec3 q = pose.transformPoint(Vec3(c.x(), c.y(), c.z()) * objectVoxel) / voxel;
+        const openvdb::Coord w(static_cast<int>(std::round(q.x)), static_cast<int>(std::round(q.y)),
+                               static_cast<int>(std::round(q.z)));
+        const Vec3 p = inverse.transformPoint(Vec3(w.x(), w.y(), w.z()) * voxel) / objectVoxel;
+        if (std::round(p.x) != c.x() || std::round(p.y) != c.y() || std::round(p.z) != c.z())
+            continue;
+        const float phi = openvdb::tools::BoxSampler::sample(object, openvdb::Vec3R(p.x, p.y, p.z));
+        if (!(std::abs(phi) < background)) continue;
+        if (phi < sum.getValue(w)) sum.setValue(w, phi);
+    }
+}
+
+// The union of the level sets of poses[begin, end), in order; nullptr when cancelled. The
+// resampled union is not sign-filled yet (every inactive value is +background).
+FloatGrid::Ptr unionOfRange(const TriMesh& object, const ObjectLevelSet* level,
+                            std::span<const Pose> poses, std::size_t begin, std::size_t end,
+                            const openvdb::math::Transform::Ptr& transform, float halfWidth,
+                            const std::vector<openvdb::Vec3I>& triangles,
                             const std::atomic<bool>& cancel) {
+    const double voxel = transform->voxelSize()[0];
+    const float background = static_cast<float>(halfWidth * voxel);
+    if (level) {
+        FloatGrid::Ptr sum = FloatGrid::create(background);
+        sum->setTransform(transform);
+        sum->setGridClass(openvdb::GRID_LEVEL_SET);
+        FloatGrid::Accessor accessor = sum->getAccessor();
+        FloatGrid::ConstAccessor objectAccessor = level->grid->getConstAccessor();
+        for (std::size_t i = begin; i < end; ++i) {
+            if (cancel.load(std::memory_order_relaxed)) return nullptr;
+            resampleInto(*level, poses[i], voxel, background, accessor, objectAccessor);
+        }
+        return sum;
+    }
     std::vector<openvdb::Vec3s> points;
     FloatGrid::Ptr sum;
     for (std::size_t i = begin; i < end; ++i) {
         if (cancel.load(std::memory_order_relaxed)) return nullptr;
         FloatGrid::Ptr grid =
-            placedLevelSet(object, poses[i], transform, halfWidth, points, triangles);
+            placedLevelSet(object, poses[i], *transform, halfWidth, points, triangles);
         if (!sum)
             sum = grid;
         else
@@ -96,6 +169,12 @@ TriMesh boundaryMesh(const FloatGrid& grid, double adaptivity) {
     return mesh;
 }
 
+std::string noVolume(double voxel) {
+    return "object: encloses no voxel at voxel " + text::formatNumber(voxel) +
+           ": an open or flat mesh sweeps a surface, not a volume, and an object thinner than "
+           "about a voxel vanishes";
+}
+
 std::once_flag initialized;
 
 }  // namespace
@@ -122,6 +201,16 @@ SweepResult sweepLevelSets(const TriMesh& object, std::span<const Pose> poses,
                                    static_cast<openvdb::Index32>(t[1]),
                                    static_cast<openvdb::Index32>(t[2]));
 
+        const bool resample = settings.method == SweepMethod::ResampleObject;
+        ObjectLevelSet level;
+        if (resample) {
+            level = makeObjectLevelSet(object, settings.voxel, settings.halfWidth, triangles);
+            if (!level.hasInterior) {
+                result.error = noVolume(settings.voxel);
+                return result;
+            }
+        }
+
         // Chunks of samples: the blocks of a chunk are built in parallel, each the union of its
         // consecutive samples; the calling thread unions the blocks, reports progress and asks
         // whether to go on between chunks.
@@ -140,9 +229,9 @@ SweepResult sweepLevelSets(const TriMesh& object, std::span<const Pose> poses,
             tbb::parallel_for(std::size_t{0}, blockCount, [&](std::size_t b) {
                 try {
                     const std::size_t begin = chunk + b * perBlock;
-                    blocks[b] =
-                        unionOfRange(object, poses, begin, std::min(chunkEnd, begin + perBlock),
-                                     *transform, halfWidth, triangles, cancel);
+                    blocks[b] = unionOfRange(object, resample ? &level : nullptr, poses, begin,
+                                             std::min(chunkEnd, begin + perBlock), transform,
+                                             halfWidth, triangles, cancel);
                 } catch (...) {
                     const std::lock_guard lock(failureMutex);
                     failure = std::current_exception();
@@ -167,6 +256,10 @@ SweepResult sweepLevelSets(const TriMesh& object, std::span<const Pose> poses,
                 }
             }
         }
+        // The resampled union holds the band alone: the sign of the voxels beyond it comes from
+        // the band around them (every voxel within the band of the union's boundary is within
+        // the band of a sample that contains it, or is outside them all).
+        if (resample) openvdb::tools::signedFloodFill(sum->tree());
         openvdb::tools::pruneLevelSet(sum->tree());
 
         result.volume = openvdb::tools::levelSetVolume(*sum, true);
@@ -174,10 +267,7 @@ SweepResult sweepLevelSets(const TriMesh& object, std::span<const Pose> poses,
         TriMesh boundary = boundaryMesh(*sum, settings.adaptivity);
         if (boundary.triangles.empty() || !(result.volume > 0.0)) {
             result.volume = result.area = 0.0;
-            result.error =
-                "object: encloses no voxel at voxel " + text::formatNumber(settings.voxel) +
-                ": an open or flat mesh sweeps a surface, not a volume, and an object thinner "
-                "than about a voxel vanishes";
+            result.error = noVolume(settings.voxel);
             return result;
         }
         result.boundary = std::move(boundary);

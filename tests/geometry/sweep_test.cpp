@@ -52,10 +52,12 @@ double relative(double value, double expected) {
     return std::abs(value - expected) / std::abs(expected);
 }
 
-SweepResult sweep(const TriMesh& object, const std::vector<Pose>& keys, bool closed, double voxel) {
+SweepResult sweep(const TriMesh& object, const std::vector<Pose>& keys, bool closed, double voxel,
+                  SweepMethod method = SweepMethod::ResampleObject) {
     Polyscrew path(keys, closed);
     SweepSettings settings;
     settings.voxel = voxel;
+    settings.method = method;
     return sweepVolume(object, path, settings);
 }
 
@@ -173,6 +175,139 @@ TEST(SweepVolume, ASphereTranslatedSweepsACapsule) {
     EXPECT_LT(relative(result.area, 2 * kPi * re * L + 4 * kPi * re * re), 0.01);
     EXPECT_NEAR(test::signedVolume(*result.boundary), result.volume, 0.01 * result.volume);
     EXPECT_EQ(result.samples, 61);  // every point moves L = 3, in steps of half a voxel
+}
+
+// The volume a convex polyhedron sweeps translated by L along u: its own volume plus L times
+// its shadow along u, half the sum of |n . u| over its faces' vector areas.
+double translatedPolyhedronVolume(const TriMesh& mesh, const Vec3& u, double L) {
+    double shadow = 0.0;
+    for (const auto& t : mesh.triangles) {
+        const Vec3 n = 0.5 * glm::cross(mesh.positions[t[1]] - mesh.positions[t[0]],
+                                        mesh.positions[t[2]] - mesh.positions[t[0]]);
+        shadow += 0.5 * std::abs(glm::dot(n, u));
+    }
+    return test::signedVolume(mesh) + L * shadow;
+}
+
+TEST(SweepVolume, ASphereTurnedHalfATurnSweepsHalfATorus) {
+    const double r = 1.0, R = 2.5;
+    const TriMesh sphere = makeIcosphere(r, 4);
+    const Pose start = at(Vec3(R, 0, 0));
+    const Pose end = test::screwDisplacement(Vec3(0), Vec3(0, 0, 1), kPi) * start;
+    const SweepResult result = sweep(sphere, {start, end}, false, 2 * r / 20);
+    ASSERT_TRUE(result.ok()) << result.error;
+    const double re = equalVolumeRadius(sphere);
+    const double volume = kPi * re * re * kPi * R + 4.0 / 3.0 * kPi * re * re * re;
+    const double area = 2 * kPi * kPi * R * re + 4 * kPi * re * re;
+    EXPECT_LT(relative(result.volume, volume), 0.01) << result.volume << " vs " << volume;
+    EXPECT_LT(relative(result.area, area), 0.01) << result.area << " vs " << area;
+}
+
+// A box's sharp edges: the resampled object's level set rounds them by a fraction of its
+// spacing (half a voxel), so the closed forms of boxes are met within 1 % by MeshPerSample, whose
+// distances to the triangles are exact, and within a few percent by the resampled default. The
+// level set's area (tools::levelSetArea) rounds every edge too: about 3.5 % here.
+TEST(SweepVolume, ABoxTranslatedAlongAnEdgeSweepsTheStretchedBox) {
+    const Vec3 size(1.0, 0.6, 0.8);
+    const double L = 2.0;
+    const double a = size.x + L, b = size.y, c = size.z;
+    const std::vector<Pose> keys = {at(Vec3(0.3, 0.2, 0.1)), at(Vec3(0.3 + L, 0.2, 0.1))};
+    for (SweepMethod method : {SweepMethod::MeshPerSample, SweepMethod::ResampleObject}) {
+        const SweepResult result = sweep(makeBox(size), keys, false, 1.0 / 20, method);
+        ASSERT_TRUE(result.ok()) << result.error;
+        EXPECT_LT(relative(result.volume, a * b * c), 0.01) << result.volume;
+        EXPECT_LT(relative(result.area, 2 * (a * b + a * c + b * c)), 0.04) << result.area;
+        EXPECT_LT(relative(test::surfaceArea(*result.boundary), 2 * (a * b + a * c + b * c)), 0.04);
+    }
+}
+
+TEST(SweepVolume, ABoxTurnedAFullTurnAboutItsAxisSweepsACylinder) {
+    const Vec3 size(1.0, 0.6, 0.8);
+    const Vec3 centre(0.4, -0.3, 0.2);
+    std::vector<Pose> keys;
+    for (int i = 0; i < 3; ++i)
+        keys.push_back(at(centre, axisAngle(Vec3(0, 0, 1), 2 * kPi * i / 3)));
+    const double R = 0.5 * std::hypot(size.x, size.y), h = size.z;
+    const double volume = kPi * R * R * h, area = 2 * kPi * R * R + 2 * kPi * R * h;
+    const SweepResult exact =
+        sweep(makeBox(size), keys, true, 1.0 / 20, SweepMethod::MeshPerSample);
+    ASSERT_TRUE(exact.ok()) << exact.error;
+    EXPECT_LT(relative(exact.volume, volume), 0.01) << exact.volume;
+    EXPECT_LT(relative(exact.area, area), 0.04) << exact.area;
+    const SweepResult resampled = sweep(makeBox(size), keys, true, 1.0 / 20);
+    ASSERT_TRUE(resampled.ok()) << resampled.error;
+    EXPECT_LT(relative(resampled.volume, volume), 0.02) << resampled.volume;
+    EXPECT_LT(resampled.volume, volume);  // the edges are rounded off, never grown
+    EXPECT_LT(relative(resampled.area, area), 0.05) << resampled.area;
+}
+
+TEST(SweepVolume, TheVolumeConvergesAsTheVoxelShrinks) {
+    const double L = 1.5;
+    const TriMesh sphere = makeIcosphere(1.0, 3);
+    const Vec3 u = glm::normalize(Vec3(1, 0.5, 0.25));
+    const double exact = translatedPolyhedronVolume(sphere, u, L);
+    double previous = 1e300;
+    for (double voxel : {0.2, 0.1, 0.05}) {
+        const SweepResult result = sweep(sphere, {at(Vec3(0)), at(L * u)}, false, voxel);
+        ASSERT_TRUE(result.ok()) << result.error;
+        const double error = relative(result.volume, exact);
+        EXPECT_LT(error, previous) << "voxel " << voxel;
+        std::printf("voxel %g: volume %.6f exact %.6f error %.2e area %.6f\n", voxel, result.volume,
+                    exact, error, result.area);
+        previous = error;
+    }
+    EXPECT_LT(previous, 0.003);
+}
+
+TEST(SweepVolume, BothMethodsAgree) {
+    const Vec3 size(1.0, 0.6, 0.8);
+    std::vector<Pose> keys = {at(Vec3(0)), at(Vec3(1, 0.5, 0), axisAngle(Vec3(0, 1, 1), 1.0))};
+    Polyscrew path(keys, false);
+    SweepSettings settings;
+    settings.voxel = 0.05;
+    const SweepResult resampled = sweepVolume(makeBox(size), path, settings);
+    settings.method = SweepMethod::MeshPerSample;
+    const SweepResult meshed = sweepVolume(makeBox(size), path, settings);
+    ASSERT_TRUE(resampled.ok()) << resampled.error;
+    ASSERT_TRUE(meshed.ok()) << meshed.error;
+    EXPECT_EQ(resampled.samples, meshed.samples);
+    // They differ where the box's edges sweep: resampling rounds them (measured 0.47 %).
+    EXPECT_LT(relative(resampled.volume, meshed.volume), 0.006);
+    EXPECT_LT(relative(resampled.area, meshed.area), 0.006);
+    EXPECT_LT(resampled.volume, meshed.volume);
+}
+
+// The dart's fin is a flat sheet with both faces: it bounds no volume, and the sweep is that of
+// the fuselage alone, voxel for voxel.
+TEST(SweepVolume, TheDartsFinSweepsNoVolume) {
+    const TriMesh dart = makeDart(1.0);
+    TriMesh fuselage = dart;
+    fuselage.triangles.resize(8);  // the double pyramid, without the fin's two faces
+    const std::vector<Pose> keys = {at(Vec3(0)),
+                                    at(Vec3(1, 0.5, 0), axisAngle(Vec3(1, 1, 0), 1.0))};
+    const SweepResult withFin = sweep(dart, keys, false, 0.04);
+    const SweepResult without = sweep(fuselage, keys, false, 0.04);
+    ASSERT_TRUE(withFin.ok()) << withFin.error;
+    ASSERT_TRUE(without.ok()) << without.error;
+    EXPECT_EQ(withFin.volume, without.volume);
+    EXPECT_EQ(withFin.boundary->triangles.size(), without.boundary->triangles.size());
+    EXPECT_GT(withFin.volume, 0.0);
+}
+
+TEST(SweepVolume, AnOpenMeshIsRefusedNamingAnOpenEdge) {
+    TriMesh sheet;
+    sheet.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    sheet.triangles = {{0, 1, 2}};
+    const SweepResult result = sweep(sheet, {at(Vec3(0)), at(Vec3(0, 0, 1))}, false, 0.05);
+    EXPECT_FALSE(result.ok());
+    EXPECT_EQ(result.error,
+              "object: the mesh is not closed: its edge from vertex 0 to vertex 1 borders 1 "
+              "triangle(s); a swept volume needs a closed mesh (an open sheet sweeps a surface, "
+              "not a volume)");
+    TriMesh flat = sheet;
+    flat.triangles.push_back({0, 2, 1});  // the other face: a closed sheet of no volume
+    EXPECT_EQ(sweep(flat, {at(Vec3(0))}, false, 0.05).error,
+              "object: the mesh encloses no volume (its faces cancel in pairs)");
 }
 
 }  // namespace
