@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <new>
 #include <tuple>
@@ -153,6 +154,15 @@ std::string number(double x) {
     return text::formatNumber(x);
 }
 
+// x rounded up to three significant digits, for a voxel a message proposes.
+std::string roundedUp(double x) {
+    if (!(x > 0.0) || !finite(x)) return number(x);
+    const double scale = std::pow(10.0, std::floor(std::log10(x)) - 2.0);
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", std::ceil(x / scale * (1.0 - 1e-12)) * scale);
+    return text;
+}
+
 }  // namespace
 
 std::string validate(const SweepSettings& settings) {
@@ -242,8 +252,8 @@ SweepResult sweepVolume(const TriMesh& object, const Polyscrew& path, const Swee
                 (count == std::numeric_limits<std::size_t>::max() ? std::string("more than 10^18")
                                                                   : std::to_string(count)) +
                 " sample poses at voxel " + number(settings.voxel) + ", more than the limit of " +
-                std::to_string(kMaxSweepSamples) + "; a voxel of at least " + number(fits * 1.01) +
-                " fits";
+                std::to_string(kMaxSweepSamples) + "; a voxel of at least " +
+                roundedUp(fits * 1.01) + " fits";
             return result;
         }
         std::vector<Pose> poses;
@@ -263,7 +273,7 @@ SweepResult sweepVolume(const TriMesh& object, const Polyscrew& path, const Swee
             result.error = "voxel: the sweep's bounding box holds " + number(std::round(voxels)) +
                            " voxels at voxel " + number(settings.voxel) +
                            ", more than the limit of " + std::to_string(kMaxSweepVoxels) +
-                           "; a voxel of at least " + number(fits * 1.001) + " fits";
+                           "; a voxel of at least " + roundedUp(fits) + " fits";
             return result;
         }
         return detail::sweepLevelSets(solid, poses, settings, progress);

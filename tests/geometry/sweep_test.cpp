@@ -4,6 +4,7 @@
 // errors of bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -308,6 +309,115 @@ TEST(SweepVolume, AnOpenMeshIsRefusedNamingAnOpenEdge) {
     flat.triangles.push_back({0, 2, 1});  // the other face: a closed sheet of no volume
     EXPECT_EQ(sweep(flat, {at(Vec3(0))}, false, 0.05).error,
               "object: the mesh encloses no volume (its faces cancel in pairs)");
+}
+
+// [SECTION] Bad input, progress and cancel
+
+TEST(SweepVolume, InvalidSettingsAreRefusedNamingTheField) {
+    const TriMesh box = makeBox(Vec3(1.0));
+    const Polyscrew path(std::vector<Pose>{at(Vec3(0)), at(Vec3(1, 0, 0))}, false);
+    SweepSettings settings;
+    settings.voxel = std::nan("");
+    EXPECT_EQ(sweepVolume(box, path, settings).error,
+              "voxel: must be a finite number > 0, got nan");
+    settings.voxel = 0.0;
+    EXPECT_EQ(sweepVolume(box, path, settings).error, "voxel: must be a finite number > 0, got 0");
+    settings.voxel = 0.1;
+    settings.adaptivity = 1.5;
+    EXPECT_EQ(sweepVolume(box, path, settings).error, "adaptivity: must be in [0, 1], got 1.5");
+    settings.adaptivity = 0.0;
+    settings.halfWidth = 1;
+    EXPECT_EQ(sweepVolume(box, path, settings).error,
+              "halfWidth: must be an integer from 2 to 16, got 1");
+    settings.halfWidth = 3;
+    settings.stepVoxels = 2.0;
+    EXPECT_EQ(sweepVolume(box, path, settings).error, "stepVoxels: must be in (0, 1], got 2");
+    EXPECT_EQ(sweepVolume(TriMesh{}, path, SweepSettings{}).error,
+              "object: the mesh has no triangles");
+    TriMesh bad = box;
+    bad.positions[3].y = std::nan("");
+    EXPECT_EQ(sweepVolume(bad, path, SweepSettings{}).error, "object: a vertex is not finite");
+}
+
+TEST(SweepVolume, TooManyVoxelsAreRefusedNamingTheVoxelThatFits) {
+    const TriMesh box = makeBox(Vec3(1.0));
+    // A box moved by 100 along x: at voxel 0.01 the box holds about 10^4 x 100 x 100 voxels,
+    // 10^8 below the limit of 2^27; at 0.002, 125 times more.
+    const Polyscrew path(std::vector<Pose>{at(Vec3(0)), at(Vec3(100, 0, 0))}, false);
+    SweepSettings settings;
+    settings.voxel = 0.004;
+    settings.stepVoxels = 1.0;
+    const SweepResult result = sweepVolume(box, path, settings);
+    ASSERT_FALSE(result.ok());
+    EXPECT_NE(result.error.find("voxel: the sweep's bounding box holds "), std::string::npos)
+        << result.error;
+    EXPECT_NE(result.error.find("more than the limit of 134217728; a voxel of at least "),
+              std::string::npos)
+        << result.error;
+    // The voxel the message names fits: its box's count is within the limit (checked by the
+    // count of samples it allows, which is well within kMaxSweepSamples).
+    const std::size_t at = result.error.rfind("at least ") + 9;
+    const double fits = std::stod(result.error.substr(at));
+    EXPECT_GT(fits, 0.004);
+    const double count = (101.0 / fits + 9) * (1.0 / fits + 9) * (1.0 / fits + 9);
+    EXPECT_LE(count, static_cast<double>(kMaxSweepVoxels));
+    EXPECT_GT(count, 0.95 * static_cast<double>(kMaxSweepVoxels));
+}
+
+TEST(SweepVolume, TooManySamplesAreRefusedBeforeAnyIsMade) {
+    const TriMesh box = makeBox(Vec3(1.0));
+    const Polyscrew path(std::vector<Pose>{at(Vec3(0)), at(Vec3(1e6, 0, 0))}, false);
+    SweepSettings settings;
+    settings.voxel = 0.5;
+    const SweepResult result = sweepVolume(box, path, settings);
+    EXPECT_EQ(result.error,
+              "voxel: the sweep needs 4000001 sample poses at voxel 0.5, more than the limit of "
+              "1000000; a voxel of at least 2.03 fits");
+}
+
+TEST(SweepVolume, ProgressIsReportedForEverySampleAndCancelStops) {
+    const TriMesh sphere = makeIcosphere(1.0, 2);
+    const Polyscrew path(std::vector<Pose>{at(Vec3(0)), at(Vec3(2, 0, 0))}, false);
+    SweepSettings settings;
+    settings.voxel = 0.1;
+    std::vector<double> fractions;
+    const SweepResult done = sweepVolume(sphere, path, settings, [&](double f) {
+        fractions.push_back(f);
+        return true;
+    });
+    ASSERT_TRUE(done.ok()) << done.error;
+    EXPECT_EQ(done.samples, 41);
+    EXPECT_GE(fractions.size(), 41u);
+    EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
+    EXPECT_EQ(fractions.back(), 1.0);
+
+    int calls = 0;
+    const SweepResult cancelled =
+        sweepVolume(sphere, path, settings, [&](double) { return ++calls < 3; });
+    EXPECT_TRUE(cancelled.cancelled);
+    EXPECT_FALSE(cancelled.ok());
+    EXPECT_EQ(cancelled.error, "");
+    EXPECT_EQ(calls, 3);
+}
+
+TEST(SweepVolume, TheBoundaryIsClosedAndOutward) {
+    const SweepResult result =
+        sweep(makeIcosphere(1.0, 2), {at(Vec3(0)), at(Vec3(1, 1, 0))}, false, 0.1);
+    ASSERT_TRUE(result.ok()) << result.error;
+    EXPECT_TRUE(test::closedAndOriented(*result.boundary));
+    EXPECT_LT(relative(test::signedVolume(*result.boundary), result.volume), 0.02);
+    EXPECT_FALSE(result.boundary->edges.empty());
+    Polyscrew path(std::vector<Pose>{at(Vec3(0)), at(Vec3(1, 1, 0))}, false);
+    SweepSettings settings;
+    settings.voxel = 0.1;
+    settings.adaptivity = 0.1;
+    const SweepResult adaptive = sweepVolume(makeIcosphere(1.0, 2), path, settings);
+    ASSERT_TRUE(adaptive.ok()) << adaptive.error;
+    EXPECT_LT(adaptive.boundary->triangles.size(), result.boundary->triangles.size());
+    // Adaptivity merges flat regions into fewer, larger triangles that cut the boundary's
+    // curves: 868 instead of 6228 triangles here, the mesh's volume 4.5 % below the level set's.
+    EXPECT_LT(relative(test::signedVolume(*adaptive.boundary), result.volume), 0.06);
+    EXPECT_EQ(adaptive.volume, result.volume);  // the level set's volume does not depend on it
 }
 
 }  // namespace
