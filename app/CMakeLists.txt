@@ -14,6 +14,7 @@ add_library(motionlab_cli STATIC
   cli/validate.cpp
   cli/simulate.cpp
   cli/contact.cpp
+  cli/sweep.cpp
 )
 target_include_directories(motionlab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(motionlab_cli PUBLIC motionlab_preset PRIVATE motionlab_drive motionlab_options)

@@ -17,8 +17,8 @@ namespace {
 void printToolHelp(std::ostream& s) {
     s << "usage: motionlab-cli COMMAND PRESET [OPTIONS]\n\n"
          "Key-pose motions through screws, smoothed by subdivision, their contacts with\n"
-         "obstacles, and walking bugs (see README.md, docs/presets.md, docs/subdivision.md,\n"
-         "docs/contact.md and docs/bugs.md).\n"
+         "obstacles, the volumes they sweep, and walking bugs (see README.md, docs/presets.md,\n"
+         "docs/subdivision.md, docs/contact.md, docs/sweep.md and docs/bugs.md).\n"
          "PRESET is a preset file, or - to read one from standard input.\n\n"
          "commands:\n";
     std::size_t width = 0;  // the longest name, and two spaces

@@ -12,6 +12,7 @@ const std::vector<Command>& commands() {
         validateCommand(),  // validate.cpp
         simulateCommand(),  // simulate.cpp
         contactCommand(),   // contact.cpp
+        sweepCommand(),     // sweep.cpp
     };
     return table;
 }

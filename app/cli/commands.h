@@ -20,5 +20,6 @@ Command analyzeCommand();
 Command validateCommand();
 Command simulateCommand();
 Command contactCommand();
+Command sweepCommand();
 
 }  // namespace motionlab::cli

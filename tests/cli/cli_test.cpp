@@ -19,6 +19,7 @@
 #include "bugs/world.h"
 #include "drive/drive.h"
 #include "geometry/contact.h"
+#include "geometry/obj_file.h"
 #include "motion/analysis.h"
 #include "motion/motion.h"
 #include "motion/polyscrew.h"
@@ -395,7 +396,8 @@ TEST_F(CliTest, BadArgumentsExitWithTwoAndPrintNothingOnStdout) {
 TEST_F(CliTest, HelpIsAvailableForTheToolAndEveryCommand) {
     const RunResult top = run({"--help"});
     EXPECT_EQ(top.exitCode, 0);
-    for (const char* name : {"eval", "screws", "refine", "analyze", "validate", "contact"}) {
+    for (const char* name :
+         {"eval", "screws", "refine", "analyze", "validate", "contact", "sweep"}) {
         EXPECT_NE(top.out.find(name), std::string::npos);
         const RunResult r = run({name, "--help"});
         EXPECT_EQ(r.exitCode, 0) << name;
@@ -403,7 +405,7 @@ TEST_F(CliTest, HelpIsAvailableForTheToolAndEveryCommand) {
             << r.out;
     }
     EXPECT_NE(run({"eval", "--help"}).out.find("--samples"), std::string::npos);
-    for (const char* name : {"eval", "refine", "analyze", "contact"}) {
+    for (const char* name : {"eval", "refine", "analyze", "contact", "sweep"}) {
         const std::string help = run({name, "--help"}).out;
         for (const char* option : {"--scheme NAME", "--levels N", "--s X"})
             EXPECT_NE(help.find(option), std::string::npos) << name << ": " << option;
@@ -1534,4 +1536,71 @@ TEST_F(CliTest, ValidateReadsTheMeshesAndNamesAMissingOrMalformedObjFile) {
         << g.out;
     // The JSON is valid but an OBJ file is missing or malformed: not a usable preset.
     expectObjErrors(*this, "validate");
+}
+
+// [SECTION] sweep
+
+namespace {
+
+// A unit box sliding from x = 0 to 2, one screw (no subdivision).
+const std::string kSlidingBox =
+    R"({"format":"motionlab-preset","version":1,"motion":{"keyposes":[)"
+    R"({"position":[0,0,0],"rotation":[0,0,0,1]},{"position":[2,0,0],"rotation":[0,0,0,1]}],)"
+    R"("scheme":"polyscrew","object":{"shape":"box","size":[1,1,1]}}})"
+    "\n";
+
+}  // namespace
+
+TEST_F(CliTest, SweepOfASlidingBoxIsTheStretchedBox) {
+    const fs::path file = writePreset("slide.json", kSlidingBox);
+    const fs::path obj = dir_ / "swept.obj";
+    const RunResult r = run({"sweep", file.string(), "--voxel", "0.05", "--obj", obj.string()});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    // One line, the fields in the issue's order.
+    EXPECT_TRUE(r.out.starts_with("{\"volume\":")) << r.out;
+    EXPECT_NE(r.out.find(",\"samples\":81,\"voxel\":0.05}\n"), std::string::npos) << r.out;
+    const std::size_t area = r.out.find(",\"area\":"), triangles = r.out.find(",\"triangles\":");
+    EXPECT_TRUE(area != std::string::npos && triangles != std::string::npos && area < triangles);
+    const json result = json::parse(r.out);
+    EXPECT_NEAR(result.at("volume").get<double>(), 3.0, 0.03);      // (1 + 2) x 1 x 1
+    EXPECT_NEAR(result.at("area").get<double>(), 14.0, 14 * 0.04);  // levelSetArea rounds edges
+    // The OBJ file is the boundary: as many triangles, enclosing the volume, outward.
+    const ObjReadResult mesh = readObjMesh(obj);
+    ASSERT_TRUE(mesh.mesh) << mesh.error;
+    EXPECT_EQ(static_cast<long long>(mesh.mesh->triangles.size()),
+              result.at("triangles").get<long long>());
+    double volume = 0.0;
+    for (const auto& t : mesh.mesh->triangles)
+        volume += glm::dot(mesh.mesh->positions[t[0]],
+                           glm::cross(mesh.mesh->positions[t[1]], mesh.mesh->positions[t[2]])) /
+                  6.0;
+    EXPECT_NEAR(volume, 3.0, 0.03);
+}
+
+TEST_F(CliTest, SweepRefusesBadVoxelsAndPresetsWithoutAMotion) {
+    const fs::path file = writePreset("slide.json", kSlidingBox);
+    const RunResult missing = run({"sweep", file.string()});
+    EXPECT_EQ(missing.exitCode, 2);
+    EXPECT_NE(missing.err.find("--voxel H is required"), std::string::npos) << missing.err;
+    const RunResult zero = run({"sweep", file.string(), "--voxel", "0"});
+    EXPECT_EQ(zero.exitCode, 2);
+    EXPECT_NE(zero.err.find("--voxel must be > 0, got 0"), std::string::npos) << zero.err;
+    const RunResult nan = run({"sweep", file.string(), "--voxel", "nan"});
+    EXPECT_EQ(nan.exitCode, 2);
+    EXPECT_NE(nan.err.find("--voxel"), std::string::npos) << nan.err;
+    const RunResult fine = run({"sweep", file.string(), "--voxel", "0.001"});
+    EXPECT_EQ(fine.exitCode, 2);
+    EXPECT_NE(fine.err.find(": --voxel: the sweep's bounding box holds "), std::string::npos)
+        << fine.err;
+    EXPECT_NE(fine.err.find("a voxel of at least "), std::string::npos) << fine.err;
+    EXPECT_EQ(fine.out, "");
+    const RunResult adaptivity =
+        run({"sweep", file.string(), "--voxel", "0.1", "--adaptivity", "2"});
+    EXPECT_EQ(adaptivity.exitCode, 2);
+    EXPECT_NE(adaptivity.err.find("--adaptivity"), std::string::npos) << adaptivity.err;
+    const RunResult none = run(
+        {"sweep", std::string(MOTIONLAB_SOURCE_DIR) + "/presets/forest.json", "--voxel", "0.1"});
+    EXPECT_EQ(none.exitCode, 2);
+    EXPECT_NE(none.err.find("has no motion section"), std::string::npos) << none.err;
 }
