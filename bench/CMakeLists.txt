@@ -42,3 +42,7 @@ if(MOTIONLAB_BUILD_TESTS)
   add_test(NAME bench.contact_fcl_compare_smoke COMMAND contact_fcl_compare 3)
   set_tests_properties(bench.contact_fcl_compare_smoke PROPERTIES LABELS bench)
 endif()
+
+# Swept volumes: the dart along the shipped screwbender preset.
+motionlab_benchmark(sweep_bench)
+target_compile_definitions(sweep_bench PRIVATE MOTIONLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -54,11 +54,13 @@ constexpr int kObjectRefinement = 2;
 // The object's level set, built once in its own coordinates, and its band voxels as flat data
 // for the resampling sweep.
 struct ObjectLevelSet {
-    FloatGrid::Ptr grid;                 // object coordinates, voxel h / kObjectRefinement
-    std::vector<openvdb::Coord> voxels;  // the active voxels with |phi| < (halfWidth + 1) h
-    bool hasInterior = false;            // some voxel centre is inside the object
+    FloatGrid::Ptr grid;       // object coordinates, voxel h / kObjectRefinement
+    std::vector<Vec3> voxels;  // index coordinates of the voxels with |phi| < (halfWidth + 1/2) h
+    bool hasInterior = false;  // some voxel centre is inside the object
 };
 
+// The band of the object's grid reaches (halfWidth + 1) h: the list's voxels are within
+// (halfWidth + 1/2) h of the surface, and trilinear sampling reads one more object voxel.
 ObjectLevelSet makeObjectLevelSet(const TriMesh& object, double voxel, int halfWidth,
                                   const std::vector<openvdb::Vec3I>& triangles) {
     ObjectLevelSet level;
@@ -67,37 +69,46 @@ ObjectLevelSet makeObjectLevelSet(const TriMesh& object, double voxel, int halfW
         openvdb::math::Transform::createLinearTransform(voxel / kObjectRefinement);
     level.grid =
         placedLevelSet(object, Pose::identity(), *transform,
-                       static_cast<float>((halfWidth + 2) * kObjectRefinement), points, triangles);
-    const float within = static_cast<float>((halfWidth + 1) * voxel);
+                       static_cast<float>((halfWidth + 1) * kObjectRefinement), points, triangles);
+    const float within = static_cast<float>((halfWidth + 0.5) * voxel);
     for (auto it = level.grid->tree().cbeginValueOn(); it; ++it) {
         if (!it.isVoxelValue()) continue;
         const float value = *it;
         if (value < 0.0f) level.hasInterior = true;
-        if (std::abs(value) < within) level.voxels.push_back(it.getCoord());
+        const openvdb::Coord c = it.getCoord();
+        if (std::abs(value) < within) level.voxels.emplace_back(c.x(), c.y(), c.z());
     }
     return level;
 }
 
 // Writes min(current, phi) into sum at the world voxels within the band of the object placed at
 // pose, phi the object's level set sampled (trilinear) at the world voxel's centre taken back to
-// object coordinates. Each world voxel is written once, from the object voxel nearest to its
-// centre's preimage: the object grid is at least sqrt(3) times finer, so every world voxel has
-// an object voxel within half a world voxel of its preimage, which rounds to it; and that
-// object voxel is in the list whenever the world voxel is in the band.
+// object coordinates. Each world voxel is written from the object voxels nearest to its centre's
+// preimage (one, or several at a tie: the min makes that harmless): the object grid is at least
+// sqrt(3) times finer, so every world voxel has an object voxel within half a world voxel of its
+// preimage (0.433 h at twice finer), and that object voxel is in the list whenever the world
+// voxel is in the band. In index units, with f = kObjectRefinement: the object voxel c lands at
+// q = O / h + R c / f, the world voxel w = round(q) has the preimage c + f R^T (w - q).
 void resampleInto(const ObjectLevelSet& level, const Pose& pose, double voxel, float background,
                   FloatGrid::Accessor& sum, FloatGrid::ConstAccessor& object) {
-    const Pose inverse = pose.inverse();
-    const double objectVoxel = voxel / kObjectRefinement;
-    for (const openvdb::Coord& c : level.voxels) {
-        const Vec3 q = pose.transformPoint(Vec3(c.x(), c.y(), c.z()) * objectVoxel) / voxel;
-        const openvdb::Coord w(static_cast<int>(std::round(q.x)), static_cast<int>(std::round(q.y)),
-                               static_cast<int>(std::round(q.z)));
-        const Vec3 p = inverse.transformPoint(Vec3(w.x(), w.y(), w.z()) * voxel) / objectVoxel;
-        if (std::round(p.x) != c.x() || std::round(p.y) != c.y() || std::round(p.z) != c.z())
-            continue;
-        const float phi = openvdb::tools::BoxSampler::sample(object, openvdb::Vec3R(p.x, p.y, p.z));
+    constexpr double f = kObjectRefinement;
+    constexpr double kClaim = 0.5 + 1e-9;  // ties are claimed by both sides: no voxel is missed
+    const Vec3 origin = pose.O / voxel;
+    const Vec3 I = pose.I / f, J = pose.J / f, K = pose.K / f;
+    for (const Vec3& c : level.voxels) {
+        const Vec3 q = origin + c.x * I + c.y * J + c.z * K;
+        const Vec3 w(std::floor(q.x + 0.5), std::floor(q.y + 0.5), std::floor(q.z + 0.5));
+        const Vec3 d = w - q;
+        // f R^T d: the preimage's offset from c, in object voxels.
+        const double ex = f * f * glm::dot(I, d), ey = f * f * glm::dot(J, d),
+                     ez = f * f * glm::dot(K, d);
+        if (std::abs(ex) > kClaim || std::abs(ey) > kClaim || std::abs(ez) > kClaim) continue;
+        const float phi = openvdb::tools::BoxSampler::sample(
+            object, openvdb::Vec3R(c.x + ex, c.y + ey, c.z + ez));
         if (!(std::abs(phi) < background)) continue;
-        if (phi < sum.getValue(w)) sum.setValue(w, phi);
+        const openvdb::Coord wc(static_cast<int>(w.x), static_cast<int>(w.y),
+                                static_cast<int>(w.z));
+        if (phi < sum.getValue(wc)) sum.setValue(wc, phi);
     }
 }
 
