@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <new>
+#include <tuple>
 
 #include "geometry/sweep_vdb.h"
 #include "math/quaternion.h"
@@ -82,8 +84,83 @@ double voxelThatFits(const Box3& box, double voxel, int halfWidth, double limit)
     return hi;
 }
 
+// The object as a solid: its triangles without the pairs that cancel (the same three vertices in
+// opposite orders: a flat sheet with both faces, such as the dart's fin, which bounds no volume),
+// or the error naming an edge that shows it open (an edge of an odd number of triangles).
+std::string solidTriangles(const TriMesh& object, TriMesh& solid) {
+    using Key = std::array<std::int32_t, 4>;  // sorted vertices, then +1 or -1 for the order
+    std::vector<Key> keys;
+    keys.reserve(object.triangles.size());
+    for (const std::array<std::int32_t, 3>& t : object.triangles) {
+        std::array<std::int32_t, 3> s = t;
+        // The order's parity: even rotations of (a, b, c) keep it, a swap flips it.
+        int parity = 1;
+        if (s[0] > s[1]) std::swap(s[0], s[1]), parity = -parity;
+        if (s[1] > s[2]) std::swap(s[1], s[2]), parity = -parity;
+        if (s[0] > s[1]) std::swap(s[0], s[1]), parity = -parity;
+        keys.push_back({s[0], s[1], s[2], parity});
+    }
+    std::vector<std::size_t> order(keys.size());
+    for (std::size_t i = 0; i < order.size(); ++i)
+        order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return std::tie(keys[a][0], keys[a][1], keys[a][2]) <
+               std::tie(keys[b][0], keys[b][1], keys[b][2]);
+    });
+    solid.positions = object.positions;
+    solid.triangles.clear();
+    solid.edges.clear();
+    for (std::size_t i = 0; i < order.size();) {
+        std::size_t j = i;
+        int net = 0;
+        while (j < order.size() && keys[order[j]][0] == keys[order[i]][0] &&
+               keys[order[j]][1] == keys[order[i]][1] && keys[order[j]][2] == keys[order[i]][2])
+            net += keys[order[j++]][3];
+        // What is left after the opposite orders cancel: |net| triangles of one order.
+        for (std::size_t k = i; k < j; ++k) {
+            if (net == 0) break;
+            if (keys[order[k]][3] * net > 0) {
+                solid.triangles.push_back(object.triangles[order[k]]);
+                net -= keys[order[k]][3];
+            }
+        }
+        i = j;
+    }
+    solid.deriveEdges();
+    std::vector<std::array<std::int32_t, 2>> uses;
+    uses.reserve(solid.triangles.size() * 3);
+    for (const std::array<std::int32_t, 3>& t : solid.triangles)
+        for (int k = 0; k < 3; ++k)
+            uses.push_back({std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])});
+    std::sort(uses.begin(), uses.end());
+    for (std::size_t i = 0; i < uses.size();) {
+        std::size_t j = i;
+        while (j < uses.size() && uses[j] == uses[i])
+            ++j;
+        if ((j - i) % 2 != 0)
+            return "object: the mesh is not closed: its edge from vertex " +
+                   std::to_string(uses[i][0]) + " to vertex " + std::to_string(uses[i][1]) +
+                   " borders " + std::to_string(j - i) +
+                   " triangle(s); a swept volume needs a closed mesh (an open sheet sweeps a "
+                   "surface, not a volume)";
+        i = j;
+    }
+    if (solid.triangles.empty())
+        return "object: the mesh encloses no volume (its faces cancel in pairs)";
+    return "";
+}
+
 std::string number(double x) {
     return text::formatNumber(x);
+}
+
+// x rounded up to three significant digits, for a voxel a message proposes.
+std::string roundedUp(double x) {
+    if (!(x > 0.0) || !finite(x)) return number(x);
+    const double scale = std::pow(10.0, std::floor(std::log10(x)) - 2.0);
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", std::ceil(x / scale * (1.0 - 1e-12)) * scale);
+    return text;
 }
 
 }  // namespace
@@ -156,6 +233,12 @@ SweepResult sweepVolume(const TriMesh& object, const Polyscrew& path, const Swee
             }
         }
 
+        TriMesh solid;
+        if (std::string problem = solidTriangles(object, solid); !problem.empty()) {
+            result.error = std::move(problem);
+            return result;
+        }
+
         const double maxStep = settings.stepVoxels * settings.voxel;
         const std::size_t count = sweepPoseCount(path, object, maxStep);
         if (count > kMaxSweepSamples) {
@@ -169,8 +252,8 @@ SweepResult sweepVolume(const TriMesh& object, const Polyscrew& path, const Swee
                 (count == std::numeric_limits<std::size_t>::max() ? std::string("more than 10^18")
                                                                   : std::to_string(count)) +
                 " sample poses at voxel " + number(settings.voxel) + ", more than the limit of " +
-                std::to_string(kMaxSweepSamples) + "; a voxel of at least " + number(fits * 1.01) +
-                " fits";
+                std::to_string(kMaxSweepSamples) + "; a voxel of at least " +
+                roundedUp(fits * 1.01) + " fits";
             return result;
         }
         std::vector<Pose> poses;
@@ -190,10 +273,10 @@ SweepResult sweepVolume(const TriMesh& object, const Polyscrew& path, const Swee
             result.error = "voxel: the sweep's bounding box holds " + number(std::round(voxels)) +
                            " voxels at voxel " + number(settings.voxel) +
                            ", more than the limit of " + std::to_string(kMaxSweepVoxels) +
-                           "; a voxel of at least " + number(fits * 1.001) + " fits";
+                           "; a voxel of at least " + roundedUp(fits) + " fits";
             return result;
         }
-        return detail::sweepLevelSets(object, poses, settings, progress);
+        return detail::sweepLevelSets(solid, poses, settings, progress);
     } catch (const std::bad_alloc&) {
         result = SweepResult{};
         result.voxel = settings.voxel;
