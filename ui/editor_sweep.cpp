@@ -238,8 +238,6 @@ void Editor::drawSweepPanel() {
             ImGui::TextUnformatted("(updating: the motion or the object changed)");
             ImGui::PopStyleColor();
         }
-    } else if (sweepError_.empty()) {
-        ImGui::TextDisabled("Computing...");
     }
     if (!sweepError_.empty()) {
         ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(255, 140, 120, 255));

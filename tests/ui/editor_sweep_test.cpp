@@ -362,6 +362,27 @@ TEST_F(EditorSweepTest, AnObjectWithoutAMeshSaysWhyAndStartsNothing) {
     EXPECT_FALSE(e.needsContinuousFrames());
 }
 
+TEST_F(EditorSweepTest, AnOpenSheetSweepsNoVolumeAndThePanelSaysWhy) {
+    // One triangle: an OBJ the editor draws and collides, but whose sweep is a surface.
+    std::ofstream(dir_ / "sheet.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    HeadlessEditor h({}, kTall);
+    ui::Editor& e = h.editor();
+    Preset p = spherePreset(4.0);
+    p.object = ShapeSpec::meshFile("sheet.obj");
+    ASSERT_TRUE(e.open(write("sheet.json", p)));
+    ASSERT_TRUE(e.meshError(-1).empty()) << e.meshError(-1);
+    bareView(e);
+    ASSERT_TRUE(h.clickItem("panel.sweep"));
+    ASSERT_TRUE(h.clickItem("sweep.shown"));
+    ASSERT_TRUE(waitForSweep(h));
+    EXPECT_FALSE(e.sweepResult().has_value());
+    EXPECT_EQ(e.sweepError().rfind("No swept volume: object: the mesh is not closed", 0), 0u)
+        << e.sweepError();
+    EXPECT_TRUE(e.scene().transparent.empty());
+    EXPECT_TRUE(e.itemRect("sweep.status").has_value());
+    EXPECT_TRUE(e.itemRect("viewport.sweep").has_value());
+}
+
 TEST_F(EditorSweepTest, TheSweepsErrorShowsInThePanelAndTheViewport) {
     // A stand-in for sweepVolume that refuses, as it does a sweep past its voxel limit.
     ui::EditorOptions options;
