@@ -39,14 +39,17 @@ std::string validate(const SweepSettings& settings);
 
 // The sample poses of the path, in order of u, both ends included (a closed path's last sample
 // is its first pose again), such that no point of the object (its vertices' convex hull, in its
-// own coordinates) moves more than maxStep between two consecutive samples. The bound is exact
-// per segment: a point at distance rho from the screw axis moves along a helix of length
-// sqrt((rho b)^2 + d^2) t over [0, t], rho bounded by the object's extent about the axis.
-// Reuses poses' capacity.
+// own coordinates) moves more than maxStep between two consecutive samples. Segment k gets
+// ceil(L_k / maxStep) intervals (at least one), uniform in t, key pose k exactly at t = 0. The
+// bound is exact per screw segment: a point at distance rho from the axis moves along a helix of
+// length sqrt((rho b)^2 + d^2) t over [0, t], and L_k is its largest value over the vertices.
+// Decoupled segments: L_k = |delta c| + angle * r_max (r_max from the object's origin). With
+// fewer than two key poses: the one pose the path evaluates to. An invalid maxStep (not > 0 and
+// finite) gives no poses. Reuses poses' capacity; O(samples + segments * vertices).
 void sweepPoses(const Polyscrew& path, const TriMesh& object, double maxStep,
                 std::vector<Pose>& poses);
 // How many poses sweepPoses gives, without making them (to refuse an absurd request before
-// allocating). Saturates at SIZE_MAX.
+// allocating). Saturates at SIZE_MAX, also for an invalid maxStep. O(segments * vertices).
 std::size_t sweepPoseCount(const Polyscrew& path, const TriMesh& object, double maxStep);
 
 struct SweepResult {
@@ -60,13 +63,19 @@ struct SweepResult {
     bool ok() const { return boundary.has_value(); }
 };
 
-// Called from the calling thread with the fraction done in [0, 1], at least once per sample and
-// once at the end; returning false cancels the sweep soon after (the result is cancelled).
+// Called from the calling thread with the fraction done in [0, 1], non-decreasing: once per
+// sample (in bursts, after each chunk of 16 samples per core is unioned) and with 1 at the end;
+// returning false cancels the sweep before the next block (the result is cancelled).
 using SweepProgress = std::function<bool(double fraction)>;
 
-// The region the object (its own coordinates) sweeps along path. Errors instead of results:
-// invalid settings, an empty object, or more than kMaxSweepVoxels voxels in the bounding box of
-// the sweep (the error names the voxel count and the voxel that fits). Never throws.
+// The region the object (its own coordinates) sweeps along path. The object must be closed:
+// triangles that cancel in pairs (a sheet with both faces, the dart's fin) bound no volume and
+// are dropped; an edge of an odd number of triangles is an error. Errors instead of results,
+// each starting with its field ("voxel: ", "object: ", ...): invalid settings, an empty, open or
+// non-finite object, more than kMaxSweepSamples samples or more than kMaxSweepVoxels voxels in
+// the bounding box of the sweep (the error names the count and the voxel that fits), an object
+// that encloses no voxel. Thread-safe (sweeps may run on several threads at once; each uses
+// TBB's workers). Never throws.
 SweepResult sweepVolume(const TriMesh& object, const Polyscrew& path, const SweepSettings& settings,
                         const SweepProgress& progress = {});
 

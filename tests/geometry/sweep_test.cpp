@@ -311,6 +311,21 @@ TEST(SweepVolume, AnOpenMeshIsRefusedNamingAnOpenEdge) {
               "object: the mesh encloses no volume (its faces cancel in pairs)");
 }
 
+// A decoupled motion that turns about the object's origin is the screw motion: the same sweep.
+TEST(SweepVolume, ADecoupledTurnAboutTheOriginSweepsWhatTheScrewDoes) {
+    const TriMesh box = makeBox(Vec3(1.0, 0.6, 0.8));
+    const std::vector<Pose> keys = {at(Vec3(0.2, 0, 0)),
+                                    at(Vec3(0.2, 0, 0), axisAngle(Vec3(0, 1, 1), 2.0))};
+    SweepSettings settings;
+    settings.voxel = 0.08;
+    const SweepResult screw = sweepVolume(box, Polyscrew(keys, false), settings);
+    const SweepResult decoupled =
+        sweepVolume(box, Polyscrew(keys, false, Interpolation::Decoupled), settings);
+    ASSERT_TRUE(screw.ok()) << screw.error;
+    ASSERT_TRUE(decoupled.ok()) << decoupled.error;
+    EXPECT_LT(relative(decoupled.volume, screw.volume), 1e-4);
+}
+
 // [SECTION] Bad input, progress and cancel
 
 TEST(SweepVolume, InvalidSettingsAreRefusedNamingTheField) {
