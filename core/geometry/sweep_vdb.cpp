@@ -182,8 +182,7 @@ TriMesh boundaryMesh(const FloatGrid& grid, double adaptivity) {
 
 std::string noVolume(double voxel) {
     return "object: encloses no voxel at voxel " + text::formatNumber(voxel) +
-           ": an open or flat mesh sweeps a surface, not a volume, and an object thinner than "
-           "about a voxel vanishes";
+           ": an object thinner than about a voxel vanishes (a smaller voxel keeps it)";
 }
 
 std::once_flag initialized;

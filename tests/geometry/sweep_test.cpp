@@ -326,6 +326,16 @@ TEST(SweepVolume, ADecoupledTurnAboutTheOriginSweepsWhatTheScrewDoes) {
     EXPECT_LT(relative(decoupled.volume, screw.volume), 1e-4);
 }
 
+TEST(SweepVolume, AnObjectThinnerThanAVoxelIsRefused) {
+    const TriMesh foil = makeBox(Vec3(0.2, 0.2, 0.01));
+    const SweepResult result = sweep(foil, {at(Vec3(0, 0, 0.05))}, false, 0.1);
+    EXPECT_FALSE(result.ok());
+    EXPECT_EQ(result.error,
+              "object: encloses no voxel at voxel 0.1: an object thinner than about "
+              "a voxel vanishes (a smaller voxel keeps it)");
+    EXPECT_TRUE(sweep(foil, {at(Vec3(0, 0, 0.05))}, false, 0.004).ok());
+}
+
 // [SECTION] Bad input, progress and cancel
 
 TEST(SweepVolume, InvalidSettingsAreRefusedNamingTheField) {
