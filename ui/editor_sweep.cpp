@@ -210,7 +210,7 @@ void Editor::drawSweepPanel() {
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip(
             "Voxels across the motion's extent: the voxel is the extent over this.\n"
-            "Twice as many take about four to eight times as long.");
+            "More voxels: a finer surface, and a longer sweep.");
     sliderDouble("Adaptivity", view_.sweepAdaptivity, 0.0, 1.0, "%.2f");
     noteItem("sweep.adaptivity");
     if (ImGui::IsItemHovered())
