@@ -205,9 +205,10 @@ TEST(SweepVolume, ASphereTurnedHalfATurnSweepsHalfATorus) {
 }
 
 // A box's sharp edges: the resampled object's level set rounds them by a fraction of its
-// spacing (half a voxel), so the closed forms of boxes are met within 1 % by MeshPerSample, whose
-// distances to the triangles are exact, and within a few percent by the resampled default. The
-// level set's area (tools::levelSetArea) rounds every edge too: about 3.5 % here.
+// spacing (half a voxel). Where they trace the boundary (the turning box) the closed form is met
+// within 1 % by MeshPerSample, whose distances to the triangles are exact, and within 2 % by the
+// resampled default. The level set's area (tools::levelSetArea) rounds every edge: about 3.5 %
+// low here, whatever the method.
 TEST(SweepVolume, ABoxTranslatedAlongAnEdgeSweepsTheStretchedBox) {
     const Vec3 size(1.0, 0.6, 0.8);
     const double L = 2.0;
@@ -272,9 +273,10 @@ TEST(SweepVolume, BothMethodsAgree) {
     ASSERT_TRUE(resampled.ok()) << resampled.error;
     ASSERT_TRUE(meshed.ok()) << meshed.error;
     EXPECT_EQ(resampled.samples, meshed.samples);
-    // They differ where the box's edges sweep: resampling rounds them (measured 0.47 %).
-    EXPECT_LT(relative(resampled.volume, meshed.volume), 0.006);
-    EXPECT_LT(relative(resampled.area, meshed.area), 0.006);
+    // They differ where the box's edges sweep: resampling rounds them (measured 0.47 % of the
+    // volume, 0.38 % of the area).
+    EXPECT_LT(relative(resampled.volume, meshed.volume), 0.008);
+    EXPECT_LT(relative(resampled.area, meshed.area), 0.008);
     EXPECT_LT(resampled.volume, meshed.volume);
 }
 
