@@ -440,6 +440,13 @@ TEST_F(EditorSweepTest, AnEditReachesTheRunningSweepAsACancellation) {
     ASSERT_EQ(entered.load(), 1);
     h.frame();
     EXPECT_FLOAT_EQ(static_cast<float>(e.sweepProgress()), 0.25f);
+    // The viewport's readout shows it, in its bottom right corner.
+    const std::optional<ui::Rect> readout = e.itemRect("viewport.sweep");
+    ASSERT_TRUE(readout.has_value());
+    EXPECT_GT(readout->x, e.viewport().x + 0.5f * e.viewport().width);
+    EXPECT_GT(readout->y, e.viewport().y + 0.5f * e.viewport().height);
+    EXPECT_LE(readout->x + readout->width, e.viewport().x + e.viewport().width);
+    EXPECT_LE(readout->y + readout->height, e.viewport().y + e.viewport().height);
     e.document().apply("Move key pose",
                        [](Preset& p) { p.motion.keyPoses[1].position = Vec3(6.0, 0.0, 0.0); });
     h.frame();
