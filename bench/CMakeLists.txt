@@ -43,3 +43,8 @@ if(MOTIONLAB_BUILD_TESTS)
   set_tests_properties(bench.contact_fcl_compare_smoke PROPERTIES LABELS bench)
 endif()
 motionlab_benchmark(twister_bench)
+
+
+# Swept volumes: the dart along the shipped screwbender preset.
+motionlab_benchmark(sweep_bench)
+target_compile_definitions(sweep_bench PRIVATE MOTIONLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

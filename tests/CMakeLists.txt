@@ -78,6 +78,7 @@ motionlab_test(geometry_tests LABEL core
     geometry/shape_test.cpp
     geometry/obj_file_test.cpp
     geometry/helix_roots_test.cpp
+    geometry/sweep_test.cpp
     geometry/contact_test.cpp
     geometry/contact_reference_test.cpp
     geometry/twister_test.cpp
@@ -133,6 +134,8 @@ motionlab_test(ui_tests LABEL ui
     ui/obstacles_test.cpp
     ui/twister_test.cpp
     support/alloc_counter.cpp
+    ui/sweep_job_test.cpp
+    ui/editor_sweep_test.cpp
   LIBRARIES motionlab_ui)
 # The playground's recording is checked against motionlab-cli simulate.
 target_compile_definitions(ui_tests PRIVATE MOTIONLAB_CLI_PATH="$<TARGET_FILE:motionlab-cli>")

@@ -29,7 +29,8 @@ glm::vec2 toGlm(const ImVec2& v) {
 
 }  // namespace
 
-Editor::Editor(EditorOptions options) : options_(std::move(options)) {
+Editor::Editor(EditorOptions options)
+    : options_(std::move(options)), sweepJob_(options_.sweep ? options_.sweep : sweepVolume) {
     if (!options_.settingsFile.empty()) settings_ = AppSettings::load(options_.settingsFile);
     autosave_.folder = options_.autosaveFolder;
     if (!options_.autosaveFolder.empty() && autosave_.exists()) recoveryPrompt_ = true;
@@ -108,6 +109,7 @@ void Editor::rebuildMotion() {
         analysis_ = analyzeMotion(motion_.path());
         speedsDirty_ = true;
         contactDirty_ = true;
+        sweepInputChanged_ = true;
     }
     const std::vector<Pose> keys = toPoses(spec.keyPoses);
     raw_.update(keys, spec.closed, spec.interpolation,
@@ -437,6 +439,7 @@ void Editor::frame(double dt) {
     rebuildMotion();
     updateSceneMeshes();
     updateContact();
+    updateSweep(elapsed);
     drawTimelineContact();
     buildScene();
     drawOverlay(ImGui::GetBackgroundDrawList());
@@ -865,6 +868,7 @@ void Editor::buildScene() {
     }
     if (view_.object) appendObject(motion_.evaluate(playheadParameter()), 255);
     appendContact();
+    appendSweep();
 }
 
 void Editor::drawOverlay(ImDrawList* list) {
@@ -884,6 +888,7 @@ void Editor::drawOverlay(ImDrawList* list) {
     placedLabels_.clear();
     if (view_.labels) drawOverlayLabels(list);
     drawContactOverlay(list);
+    drawSweepOverlay(list);
     if (document_.selected() >= 0 && !modal_.active())
         gizmo_.draw(list, gizmoPivot(), camera_, viewport_, gizmoSettings_);
     else if (selectedObstacle_ >= 0 && !modal_.active())

@@ -13,6 +13,7 @@ const std::vector<Command>& commands() {
         simulateCommand(),  // simulate.cpp
         contactCommand(),   // contact.cpp
         warpCommand(),      // warp.cpp
+        sweepCommand(),     // sweep.cpp
     };
     return table;
 }

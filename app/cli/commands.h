@@ -21,5 +21,6 @@ Command validateCommand();
 Command simulateCommand();
 Command contactCommand();
 Command warpCommand();
+Command sweepCommand();
 
 }  // namespace motionlab::cli
