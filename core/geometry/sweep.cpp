@@ -89,9 +89,14 @@ double voxelThatFits(const Box3& box, double voxel, int halfWidth, double limit)
 // or the error naming an edge that shows it open (an edge of an odd number of triangles).
 std::string solidTriangles(const TriMesh& object, TriMesh& solid) {
     using Key = std::array<std::int32_t, 4>;  // sorted vertices, then +1 or -1 for the order
+    // A triangle with a repeated vertex bounds nothing either.
+    std::vector<std::array<std::int32_t, 3>> triangles;
+    triangles.reserve(object.triangles.size());
+    for (const std::array<std::int32_t, 3>& t : object.triangles)
+        if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2]) triangles.push_back(t);
     std::vector<Key> keys;
-    keys.reserve(object.triangles.size());
-    for (const std::array<std::int32_t, 3>& t : object.triangles) {
+    keys.reserve(triangles.size());
+    for (const std::array<std::int32_t, 3>& t : triangles) {
         std::array<std::int32_t, 3> s = t;
         // The order's parity: even rotations of (a, b, c) keep it, a swap flips it.
         int parity = 1;
@@ -120,7 +125,7 @@ std::string solidTriangles(const TriMesh& object, TriMesh& solid) {
         for (std::size_t k = i; k < j; ++k) {
             if (net == 0) break;
             if (keys[order[k]][3] * net > 0) {
-                solid.triangles.push_back(object.triangles[order[k]]);
+                solid.triangles.push_back(triangles[order[k]]);
                 net -= keys[order[k]][3];
             }
         }

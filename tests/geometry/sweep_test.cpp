@@ -307,6 +307,13 @@ TEST(SweepVolume, AnOpenMeshIsRefusedNamingAnOpenEdge) {
               "object: the mesh is not closed: its edge from vertex 0 to vertex 1 borders 1 "
               "triangle(s); a swept volume needs a closed mesh (an open sheet sweeps a surface, "
               "not a volume)");
+    // A triangle with a repeated vertex bounds nothing and is no open edge.
+    TriMesh box = makeBox(Vec3(1.0));
+    const double boxVolume = sweep(box, {at(Vec3(0))}, false, 0.1).volume;
+    box.triangles.push_back({0, 0, 1});
+    const SweepResult degenerate = sweep(box, {at(Vec3(0))}, false, 0.1);
+    ASSERT_TRUE(degenerate.ok()) << degenerate.error;
+    EXPECT_EQ(degenerate.volume, boxVolume);
     TriMesh flat = sheet;
     flat.triangles.push_back({0, 2, 1});  // the other face: a closed sheet of no volume
     EXPECT_EQ(sweep(flat, {at(Vec3(0))}, false, 0.05).error,
