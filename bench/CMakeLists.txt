@@ -43,6 +43,13 @@ if(MOTIONLAB_BUILD_TESTS)
   set_tests_properties(bench.contact_fcl_compare_smoke PROPERTIES LABELS bench)
 endif()
 
-# Swept volumes: the dart along the shipped screwbender preset.
-motionlab_benchmark(sweep_bench)
+# Swept volumes: the dart along the shipped screwbender preset. The smoke run sweeps at 128
+# voxels across only (half a second; the full runs take several).
+add_executable(sweep_bench sweep_bench.cpp)
+target_link_libraries(sweep_bench PRIVATE motionlab_preset motionlab_options benchmark::benchmark)
 target_compile_definitions(sweep_bench PRIVATE MOTIONLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(MOTIONLAB_BUILD_TESTS)
+  add_test(NAME bench.sweep_bench_smoke
+    COMMAND sweep_bench --benchmark_min_time=0.001 --benchmark_filter=/0/128)
+  set_tests_properties(bench.sweep_bench_smoke PROPERTIES LABELS bench)
+endif()
