@@ -679,7 +679,8 @@ class Editor {
     int sweepStarts_ = 0;
     std::optional<SweepResult> sweepResult_;
     std::string sweepError_;
-    std::vector<MeshVertex> sweepVertices_;  // the boundary's flat-shaded triangles
+    std::vector<MeshVertex> sweepVertices_;  // the boundary's triangles, smooth-shaded
+    std::vector<Vec3> sweepNormals_;         // per boundary vertex, area-weighted
     bool sweepVerticesStale_ = false;        // the colour they were made with
 };
 

@@ -133,17 +133,27 @@ void Editor::buildSweepVertices() {
     if (!sweepResult_) return;
     const TriMesh& mesh = *sweepResult_->boundary;
     const std::uint32_t color = sweepVerticesStale_ ? kStaleSweepColor : kSweepColor;
-    sweepVertices_.reserve(3 * mesh.triangles.size());
+    // Smooth shading: each vertex's normal is the sum of its triangles' area-weighted normals
+    // (volumeToMesh shares the vertices of neighbouring faces), so the voxel-sized facets of the
+    // boundary do not glitter.
+    sweepNormals_.assign(mesh.positions.size(), Vec3(0.0));
     for (const auto& t : mesh.triangles) {
         const Vec3& a = mesh.positions[static_cast<std::size_t>(t[0])];
         const Vec3& b = mesh.positions[static_cast<std::size_t>(t[1])];
         const Vec3& c = mesh.positions[static_cast<std::size_t>(t[2])];
         const Vec3 n = glm::cross(b - a, c - a);
-        const double length = glm::length(n);
-        const glm::vec3 normal = toFloat(length > 0.0 ? n / length : Vec3(0.0, 1.0, 0.0));
-        sweepVertices_.push_back({toFloat(a), normal, color});
-        sweepVertices_.push_back({toFloat(b), normal, color});
-        sweepVertices_.push_back({toFloat(c), normal, color});
+        for (const std::int32_t v : t)
+            sweepNormals_[static_cast<std::size_t>(v)] += n;
+    }
+    sweepVertices_.reserve(3 * mesh.triangles.size());
+    for (const auto& t : mesh.triangles) {
+        for (const std::int32_t v : t) {
+            const Vec3& n = sweepNormals_[static_cast<std::size_t>(v)];
+            const double length = glm::length(n);
+            const glm::vec3 normal = toFloat(length > 0.0 ? n / length : Vec3(0.0, 1.0, 0.0));
+            sweepVertices_.push_back(
+                {toFloat(mesh.positions[static_cast<std::size_t>(v)]), normal, color});
+        }
     }
 }
 

@@ -7,6 +7,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -171,13 +172,27 @@ TEST_F(EditorSweepTest, TheBoundaryIsDrawnTranslucentOnlyWhileShown) {
     ASSERT_TRUE(e.sweepResult().has_value());
     const TriMesh& boundary = *e.sweepResult()->boundary;
     ASSERT_GT(boundary.triangles.size(), 100u);
-    // Every triangle of the boundary, flat-shaded (one unit normal a triangle), translucent.
+    // Every triangle of the boundary, translucent, smooth-shaded: each vertex's normal is the
+    // capsule's outward normal there (from the nearest point of the sphere centre's segment,
+    // x in [0, 2]), the same for every triangle that shares the vertex.
     const std::vector<ui::MeshVertex>& glass = e.scene().transparent;
     ASSERT_EQ(glass.size(), 3 * boundary.triangles.size());
+    double worstCos = 1.0;
     for (std::size_t v = 0; v < glass.size(); ++v) {
         EXPECT_EQ(alphaOf(glass[v].color), 90u);
         EXPECT_NEAR(glm::length(glass[v].normal), 1.0f, 1e-5f);
-        EXPECT_EQ(glass[v].normal, glass[v - v % 3].normal);
+        const glm::dvec3 p(glass[v].position);
+        const glm::dvec3 axis(std::clamp(p.x, 0.0, 2.0), 0.0, 0.0);
+        worstCos =
+            std::min(worstCos, glm::dot(glm::dvec3(glass[v].normal), glm::normalize(p - axis)));
+    }
+    EXPECT_GT(worstCos, 0.95);
+    for (std::size_t i = 0; i < boundary.triangles.size(); ++i) {
+        for (std::size_t k = 0; k < 3; ++k) {
+            if (boundary.triangles[i][k] == boundary.triangles.front()[0]) {
+                EXPECT_EQ(glass[3 * i + k].normal, glass[0].normal);
+            }
+        }
     }
     const auto& t = boundary.triangles.front();
     EXPECT_EQ(glm::dvec3(glass[1].position),
