@@ -422,6 +422,10 @@ class Editor {
                              const Quat& rotation, std::optional<Vec3>& editingEuler,
                              const std::function<PlacementTarget(Preset&)>& target);
     std::filesystem::path meshFolder() const;
+    // The name a preset in folder gives an OBJ file: relative when inside the folder, else
+    // absolute.
+    static std::string meshName(const std::filesystem::path& file,
+                                const std::filesystem::path& folder);
     // Names every relative OBJ file of the object, the obstacles and the twister for newFolder
     // instead of oldFolder (relative when inside it, else absolute), as one undo step; false when
     // nothing changed.

@@ -37,20 +37,6 @@ Vec3 faceNormal(const Vec3& a, const Vec3& b, const Vec3& c) {
     return length > 0.0 ? n / length : Vec3(0.0, 1.0, 0.0);
 }
 
-const char* shapeLabel(ShapeKind kind) {
-    switch (kind) {
-        case ShapeKind::Dart:
-            return "dart";
-        case ShapeKind::Box:
-            return "box";
-        case ShapeKind::Sphere:
-            return "sphere";
-        case ShapeKind::Mesh:
-            return "mesh";
-    }
-    return "?";
-}
-
 std::vector<ObstacleSpec>& obstaclesOf(Preset& preset) {
     if (!preset.scene) preset.scene.emplace();
     return preset.scene->obstacles;
@@ -88,16 +74,11 @@ fs::path Editor::meshFolder() const {
     return fs::current_path(ec);
 }
 
-namespace {
-
-// The name a preset in folder gives the file: relative when inside the folder, else absolute.
-std::string meshName(const fs::path& file, const fs::path& folder) {
+std::string Editor::meshName(const fs::path& file, const fs::path& folder) {
     const fs::path relative = file.lexically_relative(folder);
     if (!relative.empty() && *relative.begin() != "..") return relative.generic_string();
     return file.generic_string();
 }
-
-}  // namespace
 
 bool Editor::rebaseMeshPaths(const fs::path& oldFolder, const fs::path& newFolder) {
     std::error_code ec;
@@ -565,8 +546,9 @@ void Editor::drawObstaclePanel() {
             const ObstacleSpec& o = preset.scene->obstacles[static_cast<std::size_t>(j)];
             char label[160];
             const bool broken = !meshError(j).empty();
-            std::snprintf(label, sizeof label, "%2d  %-6s %8.2f %8.2f %8.2f%s##obstacle%d", j,
-                          shapeLabel(o.shape.kind), shownValue(o.position.x, 2),
+            const std::string_view kind = shapeKindName(o.shape.kind);
+            std::snprintf(label, sizeof label, "%2d  %-6.*s %8.2f %8.2f %8.2f%s##obstacle%d", j,
+                          static_cast<int>(kind.size()), kind.data(), shownValue(o.position.x, 2),
                           shownValue(o.position.y, 2), shownValue(o.position.z, 2),
                           broken ? "  (no mesh)" : "", j);
             if (broken) ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(255, 140, 120, 255));
@@ -613,7 +595,8 @@ void Editor::drawObstaclePanel() {
     }
     const std::size_t j = static_cast<std::size_t>(selectedObstacle_);
     const ObstacleSpec current = preset.scene->obstacles[j];
-    ImGui::Text("Obstacle %d: %s", selectedObstacle_, shapeLabel(current.shape.kind));
+    const std::string_view kind = shapeKindName(current.shape.kind);
+    ImGui::Text("Obstacle %d: %.*s", selectedObstacle_, static_cast<int>(kind.size()), kind.data());
     if (revealObstacle_) {
         ImGui::SetScrollHereY(0.25f);
         revealObstacle_ = false;

@@ -67,13 +67,6 @@ double distanceToRay(const Ray& ray, const Vec3& c) {
     return glm::length(v - glm::dot(v, d) * d);
 }
 
-// The name a preset in folder gives the file: relative when inside the folder, else absolute.
-std::string meshName(const fs::path& file, const fs::path& folder) {
-    const fs::path relative = file.lexically_relative(folder);
-    if (!relative.empty() && *relative.begin() != "..") return relative.generic_string();
-    return file.generic_string();
-}
-
 const char* shapeName(ShapeKind kind) {
     switch (kind) {
         case ShapeKind::Dart:

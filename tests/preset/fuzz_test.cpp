@@ -109,24 +109,35 @@ TEST(PresetFuzz, MutatedPresetsLoadOrFailCleanly) {
     EXPECT_GT(failed, 1000);
 }
 
+namespace {
+
+// original with one to three edits: a run of up to six bytes replaced by a fragment, or a byte
+// replaced by a random one.
+std::string mutated(const std::string& original, std::mt19937_64& engine) {
+    const auto below = [&](std::size_t n) { return static_cast<std::size_t>(engine() % n); };
+    std::string text = original;
+    const int edits = 1 + static_cast<int>(below(3));
+    for (int e = 0; e < edits && !text.empty(); ++e) {
+        const std::size_t at = below(text.size());
+        if (below(2) == 0) {
+            text.replace(at, std::min<std::size_t>(1 + below(6), text.size() - at),
+                         kFragments[below(kFragments.size())]);
+        } else {
+            text[at] = static_cast<char>(engine() & 0xff);
+        }
+    }
+    return text;
+}
+
+}  // namespace
+
 TEST(PresetFuzz, MutatedBugPresetsLoadAsValidWorldsOrFailCleanly) {
     const std::string original = readShipped("sumo-brawl.json");
     ASSERT_FALSE(original.empty());
     std::mt19937_64 engine(2027);
-    const auto below = [&](std::size_t n) { return static_cast<std::size_t>(engine() % n); };
     int loaded = 0, failed = 0;
     for (int round = 0; round < 2000; ++round) {
-        std::string text = original;
-        const int edits = 1 + static_cast<int>(below(3));
-        for (int e = 0; e < edits && !text.empty(); ++e) {
-            const std::size_t at = below(text.size());
-            if (below(2) == 0) {
-                text.replace(at, std::min<std::size_t>(1 + below(6), text.size() - at),
-                             kFragments[below(kFragments.size())]);
-            } else {
-                text[at] = static_cast<char>(engine() & 0xff);
-            }
-        }
+        const std::string text = mutated(original, engine);
         PresetLoadResult r;
         ASSERT_NO_THROW(r = parsePreset(text, "fuzz.json"));
         if (r.ok()) {
@@ -151,20 +162,9 @@ TEST(PresetFuzz, MutatedTwisterPresetsLoadAsValidWarpsOrFailCleanly) {
     const std::string original = readShipped("twister-spork.json");
     ASSERT_FALSE(original.empty());
     std::mt19937_64 engine(2031);
-    const auto below = [&](std::size_t n) { return static_cast<std::size_t>(engine() % n); };
     int loaded = 0, failed = 0;
     for (int round = 0; round < 2000; ++round) {
-        std::string text = original;
-        const int edits = 1 + static_cast<int>(below(3));
-        for (int e = 0; e < edits && !text.empty(); ++e) {
-            const std::size_t at = below(text.size());
-            if (below(2) == 0) {
-                text.replace(at, std::min<std::size_t>(1 + below(6), text.size() - at),
-                             kFragments[below(kFragments.size())]);
-            } else {
-                text[at] = static_cast<char>(engine() & 0xff);
-            }
-        }
+        const std::string text = mutated(original, engine);
         PresetLoadResult r;
         ASSERT_NO_THROW(r = parsePreset(text, "fuzz.json"));
         if (r.ok()) {

@@ -20,6 +20,7 @@
 #include "geometry/shape.h"
 #include "geometry/sweep.h"
 #include "preset/preset.h"
+#include "temp_folder.h"
 #include "ui_harness.h"
 
 using namespace motionlab;
@@ -31,25 +32,7 @@ namespace {
 // Tall enough for the Swept volume panel below Key poses, Motion, Timing and Obstacles.
 constexpr glm::vec2 kTall{1280.0f, 1600.0f};
 
-class EditorSweepTest : public ::testing::Test {
-  protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() /
-               ("motionlab-editor-sweep-test-" + std::to_string(::getpid()) + "-" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
-    fs::path write(const std::string& name, const Preset& preset) {
-        const fs::path file = dir_ / name;
-        EXPECT_FALSE(savePreset(file, preset).has_value());
-        return file;
-    }
-
-    fs::path dir_;
-};
+class EditorSweepTest : public test::TempFolderTest {};
 
 // A sphere of radius 1 (1,280 triangles) translated along x from the origin by length.
 Preset spherePreset(double length) {

@@ -13,6 +13,7 @@
 #include "geometry/shape.h"
 #include "motion/spec.h"
 #include "preset/preset.h"
+#include "temp_folder.h"
 #include "ui_harness.h"
 
 using namespace motionlab;
@@ -24,25 +25,7 @@ namespace {
 
 const fs::path kPresets = fs::path(MOTIONLAB_SOURCE_DIR) / "presets";
 
-class ObstaclesTest : public ::testing::Test {
-  protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() /
-               ("motionlab-obstacles-test-" + std::to_string(::getpid()) + "-" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
-    fs::path write(const std::string& name, const Preset& preset) {
-        const fs::path file = dir_ / name;
-        EXPECT_FALSE(savePreset(file, preset).has_value());
-        return file;
-    }
-
-    fs::path dir_;
-};
+class ObstaclesTest : public test::TempFolderTest {};
 
 ShapeSpec box(const Vec3& size) {
     ShapeSpec s;

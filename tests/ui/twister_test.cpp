@@ -17,6 +17,7 @@
 #include "geometry/twister.h"
 #include "preset/preset.h"
 #include "support/alloc_counter.h"
+#include "temp_folder.h"
 #include "ui_harness.h"
 
 using namespace motionlab;
@@ -26,19 +27,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-class TwisterEditorTest : public ::testing::Test {
-  protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() /
-               ("motionlab-twister-test-" + std::to_string(::getpid()) + "-" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
-    fs::path dir_;
-};
+class TwisterEditorTest : public test::TempFolderTest {};
 
 // The icosphere of radius 1 (subdivision 3, 642 vertices) and its vertices at +x and -x.
 const TriMesh& sphereMesh() {

@@ -1,0 +1,38 @@
+// A test fixture with its own empty folder, removed after the test, and presets written into it.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+
+#include "preset/preset.h"
+
+namespace motionlab::test {
+
+class TempFolderTest : public ::testing::Test {
+  protected:
+    // motionlab-<suite>-<pid>-<test> in the system's temporary folder.
+    void SetUp() override {
+        const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
+        dir_ = std::filesystem::temp_directory_path() /
+               ("motionlab-" + std::string(info->test_suite_name()) + "-" +
+                std::to_string(::getpid()) + "-" + info->name());
+        std::filesystem::remove_all(dir_);
+        std::filesystem::create_directories(dir_);
+    }
+    void TearDown() override { std::filesystem::remove_all(dir_); }
+
+    // Saves preset as dir_/name (a failed save fails the test) and returns the path.
+    std::filesystem::path write(const std::string& name, const Preset& preset) {
+        const std::filesystem::path file = dir_ / name;
+        EXPECT_FALSE(savePreset(file, preset).has_value());
+        return file;
+    }
+
+    std::filesystem::path dir_;
+};
+
+}  // namespace motionlab::test
