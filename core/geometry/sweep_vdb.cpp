@@ -5,7 +5,6 @@
 #include "geometry/sweep_vdb.h"
 
 #include <algorithm>
-#include <array>
 #include <atomic>
 #include <cmath>
 #include <exception>
@@ -181,46 +180,6 @@ TriMesh boundaryMesh(const FloatGrid& grid, double adaptivity) {
     return mesh;
 }
 
-// Makes the union's values inside it distances too, near its boundary. A min of level sets is
-// the distance outside the union but not inside it: a point inside is only as deep as it is in
-// the sample that holds it deepest, less than its depth in the union, and that bias pulls every
-// zero crossing inwards by a fraction of a voxel (a box turned a full turn swept 1.7 % too
-// little). Outside, the values are exact, and for an inside voxel x and an outside voxel y the
-// segment from x to y leaves the union at most |x - y| - phi(y) from x: the least such bound over
-// the outside voxels within two voxels is its depth, exactly when one of them lies on the normal
-// through x's nearest boundary point, and to a small fraction of a voxel otherwise. Only inside
-// voxels within two voxels of the boundary are changed, and only outside values are read, so the
-// update is done in place.
-void exactInside(FloatGrid& grid, double voxel) {
-    const float h = static_cast<float>(voxel);
-    const float background = grid.background();
-    constexpr int kReach = 2;
-    std::array<float, (2 * kReach + 1) * (2 * kReach + 1) * (2 * kReach + 1)> distance{};
-    std::size_t n = 0;
-    for (int i = -kReach; i <= kReach; ++i)
-        for (int j = -kReach; j <= kReach; ++j)
-            for (int k = -kReach; k <= kReach; ++k)
-                distance[n++] = h * std::sqrt(static_cast<float>(i * i + j * j + k * k));
-    FloatGrid::ConstAccessor read = grid.getConstAccessor();
-    for (auto it = grid.tree().beginValueOn(); it; ++it) {
-        if (!it.isVoxelValue()) continue;
-        const float value = *it;
-        if (!(value < 0.0f) || value < -kReach * h) continue;
-        const openvdb::Coord c = it.getCoord();
-        float depth = background;
-        n = 0;
-        for (int i = -kReach; i <= kReach; ++i)
-            for (int j = -kReach; j <= kReach; ++j)
-                for (int k = -kReach; k <= kReach; ++k, ++n) {
-                    float outside = 0.0f;
-                    if (!read.probeValue(c.offsetBy(i, j, k), outside) || !(outside > 0.0f))
-                        continue;
-                    depth = std::min(depth, distance[n] - outside);
-                }
-        if (depth < background && depth > -value) it.setValue(-depth);
-    }
-}
-
 std::string noVolume(double voxel) {
     return "object: encloses no voxel at voxel " + text::formatNumber(voxel) +
            ": an object thinner than about a voxel vanishes (a smaller voxel keeps it)";
@@ -312,7 +271,6 @@ SweepResult sweepLevelSets(const TriMesh& object, std::span<const Pose> poses,
         // the band of a sample that contains it, or is outside them all).
         if (resample) openvdb::tools::signedFloodFill(sum->tree());
         openvdb::tools::pruneLevelSet(sum->tree());
-        exactInside(*sum, settings.voxel);
 
         result.volume = openvdb::tools::levelSetVolume(*sum, true);
         result.area = openvdb::tools::levelSetArea(*sum, true);

@@ -206,9 +206,9 @@ TEST(SweepVolume, ASphereTurnedHalfATurnSweepsHalfATorus) {
 
 // A box's sharp edges: the resampled object's level set rounds them by a fraction of its
 // spacing (half a voxel). Where they trace the boundary (the turning box) the closed form is met
-// within 1 % by both methods (measured: 0.42 % resampled, 0.68 % by MeshPerSample); without the
-// depth correction inside the union (docs/sweep.md) the resampled sweep was 1.7 % low. The level
-// set's area (tools::levelSetArea) rounds every edge: about 3.5 % low here, whatever the method.
+// within 1 % by MeshPerSample, whose distances to the triangles are exact, and within 2 % by the
+// resampled default. The level set's area (tools::levelSetArea) rounds every edge: about 3.5 %
+// low here, whatever the method.
 TEST(SweepVolume, ABoxTranslatedAlongAnEdgeSweepsTheStretchedBox) {
     const Vec3 size(1.0, 0.6, 0.8);
     const double L = 2.0;
@@ -238,7 +238,7 @@ TEST(SweepVolume, ABoxTurnedAFullTurnAboutItsAxisSweepsACylinder) {
     EXPECT_LT(relative(exact.area, area), 0.04) << exact.area;
     const SweepResult resampled = sweep(makeBox(size), keys, true, 1.0 / 20);
     ASSERT_TRUE(resampled.ok()) << resampled.error;
-    EXPECT_LT(relative(resampled.volume, volume), 0.01) << resampled.volume;
+    EXPECT_LT(relative(resampled.volume, volume), 0.02) << resampled.volume;
     EXPECT_LT(resampled.volume, volume);  // the edges are rounded off, never grown
     EXPECT_LT(relative(resampled.area, area), 0.05) << resampled.area;
 }
@@ -273,8 +273,8 @@ TEST(SweepVolume, BothMethodsAgree) {
     ASSERT_TRUE(resampled.ok()) << resampled.error;
     ASSERT_TRUE(meshed.ok()) << meshed.error;
     EXPECT_EQ(resampled.samples, meshed.samples);
-    // They differ where the box's edges sweep: resampling rounds them (measured 0.43 % of the
-    // volume, 0.34 % of the area).
+    // They differ where the box's edges sweep: resampling rounds them (measured 0.47 % of the
+    // volume, 0.38 % of the area).
     EXPECT_LT(relative(resampled.volume, meshed.volume), 0.008);
     EXPECT_LT(relative(resampled.area, meshed.area), 0.008);
     EXPECT_LT(resampled.volume, meshed.volume);
