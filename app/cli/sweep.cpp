@@ -73,6 +73,14 @@ int runSweep(const Arguments& args, std::ostream& out, std::ostream& err) {
     if (!voxel) throw UsageError("--voxel H is required: the voxel's edge, in world units");
     if (!(*voxel > 0.0)) throw UsageError("--voxel must be > 0, got " + text::formatNumber(*voxel));
     const std::optional<double> adaptivity = numberOption(args, "adaptivity", 0.0, 1.0);
+    SweepMethod method = SweepMethod::ResampleObject;
+    if (hasOption(args, "method")) {
+        const std::string& name = args.options.find("method")->second;
+        if (name == "mesh")
+            method = SweepMethod::MeshPerSample;
+        else if (name != "resample")
+            throw UsageError("--method must be resample or mesh, got \"" + name + "\"");
+    }
     const SubdivisionOverrides overrides = readOverrides(args);
     std::optional<Preset> preset = load(args, err);
     if (!preset) return kExitUsage;
@@ -91,6 +99,7 @@ int runSweep(const Arguments& args, std::ostream& out, std::ostream& err) {
     SweepSettings settings;
     settings.voxel = *voxel;
     settings.adaptivity = adaptivity.value_or(0.0);
+    settings.method = method;
     SweepResult result;
     {
         ProgressBar bar(err);
@@ -152,6 +161,10 @@ Command sweepCommand() {
             {"voxel", "H", "the voxel's edge, in world units (required; > 0)"},
             {"obj", "OUT.obj", "also write the swept region's boundary as an OBJ file"},
             {"adaptivity", "A", "merge the boundary's flat regions, from 0 (none, default) to 1"},
+            {"method", "NAME",
+             "resample (default: the object's level set resampled, fast) or mesh (a level set "
+             "of the placed mesh at each sample: exact distances, within 1 % where sharp edges "
+             "turn, 2 to 5 times slower)"},
         }),
         .handler = runSweep,
         .details = kDetails,

@@ -1713,6 +1713,37 @@ TEST_F(CliTest, SweepOfASlidingBoxIsTheStretchedBox) {
     EXPECT_NEAR(volume, 3.0, 0.03);
 }
 
+// A 1 x 0.6 x 0.8 box turned a full turn about its own vertical axis, a closed loop of three key
+// poses: it sweeps the cylinder of its half-diagonal, pi R^2 h.
+const std::string kTurningBox =
+    R"({"format":"motionlab-preset","version":1,"motion":{"keyposes":[)"
+    R"({"position":[0,0,0],"rotation":[0,0,0,1]},)"
+    R"({"position":[0,0,0],"rotation":[0,0,0.8660254037844386,0.5]},)"
+    R"({"position":[0,0,0],"rotation":[0,0,0.8660254037844387,-0.5]}],)"
+    R"("closed":true,"scheme":"polyscrew","object":{"shape":"box","size":[1,0.6,0.8]}}})"
+    "\n";
+
+TEST_F(CliTest, SweepMethodMeshMeetsTheTurningBoxWithinOnePercent) {
+    const fs::path file = writePreset("turn.json", kTurningBox);
+    const double R = 0.5 * std::hypot(1.0, 0.6), cylinder = kPi * R * R * 0.8;
+    const RunResult mesh = run({"sweep", file.string(), "--voxel", "0.05", "--method", "mesh"});
+    ASSERT_EQ(mesh.exitCode, 0) << mesh.err;
+    const double exact = json::parse(mesh.out).at("volume").get<double>();
+    EXPECT_NEAR(exact, cylinder, 0.01 * cylinder);
+    // The default resamples the box's level set: faster, and low where its edges turn.
+    const RunResult resampled = run({"sweep", file.string(), "--voxel", "0.05"});
+    ASSERT_EQ(resampled.exitCode, 0) << resampled.err;
+    const double fast = json::parse(resampled.out).at("volume").get<double>();
+    EXPECT_LT(fast, cylinder);
+    EXPECT_NEAR(fast, cylinder, 0.02 * cylinder);
+    EXPECT_EQ(run({"sweep", file.string(), "--voxel", "0.05", "--method", "resample"}).out,
+              resampled.out);
+    const RunResult bad = run({"sweep", file.string(), "--voxel", "0.05", "--method", "exact"});
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_NE(bad.err.find("--method must be resample or mesh, got \"exact\""), std::string::npos)
+        << bad.err;
+}
+
 TEST_F(CliTest, SweepRefusesBadVoxelsAndPresetsWithoutAMotion) {
     const fs::path file = writePreset("slide.json", kSlidingBox);
     const RunResult missing = run({"sweep", file.string()});
