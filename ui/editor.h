@@ -421,6 +421,14 @@ class Editor {
     void drawPlacementFields(const PlacementFields& fields, const Vec3& position,
                              const Quat& rotation, std::optional<Vec3>& editingEuler,
                              const std::function<PlacementTarget(Preset&)>& target);
+    // A gizmo drag on a placement (an obstacle's, a Twister handle's) as one undo step: the edit
+    // opens when the drag starts (drag = selected), target's position and rotation follow the
+    // gizmo while it runs (target gets the preset and drag; null pointers skip the write), the
+    // edit commits with undoLabels[0] (move) or [1] (rotate) when it finishes, or is cancelled;
+    // drag is -1 after.
+    void applyPlacementDrag(const GizmoResult& r, int selected, int& drag,
+                            const std::array<const char*, 2>& undoLabels,
+                            const std::function<PlacementTarget(Preset&, int)>& target);
     std::filesystem::path meshFolder() const;
     // The name a preset in folder gives an OBJ file: relative when inside the folder, else
     // absolute.

@@ -394,26 +394,37 @@ bool Editor::updateObstacleGizmo(const GizmoInput& input) {
     clampObstacleSelection();
     if (selectedObstacle_ < 0) return false;
     const GizmoResult r = gizmo_.update(input, obstaclePivot(), camera_, viewport_, gizmoSettings_);
+    applyPlacementDrag(r, selectedObstacle_, obstacleDrag_, {"Move obstacle", "Rotate obstacle"},
+                       [](Preset& p, int j) {
+                           ObstacleSpec& o = p.scene->obstacles[static_cast<std::size_t>(j)];
+                           return PlacementTarget{&o.position, &o.rotation};
+                       });
+    return r.started;
+}
+
+void Editor::applyPlacementDrag(const GizmoResult& r, int selected, int& drag,
+                                const std::array<const char*, 2>& undoLabels,
+                                const std::function<PlacementTarget(Preset&, int)>& target) {
     if (r.started) {
         document_.beginEdit();
-        obstacleDrag_ = selectedObstacle_;
+        drag = selected;
     }
-    const std::size_t j = static_cast<std::size_t>(obstacleDrag_);
-    if ((r.dragging || r.finished) && obstacleDrag_ >= 0) {
-        ObstacleSpec& o = document_.mutablePreset().scene->obstacles[j];
-        o.position = r.pose.position;
-        o.rotation = r.pose.rotation;
+    if ((r.dragging || r.finished) && drag >= 0) {
+        const PlacementTarget t = target(document_.mutablePreset(), drag);
+        if (t.position && t.rotation) {
+            *t.position = r.pose.position;
+            *t.rotation = r.pose.rotation;
+        }
     }
-    if (r.finished && obstacleDrag_ >= 0) {
-        document_.commitEdit(gizmoSettings_.mode == GizmoMode::Rotate ? "Rotate obstacle"
-                                                                      : "Move obstacle");
-        obstacleDrag_ = -1;
+    if (r.finished && drag >= 0) {
+        document_.commitEdit(gizmoSettings_.mode == GizmoMode::Rotate ? undoLabels[1]
+                                                                      : undoLabels[0]);
+        drag = -1;
     }
     if (r.cancelled) {
         document_.cancelEdit();
-        obstacleDrag_ = -1;
+        drag = -1;
     }
-    return r.started;
 }
 
 // [SECTION] Commands

@@ -468,27 +468,15 @@ void Editor::handleTwisterViewport() {
     if (selectedHandle_ >= 0 && (twisterTool_ == TwisterTool::Select || gizmo_.dragging())) {
         const GizmoResult r =
             gizmo_.update(input, handlePivot(), camera_, viewport_, gizmoSettings_);
-        if (r.started) {
-            document_.beginEdit();
-            handleDrag_ = selectedHandle_;
-            gizmoTookPress = true;
-        }
-        std::optional<TwisterSpec>& edited = document_.mutablePreset().twister;
-        if ((r.dragging || r.finished) && handleDrag_ >= 0 && edited &&
-            handleDrag_ < static_cast<int>(edited->handles.size())) {
-            TwisterHandleSpec& h = edited->handles[static_cast<std::size_t>(handleDrag_)];
-            h.position = r.pose.position;
-            h.rotation = r.pose.rotation;
-        }
-        if (r.finished && handleDrag_ >= 0) {
-            document_.commitEdit(gizmoSettings_.mode == GizmoMode::Rotate ? "Rotate handle"
-                                                                          : "Move handle");
-            handleDrag_ = -1;
-        }
-        if (r.cancelled) {
-            document_.cancelEdit();
-            handleDrag_ = -1;
-        }
+        if (r.started) gizmoTookPress = true;
+        applyPlacementDrag(r, selectedHandle_, handleDrag_, {"Move handle", "Rotate handle"},
+                           [](Preset& p, int j) {
+                               if (!p.twister || j >= static_cast<int>(p.twister->handles.size()))
+                                   return PlacementTarget{nullptr, nullptr};
+                               TwisterHandleSpec& h =
+                                   p.twister->handles[static_cast<std::size_t>(j)];
+                               return PlacementTarget{&h.position, &h.rotation};
+                           });
     }
     if (input.pressed && overViewport && !gizmoTookPress && gizmo_.hovered() == GizmoHandle::None) {
         if (const int h = radiusSilhouetteUnderMouse(mouse);
