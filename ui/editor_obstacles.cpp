@@ -637,23 +637,19 @@ void Editor::drawObstaclePanel() {
 void Editor::drawObjectPanel() {
     Document& doc = document_;
     const std::optional<ShapeSpec>& object = doc.preset().object;
-    static constexpr std::array<const char*, 3> kKinds = {"Dart", "Box", "Sphere"};
     const ShapeKind kind = object ? object->kind : ShapeKind::Dart;
-    const char* preview = kind == ShapeKind::Mesh ? "Mesh" : kKinds[static_cast<std::size_t>(kind)];
-    const bool open = ImGui::BeginCombo("Shape##object", preview);
+    const bool open = ImGui::BeginCombo("Shape##object", shapeTitle(kind));
     noteItem("object.shape");
     if (open) {
-        for (int k = 0; k < 3; ++k) {
-            if (ImGui::Selectable(kKinds[static_cast<std::size_t>(k)],
-                                  k == static_cast<int>(kind)) &&
-                k != static_cast<int>(kind)) {
+        for (const ShapeKind k : {ShapeKind::Dart, ShapeKind::Box, ShapeKind::Sphere}) {
+            if (ImGui::Selectable(shapeTitle(k), k == kind) && k != kind) {
                 doc.apply("Change object shape", [&](Preset& p) {
-                    if (k == 0) {
+                    if (k == ShapeKind::Dart) {
                         p.object.reset();  // the default: the dart, as older presets
                         return;
                     }
                     ShapeSpec s;
-                    s.kind = static_cast<ShapeKind>(k);
+                    s.kind = k;
                     p.object = s;
                 });
             }

@@ -67,20 +67,6 @@ double distanceToRay(const Ray& ray, const Vec3& c) {
     return glm::length(v - glm::dot(v, d) * d);
 }
 
-const char* shapeName(ShapeKind kind) {
-    switch (kind) {
-        case ShapeKind::Dart:
-            return "Dart";
-        case ShapeKind::Box:
-            return "Box";
-        case ShapeKind::Sphere:
-            return "Sphere";
-        case ShapeKind::Mesh:
-            return "OBJ file";
-    }
-    return "?";
-}
-
 }  // namespace
 
 // [SECTION] Mesh and warp
@@ -683,11 +669,11 @@ void Editor::drawTwisterSidePanel(const Rect& area) {
                                              buttonWidth("OBJ...") -
                                              2.0f * style.ItemInnerSpacing.x - style.ItemSpacing.x,
                                          60.0f));
-        const bool open = ImGui::BeginCombo("Shape##twister", shapeName(current.kind));
+        const bool open = ImGui::BeginCombo("Shape##twister", shapeTitle(current.kind));
         noteItem("twister.shape");
         if (open) {
             for (const ShapeKind kind : {ShapeKind::Box, ShapeKind::Sphere}) {
-                if (ImGui::Selectable(shapeName(kind), kind == current.kind) &&
+                if (ImGui::Selectable(shapeTitle(kind), kind == current.kind) &&
                     kind != current.kind) {
                     doc.apply("Change twister mesh", [&](Preset& p) {
                         p.twister->mesh = kind == ShapeKind::Box ? ShapeSpec::box(Vec3(4, 1, 1))

@@ -8,8 +8,24 @@
 
 #include "camera.h"
 #include "document.h"
+#include "geometry/shape.h"
 
 namespace motionlab::ui {
+
+// A shape's kind as the panels' Shape combos show it.
+inline const char* shapeTitle(ShapeKind kind) {
+    switch (kind) {
+        case ShapeKind::Dart:
+            return "Dart";
+        case ShapeKind::Box:
+            return "Box";
+        case ShapeKind::Sphere:
+            return "Sphere";
+        case ShapeKind::Mesh:
+            return "OBJ file";
+    }
+    return "?";
+}
 
 // One undo step per widget edit: open it when the widget activates, commit when it lets go
 // (commitEdit makes no step when nothing changed).
