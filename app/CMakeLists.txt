@@ -18,7 +18,7 @@ add_library(motionlab_cli STATIC
   cli/sweep.cpp
 )
 target_include_directories(motionlab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-target_link_libraries(motionlab_cli PUBLIC motionlab_preset PRIVATE motionlab_drive motionlab_options)
+target_link_libraries(motionlab_cli PUBLIC motionlab_preset PRIVATE motionlab_drive motionlab_export motionlab_options)
 
 add_executable(motionlab-cli cli/main.cpp)
 target_link_libraries(motionlab-cli PRIVATE motionlab_cli motionlab_options)

@@ -13,7 +13,7 @@
 #   preset  the file format of motion, bugs and the view <- motion, bugs, geometry
 #   drive   paths and recordings that steer bugs         <- bugs, motion
 #
-# Later rooms: export <- preset, geometry.
+#   export  glTF and CSV of motions and bug worlds   <- preset, drive (tinygltf inside)
 
 set(MOTIONLAB_CORE_INCLUDE_ROOT ${CMAKE_CURRENT_BINARY_DIR}/include)
 
@@ -69,3 +69,8 @@ motionlab_core_library(preset
 motionlab_core_library(drive
   SOURCES drive.cpp
   DEPENDS motionlab_bugs motionlab_motion)
+
+motionlab_core_library(export
+  SOURCES export.cpp
+  DEPENDS motionlab_preset motionlab_drive
+  PRIVATE_DEPENDS motionlab_text nlohmann_json::nlohmann_json)
