@@ -12,6 +12,7 @@ add_library(motionlab_ui STATIC
   editor_files.cpp
   editor_obstacles.cpp
   editor_panels.cpp
+  editor_recording.cpp
   editor_twister.cpp
   editor_sweep.cpp
   editor_window.cpp
@@ -25,6 +26,7 @@ add_library(motionlab_ui STATIC
   scene.cpp
   selection.cpp
   sweep_job.cpp
+  video.cpp
   view_gizmo.cpp
 )
 target_include_directories(motionlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -269,6 +269,17 @@ class Editor {
     // measures); 0 when the object is empty.
     static double sweepExtent(const Polyscrew& path, const TriMesh& object);
 
+    // [SECTION] Recording (editor_recording.cpp, docs/export.md "Image sequences and video")
+    // Puts the playback at frame k of a recording at fps frames per second (k = 0, 1, ...): in
+    // the Motion workspace the playhead at t = k / fps (clamped to the end time), paused; in the
+    // Bugs workspace the world reset to the document's start at k = 0, then stepped (paused) to
+    // round(k x stepsPerSecond / fps) steps. The next frame() builds the scene of that state.
+    void seekRecordingFrame(long k, double fps);
+    // The frames a recording of the whole playback takes at fps: Motion: floor(endTime x fps) + 1,
+    // plus one when endTime x fps is not whole (the last frame is the end); Bugs:
+    // kDefaultExportSteps steps' worth. At least 1.
+    long recordingFrameCount(double fps) const;
+
     // [SECTION] State, for the app and for tests
     Document& document() { return document_; }
     const Document& document() const { return document_; }
