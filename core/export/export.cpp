@@ -7,7 +7,9 @@ std::optional<ExportFormat> exportFormatFromPath(const std::filesystem::path&) {
     return std::nullopt;
 }
 
-std::optional<FieldError> validate(const ExportSettings&) { return std::nullopt; }
+std::optional<FieldError> validate(const ExportSettings&) {
+    return std::nullopt;
+}
 
 ExportResult buildExport(const Preset&, const SceneMeshes*, ExportFormat, const ExportSettings&,
                          const std::string&, const ExportProgress&) {

@@ -48,8 +48,8 @@ struct ExportSettings {
     std::optional<double> duration;
     std::optional<long long> steps;  // Bugs: steps simulated (none: kDefaultExportSteps)
     double stepsPerSecond = kBugStepsPerSecond;  // Bugs: step s is at time s / stepsPerSecond
-    bool keyPoses = true;   // motion glTF: the key poses as axis-triad nodes
-    bool obstacles = true;  // motion glTF: the obstacles as static mesh nodes
+    bool keyPoses = true;                        // motion glTF: the key poses as axis-triad nodes
+    bool obstacles = true;                       // motion glTF: the obstacles as static mesh nodes
 };
 
 // The first problem of the settings ("fps", "duration", "steps", "steps_per_second"), or nothing.
@@ -65,8 +65,8 @@ struct ExportResult {
     std::string error;  // empty on success; names the file and the field where there is one
     std::vector<std::string> warnings;
     bool cancelled = false;
-    long long frames = 0;    // motion: baked samples; bugs: states recorded
-    std::size_t nodes = 0;   // glTF nodes (0 for CSV)
+    long long frames = 0;   // motion: baked samples; bugs: states recorded
+    std::size_t nodes = 0;  // glTF nodes (0 for CSV)
     bool ok() const { return error.empty() && !cancelled; }
 };
 
