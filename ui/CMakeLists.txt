@@ -9,6 +9,7 @@ add_library(motionlab_ui STATIC
   document.cpp
   editor.cpp
   editor_bugs.cpp
+  editor_export.cpp
   editor_files.cpp
   editor_obstacles.cpp
   editor_panels.cpp
@@ -16,6 +17,7 @@ add_library(motionlab_ui STATIC
   editor_twister.cpp
   editor_sweep.cpp
   editor_window.cpp
+  export_job.cpp
   file_browser.cpp
   gizmo.cpp
   labels.cpp
@@ -35,5 +37,5 @@ target_link_libraries(motionlab_ui
   PRIVATE nlohmann_json::nlohmann_json motionlab_options)
 
 # The OpenGL 3.3 renderer: the only code of ours that calls OpenGL.
-add_library(motionlab_gl STATIC gl/gl_renderer.cpp gl/unit_meshes.cpp)
+add_library(motionlab_gl STATIC gl/gl_renderer.cpp gl/offscreen.cpp gl/unit_meshes.cpp)
 target_link_libraries(motionlab_gl PUBLIC motionlab_ui OpenGL::GL PRIVATE motionlab_options)

@@ -352,6 +352,7 @@ void Editor::frame(double dt) {
     framebufferScale_ = toGlm(io.DisplayFramebufferScale);
     const float scale = ImGui::GetFontSize() / 13.0f;
     items_.clear();
+    beginExportFrame();
     noticeSeconds_ -= dt;
     if (noticeSeconds_ <= 0.0) notice_.clear();
     camera_.autoOrthographic = !view_.keepPerspective;
@@ -470,6 +471,8 @@ void Editor::handleShortcuts() {
         modal_.end();
     }
     if (modal_.active()) return;
+    // An export drives the playback and shows its progress: nothing else may change meanwhile.
+    if (exportRunning_) return;
     // File and history shortcuts work even while a text field has the keyboard, except that
     // Ctrl+Z inside a text field is the field's own undo.
     if (ctrl && keyPressed(key::S)) {

@@ -6,12 +6,14 @@
 // [SECTION] Options and state     what the editor shows and how playback runs
 // [SECTION] Editor                frame(), render(), files, quitting
 // [SECTION] Swept volume          the background sweep of the object along the motion
+// [SECTION] Export                File > Export: glTF, CSV, image sequences, video
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -22,6 +24,8 @@
 #include "bug_scene.h"
 #include "camera.h"
 #include "document.h"
+#include "export/export.h"
+#include "export_job.h"
 #include "file_browser.h"
 #include "geometry/contact.h"
 #include "geometry/mesh.h"
@@ -118,6 +122,38 @@ struct EditorOptions {
     double autosaveSeconds = 30.0;
     // What computes the swept volume in the background: sweepVolume (tests substitute one).
     SweepFunction sweep = sweepVolume;
+};
+
+// What File > Export writes (docs/editor.md "Export").
+enum class ExportKind { Gltf, Csv, ImageSequence, Video };
+
+// The export dialog's options, kept for the session (not saved with the document).
+struct ExportOptions {
+    // Per kind (ExportKind's order): the file (the folder of an image sequence); empty until
+    // chosen, then the dialog suggests the document's name in the last export folder.
+    std::array<std::filesystem::path, 4> targets;
+    bool binary = true;  // glTF: one .glb file, else .gltf with its buffer embedded
+    double fps = 60.0;   // frames (baked samples, images) per second
+    // Motion without key times: the seconds from u = 0 to u = 1 (0: the playback duration,
+    // filled in when the dialog opens). With key times the timing map's end time is used.
+    double duration = 0.0;
+    bool bugSeconds = false;  // the bug world's length in seconds, else in steps
+    long long steps = kDefaultExportSteps;
+    double bugDuration = static_cast<double>(kDefaultExportSteps) / kBugStepsPerSecond;
+    bool keyPoses = true;   // motion glTF: the key poses as axis-triad nodes
+    bool obstacles = true;  // motion glTF: the obstacles as static mesh nodes
+    // Image sequence and video, in pixels: 0 takes the viewport's size (in framebuffer pixels)
+    // when the dialog opens.
+    int width = 0, height = 0;
+    static constexpr int kMinSize = 16, kMaxSize = 8192;
+    static constexpr long kMaxFrames = 100000;  // an image sequence's or a video's
+};
+
+// A frame the export wants drawn (Editor::captureRequest): the viewport's scene, no panels, at
+// this size, with the editor's camera.
+struct CaptureRequest {
+    int width = 0, height = 0;
+    long frame = 0;  // of the recording, from 0
 };
 
 // [SECTION] Editor
@@ -279,6 +315,52 @@ class Editor {
     // plus one when endTime x fps is not whole (the last frame is the end); Bugs:
     // kDefaultExportSteps steps' worth. At least 1.
     long recordingFrameCount(double fps) const;
+
+    // [SECTION] Export (editor_export.cpp, docs/editor.md "Export")
+    // Why the workspace has nothing for File > Export ("" when it has): the Motion workspace
+    // exports the document's motion, the Bugs workspace its bug world; the Twister workspace
+    // exports its mesh as OBJ instead.
+    std::string exportUnavailableReason() const;
+    // Opens the export dialog for kind, with the session's options (exportOptions()).
+    void openExportDialog(ExportKind kind);
+    bool exportDialogVisible() const { return exportDialog_ || exportBrowsing_; }
+    ExportKind exportKind() const { return exportKind_; }
+    ExportOptions& exportOptions() { return exportOptions_; }
+    // The dialog's Export button: checks the options (a problem shows the error modal naming the
+    // file and the field, and returns false), then starts the export in the background. The
+    // editor is blocked behind the dialog's progress bar until it ends. glTF and CSV run
+    // exportToFile on a worker thread on a copy of the preset and the meshes. An image sequence or
+    // a video is captured frame by frame: each frame the editor puts the playback at the next
+    // frame (seekRecordingFrame), the app serves captureRequest(), and the PNG files are written
+    // on the worker into a scratch folder that is renamed into place (a video: encoded by ffmpeg)
+    // at the end. The playback is restored when the export ends; a notice says what was written.
+    bool startExport();
+    // Cancels the running export (the dialog's Cancel, Escape): the worker stops at its next
+    // check and nothing is left behind (no file, no frames, any previous file untouched).
+    void cancelExport();
+    // From startExport() until the export has ended and its files are in place or removed.
+    bool exporting() const { return exportRunning_; }
+    // The running export's fraction done, in [0, 1].
+    double exportProgress() const;
+    // The frames the export dialog's options give (images, or baked samples of a motion): see
+    // docs/editor.md "Export".
+    long exportFrameCount() const;
+    // Frames of an image sequence or a video: a capture the app is to make after this frame()
+    // (nothing while none is wanted, e.g. while the worker is behind by kMaxQueuedCaptures
+    // frames). renderCapture draws the scene with the camera at the request's aspect into
+    // (0, 0, width, height) of the bound framebuffer; deliverCapture hands over its pixels
+    // (width x height RGBA8, top row first). A capture of another size is refused (the export
+    // fails with an error).
+    std::optional<CaptureRequest> captureRequest() const;
+    void renderCapture(Renderer& renderer) const;
+    void deliverCapture(std::vector<std::uint8_t> rgba, int width, int height);
+    // The app could not make the requested capture (an offscreen framebuffer of that size): the
+    // export fails with this reason.
+    void captureFailed(const std::string& why);
+    // The finished export's line ("Exported 241 frames to out.glb", and its warnings), shown in
+    // the dialog until it is closed; "" otherwise.
+    const std::string& exportMessage() const { return exportMessage_; }
+    static constexpr std::size_t kMaxQueuedCaptures = 4;
 
     // [SECTION] State, for the app and for tests
     Document& document() { return document_; }
@@ -475,6 +557,17 @@ class Editor {
     void drawModals();
     void drawHelp();
     void maybeAutosave(double dt);
+    // Export (editor_export.cpp): the File > Export menu, the dialog, the frame's part of a
+    // running export (the next frame seeked, the outcome taken), the browser's choice.
+    void drawExportMenu();
+    void drawExportDialog();
+    void beginExportFrame();
+    void finishExport();
+    void exportTargetChosen(const std::filesystem::path& target);
+    std::filesystem::path defaultExportTarget(ExportKind kind) const;
+    ExportSettings exportSettings() const;
+    bool startFileExport(const std::filesystem::path& file);
+    bool startFrameExport(const std::filesystem::path& target);
     // The window (editor_window.cpp): the side panel's splitter, the frame-time readout, Esc
     // closing menus, the settings written when they change.
     float layoutSidePanelWidth(float scale) const;
@@ -705,6 +798,27 @@ class Editor {
     std::vector<MeshVertex> sweepVertices_;  // the boundary's triangles, smooth-shaded
     std::vector<Vec3> sweepNormals_;         // per boundary vertex, area-weighted
     bool sweepVerticesStale_ = false;        // the colour they were made with
+    // Export (editor_export.cpp).
+    ExportKind exportKind_ = ExportKind::Gltf;
+    ExportOptions exportOptions_;
+    std::filesystem::path exportFolder_;  // where the last export went (the session's)
+    bool exportDialog_ = false;           // the dialog is up (options or progress)
+    bool exportDialogOpened_ = false;     // its popup was opened
+    bool exportBrowsing_ = false;         // the file browser is up for it, the dialog hidden
+    bool exportRunning_ = false;
+    std::filesystem::path exportTarget_;  // the running export's file or folder
+    long exportFrames_ = 0;               // images to capture, or the samples reported
+    long exportNextFrame_ = 0;            // the next image to capture
+    bool exportCaptureWanted_ = false;    // this frame shows image exportNextFrame_
+    int exportWidth_ = 0, exportHeight_ = 0;
+    double exportFps_ = 60.0;
+    std::filesystem::path exportScratch_;  // the frames' folder while they are written
+    std::string exportMessage_;
+    // The playback as the user had it, restored when a frame export ends.
+    std::optional<Playback> exportSavedPlayback_;
+    std::optional<Playground> exportSavedPlayground_;
+    std::shared_ptr<ExportResult> exportResult_;  // glTF and CSV: what the worker's export said
+    ExportJob exportJob_;                         // last: destroyed (its worker joined) first
 };
 
 }  // namespace motionlab::ui

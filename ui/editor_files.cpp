@@ -215,6 +215,11 @@ void Editor::afterDiscardConfirmed(Pending what) {
 
 void Editor::shutdown() {
     sweepJob_.stop();
+    // A running export is cancelled: its scratch folder is removed, no partial file is left.
+    if (exportRunning_) {
+        exportJob_.stop();
+        finishExport();
+    }
     if (!options_.autosaveFolder.empty()) autosave_.remove();
     if (!options_.settingsFile.empty()) settings_.save(options_.settingsFile);
 }
@@ -261,6 +266,7 @@ void Editor::drawMenuBar() {
         ImGui::Separator();
         if (ImGui::MenuItem("Save", "Ctrl+S")) save();
         if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) saveAsWithBrowser();
+        drawExportMenu();
         ImGui::Separator();
         if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestQuit();
         noteItem("menu.quit");
@@ -352,6 +358,9 @@ void Editor::drawModals() {
             }
         } else if (browser_.mode() == FileBrowser::Mode::SaveMesh) {
             exportWarpedMesh(*chosen);
+        } else if (browser_.mode() == FileBrowser::Mode::Export ||
+                   browser_.mode() == FileBrowser::Mode::Folder) {
+            exportTargetChosen(*chosen);
         } else if (browser_.mode() == FileBrowser::Mode::Open) {
             if (document_.dirty()) {
                 pendingOpen_ = *chosen;
@@ -363,6 +372,8 @@ void Editor::drawModals() {
             saveTo(*chosen);
         }
     }
+
+    drawExportDialog();
 
     if (pending_ != Pending::None && !ImGui::IsPopupOpen("Unsaved changes"))
         ImGui::OpenPopup("Unsaved changes");

@@ -79,6 +79,8 @@ bool Editor::needsContinuousFrames() const {
     if (modal_.active() || !notice_.empty()) return true;
     if (steering_ || draggingBug_ || pathDrag_) return true;
     if (radiusDrag_ >= 0) return true;
+    // An export: captures are made on frames, and its progress and end come on one.
+    if (exportRunning_) return true;
     // The swept volume waiting to start or running (it is swapped in on a frame).
     if (workspace_ == Workspace::Motion && sweepPending()) return true;
     // A widget held with the mouse (a field, a slider, the timeline); a text field being typed

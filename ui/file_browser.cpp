@@ -22,16 +22,56 @@ const char* title(FileBrowser::Mode mode) {
             return "Add a mesh obstacle (OBJ)###file-browser";
         case FileBrowser::Mode::SaveMesh:
             return "Export mesh as (OBJ)###file-browser";
+        case FileBrowser::Mode::Export:
+            return "Export as###file-browser";
+        case FileBrowser::Mode::Folder:
+            return "Choose a folder###file-browser";
     }
     return "###file-browser";
 }
 
-const char* extension(FileBrowser::Mode mode) {
-    return mode == FileBrowser::Mode::OpenMesh || mode == FileBrowser::Mode::SaveMesh ? ".obj"
-                                                                                      : ".json";
+std::string lowerCase(std::string text) {
+    for (char& c : text)
+        if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+    return text;
 }
 
 }  // namespace
+
+std::string FileBrowser::defaultExtension() const {
+    switch (mode_) {
+        case Mode::OpenMesh:
+        case Mode::SaveMesh:
+            return ".obj";
+        case Mode::Export:
+            return extensions_.empty() ? std::string() : extensions_.front();
+        case Mode::Folder:
+            return "";
+        case Mode::Open:
+        case Mode::Save:
+            break;
+    }
+    return ".json";
+}
+
+bool FileBrowser::lists(const fs::path& file) const {
+    if (mode_ == Mode::Folder) return false;
+    const std::string ext = lowerCase(file.extension().string());
+    if (mode_ == Mode::Export)
+        return std::find(extensions_.begin(), extensions_.end(), ext) != extensions_.end();
+    return ext == defaultExtension();
+}
+
+void FileBrowser::showExport(const fs::path& folder, const std::string& fileName, std::string title,
+                             std::vector<std::string> extensions) {
+    extensions_ = std::move(extensions);
+    show(Mode::Export, folder, fileName, std::move(title));
+}
+
+void FileBrowser::showFolder(const fs::path& folder, const std::string& folderName,
+                             std::string title) {
+    show(Mode::Folder, folder, folderName, std::move(title));
+}
 
 void FileBrowser::show(Mode mode, const fs::path& folder, const std::string& fileName,
                        std::string title) {
@@ -65,7 +105,7 @@ void FileBrowser::refresh() {
         std::error_code typeError;
         if (e.is_directory(typeError)) {
             entries_.push_back({name, true});
-        } else if (e.path().extension() == extension(mode_)) {
+        } else if (lists(e.path())) {
             entries_.push_back({name, false});
         }
     }
@@ -95,7 +135,7 @@ void FileBrowser::setFileName(const std::string& name) {
 std::optional<fs::path> FileBrowser::chosenPath() const {
     if (fileName_.empty()) return std::nullopt;
     fs::path p = fs::path(fileName_).is_absolute() ? fs::path(fileName_) : folder_ / fileName_;
-    if (saving() && !p.has_extension()) p += extension(mode_);
+    if (saving() && !p.has_extension()) p += defaultExtension();
     return p.lexically_normal();
 }
 
@@ -150,10 +190,12 @@ std::optional<fs::path> FileBrowser::draw() {
         }
     }
     if (entries_.empty())
-        ImGui::TextDisabled(error_.empty() ? (std::string_view(extension(mode_)) == ".obj"
-                                                  ? "(no folders or .obj files here)"
-                                                  : "(no folders or .json files here)")
-                                           : error_.c_str());
+        ImGui::TextDisabled("%s",
+                            !error_.empty()         ? error_.c_str()
+                            : mode_ == Mode::Folder ? "(no folders here)"
+                            : mode_ == Mode::Export ? "(no folders or files of this kind here)"
+                            : defaultExtension() == ".obj" ? "(no folders or .obj files here)"
+                                                           : "(no folders or .json files here)");
     ImGui::EndChild();
     if (enterFolder) enter(*enterFolder);
 
@@ -163,7 +205,9 @@ std::optional<fs::path> FileBrowser::draw() {
     noteItem(1);
     if (ImGui::IsItemEdited()) confirmReplace_ = false;
     ImGui::SameLine();
-    const char* action = !saving() ? "Open" : (confirmReplace_ ? "Replace" : "Save");
+    const char* action = mode_ == Mode::Folder ? "Choose"
+                         : !saving()           ? "Open"
+                                               : (confirmReplace_ ? "Replace" : "Save");
     if (ImGui::Button(action, ImVec2(90.0f * em, 0.0f))) confirm = true;
     noteItem(2);
     ImGui::SameLine();
@@ -173,8 +217,20 @@ std::optional<fs::path> FileBrowser::draw() {
     if (confirmReplace_)
         ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1),
                            "The file exists: press Replace to overwrite it.");
+    if (mode_ == Mode::Folder && !error_.empty() && !entries_.empty())
+        ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "%s", error_.c_str());
 
-    if (confirm) {
+    if (confirm && mode_ == Mode::Folder) {
+        // The listed folder itself when no name is given; a name that is a file is refused.
+        const fs::path p = chosenPath().value_or(folder_);
+        std::error_code ec;
+        if (fs::exists(p, ec) && !fs::is_directory(p, ec)) {
+            error_ = p.string() + " is a file, not a folder";
+        } else {
+            chosen = p;
+            open = false;
+        }
+    } else if (confirm) {
         if (const std::optional<fs::path> p = chosenPath()) {
             std::error_code ec;
             if (fs::is_directory(*p, ec)) {

@@ -16,25 +16,39 @@ namespace motionlab::ui {
 class FileBrowser {
   public:
     // Open and Save list presets (.json); OpenMesh lists OBJ files (.obj), for an obstacle or
-    // the Twister's mesh; SaveMesh lists them to export a mesh.
-    enum class Mode { Open, Save, OpenMesh, SaveMesh };
+    // the Twister's mesh; SaveMesh lists them to export a mesh. Export saves a file of one of the
+    // extensions showExport() names (File > Export); Folder chooses a folder, existing or new
+    // (an image sequence's), and lists folders only.
+    enum class Mode { Open, Save, OpenMesh, SaveMesh, Export, Folder };
 
     // Shows the browser from the next draw(), in folder (created folders are not needed: a
     // missing folder falls back to its nearest existing parent), with fileName pre-filled.
     void show(Mode mode, const std::filesystem::path& folder, const std::string& fileName = "",
               std::string title = "");
+    // Export mode: lists the files of these extensions (".glb", ".gltf"; lower case, compared
+    // case-insensitively); the first is added to a name without an extension.
+    void showExport(const std::filesystem::path& folder, const std::string& fileName,
+                    std::string title, std::vector<std::string> extensions);
+    // Folder mode: the name field holds a folder's name (new or existing) in the listed folder;
+    // an empty name chooses the listed folder itself.
+    void showFolder(const std::filesystem::path& folder, const std::string& folderName,
+                    std::string title);
     bool visible() const { return visible_ || requested_; }
     Mode mode() const { return mode_; }
-    bool saving() const { return mode_ == Mode::Save || mode_ == Mode::SaveMesh; }
+    bool saving() const {
+        return mode_ == Mode::Save || mode_ == Mode::SaveMesh || mode_ == Mode::Export;
+    }
     const std::filesystem::path& folder() const { return folder_; }
 
     // Draws the modal; returns the chosen file once, on the frame the user confirms. In Save
-    // mode ".json" is added to a name without an extension (".obj" in SaveMesh mode), and
-    // replacing an existing file asks first.
+    // mode ".json" is added to a name without an extension (".obj" in SaveMesh mode, the first
+    // extension in Export mode), and replacing an existing file asks first. In Folder mode the
+    // chosen folder is returned (a name that is an existing file is refused).
     std::optional<std::filesystem::path> draw();
 
     // For tests and keyboard users: what the browser lists now (folders first, then the mode's
-    // files, .json or .obj, each sorted by name).
+    // files, .json or .obj or the export's extensions; folders alone in Folder mode; each
+    // sorted by name).
     struct Entry {
         std::string name;
         bool folder = false;
@@ -51,13 +65,17 @@ class FileBrowser {
 
   private:
     void refresh();
+    // The extension Save adds and the files listed have.
+    std::string defaultExtension() const;
+    bool lists(const std::filesystem::path& file) const;
     void noteItem(std::size_t which);
 
     Mode mode_ = Mode::Open;
     std::filesystem::path folder_;
     std::vector<Entry> entries_;
     std::string fileName_;
-    std::string title_;  // the modal's title; empty: the mode's own
+    std::string title_;                    // the modal's title; empty: the mode's own
+    std::vector<std::string> extensions_;  // Export mode's
     std::string error_;
     bool requested_ = false;
     bool visible_ = false;

@@ -25,6 +25,7 @@
 #include "editor.h"
 #include "frame_pacing.h"
 #include "gl/gl_renderer.h"
+#include "gl/offscreen.h"
 #include "keys.h"
 #include "replay.h"
 
@@ -278,6 +279,7 @@ int main(int argc, char** argv) {
     {
         ui::GlRenderer renderer;
         if (!renderer.error().empty()) std::cerr << "motionlab: " << renderer.error() << "\n";
+        ui::OffscreenTarget capture;  // File > Export's frames
         ui::EditorOptions options;
         options.presetsFolder = presetsFolder();
         // Scripted runs leave the user's settings and autosave alone: they neither read nor
@@ -384,6 +386,18 @@ int main(int argc, char** argv) {
                 } else {
                     std::cerr << "motionlab: cannot write " << args->screenshot->string() << "\n";
                     status = 1;
+                }
+            }
+            // File > Export (image sequence, video): the frame it asks for, the viewport's scene
+            // alone drawn offscreen at the export's size, handed back to the editor.
+            if (const std::optional<ui::CaptureRequest> request = editor.captureRequest()) {
+                if (capture.bind(request->width, request->height)) {
+                    editor.renderCapture(renderer);
+                    std::vector<std::uint8_t> pixels = capture.readPixels();
+                    ui::OffscreenTarget::unbind();
+                    editor.deliverCapture(std::move(pixels), request->width, request->height);
+                } else {
+                    editor.captureFailed(capture.error());
                 }
             }
             glfwSwapBuffers(window);
