@@ -136,7 +136,9 @@ motionlab_test(ui_tests LABEL ui
     support/alloc_counter.cpp
     ui/sweep_job_test.cpp
     ui/editor_sweep_test.cpp
-  LIBRARIES motionlab_ui)
+    ui/recording_test.cpp
+    ui/video_test.cpp
+  LIBRARIES motionlab_ui PkgConfig::STB)
 # The playground's recording is checked against motionlab-cli simulate.
 target_compile_definitions(ui_tests PRIVATE MOTIONLAB_CLI_PATH="$<TARGET_FILE:motionlab-cli>")
 add_dependencies(ui_tests motionlab-cli)

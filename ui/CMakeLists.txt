@@ -32,7 +32,7 @@ add_library(motionlab_ui STATIC
 target_include_directories(motionlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(motionlab_ui
   PUBLIC motionlab_preset motionlab_drive motionlab_export PkgConfig::IMGUI
-  PRIVATE nlohmann_json::nlohmann_json motionlab_options)
+  PRIVATE nlohmann_json::nlohmann_json PkgConfig::STB motionlab_options)
 
 # The OpenGL 3.3 renderer: the only code of ours that calls OpenGL.
 add_library(motionlab_gl STATIC gl/gl_renderer.cpp gl/unit_meshes.cpp)

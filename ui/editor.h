@@ -705,6 +705,9 @@ class Editor {
     std::vector<MeshVertex> sweepVertices_;  // the boundary's triangles, smooth-shaded
     std::vector<Vec3> sweepNormals_;         // per boundary vertex, area-weighted
     bool sweepVerticesStale_ = false;        // the colour they were made with
+    // Recording (editor_recording.cpp): the state hash of the world the last Bugs seek left, so
+    // that a later seek forward steps on only from a world nothing else has touched since.
+    std::optional<std::uint64_t> recordingWorldHash_;
 };
 
 }  // namespace motionlab::ui

@@ -25,7 +25,10 @@ std::optional<std::string> writePngFile(const std::filesystem::path& file, int w
 std::optional<std::filesystem::path> findFfmpeg();
 
 struct VideoResult {
-    std::string error;  // empty on success; "ffmpeg is not installed (apt-get install ffmpeg)"...
+    // Empty on success; else the reason, naming out: "ffmpeg is not installed: install
+    // Debian's ffmpeg package (apt-get install ffmpeg)", a missing frame or folder, or ffmpeg's
+    // exit status and the last lines of its stderr.
+    std::string error;
     bool cancelled = false;
     bool ok() const { return error.empty() && !cancelled; }
 };
@@ -33,7 +36,12 @@ struct VideoResult {
 // Encodes folder's frames 0 .. frames - 1 (sequenceFramePath) at fps into out (H.264 in MP4,
 // yuv420p, even sizes), through a temporary file renamed over out, so a failed or cancelled
 // encoding leaves any previous out as it was. progress(framesDone) is called as ffmpeg reports
-// them; cancel, when set to true, stops ffmpeg. Blocks until ffmpeg ends.
+// them; a frame that does not decode, or fewer frames encoded than asked, is an error; cancel,
+// when set to true, stops ffmpeg (killed within 50 ms, its temporary file
+// removed). fps from 1 to 1000, frames >= 1; every frame file must exist. Blocks until ffmpeg
+// ends. The command: ffmpeg -hide_banner -nostdin -loglevel error -xerror -y -framerate FPS -i
+// folder/frame_%06d.png -frames:v N -c:v libx264 -pix_fmt yuv420p -vf
+// "pad=ceil(iw/2)*2:ceil(ih/2)*2" -progress pipe:1 -nostats TEMPORARY.mp4.
 VideoResult encodeVideo(const std::filesystem::path& folder, long frames, double fps,
                         const std::filesystem::path& out, const std::atomic<bool>* cancel = nullptr,
                         const std::function<void(long framesDone)>& progress = {});
