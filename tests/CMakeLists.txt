@@ -138,6 +138,7 @@ motionlab_test(ui_tests LABEL ui
     ui/editor_sweep_test.cpp
     ui/recording_test.cpp
     ui/video_test.cpp
+    ui/editor_export_test.cpp
   LIBRARIES motionlab_ui PkgConfig::STB)
 # The playground's recording is checked against motionlab-cli simulate.
 target_compile_definitions(ui_tests PRIVATE MOTIONLAB_CLI_PATH="$<TARGET_FILE:motionlab-cli>")

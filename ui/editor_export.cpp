@@ -167,11 +167,6 @@ void Editor::openExportDialog(ExportKind kind) {
         o.height = std::clamp(static_cast<int>(viewport_.height * framebufferScale_.y),
                               ExportOptions::kMinSize, ExportOptions::kMaxSize);
     }
-    // A video's sides are even (H.264 in yuv420p).
-    if (kind == ExportKind::Video) {
-        o.width -= o.width % 2;
-        o.height -= o.height % 2;
-    }
     exportDialog_ = true;
     exportDialogOpened_ = false;
     exportMessage_.clear();
@@ -185,7 +180,7 @@ ExportSettings Editor::exportSettings() const {
     s.obstacles = o.obstacles;
     if (workspace_ == Workspace::Bugs) {
         s.content = ExportContent::Bugs;
-        s.stepsPerSecond = playground_.controls().stepsPerSecond;
+        s.stepsPerSecond = std::clamp(playground_.controls().stepsPerSecond, 1.0, 1000.0);
         if (o.bugSeconds) {
             s.duration = o.bugDuration;
         } else {
@@ -203,12 +198,13 @@ long Editor::exportFrameCount() const {
     const ExportOptions& o = exportOptions_;
     if (!(o.fps > 0.0)) return 0;
     if (workspace_ == Workspace::Bugs) {
-        const double sps = playground_.controls().stepsPerSecond;
+        // As the recording steps it (editor_recording.cpp): the playground's rate, clamped.
+        const double sps = std::clamp(playground_.controls().stepsPerSecond, 1.0, 1000.0);
         const double steps =
             o.bugSeconds ? std::round(o.bugDuration * sps) : static_cast<double>(o.steps);
-        if (!(steps >= 0.0) || !(sps > 0.0)) return 0;
-        // Frame k at step round(k x stepsPerSecond / fps), k = 0 .. floor(steps x fps / sps).
-        return static_cast<long>(std::floor(steps * o.fps / sps + 1e-9)) + 1;
+        if (!(steps >= 0.0)) return 0;
+        // Frame k at step round(k x stepsPerSecond / fps), over the simulated seconds.
+        return framesOver(steps / sps, o.fps);
     }
     TimingMap timing;
     timing.assign(document_.motion(), timing_.timed() ? playback_.duration : o.duration);
@@ -241,9 +237,6 @@ bool Editor::startExport() {
         if (sizeBad(o.width) || sizeBad(o.height))
             return refuse("size: must be from " + std::to_string(ExportOptions::kMinSize) + " to " +
                           std::to_string(ExportOptions::kMaxSize) + " pixels a side, got " +
-                          std::to_string(o.width) + "x" + std::to_string(o.height));
-        if (exportKind_ == ExportKind::Video && (o.width % 2 != 0 || o.height % 2 != 0))
-            return refuse("size: a video's width and height must be even, got " +
                           std::to_string(o.width) + "x" + std::to_string(o.height));
         const long frames = exportFrameCount();
         if (frames < 1 || frames > ExportOptions::kMaxFrames)
@@ -670,10 +663,6 @@ void Editor::drawExportDialog() {
         if (ImGui::Button("Viewport")) {
             o.width = static_cast<int>(viewport_.width * framebufferScale_.x);
             o.height = static_cast<int>(viewport_.height * framebufferScale_.y);
-            if (exportKind_ == ExportKind::Video) {
-                o.width -= o.width % 2;
-                o.height -= o.height % 2;
-            }
         }
         noteItem("export.viewport-size");
     }
