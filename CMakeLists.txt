@@ -22,6 +22,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(OpenMP REQUIRED)
 # tinyobjloader reads OBJ meshes (core/geometry), in double precision.
 find_package(tinyobjloader REQUIRED)
+find_package(TinyGLTF REQUIRED)  # glTF export (core/export)
 # OpenVDB (with TBB, which it is built on) holds the level sets of swept volumes; only
 # core/geometry/sweep_vdb.cpp includes it. Debian's libopenvdb-dev has no CMake package of its
 # own that works without Blosc and Imath finds, so the two libraries are linked directly (their

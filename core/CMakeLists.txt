@@ -70,7 +70,11 @@ motionlab_core_library(drive
   SOURCES drive.cpp
   DEPENDS motionlab_bugs motionlab_motion)
 
+# tinygltf's implementation is compiled into gltf.cpp (TINYGLTF_IMPLEMENTATION): only its headers
+# are taken from the package, not its shared library.
 motionlab_core_library(export
-  SOURCES export.cpp
+  SOURCES export.cpp bake.cpp gltf.cpp csv.cpp
   DEPENDS motionlab_preset motionlab_drive
   PRIVATE_DEPENDS motionlab_text nlohmann_json::nlohmann_json)
+target_include_directories(motionlab_export SYSTEM PRIVATE
+  $<TARGET_PROPERTY:TinyGLTF::TinyGLTF,INTERFACE_INCLUDE_DIRECTORIES>)

@@ -109,6 +109,12 @@ motionlab_test(drive_tests LABEL core
     support/alloc_counter.cpp
   LIBRARIES motionlab_drive motionlab_preset)
 
+# The export's glTF and CSV, parsed back (tinygltf's implementation is in motionlab_export).
+motionlab_test(export_tests LABEL core
+  SOURCES
+    export/gltf_test.cpp
+  LIBRARIES motionlab_export motionlab_preset)
+
 # End-to-end tests of the command-line tool: they run the built binary and parse its output
 # (finite_output_test runs the tool in-process, through motionlab_cli, to be fast).
 motionlab_test(cli_tests LABEL cli

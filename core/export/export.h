@@ -25,6 +25,12 @@ namespace motionlab {
 inline constexpr double kDefaultPlaybackDuration = 4.0;
 inline constexpr double kMinExportFps = 1.0;
 inline constexpr double kMaxExportFps = 1000.0;
+// The duration's range, seconds: long enough that its samples stay apart as floats.
+inline constexpr double kMinExportDuration = 0.001;
+inline constexpr double kMaxExportDuration = 1e6;
+inline constexpr long long kMaxExportSteps = 1'000'000'000;
+inline constexpr double kMinStepsPerSecond = 1.0;
+inline constexpr double kMaxStepsPerSecond = 1000.0;
 // The bug world's default: ten seconds at the playground's 60 steps per second.
 inline constexpr long long kDefaultExportSteps = 600;
 inline constexpr double kBugStepsPerSecond = 60.0;  // ui::PlaygroundSettings::stepsPerSecond

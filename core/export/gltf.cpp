@@ -1,0 +1,534 @@
+// The glTF 2.0 writers of motions and bug worlds (docs/export.md, "What is exported"): a
+// tinygltf::Model built here and written by tinygltf, the only file that includes it. One buffer;
+// every bufferView starts at a multiple of 4 bytes, vertex data has its target set, animation
+// data none.
+// [SECTION] Building a model
+// [SECTION] Meshes
+// [SECTION] Motion
+// [SECTION] Bugs
+#define TINYGLTF_IMPLEMENTATION
+#define TINYGLTF_NO_STB_IMAGE
+#define TINYGLTF_NO_STB_IMAGE_WRITE
+#define TINYGLTF_NO_EXTERNAL_IMAGE
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <sstream>
+
+#include "export/writers.h"
+#include "geometry/mesh.h"
+#include "geometry/shape.h"
+#include "text/format.h"
+
+namespace motionlab {
+
+namespace {
+
+// [SECTION] Building a model
+
+constexpr int kArrayBuffer = TINYGLTF_TARGET_ARRAY_BUFFER;
+constexpr int kElementArrayBuffer = TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER;
+constexpr int kNoTarget = 0;
+
+struct Colour {
+    double r, g, b;
+};
+
+class ModelBuilder {
+  public:
+    ModelBuilder() {
+        model.asset.version = "2.0";
+        model.asset.generator = "motionlab";
+        model.buffers.emplace_back();
+        model.scenes.emplace_back();
+        model.defaultScene = 0;
+    }
+
+    // A bufferView of bytes bytes at the end of the buffer (its start aligned to 4), zeroed,
+    // to be filled through data(view).
+    int addView(std::size_t bytes, int target) {
+        std::vector<unsigned char>& data = model.buffers[0].data;
+        data.resize((data.size() + 3) / 4 * 4);
+        tinygltf::BufferView view;
+        view.buffer = 0;
+        view.byteOffset = data.size();
+        view.byteLength = bytes;
+        view.target = target;
+        data.resize(data.size() + bytes);
+        model.bufferViews.push_back(view);
+        return static_cast<int>(model.bufferViews.size()) - 1;
+    }
+    unsigned char* data(int view) {
+        return model.buffers[0].data.data() +
+               model.bufferViews[static_cast<std::size_t>(view)].byteOffset;
+    }
+
+    int addAccessor(int view, std::size_t byteOffset, int componentType, std::size_t count,
+                    int type) {
+        tinygltf::Accessor accessor;
+        accessor.bufferView = view;
+        accessor.byteOffset = byteOffset;
+        accessor.componentType = componentType;
+        accessor.count = count;
+        accessor.type = type;
+        model.accessors.push_back(std::move(accessor));
+        return static_cast<int>(model.accessors.size()) - 1;
+    }
+    tinygltf::Accessor& accessor(int index) {
+        return model.accessors[static_cast<std::size_t>(index)];
+    }
+
+    int addMaterial(const std::string& name, Colour c) {
+        tinygltf::Material material;
+        material.name = name;
+        material.pbrMetallicRoughness.baseColorFactor = {c.r, c.g, c.b, 1.0};
+        material.pbrMetallicRoughness.metallicFactor = 0.0;
+        material.pbrMetallicRoughness.roughnessFactor = 0.7;
+        // Open meshes (an OBJ sheet, the ring) are seen from both sides.
+        material.doubleSided = true;
+        model.materials.push_back(std::move(material));
+        return static_cast<int>(model.materials.size()) - 1;
+    }
+
+    int addNode(tinygltf::Node node, bool root) {
+        model.nodes.push_back(std::move(node));
+        const int index = static_cast<int>(model.nodes.size()) - 1;
+        if (root) model.scenes[0].nodes.push_back(index);
+        return index;
+    }
+
+    // The model as glTF JSON (its buffer a base64 data URI) or as GLB; pads the buffer to 4.
+    std::string write(bool binary) {
+        std::vector<unsigned char>& data = model.buffers[0].data;
+        data.resize((data.size() + 3) / 4 * 4);
+        if (data.empty()) model.buffers.clear();
+        std::ostringstream out;
+        tinygltf::TinyGLTF writer;
+        writer.WriteGltfSceneToStream(&model, out, !binary, binary);
+        return std::move(out).str();
+    }
+
+    tinygltf::Model model;
+};
+
+// The float values' per-component min and max.
+float loadFloat(const unsigned char* at) {
+    float f;
+    std::memcpy(&f, at, sizeof f);
+    return f;
+}
+
+template <int N>
+void setMinMax(tinygltf::Accessor& accessor, const unsigned char* values, std::size_t count) {
+    std::array<double, N> lo, hi;
+    lo.fill(std::numeric_limits<double>::infinity());
+    hi.fill(-std::numeric_limits<double>::infinity());
+    for (std::size_t i = 0; i < count; ++i)
+        for (int c = 0; c < N; ++c) {
+            const double v = loadFloat(values + 4 * (i * N + static_cast<std::size_t>(c)));
+            lo[static_cast<std::size_t>(c)] = std::min(lo[static_cast<std::size_t>(c)], v);
+            hi[static_cast<std::size_t>(c)] = std::max(hi[static_cast<std::size_t>(c)], v);
+        }
+    accessor.minValues.assign(lo.begin(), lo.end());
+    accessor.maxValues.assign(hi.begin(), hi.end());
+}
+
+void storeFloats(unsigned char* at, std::initializer_list<double> values) {
+    for (double v : values) {
+        const auto f = static_cast<float>(v);
+        std::memcpy(at, &f, sizeof f);
+        at += sizeof f;
+    }
+}
+
+// The sampler input's min and max, after checking that the float times strictly increase (the
+// sample plans keep them apart; this guards the rule glTF requires). False with result.error.
+bool setTimes(tinygltf::Accessor& accessor, const unsigned char* times, std::size_t count,
+              ExportResult& result) {
+    for (std::size_t k = 1; k < count; ++k)
+        if (!(loadFloat(times + 4 * k) > loadFloat(times + 4 * (k - 1)))) {
+            result.error = "fps: the times " + text::formatNumber(loadFloat(times + 4 * (k - 1))) +
+                           " s and the next are the same as floats; lower the fps";
+            return false;
+        }
+    accessor.minValues = {loadFloat(times)};
+    accessor.maxValues = {loadFloat(times + 4 * (count - 1))};
+    return true;
+}
+
+tinygltf::Node staticNode(std::string name, const Vec3& translation, const Quat& rotation,
+                          int mesh) {
+    tinygltf::Node node;
+    node.name = std::move(name);
+    node.mesh = mesh;
+    if (translation != Vec3(0.0)) node.translation = {translation.x, translation.y, translation.z};
+    if (rotation != Quat(1.0, 0.0, 0.0, 0.0))
+        node.rotation = {rotation.x, rotation.y, rotation.z, rotation.w};
+    return node;
+}
+
+// [SECTION] Meshes
+
+// One triangle primitive of mesh: POSITION (float, with min/max) and indices (UNSIGNED_SHORT
+// when every index fits, else UNSIGNED_INT).
+tinygltf::Primitive addPrimitive(ModelBuilder& builder, const TriMesh& mesh, int material) {
+    const std::size_t vertices = mesh.positions.size();
+    const int positionView = builder.addView(vertices * 12, kArrayBuffer);
+    for (std::size_t i = 0; i < vertices; ++i) {
+        const Vec3& p = mesh.positions[i];
+        storeFloats(builder.data(positionView) + i * 12, {p.x, p.y, p.z});
+    }
+    const int position = builder.addAccessor(positionView, 0, TINYGLTF_COMPONENT_TYPE_FLOAT,
+                                             vertices, TINYGLTF_TYPE_VEC3);
+    setMinMax<3>(builder.accessor(position), builder.data(positionView), vertices);
+
+    const std::size_t indices = mesh.triangles.size() * 3;
+    const bool shortIndices = vertices <= 65535;
+    const std::size_t indexSize = shortIndices ? 2 : 4;
+    const int indexView = builder.addView(indices * indexSize, kElementArrayBuffer);
+    unsigned char* out = builder.data(indexView);
+    for (const auto& triangle : mesh.triangles)
+        for (std::int32_t v : triangle) {
+            if (shortIndices) {
+                const auto i = static_cast<std::uint16_t>(v);
+                std::memcpy(out, &i, 2);
+            } else {
+                const auto i = static_cast<std::uint32_t>(v);
+                std::memcpy(out, &i, 4);
+            }
+            out += indexSize;
+        }
+    const int index = builder.addAccessor(indexView, 0,
+                                          shortIndices ? TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT
+                                                       : TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
+                                          indices, TINYGLTF_TYPE_SCALAR);
+
+    tinygltf::Primitive primitive;
+    primitive.attributes["POSITION"] = position;
+    primitive.indices = index;
+    primitive.material = material;
+    primitive.mode = TINYGLTF_MODE_TRIANGLES;
+    return primitive;
+}
+
+// A mesh of one primitive, or -1 for an empty mesh (the node then has none).
+int addMesh(ModelBuilder& builder, const std::string& name, const TriMesh& mesh, int material) {
+    if (mesh.empty() || mesh.positions.empty()) return -1;
+    tinygltf::Mesh gltfMesh;
+    gltfMesh.name = name;
+    gltfMesh.primitives.push_back(addPrimitive(builder, mesh, material));
+    builder.model.meshes.push_back(std::move(gltfMesh));
+    return static_cast<int>(builder.model.meshes.size()) - 1;
+}
+
+TriMesh shifted(TriMesh mesh, const Vec3& offset) {
+    for (Vec3& p : mesh.positions)
+        p += offset;
+    return mesh;
+}
+
+// The key poses' axis triad: three boxes of length L from the origin along +x (red), +y (green)
+// and +z (blue), L/25 thick.
+int addTriadMesh(ModelBuilder& builder, double length) {
+    const double w = length / 25.0;
+    const std::array<Colour, 3> colours{{{0.9, 0.15, 0.15}, {0.15, 0.75, 0.2}, {0.2, 0.35, 0.95}}};
+    const std::array<const char*, 3> names{"axis x", "axis y", "axis z"};
+    tinygltf::Mesh mesh;
+    mesh.name = "axis triad";
+    for (int axis = 0; axis < 3; ++axis) {
+        Vec3 size(w), centre(0.0);
+        size[axis] = length;
+        centre[axis] = 0.5 * length;
+        const int material = builder.addMaterial(names[static_cast<std::size_t>(axis)],
+                                                 colours[static_cast<std::size_t>(axis)]);
+        mesh.primitives.push_back(addPrimitive(builder, shifted(makeBox(size), centre), material));
+    }
+    builder.model.meshes.push_back(std::move(mesh));
+    return static_cast<int>(builder.model.meshes.size()) - 1;
+}
+
+// A closed cylinder of radius 1 about +Y from y = 0 to y = 1, 24 sides.
+TriMesh makeCylinder() {
+    constexpr int kSides = 24;
+    TriMesh mesh;
+    for (int i = 0; i < kSides; ++i) {
+        const double a = 2.0 * kPi * i / kSides;
+        mesh.positions.emplace_back(std::cos(a), 0.0, -std::sin(a));
+        mesh.positions.emplace_back(std::cos(a), 1.0, -std::sin(a));
+    }
+    const auto bottom = static_cast<std::int32_t>(mesh.positions.size());
+    mesh.positions.emplace_back(0.0, 0.0, 0.0);
+    mesh.positions.emplace_back(0.0, 1.0, 0.0);
+    for (std::int32_t i = 0; i < kSides; ++i) {
+        const std::int32_t a0 = 2 * i, a1 = a0 + 1, b0 = 2 * ((i + 1) % kSides), b1 = b0 + 1;
+        // Counter-clockwise seen from outside: the angle grows counter-clockwise seen from +Y.
+        mesh.triangles.push_back({a0, b0, b1});
+        mesh.triangles.push_back({a0, b1, a1});
+        mesh.triangles.push_back({bottom, b0, a0});
+        mesh.triangles.push_back({bottom + 1, a1, b1});
+    }
+    return mesh;
+}
+
+// A flat ring on the floor (y = 0) between radii inner and outer about the origin, 96 sides.
+TriMesh makeAnnulus(double inner, double outer) {
+    constexpr int kSides = 96;
+    TriMesh mesh;
+    for (int i = 0; i < kSides; ++i) {
+        const double a = 2.0 * kPi * i / kSides;
+        mesh.positions.emplace_back(inner * std::cos(a), 0.0, -inner * std::sin(a));
+        mesh.positions.emplace_back(outer * std::cos(a), 0.0, -outer * std::sin(a));
+    }
+    for (std::int32_t i = 0; i < kSides; ++i) {
+        const std::int32_t a0 = 2 * i, a1 = a0 + 1, b0 = 2 * ((i + 1) % kSides), b1 = b0 + 1;
+        mesh.triangles.push_back({a0, a1, b1});  // counter-clockwise seen from +Y
+        mesh.triangles.push_back({a0, b1, b0});
+    }
+    return mesh;
+}
+
+double diagonal(const Box3& box) {
+    return box.empty() ? 0.0 : glm::length(box.hi - box.lo);
+}
+
+}  // namespace
+
+// [SECTION] Motion
+
+void writeMotionGltf(const Motion& motion, const MotionSamples& samples, const SceneMeshes& meshes,
+                     const ExportSettings& settings, bool binary, const ExportProgress& progress,
+                     ExportResult& result) {
+    ModelBuilder builder;
+    const int objectMaterial = builder.addMaterial("object", {0.95, 0.55, 0.2});
+    const auto count = static_cast<std::size_t>(samples.count);
+
+    // The animation's data: times, then translations, then rotations, in one bufferView.
+    const std::size_t timesBytes = count * 4, translationBytes = count * 12;
+    const int animationView = builder.addView(count * (4 + 12 + 16), kNoTarget);
+    const int input = builder.addAccessor(animationView, 0, TINYGLTF_COMPONENT_TYPE_FLOAT, count,
+                                          TINYGLTF_TYPE_SCALAR);
+    const int translation = builder.addAccessor(
+        animationView, timesBytes, TINYGLTF_COMPONENT_TYPE_FLOAT, count, TINYGLTF_TYPE_VEC3);
+    const int rotation =
+        builder.addAccessor(animationView, timesBytes + translationBytes,
+                            TINYGLTF_COMPONENT_TYPE_FLOAT, count, TINYGLTF_TYPE_VEC4);
+    {
+        unsigned char* data = builder.data(animationView);
+        unsigned char* times = data;
+        unsigned char* translations = data + timesBytes;
+        unsigned char* rotations = data + timesBytes + translationBytes;
+        HemisphereKeeper hemisphere;
+        for (std::size_t k = 0; k < count; ++k) {
+            const auto sample = static_cast<long long>(k);
+            if (progress && sample % kProgressInterval == 0 &&
+                !progress(static_cast<double>(k) / static_cast<double>(count))) {
+                result.cancelled = true;
+                return;
+            }
+            const double t = samples.time(sample);
+            const Pose pose = motion.evaluate(samples.timing.parameter(t));
+            const Quat q = hemisphere.next(pose);
+            storeFloats(times + k * 4, {t});
+            storeFloats(translations + k * 12, {pose.O.x, pose.O.y, pose.O.z});
+            storeFloats(rotations + k * 16, {q.x, q.y, q.z, q.w});
+        }
+        if (!setTimes(builder.accessor(input), times, count, result)) return;
+    }
+
+    tinygltf::Node object;
+    object.name = "object";
+    object.mesh = addMesh(builder, "object", meshes.object, objectMaterial);
+    const int objectNode = builder.addNode(std::move(object), true);
+
+    tinygltf::Animation animation;
+    animation.name = "motion";
+    for (const auto& [accessor, path] :
+         {std::pair{translation, "translation"}, std::pair{rotation, "rotation"}}) {
+        tinygltf::AnimationSampler sampler;
+        sampler.input = input;
+        sampler.output = accessor;
+        sampler.interpolation = "LINEAR";
+        animation.samplers.push_back(sampler);
+        tinygltf::AnimationChannel channel;
+        channel.sampler = static_cast<int>(animation.samplers.size()) - 1;
+        channel.target_node = objectNode;
+        channel.target_path = path;
+        animation.channels.push_back(channel);
+    }
+    builder.model.animations.push_back(std::move(animation));
+
+    if (settings.keyPoses && !motion.keyPoses().empty()) {
+        // The triad: half the object's size, or a twentieth of the path's, whichever is larger.
+        Box3 path;
+        for (const Pose& pose : motion.refinedPoses())
+            path.add(pose.O);
+        double length = std::max(0.5 * diagonal(bounds(meshes.object)), 0.05 * diagonal(path));
+        if (!(length > 0.0) || !std::isfinite(length)) length = 1.0;
+        const int triad = addTriadMesh(builder, length);
+        const std::vector<Pose>& keyPoses = motion.keyPoses();
+        for (std::size_t j = 0; j < keyPoses.size(); ++j)
+            builder.addNode(staticNode("keypose " + std::to_string(j), keyPoses[j].O,
+                                       keyPoses[j].rotation(), triad),
+                            true);
+    }
+    if (settings.obstacles && !meshes.obstacles.empty()) {
+        const int material = builder.addMaterial("obstacle", {0.62, 0.64, 0.7});
+        for (std::size_t i = 0; i < meshes.obstacles.size(); ++i) {
+            const std::string name = "obstacle " + std::to_string(i);
+            const Pose& pose = i < meshes.poses.size() ? meshes.poses[i] : Pose{};
+            builder.addNode(staticNode(name, pose.O, pose.rotation(),
+                                       addMesh(builder, name, meshes.obstacles[i], material)),
+                            true);
+        }
+    }
+    if (progress && !progress(1.0)) {
+        result.cancelled = true;
+        return;
+    }
+    result.frames = samples.count;
+    result.nodes = builder.model.nodes.size();
+    result.bytes = builder.write(binary);
+}
+
+// [SECTION] Bugs
+
+void writeBugsGltf(const BugWorldSpec& spec, const BugKeys& keys, bool binary,
+                   const ExportProgress& progress, ExportResult& result) {
+    ModelBuilder builder;
+    const std::size_t bugs = spec.bugs.size();
+    const auto legs = static_cast<std::size_t>(spec.gait.legs);
+    const auto count = static_cast<std::size_t>(keys.count);
+
+    // The animation's data in one bufferView: the times, then bug after bug its translations,
+    // rotations and each foot's translations.
+    const std::size_t perBug = count * (12 + 16 + 12 * legs);
+    const int view = builder.addView(count * 4 + bugs * perBug, kNoTarget);
+    const int input =
+        builder.addAccessor(view, 0, TINYGLTF_COMPONENT_TYPE_FLOAT, count, TINYGLTF_TYPE_SCALAR);
+    const auto bugOffset = [&](std::size_t i) { return count * 4 + i * perBug; };
+
+    std::vector<Quat> previous(bugs, Quat(1.0, 0.0, 0.0, 0.0));
+    std::string error;
+    const ExportProgress simulation =
+        progress ? ExportProgress([&](double f) { return progress(0.9 * f); }) : ExportProgress{};
+    const bool done =
+        simulateBugKeys(spec, keys, simulation, error, [&](const BugWorld& world, long long key) {
+            unsigned char* data = builder.data(view);
+            const auto k = static_cast<std::size_t>(key);
+            storeFloats(data + k * 4, {keys.time(key)});
+            for (std::size_t i = 0; i < bugs; ++i) {
+                const BugBody& b = world.bodies[i];
+                unsigned char* at = data + bugOffset(i);
+                storeFloats(at + k * 12, {b.x, 0.5, -b.y});
+                // The heading a about the bug world's +z is a about glTF's +Y.
+                Quat q(std::cos(0.5 * b.heading), 0.0, std::sin(0.5 * b.heading), 0.0);
+                if (key > 0 && glm::dot(q, previous[i]) < 0.0) q = -q;
+                previous[i] = q;
+                storeFloats(at + count * 12 + k * 16, {q.x, q.y, q.z, q.w});
+                for (std::size_t f = 0; f < legs; ++f) {
+                    const Foot& foot = world.feet[i * legs + f];
+                    storeFloats(at + count * 28 + (f * count + k) * 12, {foot.x, foot.z, -foot.y});
+                }
+            }
+        });
+    if (!done) {
+        if (error.empty()) {
+            result.cancelled = true;
+        } else {
+            result.error = error;
+        }
+        return;
+    }
+    if (!setTimes(builder.accessor(input), builder.data(view), count, result)) return;
+
+    const int bodyMaterial = builder.addMaterial("bug body", {0.85, 0.7, 0.3});
+    const int headMaterial = builder.addMaterial("bug head", {0.25, 0.25, 0.3});
+    const int footMaterial = builder.addMaterial("bug foot", {0.35, 0.8, 0.45});
+    // The playground's sizes (ui/bug_scene.cpp): a body of radius 1, a head of 0.42, feet of 0.11.
+    const int bodyMesh = addMesh(builder, "bug body", makeIcosphere(1.0, 2), bodyMaterial);
+    const int headMesh = addMesh(builder, "bug head", makeIcosphere(0.42, 1), headMaterial);
+    const int footMesh = addMesh(builder, "bug foot", makeIcosphere(0.11, 1), footMaterial);
+
+    tinygltf::Animation animation;
+    animation.name = "walk";
+    const auto animate = [&](int node, int accessor, const char* path) {
+        tinygltf::AnimationSampler sampler;
+        sampler.input = input;
+        sampler.output = accessor;
+        sampler.interpolation = "LINEAR";
+        animation.samplers.push_back(sampler);
+        tinygltf::AnimationChannel channel;
+        channel.sampler = static_cast<int>(animation.samplers.size()) - 1;
+        channel.target_node = node;
+        channel.target_path = path;
+        animation.channels.push_back(channel);
+    };
+    for (std::size_t i = 0; i < bugs; ++i) {
+        const std::string name = "bug " + std::to_string(i);
+        const std::size_t base = bugOffset(i);
+        const int head = builder.addNode(
+            staticNode(name + " head", Vec3(1.0, 0.0, 0.0), Quat(1, 0, 0, 0), headMesh), false);
+        tinygltf::Node body;
+        body.name = name;
+        body.mesh = bodyMesh;
+        body.children.push_back(head);
+        const int bodyNode = builder.addNode(std::move(body), true);
+        animate(bodyNode,
+                builder.addAccessor(view, base, TINYGLTF_COMPONENT_TYPE_FLOAT, count,
+                                    TINYGLTF_TYPE_VEC3),
+                "translation");
+        animate(bodyNode,
+                builder.addAccessor(view, base + count * 12, TINYGLTF_COMPONENT_TYPE_FLOAT, count,
+                                    TINYGLTF_TYPE_VEC4),
+                "rotation");
+        for (std::size_t f = 0; f < legs; ++f) {
+            tinygltf::Node foot;
+            foot.name = name + " foot " + std::to_string(f);
+            foot.mesh = footMesh;
+            const int footNode = builder.addNode(std::move(foot), true);
+            animate(footNode,
+                    builder.addAccessor(view, base + count * 28 + f * count * 12,
+                                        TINYGLTF_COMPONENT_TYPE_FLOAT, count, TINYGLTF_TYPE_VEC3),
+                    "translation");
+        }
+    }
+    if (bugs > 0) builder.model.animations.push_back(std::move(animation));
+
+    // The floor: trees as cylinders 2.5 high (the playground's trunks), the ring as a band.
+    if (!spec.trees.empty()) {
+        const int material = builder.addMaterial("tree", {0.45, 0.3, 0.2});
+        const int mesh = addMesh(builder, "tree", makeCylinder(), material);
+        for (std::size_t i = 0; i < spec.trees.size(); ++i) {
+            const Tree& tree = spec.trees[i];
+            const double r = std::max(tree.radius, 0.2);
+            tinygltf::Node node =
+                staticNode("tree " + std::to_string(i),
+                           Vec3(tree.position.x, 0.0, -tree.position.y), Quat(1, 0, 0, 0), mesh);
+            node.scale = {r, 2.5, r};
+            builder.addNode(std::move(node), true);
+        }
+    }
+    if (spec.ring) {
+        const double r = spec.ring->radius;
+        const double band = std::min(0.2, 0.5 * r);
+        const int material = builder.addMaterial("ring", {0.92, 0.92, 0.92});
+        const int mesh = addMesh(builder, "ring", makeAnnulus(r - band, r), material);
+        builder.addNode(staticNode("ring", Vec3(spec.ring->center.x, 0.01, -spec.ring->center.y),
+                                   Quat(1, 0, 0, 0), mesh),
+                        true);
+    }
+    if (progress && !progress(0.95)) {
+        result.cancelled = true;
+        return;
+    }
+    result.frames = keys.count;
+    result.nodes = builder.model.nodes.size();
+    result.bytes = builder.write(binary);
+}
+
+}  // namespace motionlab
