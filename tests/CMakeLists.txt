@@ -112,8 +112,11 @@ motionlab_test(drive_tests LABEL core
 # The export's glTF and CSV, parsed back (tinygltf's implementation is in motionlab_export).
 motionlab_test(export_tests LABEL core
   SOURCES
+    export/export_test.cpp
     export/gltf_test.cpp
-  LIBRARIES motionlab_export motionlab_preset)
+    export/bugs_test.cpp
+    export/csv_test.cpp
+  LIBRARIES motionlab_export motionlab_preset motionlab_drive)
 
 # End-to-end tests of the command-line tool: they run the built binary and parse its output
 # (finite_output_test runs the tool in-process, through motionlab_cli, to be fast).

@@ -127,6 +127,15 @@ inline int nodeNamed(const tinygltf::Model& model, const std::string& name) {
     return -1;
 }
 
+// A node's static translation and rotation, glTF's defaults when it gives none.
+inline Vec3 translationOf(const tinygltf::Node& node) {
+    const std::vector<double>& t = node.translation;
+    return t.empty() ? Vec3(0.0) : Vec3(t.at(0), t.at(1), t.at(2));
+}
+inline std::vector<double> rotationOf(const tinygltf::Node& node) {
+    return node.rotation.empty() ? std::vector<double>{0, 0, 0, 1} : node.rotation;
+}
+
 // The sampler of animation's channel that targets (node, path), or nullptr.
 inline const tinygltf::AnimationSampler* samplerOf(const tinygltf::Animation& animation, int node,
                                                    const std::string& path) {
@@ -175,6 +184,73 @@ inline double rotationGap(const std::vector<double>& xyzw, const Quat& q) {
     const double minus = std::abs(xyzw[0] + q.x) + std::abs(xyzw[1] + q.y) +
                          std::abs(xyzw[2] + q.z) + std::abs(xyzw[3] + q.w);
     return std::min(plus, minus);
+}
+
+// The rules every accessor of an export keeps: inside its view and buffer, 4-byte aligned, vertex
+// and index views tight, min/max (where given) the data's own, indices within their vertices,
+// sampler inputs strictly increasing, consecutive rotations on one hemisphere.
+inline void expectConsistentAccessors(const tinygltf::Model& model) {
+    ASSERT_EQ(model.buffers.size(), 1u);
+    EXPECT_EQ(model.buffers[0].data.size() % 4, 0u);
+    for (std::size_t i = 0; i < model.accessors.size(); ++i) {
+        const tinygltf::Accessor& accessor = model.accessors[i];
+        const std::vector<double> values = readAccessor(model, static_cast<int>(i));
+        ASSERT_EQ(values.size(),
+                  accessor.count * static_cast<std::size_t>(componentCount(accessor.type)));
+        const tinygltf::BufferView& view =
+            model.bufferViews[static_cast<std::size_t>(accessor.bufferView)];
+        if (view.target != 0) {  // vertex and index views hold one accessor, tightly
+            EXPECT_EQ(view.byteLength, accessor.count * componentSize(accessor.componentType) *
+                                           static_cast<std::size_t>(componentCount(accessor.type)));
+        }
+        if (accessor.minValues.empty()) continue;
+        const auto n = static_cast<std::size_t>(componentCount(accessor.type));
+        ASSERT_EQ(accessor.minValues.size(), n);
+        ASSERT_EQ(accessor.maxValues.size(), n);
+        for (std::size_t c = 0; c < n; ++c) {
+            double lo = values[c], hi = values[c];
+            for (std::size_t k = c; k < values.size(); k += n) {
+                lo = std::min(lo, values[k]);
+                hi = std::max(hi, values[k]);
+            }
+            EXPECT_EQ(accessor.minValues[c], lo);
+            EXPECT_EQ(accessor.maxValues[c], hi);
+        }
+    }
+    // Every primitive's POSITION has bounds and its indices address its vertices; index
+    // views are ELEMENT_ARRAY_BUFFER, vertex views ARRAY_BUFFER.
+    for (const tinygltf::Mesh& mesh : model.meshes)
+        for (const tinygltf::Primitive& primitive : mesh.primitives) {
+            const int position = primitive.attributes.at("POSITION");
+            const tinygltf::Accessor& p = model.accessors[static_cast<std::size_t>(position)];
+            EXPECT_EQ(p.minValues.size(), 3u);
+            EXPECT_EQ(model.bufferViews[static_cast<std::size_t>(p.bufferView)].target,
+                      TINYGLTF_TARGET_ARRAY_BUFFER);
+            const tinygltf::Accessor& ix =
+                model.accessors[static_cast<std::size_t>(primitive.indices)];
+            EXPECT_EQ(model.bufferViews[static_cast<std::size_t>(ix.bufferView)].target,
+                      TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+            EXPECT_EQ(ix.count % 3, 0u);
+            for (double index : readAccessor(model, primitive.indices))
+                EXPECT_LT(index, static_cast<double>(p.count));
+            EXPECT_GE(primitive.material, 0);
+        }
+    // The sampler input strictly increases; consecutive rotations are on one hemisphere.
+    for (const tinygltf::Animation& animation : model.animations)
+        for (const tinygltf::AnimationChannel& channel : animation.channels) {
+            const auto& sampler = animation.samplers[static_cast<std::size_t>(channel.sampler)];
+            const std::vector<double> input = readAccessor(model, sampler.input);
+            for (std::size_t k = 1; k < input.size(); ++k)
+                EXPECT_GT(input[k], input[k - 1]);
+            if (channel.target_path != "rotation") continue;
+            const std::vector<double> q = readAccessor(model, sampler.output);
+            for (std::size_t k = 4; k < q.size(); k += 4) {
+                double dot = 0.0;
+                for (std::size_t c = 0; c < 4; ++c)
+                    dot += q[k + c] * q[k - 4 + c];
+                EXPECT_GE(dot, 0.0) << k / 4;
+            }
+        }
 }
 
 }  // namespace motionlab::test
