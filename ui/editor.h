@@ -809,6 +809,7 @@ class Editor {
     bool exportDialogOpened_ = false;     // its popup was opened
     bool exportBrowsing_ = false;         // the file browser is up for it, the dialog hidden
     bool exportRunning_ = false;
+    bool exportCancelling_ = false;       // cancelled; the worker winds down
     std::filesystem::path exportTarget_;  // the running export's file or folder
     long exportFrames_ = 0;               // images to capture, or the samples reported
     long exportNextFrame_ = 0;            // the next image to capture

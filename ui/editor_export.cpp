@@ -295,6 +295,7 @@ bool Editor::startFileExport(const fs::path& file) {
     exportTarget_ = file;
     exportFrames_ = 0;
     exportRunning_ = true;
+    exportCancelling_ = false;
     return true;
 }
 
@@ -348,12 +349,15 @@ bool Editor::startFrameExport(const fs::path& target) {
     playback_.playing = false;
     exportJob_.begin(scratch);
     exportRunning_ = true;
+    exportCancelling_ = false;
     return true;
 }
 
 void Editor::cancelExport() {
     if (!exportRunning_) return;
     exportJob_.cancel();
+    // No more frames are seeked or taken while the worker winds down.
+    exportCancelling_ = true;
     exportCaptureWanted_ = false;
 }
 
@@ -364,7 +368,7 @@ void Editor::beginExportFrame() {
         return;
     }
     const bool frames = capturesFrames(exportKind_);
-    if (frames && !exportCaptureWanted_ && exportNextFrame_ < exportFrames_ &&
+    if (frames && !exportCancelling_ && !exportCaptureWanted_ && exportNextFrame_ < exportFrames_ &&
         exportJob_.pending() < kMaxQueuedCaptures) {
         seekRecordingFrame(exportNextFrame_, exportFps_);
         exportCaptureWanted_ = true;
@@ -374,6 +378,7 @@ void Editor::beginExportFrame() {
 void Editor::finishExport() {
     const ExportJob::Outcome outcome = exportJob_.takeOutcome().value_or(ExportJob::Outcome{});
     exportRunning_ = false;
+    exportCancelling_ = false;
     exportCaptureWanted_ = false;
     if (exportSavedPlayback_) playback_ = *exportSavedPlayback_;
     if (exportSavedPlayground_) playground_ = std::move(*exportSavedPlayground_);
@@ -528,7 +533,9 @@ void Editor::drawExportDialog() {
         ImGui::Text("Exporting to %s", target.filename().string().c_str());
         ImGui::TextDisabled("%s", target.parent_path().string().c_str());
         char overlay[64];
-        if (capturesFrames(exportKind_)) {
+        if (exportCancelling_) {
+            std::snprintf(overlay, sizeof overlay, "cancelling...");
+        } else if (capturesFrames(exportKind_)) {
             std::snprintf(overlay, sizeof overlay, "frame %ld of %ld",
                           std::min(exportNextFrame_ + 1, exportFrames_), exportFrames_);
         } else {

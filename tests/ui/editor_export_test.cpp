@@ -62,6 +62,7 @@ struct CaptureLog {
     std::vector<long> frames;
     std::vector<double> playheads;
     std::vector<std::int64_t> steps;
+    std::vector<ui::Rect> viewports;  // where each capture was drawn
 };
 CaptureLog serveCaptures(HeadlessEditor& h, long stopAfter = -1, int limit = 6000) {
     CaptureLog log;
@@ -70,6 +71,7 @@ CaptureLog serveCaptures(HeadlessEditor& h, long stopAfter = -1, int limit = 600
         h.frame();
         if (const std::optional<ui::CaptureRequest> r = e.captureRequest()) {
             h.editor().renderCapture(h.renderer());
+            log.viewports.push_back(h.renderer().lastView.viewport);
             log.frames.push_back(r->frame);
             log.playheads.push_back(e.playback().time);
             log.steps.push_back(e.playground().hasWorld() ? e.playground().world().step : -1);
@@ -158,9 +160,9 @@ TEST_F(EditorExportTest, TheMenuItemOpensTheDialogWithTheDefaults) {
     EXPECT_EQ(o.height, static_cast<int>(e.viewport().height));
     // 4 s at 60 frames per second: 241 samples, u = 0 to 1.
     EXPECT_EQ(e.exportFrameCount(), 241);
-    for (const char* id : {"export.file", "export.browse", "export.glb", "export.gltf",
-                           "export.fps", "export.duration", "export.keyposes", "export.obstacles",
-                           "export.ok", "export.cancel"})
+    for (const char* id :
+         {"export.file", "export.browse", "export.glb", "export.gltf", "export.fps",
+          "export.duration", "export.keyposes", "export.obstacles", "export.ok", "export.cancel"})
         EXPECT_TRUE(e.itemRect(id).has_value()) << id;
     EXPECT_FALSE(e.itemRect("export.width").has_value());
     // .gltf instead: the file's extension follows.
@@ -225,7 +227,11 @@ TEST_F(EditorExportTest, ACsvExportOfTheBugWorldWritesOneRowPerBugAndState) {
     runExport(h);
     ASSERT_FALSE(e.errorMessage().has_value()) << *e.errorMessage();
     const std::string csv = readFile(dir_ / "world.csv");
-    EXPECT_EQ(csv.rfind("step,id,", 0), 0u) << csv.substr(0, 80);
+    EXPECT_EQ(csv.rfind("step,time,id,x,y,heading,", 0), 0u) << csv.substr(0, 80);
+    // A header, then a row per bug at each of steps 0 .. 60 (60 states per second at the
+    // playground's 60 steps per second).
+    const std::size_t bugs = e.document().preset().bugs->bugs.size();
+    EXPECT_EQ(static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')), 1 + bugs * 61);
     EXPECT_NE(e.exportMessage().find("to world.csv"), std::string::npos);
 }
 
@@ -242,6 +248,7 @@ TEST_F(EditorExportTest, CancellingASlowExportLeavesNoFileAndTheEditorIdle) {
     e.exportOptions().duration = 3600.0;
     ASSERT_TRUE(h.clickItem("export.ok"));
     ASSERT_TRUE(e.exporting());
+    h.frame();
     EXPECT_TRUE(e.itemRect("export.progress").has_value());
     ASSERT_TRUE(h.clickItem("export.cancel"));
     runExport(h);
@@ -283,7 +290,9 @@ TEST_F(EditorExportTest, BadOptionsAreRefusedNamingTheField) {
     EXPECT_NE(e.errorMessage()->find("out.glb"), std::string::npos);
     EXPECT_FALSE(e.exporting());
     // The dialog comes back once the error is dismissed, the options kept.
+    h.frame();
     ASSERT_TRUE(h.clickItem("modal.ok"));
+    EXPECT_FALSE(e.errorMessage().has_value());
     h.frame();
     EXPECT_TRUE(e.exportDialogVisible());
     EXPECT_TRUE(e.itemRect("export.ok").has_value());
@@ -329,8 +338,11 @@ TEST_F(EditorExportTest, AnImageSequenceWritesOnePngPerFrameAndRestoresThePlayba
     for (std::size_t k = 0; k < log.playheads.size(); ++k)
         EXPECT_NEAR(log.playheads[k], 0.1 * static_cast<double>(k), 1e-12) << k;
     // The capture is drawn at the request's size, the scene alone.
-    EXPECT_EQ(h.renderer().lastView.viewport.width, 32.0f);
-    EXPECT_EQ(h.renderer().lastView.viewport.height, 24.0f);
+    for (const ui::Rect& r : log.viewports) {
+        EXPECT_EQ(r.x, 0.0f);
+        EXPECT_EQ(r.width, 32.0f);
+        EXPECT_EQ(r.height, 24.0f);
+    }
     std::vector<std::string> expected;
     for (long k = 0; k < 6; ++k)
         expected.push_back(ui::sequenceFramePath(folder, k).filename().string());
