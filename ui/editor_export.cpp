@@ -135,8 +135,9 @@ void Editor::drawExportMenu() {
 
 fs::path Editor::defaultExportTarget(ExportKind kind) const {
     const std::string stem = document_.hasPath() ? document_.path().stem().string() : "untitled";
-    const fs::path folder =
-        !exportFolder_.empty() ? exportFolder_ : browserFolder(FileBrowser::Mode::Save);
+    std::error_code ec;
+    const fs::path folder = fs::absolute(
+        !exportFolder_.empty() ? exportFolder_ : browserFolder(FileBrowser::Mode::Save), ec);
     switch (kind) {
         case ExportKind::Gltf:
             return folder / (stem + (exportOptions_.binary ? ".glb" : ".gltf"));
@@ -219,7 +220,12 @@ double Editor::exportProgress() const {
 
 bool Editor::startExport() {
     if (exportRunning_) return false;
-    const fs::path target = exportOptions_.targets[kindIndex(exportKind_)];
+    fs::path& chosen = exportOptions_.targets[kindIndex(exportKind_)];
+    // A typed relative name is of the working folder, shown whole from now on.
+    std::error_code ec;
+    if (!chosen.empty()) chosen = fs::absolute(chosen, ec).lexically_normal();
+    if (!chosen.empty() && !chosen.has_filename()) chosen = chosen.parent_path();  // "frames/"
+    const fs::path target = chosen;
     const std::string label = target.empty() ? std::string("the export") : target.string();
     const auto refuse = [&](const std::string& message) {
         showError("Could not export to " + label + ".\n\n" + message);
@@ -481,6 +487,7 @@ void Editor::captureFailed(const std::string& why) {
 
 void Editor::exportTargetChosen(const fs::path& target) {
     exportOptions_.targets[kindIndex(exportKind_)] = target;
+    exportFolder_ = target.parent_path();
     if (exportKind_ == ExportKind::Gltf) {
         if (const std::optional<ExportFormat> f = exportFormatFromPath(target))
             exportOptions_.binary = *f == ExportFormat::Glb;
@@ -564,6 +571,8 @@ void Editor::drawExportDialog() {
         return;
     }
 
+    // Enter that commits a field being typed in belongs to the field, not to Export.
+    const bool fieldActive = ImGui::IsAnyItemActive();
     ExportOptions& o = exportOptions_;
     const bool bugs = workspace_ == Workspace::Bugs;
     const bool frames = capturesFrames(exportKind_);
@@ -709,7 +718,7 @@ void Editor::drawExportDialog() {
             browser_.showExport(folder, name, browserTitle,
                                 {exportKind_ == ExportKind::Csv ? ".csv" : ".mp4"});
         }
-    } else if (exportClicked || (enter && !ImGui::IsAnyItemActive())) {
+    } else if (exportClicked || (enter && !fieldActive)) {
         startExport();
     }
     ImGui::EndPopup();

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -20,6 +21,7 @@
 #include "support/image.h"
 #include "support/shell.h"
 #include "ui_harness.h"
+#include "video.h"
 
 using namespace motionlab;
 namespace fs = std::filesystem;
@@ -654,4 +656,65 @@ TEST_F(EditorEndToEnd, TheScreenshotWaitsForTheSweptVolumeAndShowsIt) {
     const auto greenish = [](const unsigned char* c) { return c[1] > c[0] + 30; };
     EXPECT_GT(pickedPixels(on, tube, 8, greenish), 200);
     EXPECT_LT(pickedPixels(off, tube, 8, greenish), 20);
+}
+
+TEST_F(EditorEndToEnd, FileExportWritesAnImageSequenceOfTheViewport) {
+    const fs::path preset = dir_ / "motion.json";
+    fs::copy_file(kSource / "presets" / "default.json", preset);
+    // File > Export > Image sequence..., then 10 frames per second over 0.3 s (4 images) of
+    // 64 x 48 pixels into the default folder beside the preset (motion_frames), and Export.
+    nlohmann::json frames = nlohmann::json::array();
+    const auto click = [&](const std::string& item) {
+        frames.push_back({{"item", item}, {"repeat", 2}});
+        frames.push_back({{"item", item}, {"buttons", {"left"}}});
+        frames.push_back({{"item", item}, {"repeat", 2}});
+    };
+    const auto type = [&](const std::string& item, const std::string& text) {
+        click(item);
+        frames.push_back({{"keys", {"ctrl", "a"}}});
+        frames.push_back({{"text", text}});
+        frames.push_back({{"keys", {"enter"}}});
+        frames.push_back({{"repeat", 2}});
+    };
+    frames.push_back({{"repeat", 2}});
+    click("menu.file");
+    frames.push_back({{"item", "menu.export"}, {"repeat", 3}});
+    click("menu.export.images");
+    frames.push_back({{"repeat", 2}});
+    type("export.fps", "10");
+    type("export.duration", "0.3");
+    type("export.width", "64");
+    type("export.height", "48");
+    click("export.ok");
+    frames.push_back({{"repeat", 60}});
+    std::ofstream(dir_ / "export.json")
+        << nlohmann::json{{"format", "motionlab-replay"}, {"version", 1}, {"frames", frames}}.dump(
+               2);
+    std::string output;
+    ASSERT_EQ(runEditor({preset.string(), "--replay", (dir_ / "export.json").string(),
+                         "--screenshot", (dir_ / "done.png").string()},
+                        &output),
+              0)
+        << output;
+    EXPECT_EQ(output.find("no widget"), std::string::npos) << output;
+    const fs::path folder = dir_ / "motion_frames";
+    std::vector<Image> images;
+    for (int k = 0; k < 4; ++k) {
+        images.push_back(readPng(ui::sequenceFramePath(folder, k)));
+        ASSERT_EQ(images.back().width, 64) << k;
+        ASSERT_EQ(images.back().height, 48) << k;
+    }
+    EXPECT_FALSE(fs::exists(ui::sequenceFramePath(folder, 4)));
+    // The scene, not a blank image: contrast in each; the object moves between the first and
+    // the last (t = 0 and t = 0.3 s of a 4 s motion).
+    for (const Image& image : images)
+        EXPECT_GT(contrast(image, ui::Rect{0, 0, 64, 48}), 4.0);
+    EXPECT_GT(changedPixels(images[0], images[3], glm::vec2(32, 24), 32), 5);
+    // Nothing else beside the preset: no scratch folder is left.
+    std::vector<std::string> names;
+    for (const fs::directory_entry& e : fs::directory_iterator(dir_))
+        names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    EXPECT_EQ(names, (std::vector<std::string>{"done.png", "export.json", "motion.json",
+                                               "motion_frames", "out.txt"}));
 }
