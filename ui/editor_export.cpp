@@ -690,6 +690,11 @@ void Editor::drawExportDialog() {
                             o.width, o.height);
     } else if (!bugs) {
         ImGui::TextDisabled("%ld samples", count);
+    } else {
+        const double sps = std::clamp(playground_.controls().stepsPerSecond, 1.0, 1000.0);
+        const double steps =
+            o.bugSeconds ? std::round(o.bugDuration * sps) : static_cast<double>(o.steps);
+        ImGui::TextDisabled("%.0f steps, %.6g s at %.6g steps per second", steps, steps / sps, sps);
     }
 
     ImGui::Separator();
