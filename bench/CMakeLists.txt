@@ -19,6 +19,9 @@ motionlab_benchmark(editor_bench motionlab_ui)
 motionlab_benchmark(mesh_bench)
 target_compile_definitions(mesh_bench PRIVATE MOTIONLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 motionlab_benchmark(contact_bench)
+# Export: bakes the shipped presets from the source tree (docs/benchmarks.md, "Export").
+motionlab_benchmark(export_bench motionlab_export)
+target_compile_definitions(export_bench PRIVATE MOTIONLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Presets of hostile shapes up to 64 MiB; the smoke run reads only the 1 MiB ones.
 add_executable(preset_bench preset_bench.cpp)

@@ -116,6 +116,7 @@ motionlab_test(export_tests LABEL core
     export/gltf_test.cpp
     export/bugs_test.cpp
     export/csv_test.cpp
+    support/alloc_counter.cpp
   LIBRARIES motionlab_export motionlab_preset motionlab_drive)
 
 # End-to-end tests of the command-line tool: they run the built binary and parse its output

@@ -102,13 +102,18 @@ BugKeys planBugKeys(const ExportSettings& settings);
 // before every step, stepWorld) up to keys.steps, calling onKey(world, k) at every key k in
 // order. progress (may be empty) gets the fraction of the steps every kProgressInterval steps;
 // false stops it. Returns false when cancelled; error is set when a step fails (it cannot for a
-// valid spec). Allocates nothing per step once the world's scratch has grown.
+// valid spec). Allocates nothing per step once the world's scratch has grown. Steps on one
+// thread (the state is the same for every thread count): with OpenMP's threads spinning between
+// steps, the writers' work at each key ran several times slower on two cores (a 1,000-bug CSV:
+// 25 s against 3 s, docs/benchmarks.md, "Export").
 template <class OnKey>
 bool simulateBugKeys(const BugWorldSpec& spec, const BugKeys& keys, const ExportProgress& progress,
                      std::string& error, OnKey&& onKey) {
     BugWorld world = makeWorld(spec);
     const BugParams params = spec.params();
     const Drive drive = makeDrive(spec);
+    StepOptions options;
+    options.threads = 1;
     long long k = 0;
     for (long long s = 0;; ++s) {
         if (s == keys.step(k)) {
@@ -119,7 +124,7 @@ bool simulateBugKeys(const BugWorldSpec& spec, const BugKeys& keys, const Export
             !progress(static_cast<double>(s) / static_cast<double>(std::max(keys.steps, 1LL))))
             return false;
         applyDrive(drive, world, params.dt);
-        if (const std::optional<FieldError> failed = stepWorld(world, params)) {
+        if (const std::optional<FieldError> failed = stepWorld(world, params, options)) {
             error = failed->toString();
             return false;
         }

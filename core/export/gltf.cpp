@@ -18,7 +18,9 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
-#include <sstream>
+#include <ostream>
+#include <streambuf>
+#include <string>
 
 #include "export/writers.h"
 #include "geometry/mesh.h"
@@ -37,6 +39,22 @@ constexpr int kNoTarget = 0;
 
 struct Colour {
     double r, g, b;
+};
+
+// A stream buffer that appends to a string the caller may reserve.
+class StringOutput : public std::streambuf {
+  public:
+    std::string text;
+
+  protected:
+    int_type overflow(int_type c) override {
+        if (!traits_type::eq_int_type(c, traits_type::eof())) text += traits_type::to_char_type(c);
+        return traits_type::not_eof(c);
+    }
+    std::streamsize xsputn(const char* s, std::streamsize n) override {
+        text.append(s, static_cast<std::size_t>(n));
+        return n;
+    }
 };
 
 class ModelBuilder {
@@ -107,10 +125,15 @@ class ModelBuilder {
         std::vector<unsigned char>& data = model.buffers[0].data;
         data.resize((data.size() + 3) / 4 * 4);
         if (data.empty()) model.buffers.clear();
-        std::ostringstream out;
+        // Reserved for the buffer (base64 in .gltf: 4 characters per 3 bytes) and the JSON, so
+        // that the output is not copied as it grows.
+        StringOutput output;
+        output.text.reserve((binary ? data.size() : data.size() / 3 * 4 + 4) +
+                            256 * (model.nodes.size() + model.accessors.size()) + 4096);
+        std::ostream out(&output);
         tinygltf::TinyGLTF writer;
         writer.WriteGltfSceneToStream(&model, out, !binary, binary);
-        return std::move(out).str();
+        return std::move(output.text);
     }
 
     tinygltf::Model model;
@@ -292,6 +315,37 @@ TriMesh makeAnnulus(double inner, double outer) {
     return mesh;
 }
 
+// A LINEAR channel of animation: node's path ("translation", "rotation") from input to output.
+void animate(tinygltf::Animation& animation, int node, int input, int output, const char* path) {
+    tinygltf::AnimationSampler sampler;
+    sampler.input = input;
+    sampler.output = output;
+    sampler.interpolation = "LINEAR";
+    animation.samplers.push_back(std::move(sampler));
+    tinygltf::AnimationChannel channel;
+    channel.sampler = static_cast<int>(animation.samplers.size()) - 1;
+    channel.target_node = node;
+    channel.target_path = path;
+    animation.channels.push_back(std::move(channel));
+}
+
+// The playground's body colours (ui/bug_scene.cpp, behaviorColor), as fractions.
+Colour behaviorColour(Behavior behavior) {
+    switch (behavior) {
+        case Behavior::Controlled:
+            return {70 / 255.0, 130 / 255.0, 235 / 255.0};
+        case Behavior::Aggressive:
+            return {220 / 255.0, 70 / 255.0, 60 / 255.0};
+        case Behavior::Submissive:
+            return {90 / 255.0, 190 / 255.0, 110 / 255.0};
+        case Behavior::Sumo:
+            return {200 / 255.0, 120 / 255.0, 230 / 255.0};
+        case Behavior::Idle:
+            break;
+    }
+    return {185 / 255.0, 175 / 255.0, 150 / 255.0};
+}
+
 double diagonal(const Box3& box) {
     return box.empty() ? 0.0 : glm::length(box.hi - box.lo);
 }
@@ -304,10 +358,29 @@ void writeMotionGltf(const Motion& motion, const MotionSamples& samples, const S
                      const ExportSettings& settings, bool binary, const ExportProgress& progress,
                      ExportResult& result) {
     ModelBuilder builder;
-    const int objectMaterial = builder.addMaterial("object", {0.95, 0.55, 0.2});
-    const auto count = static_cast<std::size_t>(samples.count);
+    // The meshes first, so that the buffer does not move once the large animation view is in.
+    const int objectMesh =
+        addMesh(builder, "object", meshes.object, builder.addMaterial("object", {0.95, 0.55, 0.2}));
+    int triad = -1;
+    if (settings.keyPoses && !motion.keyPoses().empty()) {
+        // The triad: half the object's size, or a twentieth of the path's, whichever is larger.
+        Box3 path;
+        for (const Pose& pose : motion.refinedPoses())
+            path.add(pose.O);
+        double length = std::max(0.5 * diagonal(bounds(meshes.object)), 0.05 * diagonal(path));
+        if (!(length > 0.0) || !std::isfinite(length)) length = 1.0;
+        triad = addTriadMesh(builder, length);
+    }
+    std::vector<int> obstacleMeshes;
+    if (settings.obstacles && !meshes.obstacles.empty()) {
+        const int material = builder.addMaterial("obstacle", {0.62, 0.64, 0.7});
+        for (std::size_t i = 0; i < meshes.obstacles.size(); ++i)
+            obstacleMeshes.push_back(
+                addMesh(builder, "obstacle " + std::to_string(i), meshes.obstacles[i], material));
+    }
 
     // The animation's data: times, then translations, then rotations, in one bufferView.
+    const auto count = static_cast<std::size_t>(samples.count);
     const std::size_t timesBytes = count * 4, translationBytes = count * 12;
     const int animationView = builder.addView(count * (4 + 12 + 16), kNoTarget);
     const int input = builder.addAccessor(animationView, 0, TINYGLTF_COMPONENT_TYPE_FLOAT, count,
@@ -318,10 +391,9 @@ void writeMotionGltf(const Motion& motion, const MotionSamples& samples, const S
         builder.addAccessor(animationView, timesBytes + translationBytes,
                             TINYGLTF_COMPONENT_TYPE_FLOAT, count, TINYGLTF_TYPE_VEC4);
     {
-        unsigned char* data = builder.data(animationView);
-        unsigned char* times = data;
-        unsigned char* translations = data + timesBytes;
-        unsigned char* rotations = data + timesBytes + translationBytes;
+        unsigned char* times = builder.data(animationView);
+        unsigned char* translations = times + timesBytes;
+        unsigned char* rotations = translations + translationBytes;
         HemisphereKeeper hemisphere;
         for (std::size_t k = 0; k < count; ++k) {
             const auto sample = static_cast<long long>(k);
@@ -342,49 +414,26 @@ void writeMotionGltf(const Motion& motion, const MotionSamples& samples, const S
 
     tinygltf::Node object;
     object.name = "object";
-    object.mesh = addMesh(builder, "object", meshes.object, objectMaterial);
+    object.mesh = objectMesh;
     const int objectNode = builder.addNode(std::move(object), true);
-
     tinygltf::Animation animation;
     animation.name = "motion";
-    for (const auto& [accessor, path] :
-         {std::pair{translation, "translation"}, std::pair{rotation, "rotation"}}) {
-        tinygltf::AnimationSampler sampler;
-        sampler.input = input;
-        sampler.output = accessor;
-        sampler.interpolation = "LINEAR";
-        animation.samplers.push_back(sampler);
-        tinygltf::AnimationChannel channel;
-        channel.sampler = static_cast<int>(animation.samplers.size()) - 1;
-        channel.target_node = objectNode;
-        channel.target_path = path;
-        animation.channels.push_back(channel);
-    }
+    animate(animation, objectNode, input, translation, "translation");
+    animate(animation, objectNode, input, rotation, "rotation");
     builder.model.animations.push_back(std::move(animation));
 
-    if (settings.keyPoses && !motion.keyPoses().empty()) {
-        // The triad: half the object's size, or a twentieth of the path's, whichever is larger.
-        Box3 path;
-        for (const Pose& pose : motion.refinedPoses())
-            path.add(pose.O);
-        double length = std::max(0.5 * diagonal(bounds(meshes.object)), 0.05 * diagonal(path));
-        if (!(length > 0.0) || !std::isfinite(length)) length = 1.0;
-        const int triad = addTriadMesh(builder, length);
+    if (triad >= 0) {
         const std::vector<Pose>& keyPoses = motion.keyPoses();
         for (std::size_t j = 0; j < keyPoses.size(); ++j)
             builder.addNode(staticNode("keypose " + std::to_string(j), keyPoses[j].O,
                                        keyPoses[j].rotation(), triad),
                             true);
     }
-    if (settings.obstacles && !meshes.obstacles.empty()) {
-        const int material = builder.addMaterial("obstacle", {0.62, 0.64, 0.7});
-        for (std::size_t i = 0; i < meshes.obstacles.size(); ++i) {
-            const std::string name = "obstacle " + std::to_string(i);
-            const Pose& pose = i < meshes.poses.size() ? meshes.poses[i] : Pose{};
-            builder.addNode(staticNode(name, pose.O, pose.rotation(),
-                                       addMesh(builder, name, meshes.obstacles[i], material)),
-                            true);
-        }
+    for (std::size_t i = 0; i < obstacleMeshes.size(); ++i) {
+        const Pose& pose = i < meshes.poses.size() ? meshes.poses[i] : Pose{};
+        builder.addNode(
+            staticNode("obstacle " + std::to_string(i), pose.O, pose.rotation(), obstacleMeshes[i]),
+            true);
     }
     if (progress && !progress(1.0)) {
         result.cancelled = true;
@@ -404,6 +453,35 @@ void writeBugsGltf(const BugWorldSpec& spec, const BugKeys& keys, bool binary,
     const auto legs = static_cast<std::size_t>(spec.gait.legs);
     const auto count = static_cast<std::size_t>(keys.count);
 
+    // The meshes first, so that the buffer does not move once the large animation view is in.
+    // The playground's sizes (ui/bug_scene.cpp): a body of radius 1, coloured by behaviour, a
+    // head of 0.42, feet of 0.11.
+    std::array<int, std::size(kBehaviors)> bodyMeshes;
+    bodyMeshes.fill(-1);
+    const TriMesh bodySphere = makeIcosphere(1.0, 2);
+    for (const BugSpec& bug : spec.bugs) {
+        int& mesh = bodyMeshes[static_cast<std::size_t>(bug.behavior)];
+        if (mesh >= 0) continue;
+        const std::string name = "bug body " + std::string(behaviorName(bug.behavior));
+        mesh = addMesh(builder, name, bodySphere,
+                       builder.addMaterial(name, behaviorColour(bug.behavior)));
+    }
+    const int headMesh = addMesh(builder, "bug head", makeIcosphere(0.42, 1),
+                                 builder.addMaterial("bug head", {0.96, 0.92, 0.84}));
+    const int footMesh = addMesh(builder, "bug foot", makeIcosphere(0.11, 1),
+                                 builder.addMaterial("bug foot", {0.35, 0.82, 0.47}));
+    // The floor: trees as cylinders 2.5 high (the playground's trunks), the ring as a band.
+    const int treeMesh = spec.trees.empty()
+                             ? -1
+                             : addMesh(builder, "tree", makeCylinder(),
+                                       builder.addMaterial("tree", {0.45, 0.3, 0.2}));
+    const double ringBand = spec.ring ? std::min(0.2, 0.5 * spec.ring->radius) : 0.0;
+    const int ringMesh =
+        spec.ring
+            ? addMesh(builder, "ring", makeAnnulus(spec.ring->radius - ringBand, spec.ring->radius),
+                      builder.addMaterial("ring", {0.92, 0.92, 0.92}))
+            : -1;
+
     // The animation's data in one bufferView: the times, then bug after bug its translations,
     // rotations and each foot's translations.
     const std::size_t perBug = count * (12 + 16 + 12 * legs);
@@ -414,11 +492,12 @@ void writeBugsGltf(const BugWorldSpec& spec, const BugKeys& keys, bool binary,
 
     std::vector<Quat> previous(bugs, Quat(1.0, 0.0, 0.0, 0.0));
     std::string error;
+    // The simulation is most of the work: 0 to 0.95.
     const ExportProgress simulation =
-        progress ? ExportProgress([&](double f) { return progress(0.9 * f); }) : ExportProgress{};
+        progress ? ExportProgress([&](double f) { return progress(0.95 * f); }) : ExportProgress{};
+    unsigned char* const data = builder.data(view);
     const bool done =
         simulateBugKeys(spec, keys, simulation, error, [&](const BugWorld& world, long long key) {
-            unsigned char* data = builder.data(view);
             const auto k = static_cast<std::size_t>(key);
             storeFloats(data + k * 4, {keys.time(key)});
             for (std::size_t i = 0; i < bugs; ++i) {
@@ -444,30 +523,10 @@ void writeBugsGltf(const BugWorldSpec& spec, const BugKeys& keys, bool binary,
         }
         return;
     }
-    if (!setTimes(builder.accessor(input), builder.data(view), count, result)) return;
-
-    const int bodyMaterial = builder.addMaterial("bug body", {0.85, 0.7, 0.3});
-    const int headMaterial = builder.addMaterial("bug head", {0.25, 0.25, 0.3});
-    const int footMaterial = builder.addMaterial("bug foot", {0.35, 0.8, 0.45});
-    // The playground's sizes (ui/bug_scene.cpp): a body of radius 1, a head of 0.42, feet of 0.11.
-    const int bodyMesh = addMesh(builder, "bug body", makeIcosphere(1.0, 2), bodyMaterial);
-    const int headMesh = addMesh(builder, "bug head", makeIcosphere(0.42, 1), headMaterial);
-    const int footMesh = addMesh(builder, "bug foot", makeIcosphere(0.11, 1), footMaterial);
+    if (!setTimes(builder.accessor(input), data, count, result)) return;
 
     tinygltf::Animation animation;
     animation.name = "walk";
-    const auto animate = [&](int node, int accessor, const char* path) {
-        tinygltf::AnimationSampler sampler;
-        sampler.input = input;
-        sampler.output = accessor;
-        sampler.interpolation = "LINEAR";
-        animation.samplers.push_back(sampler);
-        tinygltf::AnimationChannel channel;
-        channel.sampler = static_cast<int>(animation.samplers.size()) - 1;
-        channel.target_node = node;
-        channel.target_path = path;
-        animation.channels.push_back(channel);
-    };
     for (std::size_t i = 0; i < bugs; ++i) {
         const std::string name = "bug " + std::to_string(i);
         const std::size_t base = bugOffset(i);
@@ -475,14 +534,14 @@ void writeBugsGltf(const BugWorldSpec& spec, const BugKeys& keys, bool binary,
             staticNode(name + " head", Vec3(1.0, 0.0, 0.0), Quat(1, 0, 0, 0), headMesh), false);
         tinygltf::Node body;
         body.name = name;
-        body.mesh = bodyMesh;
+        body.mesh = bodyMeshes[static_cast<std::size_t>(spec.bugs[i].behavior)];
         body.children.push_back(head);
         const int bodyNode = builder.addNode(std::move(body), true);
-        animate(bodyNode,
+        animate(animation, bodyNode, input,
                 builder.addAccessor(view, base, TINYGLTF_COMPONENT_TYPE_FLOAT, count,
                                     TINYGLTF_TYPE_VEC3),
                 "translation");
-        animate(bodyNode,
+        animate(animation, bodyNode, input,
                 builder.addAccessor(view, base + count * 12, TINYGLTF_COMPONENT_TYPE_FLOAT, count,
                                     TINYGLTF_TYPE_VEC4),
                 "rotation");
@@ -491,7 +550,7 @@ void writeBugsGltf(const BugWorldSpec& spec, const BugKeys& keys, bool binary,
             foot.name = name + " foot " + std::to_string(f);
             foot.mesh = footMesh;
             const int footNode = builder.addNode(std::move(foot), true);
-            animate(footNode,
+            animate(animation, footNode, input,
                     builder.addAccessor(view, base + count * 28 + f * count * 12,
                                         TINYGLTF_COMPONENT_TYPE_FLOAT, count, TINYGLTF_TYPE_VEC3),
                     "translation");
@@ -499,30 +558,20 @@ void writeBugsGltf(const BugWorldSpec& spec, const BugKeys& keys, bool binary,
     }
     if (bugs > 0) builder.model.animations.push_back(std::move(animation));
 
-    // The floor: trees as cylinders 2.5 high (the playground's trunks), the ring as a band.
-    if (!spec.trees.empty()) {
-        const int material = builder.addMaterial("tree", {0.45, 0.3, 0.2});
-        const int mesh = addMesh(builder, "tree", makeCylinder(), material);
-        for (std::size_t i = 0; i < spec.trees.size(); ++i) {
-            const Tree& tree = spec.trees[i];
-            const double r = std::max(tree.radius, 0.2);
-            tinygltf::Node node =
-                staticNode("tree " + std::to_string(i),
-                           Vec3(tree.position.x, 0.0, -tree.position.y), Quat(1, 0, 0, 0), mesh);
-            node.scale = {r, 2.5, r};
-            builder.addNode(std::move(node), true);
-        }
+    for (std::size_t i = 0; i < spec.trees.size(); ++i) {
+        const Tree& tree = spec.trees[i];
+        const double r = std::max(tree.radius, 0.2);
+        tinygltf::Node node =
+            staticNode("tree " + std::to_string(i), Vec3(tree.position.x, 0.0, -tree.position.y),
+                       Quat(1, 0, 0, 0), treeMesh);
+        node.scale = {r, 2.5, r};
+        builder.addNode(std::move(node), true);
     }
-    if (spec.ring) {
-        const double r = spec.ring->radius;
-        const double band = std::min(0.2, 0.5 * r);
-        const int material = builder.addMaterial("ring", {0.92, 0.92, 0.92});
-        const int mesh = addMesh(builder, "ring", makeAnnulus(r - band, r), material);
+    if (spec.ring)
         builder.addNode(staticNode("ring", Vec3(spec.ring->center.x, 0.01, -spec.ring->center.y),
-                                   Quat(1, 0, 0, 0), mesh),
+                                   Quat(1, 0, 0, 0), ringMesh),
                         true);
-    }
-    if (progress && !progress(0.95)) {
+    if (progress && !progress(1.0)) {
         result.cancelled = true;
         return;
     }

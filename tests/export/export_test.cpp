@@ -9,6 +9,7 @@
 #include "bugs/random_world.h"
 #include "export/export.h"
 #include "export_support.h"
+#include "support/alloc_counter.h"
 
 namespace motionlab::test {
 namespace {
@@ -255,6 +256,36 @@ TEST(ExportWarnings, StepsOfAMotionAreIgnoredWithAWarning) {
     ASSERT_TRUE(result.ok()) << result.error;
     ASSERT_EQ(result.warnings.size(), 1u);
     EXPECT_TRUE(has(result.warnings[0], "steps")) << result.warnings[0];
+}
+
+// Baking allocates nothing per sample or step: ten times the samples (or steps) cost at most a
+// few more allocations (the output's growth, tinygltf's base64 text), not thousands.
+TEST(ExportAllocations, DoNotGrowWithTheSamplesOrTheSteps) {
+    const Preset motion = loadShipped("default.json");
+    const SceneMeshes meshes = meshesOf(motion);
+    const Preset bugs = loadShipped("sumo-ring.json");
+    for (ExportFormat format : {ExportFormat::Gltf, ExportFormat::Glb, ExportFormat::Csv}) {
+        std::size_t counts[2][2];
+        for (int run = 0; run < 2; ++run) {
+            ExportSettings settings;
+            settings.fps = 1000.0;
+            settings.duration = run == 0 ? 2.0 : 20.0;
+            AllocationScope motionScope;
+            EXPECT_TRUE(buildExport(motion, &meshes, format, settings, "p.json").ok());
+            counts[0][run] = motionScope.count();
+            settings.content = ExportContent::Bugs;
+            settings.duration.reset();
+            settings.steps = run == 0 ? 200 : 2000;
+            AllocationScope bugsScope;
+            EXPECT_TRUE(buildExport(bugs, nullptr, format, settings, "p.json").ok());
+            counts[1][run] = bugsScope.count();
+        }
+        for (int content = 0; content < 2; ++content) {
+            EXPECT_GT(counts[content][0], 0u);
+            EXPECT_LE(counts[content][1], counts[content][0] + 40)
+                << "format " << static_cast<int>(format) << " content " << content;
+        }
+    }
 }
 
 }  // namespace
