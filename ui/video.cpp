@@ -66,15 +66,14 @@ std::optional<std::string> writePngFile(const std::filesystem::path& file, int w
 
 // [SECTION] ffmpeg
 
-std::optional<std::filesystem::path> findFfmpeg() {
+std::optional<std::filesystem::path> findOnPath(std::string_view name) {
     const char* path = std::getenv("PATH");
-    if (!path) return std::nullopt;
+    if (!path || name.empty()) return std::nullopt;
     std::string_view rest = path;
     while (true) {
         const std::size_t colon = rest.find(':');
         const std::string_view dir = rest.substr(0, colon);
-        // An empty entry is the working directory, as the shell has it.
-        const fs::path candidate = fs::path(dir.empty() ? "." : std::string(dir)) / "ffmpeg";
+        const fs::path candidate = fs::path(dir.empty() ? "." : std::string(dir)) / name;
         std::error_code ec;
         if (fs::is_regular_file(candidate, ec) && ::access(candidate.c_str(), X_OK) == 0)
             return candidate;
@@ -82,6 +81,10 @@ std::optional<std::filesystem::path> findFfmpeg() {
         rest.remove_prefix(colon + 1);
     }
     return std::nullopt;
+}
+
+std::optional<std::filesystem::path> findFfmpeg() {
+    return findOnPath("ffmpeg");
 }
 
 namespace {

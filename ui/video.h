@@ -10,6 +10,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 
 namespace motionlab::ui {
 
@@ -21,6 +22,9 @@ std::filesystem::path sequenceFramePath(const std::filesystem::path& folder, lon
 std::optional<std::string> writePngFile(const std::filesystem::path& file, int width, int height,
                                         std::span<const std::uint8_t> rgba);
 
+// The executable file name in the first folder of PATH that has one (an empty entry is the
+// working directory), or nothing.
+std::optional<std::filesystem::path> findOnPath(std::string_view name);
 // The ffmpeg program on PATH, or nothing.
 std::optional<std::filesystem::path> findFfmpeg();
 

@@ -1,19 +1,26 @@
 // motionlab: the key-pose motion editor. A thin platform layer: GLFW window and input,
-// Dear ImGui's GLFW and OpenGL 3 backends, the OpenGL viewport renderer, scripted input and
-// screenshots. Everything else is ui::Editor.
+// Dear ImGui's GLFW and OpenGL 3 backends, the OpenGL viewport renderer, scripted input,
+// screenshots and recordings (image sequences and video, docs/export.md), and the restart under
+// xvfb-run of a scripted run without a display. Everything else is ui::Editor.
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/glcorearb.h>
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
-#include <stb_image_write.h>
+#include <signal.h>
+#include <stdlib.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
+#include <cerrno>
 #include <charconv>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -27,6 +34,7 @@
 #include "gl/gl_renderer.h"
 #include "keys.h"
 #include "replay.h"
+#include "video.h"
 
 namespace fs = std::filesystem;
 using namespace motionlab;
@@ -55,21 +63,39 @@ struct Arguments {
     std::optional<fs::path> preset;
     std::optional<fs::path> screenshot;
     std::optional<fs::path> replay;
+    std::optional<fs::path> sequence;  // --sequence DIR
+    std::optional<fs::path> video;     // --video OUT.mp4
+    std::optional<double> fps;         // --fps F (recordings; default kDefaultRecordingFps)
     long frames = -1;
     int width = 1280, height = 720;
     float scale = 0.0f;  // 0: the content scale GLFW reports
+
+    bool recording() const { return sequence || video; }
+    bool scripted() const { return screenshot || replay || frames > 0 || recording(); }
 };
+
+constexpr double kDefaultRecordingFps = 60.0;
+// Set in the environment of the restart under xvfb-run, so that it cannot restart again.
+constexpr const char* kXvfbGuard = "MOTIONLAB_UNDER_XVFB_RUN";
 
 const char* kUsage =
     "usage: motionlab [PRESET] [--screenshot FILE.png] [--frames N] [--size WxH] [--scale S]\n"
-    "                 [--replay SCRIPT.json]\n"
+    "                 [--replay SCRIPT.json] [--sequence DIR] [--video OUT.mp4] [--fps F]\n"
     "\n"
     "The key-pose motion editor. With no PRESET it opens presets/default.json.\n"
     "\n"
     "  --screenshot FILE.png  run the frames, write the last one to FILE.png, and exit (once\n"
     "                         the swept volume, when shown, has finished computing)\n"
     "  --frames N             run N frames, then exit (default with --screenshot: the replay's\n"
-    "                         length plus 2, or 3)\n"
+    "                         length plus 2, or 3); with --sequence or --video: record N frames\n"
+    "  --sequence DIR         record the playback as DIR/frame_000000.png, frame_000001.png, ...\n"
+    "                         (DIR is created if missing), then exit: frame k shows the playhead\n"
+    "                         at k / F seconds, or the bug world stepped from its start to that\n"
+    "                         time; without --frames, the whole playback (Motion: to its end,\n"
+    "                         Bugs: 600 steps)\n"
+    "  --video OUT.mp4        encode the recording with ffmpeg (H.264, yuv420p) at F frames per\n"
+    "                         second; without --sequence its frames go to a temporary folder\n"
+    "  --fps F                the recording's frames per second, 1 to 1000 (default 60)\n"
     "  --size WxH             window size in pixels (default 1280x720)\n"
     "  --scale S              user interface scale from 1 to 4 (default: the monitor's content\n"
     "                         scale, as GLFW reports it)\n"
@@ -77,8 +103,10 @@ const char* kUsage =
     "                         (format: docs/editor.md)\n"
     "  --help                 this text\n"
     "\n"
-    "Scripted runs (--screenshot, --replay, --frames) use a fixed 1/60 s step, draw every\n"
-    "frame and leave the window layout, settings and autosave alone. Otherwise the editor\n"
+    "Scripted runs (--screenshot, --replay, --frames, --sequence, --video) use a fixed\n"
+    "1/60 s step, draw every frame and leave the window layout, settings and autosave alone;\n"
+    "without a display (DISPLAY and WAYLAND_DISPLAY unset) they restart themselves under\n"
+    "xvfb-run. Otherwise the editor\n"
     "waits for input while nothing moves, and keeps the layout, settings and recent files in\n"
     "$XDG_CONFIG_HOME/motionlab (~/.config/motionlab), the autosave in\n"
     "$XDG_STATE_HOME/motionlab (~/.local/state/motionlab). Press F1 in the editor for the\n"
@@ -112,6 +140,25 @@ std::optional<Arguments> parseArguments(int argc, char** argv) {
             const auto v = value("--replay");
             if (!v) return std::nullopt;
             a.replay = *v;
+        } else if (arg == "--sequence" || arg == "--video") {
+            const auto v = value(arg.c_str());
+            if (!v) return std::nullopt;
+            if (v->empty()) {
+                std::cerr << "motionlab: " << arg << " needs a file name\n";
+                return std::nullopt;
+            }
+            (arg == "--sequence" ? a.sequence : a.video) = *v;
+        } else if (arg == "--fps") {
+            const auto v = value("--fps");
+            double fps = 0.0;
+            const char* end = v ? v->data() + v->size() : nullptr;
+            const auto [ptr, ec] =
+                v ? std::from_chars(v->data(), end, fps) : std::from_chars_result{};
+            if (!v || ec != std::errc() || ptr != end || !(fps >= 1.0 && fps <= 1000.0)) {
+                std::cerr << "motionlab: --fps must be a number from 1 to 1000, e.g. 30\n";
+                return std::nullopt;
+            }
+            a.fps = fps;
         } else if (arg == "--frames") {
             const auto v = value("--frames");
             if (!v || !parseNumber(*v, a.frames, 1, 10'000'000)) {
@@ -152,7 +199,127 @@ std::optional<Arguments> parseArguments(int argc, char** argv) {
             a.preset = arg;
         }
     }
+    if (a.recording() && (a.screenshot || a.replay)) {
+        std::cerr << "motionlab: --sequence and --video record the playback; they do not combine "
+                     "with --screenshot or --replay\n";
+        return std::nullopt;
+    }
+    if (a.fps && !a.recording()) {
+        std::cerr << "motionlab: --fps applies to --sequence and --video\n";
+        return std::nullopt;
+    }
     return a;
+}
+
+bool hasDisplay() {
+    const char* x = std::getenv("DISPLAY");
+    const char* wayland = std::getenv("WAYLAND_DISPLAY");
+    return (x && *x) || (wayland && *wayland);
+}
+
+// A scripted run without a display runs again under xvfb-run, with a virtual screen of the
+// window's size: this returns only when it cannot (the exit status), else it execs.
+int restartUnderXvfb(int argc, char** argv, const Arguments& args) {
+    if (std::getenv(kXvfbGuard)) {
+        std::cerr << "motionlab: no display even under xvfb-run (DISPLAY and WAYLAND_DISPLAY "
+                     "are not set)\n";
+        return 1;
+    }
+    const std::optional<fs::path> xvfbRun = ui::findOnPath("xvfb-run");
+    if (!xvfbRun) {
+        std::cerr << "motionlab: no display (DISPLAY and WAYLAND_DISPLAY are not set) and "
+                     "xvfb-run is not installed: install Debian's xvfb package (apt-get install "
+                     "xvfb), or set DISPLAY\n";
+        return 1;
+    }
+    std::error_code ec;
+    fs::path self = fs::read_symlink("/proc/self/exe", ec);
+    if (ec) self = argv[0];
+    const std::string screen =
+        "-screen 0 " + std::to_string(args.width) + "x" + std::to_string(args.height) + "x24";
+    std::vector<std::string> words = {xvfbRun->string(), "-a", "-s", screen, self.string()};
+    for (int i = 1; i < argc; ++i)
+        words.emplace_back(argv[i]);
+    std::vector<char*> list;
+    for (std::string& w : words)
+        list.push_back(w.data());
+    list.push_back(nullptr);
+    ::setenv(kXvfbGuard, "1", 1);
+    std::cerr << "motionlab: no display: running under xvfb-run\n";
+    std::cerr.flush();
+    std::cout.flush();
+    ::execv(list[0], list.data());
+    std::cerr << "motionlab: cannot run " << xvfbRun->string() << ": " << std::strerror(errno)
+              << "\n";
+    return 1;
+}
+
+// Ctrl+C (or SIGTERM) during a recording: the frame loop and ffmpeg stop, and nothing
+// half-written stays (the frames written so far are complete files).
+std::atomic<bool> gCancel{false};
+static_assert(std::atomic<bool>::is_always_lock_free);
+
+void cancelRecording(int) {
+    gCancel.store(true);
+}
+
+void installCancelHandlers() {
+    struct sigaction action {};
+    action.sa_handler = cancelRecording;
+    sigemptyset(&action.sa_mask);
+    ::sigaction(SIGINT, &action, nullptr);
+    ::sigaction(SIGTERM, &action, nullptr);
+}
+
+// Where a recording's frames go: --sequence's folder (created), or for --video alone a new
+// temporary folder, removed with this object.
+class FrameFolder {
+  public:
+    FrameFolder() = default;
+    FrameFolder(const FrameFolder&) = delete;
+    FrameFolder& operator=(const FrameFolder&) = delete;
+    ~FrameFolder() {
+        if (temporary_) {
+            std::error_code ec;
+            fs::remove_all(path_, ec);
+        }
+    }
+    // Returns the error, or nothing.
+    std::optional<std::string> prepare(const std::optional<fs::path>& sequence) {
+        std::error_code ec;
+        if (sequence) {
+            path_ = *sequence;
+            fs::create_directories(path_, ec);
+            if (!fs::is_directory(path_))
+                return "cannot create the folder " + path_.string() + ": " +
+                       (ec ? ec.message() : "a file has that name");
+            return std::nullopt;
+        }
+        std::string pattern = (fs::temp_directory_path(ec) / "motionlab-frames-XXXXXX").string();
+        if (!::mkdtemp(pattern.data()))
+            return "cannot create a temporary folder " + pattern + ": " + std::strerror(errno);
+        path_ = pattern;
+        temporary_ = true;
+        return std::nullopt;
+    }
+    const fs::path& path() const { return path_; }
+
+  private:
+    fs::path path_;
+    bool temporary_ = false;
+};
+
+// What --video needs before any frame is drawn: ffmpeg, and out's folder.
+std::optional<std::string> checkVideoOutput(const fs::path& out) {
+    if (!ui::findFfmpeg())
+        return "ffmpeg is not installed: install Debian's ffmpeg package (apt-get install ffmpeg)";
+    std::error_code ec;
+    const fs::path folder = out.parent_path().empty() ? fs::path(".") : out.parent_path();
+    if (!fs::is_directory(folder, ec))
+        return "cannot write " + out.string() + ": the folder " + folder.string() +
+               " does not exist";
+    if (fs::is_directory(out, ec)) return "cannot write " + out.string() + ": it is a folder";
+    return std::nullopt;
 }
 
 // presets/ next to the working directory, else the source tree's.
@@ -162,9 +329,11 @@ fs::path presetsFolder() {
     return fs::path(MOTIONLAB_SOURCE_DIR) / "presets";
 }
 
-bool writePng(const fs::path& file, int width, int height) {
-    const std::vector<std::uint8_t> pixels = ui::GlRenderer::readPixels(width, height);
-    return stbi_write_png(file.c_str(), width, height, 4, pixels.data(), width * 4) != 0;
+// The window as drawn (the back buffer, before the swap) into file; the error, or nothing.
+std::optional<std::string> writeWindow(const fs::path& file, int width, int height,
+                                       std::vector<std::uint8_t>& pixels) {
+    ui::GlRenderer::readPixels(width, height, pixels);
+    return ui::writePngFile(file, width, height, pixels);
 }
 
 void onGlfwError(int code, const char* message) {
@@ -217,7 +386,24 @@ void applyScale(float scale, bool rebuildTexture) {
 int main(int argc, char** argv) {
     const std::optional<Arguments> args = parseArguments(argc, argv);
     if (!args) return 2;
-    const bool scripted = args->screenshot || args->replay || args->frames > 0;
+    const bool scripted = args->scripted();
+    if (scripted && !hasDisplay()) return restartUnderXvfb(argc, argv, *args);
+    const double fps = args->fps.value_or(kDefaultRecordingFps);
+    // A recording's output is checked before anything is drawn.
+    FrameFolder frameFolder;
+    if (args->recording()) {
+        if (args->video) {
+            if (std::optional<std::string> error = checkVideoOutput(*args->video)) {
+                std::cerr << "motionlab: " << *error << "\n";
+                return 1;
+            }
+        }
+        if (std::optional<std::string> error = frameFolder.prepare(args->sequence)) {
+            std::cerr << "motionlab: " << *error << "\n";
+            return 1;
+        }
+        installCancelHandlers();
+    }
 
     std::optional<ui::ReplayScript> replay;
     if (args->replay) {
@@ -228,7 +414,7 @@ int main(int argc, char** argv) {
             return 2;
         }
     }
-    long frames = args->frames;
+    long frames = args->recording() ? -1 : args->frames;
     if (frames < 0 && args->screenshot)
         frames = replay ? static_cast<long>(replay->frames.size()) + 2 : 3;
 
@@ -275,6 +461,7 @@ int main(int argc, char** argv) {
     ImGui_ImplOpenGL3_Init("#version 330 core");
 
     int status = 0;
+    long recordedFrames = 0;
     {
         ui::GlRenderer renderer;
         if (!renderer.error().empty()) std::cerr << "motionlab: " << renderer.error() << "\n";
@@ -290,6 +477,18 @@ int main(int argc, char** argv) {
         const fs::path preset =
             args->preset ? *args->preset : options.presetsFolder / "default.json";
         editor.open(preset);
+        // A recording draws kWarmupFrames first, as a screenshot does (the panels lay out on
+        // their second frame), then frame k of the recording in each following frame; frames
+        // is the total.
+        constexpr long kWarmupFrames = 2;
+        long recorded = 0;  // the recording's frames
+        if (args->recording()) {
+            recorded = args->frames > 0 ? args->frames : editor.recordingFrameCount(fps);
+            frames = kWarmupFrames + recorded;
+        }
+        long warmup = kWarmupFrames;  // more while the swept volume computes
+        long written = 0;
+        std::vector<std::uint8_t> pixels;
 
         std::string title;
         double last = glfwGetTime();
@@ -349,6 +548,8 @@ int main(int argc, char** argv) {
             // A sweep that ends in this frame is drawn in it, but the panels drawn before it
             // still show it running: a screenshot then takes one more frame.
             const bool busyBefore = editor.backgroundBusy();
+            if (args->recording() && frame >= warmup)
+                editor.seekRecordingFrame(frame - warmup, fps);
             ImGui::NewFrame();
             editor.frame(dt);
             ImGui::Render();
@@ -379,22 +580,67 @@ int main(int argc, char** argv) {
                 }
             }
             if (args->screenshot && frame == frames - 1) {
-                if (writePng(*args->screenshot, width, height)) {
-                    std::cout << "motionlab: wrote " << args->screenshot->string() << "\n";
-                } else {
-                    std::cerr << "motionlab: cannot write " << args->screenshot->string() << "\n";
+                if (std::optional<std::string> error =
+                        writeWindow(*args->screenshot, width, height, pixels)) {
+                    std::cerr << "motionlab: " << *error << "\n";
                     status = 1;
+                } else {
+                    std::cout << "motionlab: wrote " << args->screenshot->string() << "\n";
                 }
+            }
+            if (args->recording() && frame == warmup - 1 &&
+                (busyBefore || editor.backgroundBusy())) {
+                // Frame 0 waits for the swept volume as a screenshot does.
+                if (waitedSince < 0.0) waitedSince = glfwGetTime();
+                if (glfwGetTime() - waitedSince < kScreenshotWaitSeconds) {
+                    ++warmup;
+                    ++frames;
+                    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+                }
+            } else if (args->recording() && frame >= warmup) {
+                const fs::path file = ui::sequenceFramePath(frameFolder.path(), frame - warmup);
+                if (std::optional<std::string> error = writeWindow(file, width, height, pixels)) {
+                    std::cerr << "motionlab: " << *error << "\n";
+                    status = 1;
+                    break;
+                }
+                ++written;
+            }
+            if (gCancel.load()) {
+                std::cerr << "motionlab: cancelled after " << written << " frames\n";
+                status = 130;
+                break;
             }
             glfwSwapBuffers(window);
             pacer.noteFrame();
         }
         editor.shutdown();
+        if (args->sequence && status == 0)
+            std::cout << "motionlab: wrote " << written << " frames to " << args->sequence->string()
+                      << " (" << ui::sequenceFramePath("", 0).string() << " to "
+                      << ui::sequenceFramePath("", written - 1).string() << ")\n";
+        recordedFrames = written;
     }
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();
     glfwDestroyWindow(window);
     glfwTerminate();
+    if (args->video && status == 0) {
+        const ui::VideoResult video =
+            ui::encodeVideo(frameFolder.path(), recordedFrames, fps, *args->video, &gCancel);
+        if (video.cancelled) {
+            std::cerr << "motionlab: cancelled; " << args->video->string() << " not written\n";
+            status = 130;
+        } else if (!video.ok()) {
+            std::cerr << "motionlab: " << video.error << "\n";
+            status = 1;
+        } else {
+            char rate[32];
+            std::snprintf(rate, sizeof rate, "%g", fps);
+            std::cout << "motionlab: wrote " << args->video->string() << " (" << recordedFrames
+                      << " frames at " << rate << " fps)\n";
+        }
+    }
     return status;
 }

@@ -395,8 +395,13 @@ void GlRenderer::render(const SceneGeometry& scene, const RenderView& view) {
 }
 
 std::vector<std::uint8_t> GlRenderer::readPixels(int width, int height) {
-    std::vector<std::uint8_t> pixels(static_cast<std::size_t>(width) *
-                                     static_cast<std::size_t>(height) * 4);
+    std::vector<std::uint8_t> pixels;
+    readPixels(width, height, pixels);
+    return pixels;
+}
+
+void GlRenderer::readPixels(int width, int height, std::vector<std::uint8_t>& pixels) {
+    pixels.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadBuffer(GL_BACK);
     glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
@@ -407,7 +412,6 @@ std::vector<std::uint8_t> GlRenderer::readPixels(int width, int height) {
                          pixels.begin() + static_cast<std::ptrdiff_t>((y + 1) * row),
                          pixels.begin() + static_cast<std::ptrdiff_t>((height - 1 - y) * row));
     }
-    return pixels;
 }
 
 }  // namespace motionlab::ui

@@ -34,6 +34,8 @@ class GlRenderer final : public Renderer {
 
     // Reads the framebuffer's back buffer (width x height RGBA8, top row first).
     static std::vector<std::uint8_t> readPixels(int width, int height);
+    // The same into pixels, resized to fit: once it has the size, no allocation (recordings).
+    static void readPixels(int width, int height, std::vector<std::uint8_t>& pixels);
 
   private:
     // A unit mesh and the instance buffer that places its copies (one vertex array object).
