@@ -145,7 +145,7 @@ add_dependencies(ui_tests motionlab-cli)
 
 # End to end: the real editor under xvfb-run (the test starts it), driven by a replay script.
 motionlab_test(editor_e2e_tests LABEL e2e
-  SOURCES ui/editor_e2e_test.cpp
+  SOURCES ui/editor_e2e_test.cpp ui/recording_e2e_test.cpp
   LIBRARIES motionlab_ui PkgConfig::STB nlohmann_json::nlohmann_json)
 target_compile_definitions(editor_e2e_tests PRIVATE
   MOTIONLAB_EDITOR_PATH="$<TARGET_FILE:motionlab>")
