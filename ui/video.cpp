@@ -3,6 +3,7 @@
 // read through two pipes, polled so that a cancellation is seen within kPollMilliseconds.
 //
 // [SECTION] Frames
+// [SECTION] Writing a sequence in the background
 // [SECTION] ffmpeg
 // [SECTION] Encoding
 #include "video.h"
@@ -21,6 +22,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <mutex>
 #include <string_view>
 #include <system_error>
 #include <vector>
@@ -52,8 +54,13 @@ std::optional<std::string> writePngFile(const std::filesystem::path& file, int w
     if (rgba.size() != bytes)
         return prefix + "expected " + std::to_string(bytes) + " bytes of pixels, got " +
                std::to_string(rgba.size());
+    // PNG filter None on every row (stb otherwise tries all five per row): the editor's flat
+    // colours compress better unfiltered, and encoding takes about half the time
+    // (docs/benchmarks.md, "Recordings"). Set once, before any encoding of this program.
+    static std::once_flag unfiltered;
+    std::call_once(unfiltered, [] { stbi_write_force_png_filter = 0; });
     std::string png;
-    png.reserve(bytes / 2);
+    png.reserve(bytes / 4);
     const auto append = [](void* context, void* data, int size) {
         static_cast<std::string*>(context)->append(static_cast<const char*>(data),
                                                    static_cast<std::size_t>(size));
@@ -62,6 +69,86 @@ std::optional<std::string> writePngFile(const std::filesystem::path& file, int w
         return prefix + "the PNG encoder failed";
     if (std::optional<std::string> error = replaceFileAtomically(file, png)) return prefix + *error;
     return std::nullopt;
+}
+
+// [SECTION] Writing a sequence in the background
+
+SequenceWriter::SequenceWriter(std::filesystem::path folder) : folder_(std::move(folder)) {
+    free_.reserve(kMaxQueued + 2);
+    worker_ = std::thread([this] { run(); });
+}
+
+SequenceWriter::~SequenceWriter() {
+    finish();
+    {
+        const std::lock_guard<std::mutex> lock(mutex_);
+        stop_ = true;
+    }
+    changed_.notify_all();
+    worker_.join();
+}
+
+bool SequenceWriter::put(long k, int width, int height, std::vector<std::uint8_t>& rgba) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait(lock, [this] { return error_ || count_ < kMaxQueued; });
+    if (error_) return false;
+    Job& job = queue_[(head_ + count_) % kMaxQueued];
+    job.k = k;
+    job.width = width;
+    job.height = height;
+    job.rgba.swap(rgba);
+    if (!free_.empty()) {
+        rgba.swap(free_.back());
+        free_.pop_back();
+    }
+    ++count_;
+    lock.unlock();
+    changed_.notify_all();
+    return true;
+}
+
+std::optional<std::string> SequenceWriter::finish() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait(lock, [this] { return count_ == 0 && !busy_; });
+    return error_;
+}
+
+long SequenceWriter::written() const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return written_;
+}
+
+void SequenceWriter::run() {
+    std::vector<std::uint8_t> pixels;
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (true) {
+        changed_.wait(lock, [this] { return stop_ || count_ > 0; });
+        if (count_ == 0) return;  // stopping, nothing left
+        Job& job = queue_[head_];
+        const long k = job.k;
+        const int width = job.width, height = job.height;
+        pixels.swap(job.rgba);
+        head_ = (head_ + 1) % kMaxQueued;
+        --count_;
+        busy_ = true;
+        lock.unlock();
+        changed_.notify_all();  // a put() may be waiting for room
+        std::optional<std::string> error =
+            writePngFile(sequenceFramePath(folder_, k), width, height, pixels);
+        lock.lock();
+        busy_ = false;
+        if (free_.size() < free_.capacity()) {
+            free_.push_back(std::move(pixels));
+            pixels = std::vector<std::uint8_t>();
+        }
+        if (error && !error_) {
+            error_ = std::move(error);
+            count_ = 0;  // the frames still queued are not written
+        } else if (!error) {
+            ++written_;
+        }
+        changed_.notify_all();
+    }
 }
 
 // [SECTION] ffmpeg

@@ -3,14 +3,19 @@
 // child process that can be cancelled. No GL: the pixels come from the app's renderer.
 #pragma once
 
+#include <array>
 #include <atomic>
+#include <condition_variable>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <mutex>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
+#include <thread>
+#include <vector>
 
 namespace motionlab::ui {
 
@@ -21,6 +26,50 @@ std::filesystem::path sequenceFramePath(const std::filesystem::path& folder, lon
 // renamed over file). Returns the error naming file, or nothing.
 std::optional<std::string> writePngFile(const std::filesystem::path& file, int width, int height,
                                         std::span<const std::uint8_t> rgba);
+
+// Writes a recording's frames, sequenceFramePath(folder, k), with writePngFile on one worker
+// thread while the caller draws the next frame. put() hands the pixels over by swapping buffers
+// (no copy) and blocks only while kMaxQueued frames wait; once the buffers have the frame's size
+// a frame allocates nothing but the PNG encoder's own buffers. The first failure stops the
+// writing: put() then returns false and finish() returns the error.
+class SequenceWriter {
+  public:
+    static constexpr std::size_t kMaxQueued = 2;
+
+    explicit SequenceWriter(std::filesystem::path folder);
+    // finish(), then joins the worker.
+    ~SequenceWriter();
+    SequenceWriter(const SequenceWriter&) = delete;
+    SequenceWriter& operator=(const SequenceWriter&) = delete;
+
+    // Queues frame k, width x height RGBA8 pixels (top row first) in rgba, which is swapped with
+    // a free buffer (of unspecified content). False, queueing nothing, once a write has failed.
+    bool put(long k, int width, int height, std::vector<std::uint8_t>& rgba);
+    // Waits until every queued frame is written; returns the first error, or nothing.
+    std::optional<std::string> finish();
+    // Frames written so far.
+    long written() const;
+
+  private:
+    struct Job {
+        long k = 0;
+        int width = 0, height = 0;
+        std::vector<std::uint8_t> rgba;
+    };
+    void run();
+
+    std::filesystem::path folder_;
+    mutable std::mutex mutex_;
+    std::condition_variable changed_;
+    std::array<Job, kMaxQueued> queue_;  // a ring: count_ jobs from head_
+    std::size_t head_ = 0, count_ = 0;
+    bool busy_ = false;  // the worker is writing a job taken off the queue
+    bool stop_ = false;
+    std::vector<std::vector<std::uint8_t>> free_;  // buffers to swap in
+    std::optional<std::string> error_;
+    long written_ = 0;
+    std::thread worker_;
+};
 
 // The executable file name in the first folder of PATH that has one (an empty entry is the
 // working directory), or nothing.

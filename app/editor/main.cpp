@@ -271,18 +271,26 @@ void installCancelHandlers() {
     ::sigaction(SIGTERM, &action, nullptr);
 }
 
+// The temporary folder of a --video recording, removed at exit too: when the X server goes
+// first (Ctrl+C reaches xvfb-run's Xvfb as well), Xlib ends the program with exit().
+fs::path gTemporaryFrames;
+
+void removeTemporaryFrames() {
+    if (gTemporaryFrames.empty()) return;
+    std::error_code ec;
+    fs::remove_all(gTemporaryFrames, ec);
+    gTemporaryFrames.clear();
+}
+
 // Where a recording's frames go: --sequence's folder (created), or for --video alone a new
-// temporary folder, removed with this object.
+// temporary folder, removed with this object (or at exit).
 class FrameFolder {
   public:
     FrameFolder() = default;
     FrameFolder(const FrameFolder&) = delete;
     FrameFolder& operator=(const FrameFolder&) = delete;
     ~FrameFolder() {
-        if (temporary_) {
-            std::error_code ec;
-            fs::remove_all(path_, ec);
-        }
+        if (temporary_) removeTemporaryFrames();
     }
     // Returns the error, or nothing.
     std::optional<std::string> prepare(const std::optional<fs::path>& sequence) {
@@ -300,6 +308,8 @@ class FrameFolder {
             return "cannot create a temporary folder " + pattern + ": " + std::strerror(errno);
         path_ = pattern;
         temporary_ = true;
+        gTemporaryFrames = path_;
+        std::atexit(removeTemporaryFrames);
         return std::nullopt;
     }
     const fs::path& path() const { return path_; }
@@ -487,8 +497,10 @@ int main(int argc, char** argv) {
             frames = kWarmupFrames + recorded;
         }
         long warmup = kWarmupFrames;  // more while the swept volume computes
-        long written = 0;
         std::vector<std::uint8_t> pixels;
+        // The frames' PNG files are written on a worker while the next frame is drawn.
+        std::optional<ui::SequenceWriter> writer;
+        if (args->recording()) writer.emplace(frameFolder.path());
 
         std::string title;
         double last = glfwGetTime();
@@ -598,16 +610,11 @@ int main(int argc, char** argv) {
                     std::this_thread::sleep_for(std::chrono::milliseconds(10));
                 }
             } else if (args->recording() && frame >= warmup) {
-                const fs::path file = ui::sequenceFramePath(frameFolder.path(), frame - warmup);
-                if (std::optional<std::string> error = writeWindow(file, width, height, pixels)) {
-                    std::cerr << "motionlab: " << *error << "\n";
-                    status = 1;
-                    break;
-                }
-                ++written;
+                ui::GlRenderer::readPixels(width, height, pixels);
+                if (!writer->put(frame - warmup, width, height, pixels))
+                    break;  // finish() says why
             }
             if (gCancel.load()) {
-                std::cerr << "motionlab: cancelled after " << written << " frames\n";
                 status = 130;
                 break;
             }
@@ -615,11 +622,20 @@ int main(int argc, char** argv) {
             pacer.noteFrame();
         }
         editor.shutdown();
-        if (args->sequence && status == 0)
-            std::cout << "motionlab: wrote " << written << " frames to " << args->sequence->string()
-                      << " (" << ui::sequenceFramePath("", 0).string() << " to "
-                      << ui::sequenceFramePath("", written - 1).string() << ")\n";
-        recordedFrames = written;
+        if (writer) {
+            if (std::optional<std::string> error = writer->finish()) {
+                std::cerr << "motionlab: " << *error << "\n";
+                status = 1;
+            }
+            const long written = writer->written();
+            if (status == 130) std::cerr << "motionlab: cancelled after " << written << " frames\n";
+            if (args->sequence && status == 0)
+                std::cout << "motionlab: wrote " << written << " frames to "
+                          << args->sequence->string() << " ("
+                          << ui::sequenceFramePath("", 0).string() << " to "
+                          << ui::sequenceFramePath("", written - 1).string() << ")\n";
+            recordedFrames = written;
+        }
     }
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();

@@ -2,6 +2,7 @@
 // read back, and ffmpeg's encoding: the frame count ffprobe counts in the result, a missing
 // ffmpeg, a failing ffmpeg, and a cancellation, which leave no file and an earlier out untouched.
 // [SECTION] Frames
+// [SECTION] Writing a sequence in the background
 // [SECTION] Video
 #include <gtest/gtest.h>
 
@@ -16,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "support/alloc_counter.h"
 #include "support/image.h"
 #include "support/shell.h"
 #include "temp_folder.h"
@@ -150,6 +152,52 @@ TEST_F(Video, APngFileThatCannotBeWrittenSaysWhyAndNamesIt) {
     const std::optional<std::string> short_ = ui::writePngFile(dir_ / "b.png", 9, 8, rgba);
     ASSERT_TRUE(short_.has_value());
     EXPECT_NE(short_->find("bytes"), std::string::npos) << *short_;
+    EXPECT_TRUE(listing(dir_).empty());
+}
+
+// [SECTION] Writing a sequence in the background
+
+TEST_F(Video, TheSequenceWriterWritesEveryFrameAndRecyclesItsBuffers) {
+    constexpr int w = 40, h = 30;
+    constexpr long frames = 24;
+    ui::SequenceWriter writer(dir_);
+    std::vector<std::uint8_t> rgba;
+    std::size_t allocations = 0;
+    for (long k = 0; k < frames; ++k) {
+        const std::vector<std::uint8_t> image = pattern(w, h, static_cast<int>(k));
+        const test::AllocationScope scope;
+        rgba.resize(image.size());  // a buffer handed back has the size already (after warm-up)
+        std::copy(image.begin(), image.end(), rgba.begin());
+        ASSERT_TRUE(writer.put(k, w, h, rgba));
+        if (k >= 8) allocations += scope.count();
+    }
+    // Once the buffers circulate, handing a frame over allocates nothing on this thread.
+    EXPECT_EQ(allocations, 0u);
+    EXPECT_FALSE(writer.finish().has_value());
+    EXPECT_EQ(writer.written(), frames);
+    for (long k = 0; k < frames; ++k) {
+        const test::Image image = test::readPng(ui::sequenceFramePath(dir_, k));
+        ASSERT_EQ(image.width, w) << k;
+        EXPECT_EQ(image.rgba, pattern(w, h, static_cast<int>(k))) << k;
+    }
+    EXPECT_EQ(listing(dir_).size(), static_cast<std::size_t>(frames));
+}
+
+TEST_F(Video, TheSequenceWriterStopsAtTheFirstFailureAndSaysWhy) {
+    const fs::path missing = dir_ / "missing";
+    ui::SequenceWriter writer(missing);
+    std::vector<std::uint8_t> rgba = pattern(8, 8, 0);
+    bool refused = false;
+    for (long k = 0; k < 50 && !refused; ++k) {
+        rgba = pattern(8, 8, 0);
+        refused = !writer.put(k, 8, 8, rgba);
+    }
+    const std::optional<std::string> error = writer.finish();
+    ASSERT_TRUE(error.has_value());
+    EXPECT_NE(error->find(ui::sequenceFramePath(missing, 0).string()), std::string::npos) << *error;
+    EXPECT_EQ(writer.written(), 0);
+    // Once failed, it takes no more frames.
+    EXPECT_FALSE(writer.put(99, 8, 8, rgba));
     EXPECT_TRUE(listing(dir_).empty());
 }
 
