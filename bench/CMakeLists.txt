@@ -15,6 +15,9 @@ motionlab_benchmark(motion_bench)
 motionlab_benchmark(subdivision_bench)
 motionlab_benchmark(bugs_bench)
 motionlab_benchmark(editor_bench motionlab_ui)
+# Recordings: reads docs/images/overview.png from the source tree.
+motionlab_benchmark(recording_bench motionlab_ui PkgConfig::STB)
+target_compile_definitions(recording_bench PRIVATE MOTIONLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Meshes: reads the shipped bunny and presets from the source tree.
 motionlab_benchmark(mesh_bench)
 target_compile_definitions(mesh_bench PRIVATE MOTIONLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
