@@ -39,7 +39,9 @@ void Editor::seekRecordingFrame(long k, double fps) {
     if (!usableFps(fps)) return;
     k = std::max(k, 0L);
     if (workspace_ == Workspace::Motion) {
-        rebuildMotion();  // the timing map of the document as it is now
+        // The timing map of the document and duration as they are now (frame() assigns it
+        // again; allocation-free once it has the key poses).
+        timing_.assign(document_.motion(), playback_.duration);
         playback_.playing = false;
         playback_.time = std::clamp(static_cast<double>(k) / fps, 0.0, timing_.endTime());
         return;
@@ -67,7 +69,12 @@ long Editor::recordingFrameCount(double fps) const {
     if (workspace_ == Workspace::Bugs && document_.preset().bugs)
         return framesOver(
             static_cast<double>(kDefaultExportSteps) / recordingStepsPerSecond(playground_), fps);
-    if (workspace_ == Workspace::Motion) return framesOver(timing_.endTime(), fps);
+    if (workspace_ == Workspace::Motion) {
+        // Of the document and duration as they are now, not as the last frame left timing_.
+        TimingMap timing;
+        timing.assign(document_.motion(), playback_.duration);
+        return framesOver(timing.endTime(), fps);
+    }
     return 1;
 }
 

@@ -98,9 +98,12 @@ TEST(Recording, MotionFrameCountCoversZeroToTheEndTime) {
     EXPECT_EQ(e.recordingFrameCount(7.3), 31);
     e.seekRecordingFrame(30, 7.3);  // the last frame is the end itself
     EXPECT_EQ(e.playback().time, 4.0);
+    // A new duration counts at once, before any frame, and seeking uses it.
     e.playback().duration = 2.5;
-    h.frame();
     EXPECT_EQ(e.recordingFrameCount(60.0), 151);
+    e.seekRecordingFrame(1000, 60.0);
+    EXPECT_EQ(e.playback().time, 2.5);
+    EXPECT_EQ(e.playheadParameter(), 1.0);
     EXPECT_EQ(e.recordingFrameCount(std::nan("")), 1);
 }
 
