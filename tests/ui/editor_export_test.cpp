@@ -560,3 +560,40 @@ TEST_F(EditorExportTest, ACancelledJobRemovesItsScratchFolder) {
     EXPECT_TRUE(outcome->cancelled);
     EXPECT_FALSE(fs::exists(scratch));
 }
+
+TEST_F(EditorExportTest, TheEditorIsBlockedBehindTheProgressWhileAnExportRuns) {
+    HeadlessEditor h;
+    ui::Editor& e = h.editor();
+    openMotion(h);
+    e.openExportDialog(ui::ExportKind::ImageSequence);
+    ui::ExportOptions& o = e.exportOptions();
+    o.targets[2] = dir_ / "frames";
+    o.width = 16;
+    o.height = 16;
+    ASSERT_TRUE(e.startExport());
+    h.frame();
+    h.frame();
+    ASSERT_TRUE(e.exporting());
+    const double distance = e.camera().distance;
+    const std::size_t keys = e.document().motion().keyPoses.size();
+    // Nobody serves the captures: the export waits at its first frame while keys and the
+    // wheel go to the dialog, not to the editor.
+    h.press({ui::key::Space});
+    h.press({ui::key::LeftControl, ui::key::Num0 + 2});
+    h.press({ui::key::LeftControl, ui::key::D});
+    ui::ReplayFrame wheel = h.state(e.viewport().center());
+    wheel.wheel = 3.0f;
+    h.frame(wheel);
+    h.frame();
+    EXPECT_TRUE(e.exporting());
+    EXPECT_FALSE(e.playback().playing);
+    EXPECT_EQ(e.workspace(), ui::Workspace::Motion);
+    EXPECT_EQ(e.document().motion().keyPoses.size(), keys);
+    EXPECT_EQ(e.camera().distance, distance);
+    EXPECT_TRUE(e.needsContinuousFrames());
+    // Esc cancels it.
+    h.press({ui::key::Escape});
+    runExport(h);
+    EXPECT_FALSE(e.exporting());
+    EXPECT_TRUE(listFolder(dir_).empty());
+}
