@@ -347,10 +347,10 @@ class Editor {
     long exportFrameCount() const;
     // Frames of an image sequence or a video: a capture the app is to make after this frame()
     // (nothing while none is wanted, e.g. while the worker is behind by kMaxQueuedCaptures
-    // frames). renderCapture draws the scene with the camera at the request's aspect into
-    // (0, 0, width, height) of the bound framebuffer; deliverCapture hands over its pixels
-    // (width x height RGBA8, top row first). A capture of another size is refused (the export
-    // fails with an error).
+    // frames, or by 256 MB of pixels). renderCapture draws the scene with the camera at the
+    // request's aspect into (0, 0, width, height) of the bound framebuffer; deliverCapture hands
+    // over its pixels (width x height RGBA8, top row first). A capture of another size is refused
+    // (the export fails with an error).
     std::optional<CaptureRequest> captureRequest() const;
     void renderCapture(Renderer& renderer) const;
     void deliverCapture(std::vector<std::uint8_t> rgba, int width, int height);

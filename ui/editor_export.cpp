@@ -374,8 +374,14 @@ void Editor::beginExportFrame() {
         return;
     }
     const bool frames = capturesFrames(exportKind_);
+    // The worker may fall behind by kMaxQueuedCaptures frames, and by 256 MB of pixels at most
+    // (one frame at least).
+    const std::size_t frameBytes =
+        static_cast<std::size_t>(exportWidth_) * static_cast<std::size_t>(exportHeight_) * 4;
+    const std::size_t maxQueued = std::clamp<std::size_t>(
+        (std::size_t{256} << 20) / std::max<std::size_t>(frameBytes, 1), 1, kMaxQueuedCaptures);
     if (frames && !exportCancelling_ && !exportCaptureWanted_ && exportNextFrame_ < exportFrames_ &&
-        exportJob_.pending() < kMaxQueuedCaptures) {
+        exportJob_.pending() < maxQueued) {
         seekRecordingFrame(exportNextFrame_, exportFps_);
         exportCaptureWanted_ = true;
     }
@@ -590,7 +596,13 @@ void Editor::drawExportDialog() {
     ImGui::TextUnformatted(exportKind_ == ExportKind::ImageSequence ? "Folder" : "File");
     ImGui::SameLine(90.0f * em);
     ImGui::SetNextItemWidth(320.0f * em);
-    if (ImGui::InputText("##export-file", &text)) target = text;
+    if (ImGui::InputText("##export-file", &text)) {
+        target = text;
+        // A typed .glb or .gltf chooses the format.
+        if (exportKind_ == ExportKind::Gltf)
+            if (const std::optional<ExportFormat> f = exportFormatFromPath(target))
+                o.binary = *f == ExportFormat::Glb;
+    }
     noteItem("export.file");
     ImGui::SameLine();
     const bool browse = ImGui::Button("Browse...");

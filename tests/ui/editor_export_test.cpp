@@ -597,3 +597,28 @@ TEST_F(EditorExportTest, TheEditorIsBlockedBehindTheProgressWhileAnExportRuns) {
     EXPECT_FALSE(e.exporting());
     EXPECT_TRUE(listFolder(dir_).empty());
 }
+
+TEST_F(EditorExportTest, TheFolderBrowserRefusesAFileAndTakesTheListedFolderWithoutAName) {
+    HeadlessEditor h;
+    ui::Editor& e = h.editor();
+    openMotion(h);
+    std::ofstream(dir_ / "notes.txt") << "x";
+    e.openExportDialog(ui::ExportKind::ImageSequence);
+    h.frame();
+    e.exportOptions().targets[2] = dir_ / "notes.txt";
+    ASSERT_TRUE(h.clickItem("export.browse"));
+    h.frame();
+    ASSERT_EQ(e.fileBrowser().mode(), ui::FileBrowser::Mode::Folder);
+    ASSERT_TRUE(h.clickItem("browser.confirm"));
+    EXPECT_TRUE(e.fileBrowser().visible());  // a file is not a folder
+    e.fileBrowser().setFileName("");
+    ASSERT_TRUE(h.clickItem("browser.confirm"));
+    h.frame();
+    EXPECT_FALSE(e.fileBrowser().visible());
+    EXPECT_EQ(e.exportOptions().targets[2], dir_);
+    // Exporting into a file is refused too.
+    e.exportOptions().targets[2] = dir_ / "notes.txt";
+    EXPECT_FALSE(e.startExport());
+    ASSERT_TRUE(e.errorMessage().has_value());
+    EXPECT_NE(e.errorMessage()->find("not a folder"), std::string::npos);
+}
