@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <system_error>
@@ -261,10 +262,17 @@ bool Editor::startFileExport(const fs::path& file) {
                   (gltf ? ".glb or .gltf" : ".csv"));
         return false;
     }
-    // The worker's copies: the preset and, for a motion, the meshes the editor has built.
+    // The worker's copies: the preset and, for a motion's glTF, the meshes the editor has built
+    // (a CSV holds poses alone).
     Preset preset = document_.preset();
     std::optional<SceneMeshes> meshes;
-    if (workspace_ == Workspace::Motion) {
+    if (workspace_ == Workspace::Motion && gltf) {
+        if (objectMesh_.positions.empty()) {
+            showError(
+                "Could not export to " + file.string() + ".\n\nmotion.object: " +
+                (meshError(-1).empty() ? std::string("its mesh is not built") : meshError(-1)));
+            return false;
+        }
         meshes.emplace();
         meshes->object = objectMesh_;
         const std::size_t obstacles = preset.scene ? preset.scene->obstacles.size() : 0;
@@ -315,6 +323,10 @@ bool Editor::startFrameExport(const fs::path& target) {
     if (video) {
         if (!findFfmpeg()) return refuse("ffmpeg is not installed (apt-get install ffmpeg)");
         if (fs::is_directory(target, ec)) return refuse("file: it is a folder");
+        std::string ext = target.extension().string();
+        std::transform(ext.begin(), ext.end(), ext.begin(),
+                       [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+        if (ext != ".mp4") return refuse("file: the name must end in .mp4");
     } else {
         if (fs::exists(target, ec) && !fs::is_directory(target, ec))
             return refuse("folder: it is a file, not a folder");

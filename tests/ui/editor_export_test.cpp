@@ -310,6 +310,16 @@ TEST_F(EditorExportTest, BadOptionsAreRefusedNamingTheField) {
     EXPECT_FALSE(e.startExport());
     ASSERT_TRUE(e.errorMessage().has_value());
     EXPECT_NE(e.errorMessage()->find("size"), std::string::npos);
+    h.clickItem("modal.ok");
+
+    if (ui::findFfmpeg()) {
+        e.openExportDialog(ui::ExportKind::Video);
+        e.exportOptions().targets[3] = dir_ / "out.avi";
+        e.exportOptions().width = 64;
+        EXPECT_FALSE(e.startExport());
+        ASSERT_TRUE(e.errorMessage().has_value());
+        EXPECT_NE(e.errorMessage()->find("must end in .mp4"), std::string::npos);
+    }
     EXPECT_TRUE(listFolder(dir_).empty());
 }
 
@@ -621,4 +631,35 @@ TEST_F(EditorExportTest, TheFolderBrowserRefusesAFileAndTakesTheListedFolderWith
     EXPECT_FALSE(e.startExport());
     ASSERT_TRUE(e.errorMessage().has_value());
     EXPECT_NE(e.errorMessage()->find("not a folder"), std::string::npos);
+}
+
+TEST_F(EditorExportTest, AnObstacleWithoutAMeshStopsTheGltfExportNamingIt) {
+    Preset p = ui::newPreset();
+    ShapeSpec mesh;
+    mesh.kind = ShapeKind::Mesh;
+    mesh.mesh = "missing.obj";
+    p.scene = SceneSpec{{ObstacleSpec{mesh, Vec3(3.0, 0.0, 0.0), Quat(1, 0, 0, 0)}}};
+    const fs::path presetFile = write("missing.json", p);
+    HeadlessEditor h;
+    ui::Editor& e = h.editor();
+    ASSERT_TRUE(e.open(presetFile));
+    h.frame();
+    e.openExportDialog(ui::ExportKind::Gltf);
+    e.exportOptions().targets[0] = dir_ / "out.glb";
+    EXPECT_FALSE(e.startExport());
+    EXPECT_FALSE(e.exporting());
+    ASSERT_TRUE(e.errorMessage().has_value());
+    EXPECT_NE(e.errorMessage()->find("scene.obstacles[0]"), std::string::npos) << *e.errorMessage();
+    EXPECT_NE(e.errorMessage()->find("missing.obj"), std::string::npos) << *e.errorMessage();
+    EXPECT_FALSE(fs::exists(dir_ / "out.glb"));
+    h.frame();
+    ASSERT_TRUE(h.clickItem("modal.ok"));
+    ASSERT_FALSE(e.errorMessage().has_value());
+    // A CSV holds the poses alone: it needs no meshes.
+    e.openExportDialog(ui::ExportKind::Csv);
+    e.exportOptions().targets[1] = dir_ / "out.csv";
+    ASSERT_TRUE(e.startExport());
+    runExport(h);
+    EXPECT_FALSE(e.errorMessage().has_value()) << *e.errorMessage();
+    EXPECT_EQ(readFile(dir_ / "out.csv").rfind("u,time,px,py,pz,qx,qy,qz,qw", 0), 0u);
 }
