@@ -113,6 +113,7 @@ motionlab_test(drive_tests LABEL core
 motionlab_test(export_tests LABEL core
   SOURCES
     export/export_test.cpp
+    export/bake_test.cpp
     export/gltf_test.cpp
     export/bugs_test.cpp
     export/csv_test.cpp

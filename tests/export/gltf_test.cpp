@@ -167,6 +167,19 @@ TEST(MotionGltf, TheLastSampleIsAtTheEndWhenTheRateDoesNotDivideIt) {
     expectBakedMotion(preset, out.model, 3.0, 1.9);
 }
 
+TEST(MotionGltf, ALongMotionKeepsItsFloatTimesStrictlyIncreasing) {
+    const Preset preset = loadShipped("flying-loop.json");
+    ExportSettings settings;
+    settings.fps = 10.0;
+    settings.duration = 1000.00001;  // the end and the sample at 1000 s are one float
+    const Exported out = exportMotion(preset, ExportFormat::Glb, settings);
+    EXPECT_EQ(out.result.frames, 10001);
+    expectConsistentAccessors(out.model);
+    const tinygltf::Accessor& input = out.model.accessors.at(
+        static_cast<std::size_t>(out.model.animations.at(0).samplers.at(0).input));
+    EXPECT_EQ(input.maxValues, std::vector<double>{static_cast<float>(1000.00001)});
+}
+
 TEST(MotionGltf, AccessorsFitTheirViewsAndCarryTheirDataBounds) {
     for (const char* name : {"default.json", "contact-box.json", "flying-bunny.json"}) {
         SCOPED_TRACE(name);
