@@ -17,7 +17,6 @@
 #include <cerrno>
 #include <charconv>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -489,14 +488,12 @@ int main(int argc, char** argv) {
         editor.open(preset);
         // A recording draws kWarmupFrames first, as a screenshot does (the panels lay out on
         // their second frame), then frame k of the recording in each following frame; frames
-        // is the total.
+        // is the total. (The swept volume a screenshot may wait for is never on here: it is
+        // switched on only in the UI or by a replay, and a recording takes no replay.)
         constexpr long kWarmupFrames = 2;
-        long recorded = 0;  // the recording's frames
-        if (args->recording()) {
-            recorded = args->frames > 0 ? args->frames : editor.recordingFrameCount(fps);
-            frames = kWarmupFrames + recorded;
-        }
-        long warmup = kWarmupFrames;  // more while the swept volume computes
+        if (args->recording())
+            frames =
+                kWarmupFrames + (args->frames > 0 ? args->frames : editor.recordingFrameCount(fps));
         std::vector<std::uint8_t> pixels;
         // The frames' PNG files are written on a worker while the next frame is drawn.
         std::optional<ui::SequenceWriter> writer;
@@ -560,8 +557,8 @@ int main(int argc, char** argv) {
             // A sweep that ends in this frame is drawn in it, but the panels drawn before it
             // still show it running: a screenshot then takes one more frame.
             const bool busyBefore = editor.backgroundBusy();
-            if (args->recording() && frame >= warmup)
-                editor.seekRecordingFrame(frame - warmup, fps);
+            if (args->recording() && frame >= kWarmupFrames)
+                editor.seekRecordingFrame(frame - kWarmupFrames, fps);
             ImGui::NewFrame();
             editor.frame(dt);
             ImGui::Render();
@@ -600,18 +597,9 @@ int main(int argc, char** argv) {
                     std::cout << "motionlab: wrote " << args->screenshot->string() << "\n";
                 }
             }
-            if (args->recording() && frame == warmup - 1 &&
-                (busyBefore || editor.backgroundBusy())) {
-                // Frame 0 waits for the swept volume as a screenshot does.
-                if (waitedSince < 0.0) waitedSince = glfwGetTime();
-                if (glfwGetTime() - waitedSince < kScreenshotWaitSeconds) {
-                    ++warmup;
-                    ++frames;
-                    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-                }
-            } else if (args->recording() && frame >= warmup) {
+            if (args->recording() && frame >= kWarmupFrames) {
                 ui::GlRenderer::readPixels(width, height, pixels);
-                if (!writer->put(frame - warmup, width, height, pixels))
+                if (!writer->put(frame - kWarmupFrames, width, height, pixels))
                     break;  // finish() says why
             }
             if (gCancel.load()) {
