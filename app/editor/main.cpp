@@ -494,7 +494,7 @@ int main(int argc, char** argv) {
         if (args->recording())
             frames =
                 kWarmupFrames + (args->frames > 0 ? args->frames : editor.recordingFrameCount(fps));
-        std::vector<std::uint8_t> pixels;
+        std::vector<std::uint8_t> windowPixels;  // the window read back (screenshot, recording)
         // The frames' PNG files are written on a worker while the next frame is drawn.
         std::optional<ui::SequenceWriter> writer;
         if (args->recording()) writer.emplace(frameFolder.path());
@@ -590,7 +590,7 @@ int main(int argc, char** argv) {
             }
             if (args->screenshot && frame == frames - 1) {
                 if (std::optional<std::string> error =
-                        writeWindow(*args->screenshot, width, height, pixels)) {
+                        writeWindow(*args->screenshot, width, height, windowPixels)) {
                     std::cerr << "motionlab: " << *error << "\n";
                     status = 1;
                 } else {
@@ -598,8 +598,8 @@ int main(int argc, char** argv) {
                 }
             }
             if (args->recording() && frame >= kWarmupFrames) {
-                ui::GlRenderer::readPixels(width, height, pixels);
-                if (!writer->put(frame - kWarmupFrames, width, height, pixels))
+                ui::GlRenderer::readPixels(width, height, windowPixels);
+                if (!writer->put(frame - kWarmupFrames, width, height, windowPixels))
                     break;  // finish() says why
             }
             if (gCancel.load()) {
