@@ -616,9 +616,11 @@ int main(int argc, char** argv) {
                 status = 1;
             }
             const long written = writer->written();
-            if (status == 130) std::cerr << "motionlab: cancelled after " << written << " frames\n";
+            const char* noun = written == 1 ? " frame" : " frames";
+            if (status == 130)
+                std::cerr << "motionlab: cancelled after " << written << noun << "\n";
             if (args->sequence && status == 0)
-                std::cout << "motionlab: wrote " << written << " frames to "
+                std::cout << "motionlab: wrote " << written << noun << " to "
                           << args->sequence->string() << " ("
                           << ui::sequenceFramePath("", 0).string() << " to "
                           << ui::sequenceFramePath("", written - 1).string() << ")\n";
