@@ -274,6 +274,10 @@ class Editor {
     // the Motion workspace the playhead at t = k / fps (clamped to the end time), paused; in the
     // Bugs workspace the world reset to the document's start at k = 0, then stepped (paused) to
     // round(k x stepsPerSecond / fps) steps. The next frame() builds the scene of that state.
+    // Deterministic: a seek forward steps on from the world the last seek left when nothing has
+    // changed it since (its state hash), otherwise, and backwards, the world is replayed from
+    // the start. stepsPerSecond is the playground's (clamped to 1..1000, no slow motion). A fps
+    // that is not a positive number changes nothing.
     void seekRecordingFrame(long k, double fps);
     // The frames a recording of the whole playback takes at fps: Motion: floor(endTime x fps) + 1,
     // plus one when endTime x fps is not whole (the last frame is the end); Bugs:
