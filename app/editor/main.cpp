@@ -17,7 +17,6 @@
 #include <cerrno>
 #include <charconv>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -491,15 +490,13 @@ int main(int argc, char** argv) {
         editor.open(preset);
         // A recording draws kWarmupFrames first, as a screenshot does (the panels lay out on
         // their second frame), then frame k of the recording in each following frame; frames
-        // is the total.
+        // is the total. (The swept volume a screenshot may wait for is never on here: it is
+        // switched on only in the UI or by a replay, and a recording takes no replay.)
         constexpr long kWarmupFrames = 2;
-        long recorded = 0;  // the recording's frames
-        if (args->recording()) {
-            recorded = args->frames > 0 ? args->frames : editor.recordingFrameCount(fps);
-            frames = kWarmupFrames + recorded;
-        }
-        long warmup = kWarmupFrames;  // more while the swept volume computes
-        std::vector<std::uint8_t> pixels;
+        if (args->recording())
+            frames =
+                kWarmupFrames + (args->frames > 0 ? args->frames : editor.recordingFrameCount(fps));
+        std::vector<std::uint8_t> windowPixels;  // the window read back (screenshot, recording)
         // The frames' PNG files are written on a worker while the next frame is drawn.
         std::optional<ui::SequenceWriter> writer;
         if (args->recording()) writer.emplace(frameFolder.path());
@@ -562,8 +559,8 @@ int main(int argc, char** argv) {
             // A sweep that ends in this frame is drawn in it, but the panels drawn before it
             // still show it running: a screenshot then takes one more frame.
             const bool busyBefore = editor.backgroundBusy();
-            if (args->recording() && frame >= warmup)
-                editor.seekRecordingFrame(frame - warmup, fps);
+            if (args->recording() && frame >= kWarmupFrames)
+                editor.seekRecordingFrame(frame - kWarmupFrames, fps);
             ImGui::NewFrame();
             editor.frame(dt);
             ImGui::Render();
@@ -595,25 +592,16 @@ int main(int argc, char** argv) {
             }
             if (args->screenshot && frame == frames - 1) {
                 if (std::optional<std::string> error =
-                        writeWindow(*args->screenshot, width, height, pixels)) {
+                        writeWindow(*args->screenshot, width, height, windowPixels)) {
                     std::cerr << "motionlab: " << *error << "\n";
                     status = 1;
                 } else {
                     std::cout << "motionlab: wrote " << args->screenshot->string() << "\n";
                 }
             }
-            if (args->recording() && frame == warmup - 1 &&
-                (busyBefore || editor.backgroundBusy())) {
-                // Frame 0 waits for the swept volume as a screenshot does.
-                if (waitedSince < 0.0) waitedSince = glfwGetTime();
-                if (glfwGetTime() - waitedSince < kScreenshotWaitSeconds) {
-                    ++warmup;
-                    ++frames;
-                    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-                }
-            } else if (args->recording() && frame >= warmup) {
-                ui::GlRenderer::readPixels(width, height, pixels);
-                if (!writer->put(frame - warmup, width, height, pixels))
+            if (args->recording() && frame >= kWarmupFrames) {
+                ui::GlRenderer::readPixels(width, height, windowPixels);
+                if (!writer->put(frame - kWarmupFrames, width, height, windowPixels))
                     break;  // finish() says why
             }
             // File > Export (image sequence, video): the frame it asks for, the viewport's scene
@@ -642,9 +630,11 @@ int main(int argc, char** argv) {
                 status = 1;
             }
             const long written = writer->written();
-            if (status == 130) std::cerr << "motionlab: cancelled after " << written << " frames\n";
+            const char* noun = written == 1 ? " frame" : " frames";
+            if (status == 130)
+                std::cerr << "motionlab: cancelled after " << written << noun << "\n";
             if (args->sequence && status == 0)
-                std::cout << "motionlab: wrote " << written << " frames to "
+                std::cout << "motionlab: wrote " << written << noun << " to "
                           << args->sequence->string() << " ("
                           << ui::sequenceFramePath("", 0).string() << " to "
                           << ui::sequenceFramePath("", written - 1).string() << ")\n";
