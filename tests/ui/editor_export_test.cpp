@@ -663,3 +663,30 @@ TEST_F(EditorExportTest, AnObstacleWithoutAMeshStopsTheGltfExportNamingIt) {
     EXPECT_FALSE(e.errorMessage().has_value()) << *e.errorMessage();
     EXPECT_EQ(readFile(dir_ / "out.csv").rfind("u,time,px,py,pz,qx,qy,qz,qw", 0), 0u);
 }
+
+TEST_F(EditorExportTest, AFrameThatCannotBeWrittenFailsTheExportNamingTheFile) {
+    HeadlessEditor h;
+    ui::Editor& e = h.editor();
+    openMotion(h);
+    e.playback().time = 0.75;
+    e.openExportDialog(ui::ExportKind::ImageSequence);
+    ui::ExportOptions& o = e.exportOptions();
+    o.targets[2] = dir_ / "frames";
+    o.fps = 10.0;
+    o.width = 16;
+    o.height = 16;
+    ASSERT_TRUE(e.startExport());
+    // The export's scratch folder, beside the chosen one, taken away under it.
+    const std::vector<std::string> names = listFolder(dir_);
+    ASSERT_EQ(names.size(), 1u);
+    EXPECT_EQ(names[0].rfind(".frames.export-", 0), 0u) << names[0];
+    fs::remove_all(dir_ / names[0]);
+    serveCaptures(h);
+    EXPECT_FALSE(e.exporting());
+    ASSERT_TRUE(e.errorMessage().has_value());
+    EXPECT_NE(e.errorMessage()->find((dir_ / "frames").string()), std::string::npos)
+        << *e.errorMessage();
+    EXPECT_NE(e.errorMessage()->find("frame_000000.png"), std::string::npos) << *e.errorMessage();
+    EXPECT_TRUE(listFolder(dir_).empty());
+    EXPECT_EQ(e.playback().time, 0.75);
+}
