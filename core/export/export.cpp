@@ -105,6 +105,10 @@ std::optional<ExportFormat> exportFormatFromPath(const std::filesystem::path& fi
     return std::nullopt;
 }
 
+ExportContent defaultExportContent(const Preset& preset) {
+    return preset.hasMotion() ? ExportContent::Motion : ExportContent::Bugs;
+}
+
 std::optional<FieldError> validate(const ExportSettings& settings) {
     if (auto error = rangeError("fps", settings.fps, kMinExportFps, kMaxExportFps, "a rate"))
         return error;

@@ -41,6 +41,8 @@ std::optional<ExportFormat> exportFormatFromPath(const std::filesystem::path& fi
 
 // What of the preset is exported.
 enum class ExportContent { Motion, Bugs };
+// What a preset exports unless told otherwise: its motion when it has one, else its bug world.
+ExportContent defaultExportContent(const Preset& preset);
 
 struct ExportSettings {
     ExportContent content = ExportContent::Motion;

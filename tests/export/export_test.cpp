@@ -56,6 +56,14 @@ TEST(ExportFormat, ComesFromTheExtensionWhateverItsCase) {
     EXPECT_EQ(exportFormatFromPath("x.gltf.bak"), std::nullopt);
 }
 
+TEST(ExportContentDefault, IsTheMotionWhenThereIsOneElseTheBugs) {
+    EXPECT_EQ(defaultExportContent(loadShipped("default.json")), ExportContent::Motion);
+    EXPECT_EQ(defaultExportContent(loadShipped("forest.json")), ExportContent::Bugs);
+    Preset both = loadShipped("default.json");
+    both.bugs = loadShipped("forest.json").bugs;
+    EXPECT_EQ(defaultExportContent(both), ExportContent::Motion);
+}
+
 TEST(ExportSettingsRules, NameTheFieldOfTheFirstProblem) {
     EXPECT_EQ(validate(ExportSettings{}), std::nullopt);
     const auto fieldOf = [](const ExportSettings& settings) {
