@@ -147,14 +147,16 @@ motionlab_test(ui_tests LABEL ui
     support/alloc_counter.cpp
     ui/sweep_job_test.cpp
     ui/editor_sweep_test.cpp
-  LIBRARIES motionlab_ui)
+    ui/recording_test.cpp
+    ui/video_test.cpp
+  LIBRARIES motionlab_ui PkgConfig::STB)
 # The playground's recording is checked against motionlab-cli simulate.
 target_compile_definitions(ui_tests PRIVATE MOTIONLAB_CLI_PATH="$<TARGET_FILE:motionlab-cli>")
 add_dependencies(ui_tests motionlab-cli)
 
 # End to end: the real editor under xvfb-run (the test starts it), driven by a replay script.
 motionlab_test(editor_e2e_tests LABEL e2e
-  SOURCES ui/editor_e2e_test.cpp
+  SOURCES ui/editor_e2e_test.cpp ui/recording_e2e_test.cpp
   LIBRARIES motionlab_ui PkgConfig::STB nlohmann_json::nlohmann_json)
 target_compile_definitions(editor_e2e_tests PRIVATE
   MOTIONLAB_EDITOR_PATH="$<TARGET_FILE:motionlab>")
