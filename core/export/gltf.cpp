@@ -120,8 +120,9 @@ class ModelBuilder {
         return index;
     }
 
-    // The model as glTF JSON (its buffer a base64 data URI) or as GLB; pads the buffer to 4.
-    std::string write(bool binary) {
+    // The model as glTF JSON (its buffer a base64 data URI) or as GLB into result.bytes; pads
+    // the buffer to 4. Sets result.error when tinygltf fails.
+    void write(bool binary, ExportResult& result) {
         std::vector<unsigned char>& data = model.buffers[0].data;
         data.resize((data.size() + 3) / 4 * 4);
         if (data.empty()) model.buffers.clear();
@@ -132,8 +133,11 @@ class ModelBuilder {
                             256 * (model.nodes.size() + model.accessors.size()) + 4096);
         std::ostream out(&output);
         tinygltf::TinyGLTF writer;
-        writer.WriteGltfSceneToStream(&model, out, !binary, binary);
-        return std::move(output.text);
+        if (!writer.WriteGltfSceneToStream(&model, out, !binary, binary) || !out) {
+            result.error = "tinygltf could not write the model";
+            return;
+        }
+        result.bytes = std::move(output.text);
     }
 
     tinygltf::Model model;
@@ -441,7 +445,7 @@ void writeMotionGltf(const Motion& motion, const MotionSamples& samples, const S
     }
     result.frames = samples.count;
     result.nodes = builder.model.nodes.size();
-    result.bytes = builder.write(binary);
+    builder.write(binary, result);
 }
 
 // [SECTION] Bugs
@@ -577,7 +581,7 @@ void writeBugsGltf(const BugWorldSpec& spec, const BugKeys& keys, bool binary,
     }
     result.frames = keys.count;
     result.nodes = builder.model.nodes.size();
-    result.bytes = builder.write(binary);
+    builder.write(binary, result);
 }
 
 }  // namespace motionlab
