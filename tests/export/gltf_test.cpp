@@ -190,6 +190,34 @@ TEST(MotionGltf, AccessorsFitTheirViewsAndCarryTheirDataBounds) {
     }
 }
 
+TEST(MotionGltf, AMeshOfMoreThan65535VerticesHasUnsignedIntIndices) {
+    Preset preset = loadShipped("default.json");
+    ShapeSpec sphere;
+    sphere.kind = ShapeKind::Sphere;
+    sphere.radius = 0.5;
+    sphere.subdivision = 7;  // 163,842 vertices
+    preset.object = sphere;
+    ExportSettings settings;
+    settings.keyPoses = false;
+    const Exported out = exportMotion(preset, ExportFormat::Glb, settings);
+    expectConsistentAccessors(out.model);
+    const tinygltf::Primitive& primitive = out.model.meshes.at(0).primitives.at(0);
+    const tinygltf::Accessor& positions =
+        out.model.accessors.at(static_cast<std::size_t>(primitive.attributes.at("POSITION")));
+    const tinygltf::Accessor& indices =
+        out.model.accessors.at(static_cast<std::size_t>(primitive.indices));
+    EXPECT_EQ(positions.count, 163842u);
+    EXPECT_EQ(indices.componentType, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT);
+    EXPECT_EQ(indices.count, 3u * 327680u);
+    // The small meshes keep 16-bit indices.
+    const tinygltf::Model dart =
+        exportMotion(loadShipped("default.json"), ExportFormat::Glb, {}).model;
+    EXPECT_EQ(
+        dart.accessors.at(static_cast<std::size_t>(dart.meshes.at(0).primitives.at(0).indices))
+            .componentType,
+        TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+}
+
 TEST(MotionGltf, ObstaclesAreStaticMeshNodesAtTheirPoses) {
     for (const char* name : {"contact-box.json", "flying-bunny.json"}) {
         SCOPED_TRACE(name);
