@@ -3,6 +3,9 @@
 // [SECTION] Writing
 #include "output.h"
 
+#include <unistd.h>
+
+#include <iostream>
 #include <ostream>
 
 #include "text/format.h"
@@ -65,6 +68,29 @@ bool ChunkedOutput::finish(std::ostream& err) {
         err << "error: could not write the output\n";
         return false;
     }
+    return true;
+}
+
+ProgressBar::ProgressBar(std::ostream& err, std::string_view label)
+    : err_(err), label_(label), terminal_(&err == &std::cerr && isatty(STDERR_FILENO) == 1) {}
+
+ProgressBar::~ProgressBar() {
+    if (drawn_) err_ << '\n' << std::flush;
+}
+
+bool ProgressBar::operator()(double fraction) {
+    if (!terminal_) return true;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - start_ < std::chrono::seconds(1)) return true;
+    const int percent = static_cast<int>(fraction * 100.0);
+    if (drawn_ && percent == percent_) return true;
+    constexpr int kWidth = 40;
+    const int filled = percent * kWidth / 100;
+    err_ << '\r' << label_ << " [" << std::string(static_cast<std::size_t>(filled), '#')
+         << std::string(static_cast<std::size_t>(kWidth - filled), ' ') << "] " << percent << "%"
+         << std::flush;
+    drawn_ = true;
+    percent_ = percent;
     return true;
 }
 

@@ -1,10 +1,12 @@
 // What the commands print with: the JSON and CSV writers of vectors, quaternions and names, the
-// hemisphere of consecutive rotations, and the writing of the output to the stream. Numbers go
-// through text::appendNumber (text/format.h), the one shortest-round-trip writer.
+// hemisphere of consecutive rotations, the writing of the output to the stream, and the progress
+// bar of long commands. Numbers go through text::appendNumber (text/format.h), the one
+// shortest-round-trip writer.
 // [SECTION] Values
 // [SECTION] Writing
 #pragma once
 
+#include <chrono>
 #include <cstddef>
 #include <ostream>
 #include <string>
@@ -71,6 +73,27 @@ class ChunkedOutput {
   private:
     static constexpr std::size_t kChunk = std::size_t{1} << 20;
     std::ostream& out_;
+};
+
+// A progress bar on standard error, drawn once the work has run a second and only when
+// standard error is a terminal (logs and pipes stay clean): "\r" updates, a newline at the end.
+// Its call operator is a progress callback (fraction 0 to 1) that never cancels.
+class ProgressBar {
+  public:
+    // label: the word before the bar ("sweep", "export"), of static storage.
+    ProgressBar(std::ostream& err, std::string_view label);
+    ~ProgressBar();
+    ProgressBar(const ProgressBar&) = delete;
+    ProgressBar& operator=(const ProgressBar&) = delete;
+    bool operator()(double fraction);
+
+  private:
+    std::ostream& err_;
+    std::string_view label_;
+    bool terminal_;
+    bool drawn_ = false;
+    int percent_ = -1;
+    std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
 }  // namespace motionlab::cli

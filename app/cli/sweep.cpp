@@ -1,10 +1,6 @@
 // sweep: the volume the preset's moving object sweeps along the motion eval samples, its area,
 // and optionally its boundary as an OBJ file (docs/sweep.md).
-#include <unistd.h>
-
-#include <chrono>
 #include <cstdio>
-#include <iostream>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -25,39 +21,6 @@ namespace motionlab::cli {
 namespace {
 
 using text::appendNumber;
-
-// A progress bar on standard error, drawn once the sweep has run a second and only when
-// standard error is a terminal (logs and pipes stay clean): "\r" updates, a newline at the end.
-class ProgressBar {
-  public:
-    explicit ProgressBar(std::ostream& err)
-        : err_(err), terminal_(&err == &std::cerr && isatty(STDERR_FILENO) == 1) {}
-    ~ProgressBar() {
-        if (drawn_) err_ << '\n' << std::flush;
-    }
-    bool operator()(double fraction) {
-        if (!terminal_) return true;
-        const auto now = std::chrono::steady_clock::now();
-        if (now - start_ < std::chrono::seconds(1)) return true;
-        const int percent = static_cast<int>(fraction * 100.0);
-        if (drawn_ && percent == percent_) return true;
-        constexpr int kWidth = 40;
-        const int filled = percent * kWidth / 100;
-        err_ << "\rsweep [" << std::string(static_cast<std::size_t>(filled), '#')
-             << std::string(static_cast<std::size_t>(kWidth - filled), ' ') << "] " << percent
-             << "%" << std::flush;
-        drawn_ = true;
-        percent_ = percent;
-        return true;
-    }
-
-  private:
-    std::ostream& err_;
-    bool terminal_;
-    bool drawn_ = false;
-    int percent_ = -1;
-    std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-};
 
 // The sweep's error with the field the user sets: --voxel for the voxel's problems, the
 // preset's motion.object for the mesh's.
@@ -102,7 +65,7 @@ int runSweep(const Arguments& args, std::ostream& out, std::ostream& err) {
     settings.method = method;
     SweepResult result;
     {
-        ProgressBar bar(err);
+        ProgressBar bar(err, "sweep");
         result = sweepVolume(scene->object, motion.path(), settings,
                              [&bar](double fraction) { return bar(fraction); });
     }
