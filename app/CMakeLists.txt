@@ -16,9 +16,11 @@ add_library(motionlab_cli STATIC
   cli/contact.cpp
   cli/warp.cpp
   cli/sweep.cpp
+  cli/export.cpp
 )
 target_include_directories(motionlab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-target_link_libraries(motionlab_cli PUBLIC motionlab_preset PRIVATE motionlab_drive motionlab_export motionlab_options)
+target_link_libraries(motionlab_cli PUBLIC motionlab_preset PRIVATE motionlab_drive motionlab_export motionlab_options
+  nlohmann_json::nlohmann_json)
 
 add_executable(motionlab-cli cli/main.cpp)
 target_link_libraries(motionlab-cli PRIVATE motionlab_cli motionlab_options)

@@ -14,6 +14,7 @@ const std::vector<Command>& commands() {
         contactCommand(),   // contact.cpp
         warpCommand(),      // warp.cpp
         sweepCommand(),     // sweep.cpp
+        exportCommand(),    // export.cpp
     };
     return table;
 }

@@ -22,5 +22,6 @@ Command simulateCommand();
 Command contactCommand();
 Command warpCommand();
 Command sweepCommand();
+Command exportCommand();
 
 }  // namespace motionlab::cli
