@@ -117,6 +117,24 @@ motionlab_test(cli_tests LABEL cli
 target_compile_definitions(cli_tests PRIVATE MOTIONLAB_CLI_PATH="$<TARGET_FILE:motionlab-cli>")
 add_dependencies(cli_tests motionlab-cli)
 
+# The Khronos glTF validator (npm gltf-validator, installed by scripts/deps.sh into the build
+# tree) on what motionlab-cli exports, run with node through tests/export/validate-gltf.js. A
+# missing node or validator fails the tests, with a message saying to run scripts/deps.sh.
+find_program(MOTIONLAB_NODE node)
+if(NOT MOTIONLAB_NODE)
+  set(MOTIONLAB_NODE "")
+endif()
+set(MOTIONLAB_GLTF_VALIDATOR_DIR "${PROJECT_SOURCE_DIR}/build/tools/gltf-validator" CACHE PATH
+  "The folder scripts/deps.sh installs the npm package gltf-validator into")
+motionlab_test(gltf_validator_tests LABEL cli TIMEOUT 300
+  SOURCES cli/gltf_validator_test.cpp
+  LIBRARIES)
+target_compile_definitions(gltf_validator_tests PRIVATE
+  MOTIONLAB_CLI_PATH="$<TARGET_FILE:motionlab-cli>"
+  MOTIONLAB_NODE_PATH="${MOTIONLAB_NODE}"
+  MOTIONLAB_GLTF_VALIDATOR_DIR="${MOTIONLAB_GLTF_VALIDATOR_DIR}")
+add_dependencies(gltf_validator_tests motionlab-cli)
+
 # The editor's logic, headless: Dear ImGui without a backend, the null renderer.
 motionlab_test(ui_tests LABEL ui
   SOURCES
