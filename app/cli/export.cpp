@@ -6,13 +6,13 @@
 #include <ostream>
 #include <set>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
 #include "cli.h"
 #include "commands.h"
 #include "export/export.h"
-#include "motion/limits.h"
 #include "motion_options.h"
 #include "output.h"
 #include "preset/preset.h"
@@ -24,10 +24,6 @@ namespace motionlab::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-// The largest --steps: the bug world's simulated steps (validate(ExportSettings) has the last
-// word on what one export may hold).
-constexpr long long kMaxStepsOption = 1'000'000'000;
 
 // One file to write: the option that named it, its path and its format.
 struct Target {
@@ -78,12 +74,23 @@ std::optional<std::string> missingFolder(const std::string& file) {
     return "cannot write " + file + ": the folder " + parent.string() + " does not exist";
 }
 
-// The settings' field as the option that sets it.
-std::string optionOfField(const std::string& field) {
-    if (field == "fps") return "--fps";
-    if (field == "duration") return "--duration";
-    if (field == "steps") return "--steps";
-    return field;
+// The settings' field as the option that sets it ("fps": "--fps"), or empty for a field that
+// no option sets.
+std::string optionOfField(std::string_view field) {
+    for (const std::string_view name : {"fps", "duration", "steps"})
+        if (field == name) return "--" + std::string(name);
+    return {};
+}
+
+// An export's error about its settings ("fps: the motion's 1e+06 s at 1000 samples per second
+// are over the limit ..."), as the option that sets them, or nothing for any other error (a
+// file that cannot be written).
+std::optional<std::string> settingsError(const std::string& error) {
+    const std::size_t colon = error.find(": ");
+    if (colon == std::string::npos) return std::nullopt;
+    const std::string option = optionOfField(std::string_view(error).substr(0, colon));
+    if (option.empty()) return std::nullopt;
+    return option + error.substr(colon);
 }
 
 // {"file":..,"format":..,"content":..,"frames":N,"nodes":N,"bytes":N} ("nodes" for glTF only).
@@ -112,12 +119,9 @@ int runExport(const Arguments& args, std::ostream& out, std::ostream& err) {
     const std::vector<Target> files = targets(args);
     ExportSettings settings;
     settings.fps = numberOption(args, "fps", kMinExportFps, kMaxExportFps).value_or(settings.fps);
-    settings.duration = numberOption(args, "duration", 0.0, kMaxKeyTime);
-    if (settings.duration && !(*settings.duration > 0.0))
-        throw UsageError("--duration must be > 0, got '" + args.options.find("duration")->second +
-                         "'");
+    settings.duration = numberOption(args, "duration", kMinExportDuration, kMaxExportDuration);
     if (hasOption(args, "steps"))
-        settings.steps = integerOption(args, "steps", 0, 0, kMaxStepsOption);
+        settings.steps = integerOption(args, "steps", 0, 0, kMaxExportSteps);
     if (settings.steps && settings.duration)
         throw UsageError("--steps and --duration exclude each other");
     settings.keyPoses = !hasOption(args, "no-keyposes");
@@ -125,8 +129,10 @@ int runExport(const Arguments& args, std::ostream& out, std::ostream& err) {
     std::optional<std::string> content;
     if (hasOption(args, "content"))
         content = choiceOption(args, "content", "motion", {"motion", "bugs"});
-    if (const std::optional<FieldError> error = validate(settings))
-        throw UsageError(optionOfField(error->field) + ": " + error->message);
+    if (const std::optional<FieldError> error = validate(settings)) {
+        const std::string option = optionOfField(error->field);
+        throw UsageError((option.empty() ? error->field : option) + ": " + error->message);
+    }
     const SubdivisionOverrides overrides = readOverrides(args);
 
     std::optional<Preset> preset = load(args, err);
@@ -194,11 +200,18 @@ int runExport(const Arguments& args, std::ostream& out, std::ostream& err) {
         for (const std::string& warning : result.warnings)
             if (warned.insert(warning).second) err << "warning: " << warning << '\n';
         if (!result.ok()) {
-            err << "error: " << (result.cancelled ? "the export was cancelled" : result.error)
-                << '\n';
+            // Settings over the limits of one export are the caller's to lower: exit 2, like
+            // withinLimits; any other failure (the file cannot be written) is exit 1.
+            const std::optional<std::string> settings = settingsError(result.error);
+            if (settings) {
+                err << "error: " << presetLabel(args) << ": " << *settings << '\n';
+            } else {
+                err << "error: " << (result.cancelled ? "the export was cancelled" : result.error)
+                    << '\n';
+            }
             for (const std::string& file : written)
                 err << "note: " << file << " was written\n";
-            return kExitFailure;
+            return settings ? kExitUsage : kExitFailure;
         }
         written.push_back(target.file);
         appendFileLine(text, target, settings.content, result);
@@ -235,8 +248,10 @@ constexpr std::string_view kDetails =
     "   \"nodes\":M,\"bytes\":B}\n"
     "frames: the baked samples (motion) or recorded states (bugs); nodes: the glTF nodes (not\n"
     "for CSV); bytes: the file's size. The lines are printed once every file is\n"
-    "written; warnings go to standard error. Exit 2 for a bad option or preset, 1 when a file\n"
-    "cannot be built or written (its folder must exist). A progress bar is drawn on standard\n"
+    "written; warnings go to standard error. Exit 2 for a bad option or preset, or an export\n"
+    "over the limits of one (5,000,000 samples of a motion; 50,000,000 values of a bug world:\n"
+    "the message says which option lowers it); 1 when a file cannot be written (its folder\n"
+    "must exist). A progress bar is drawn on standard\n"
     "error when it is a terminal and the export runs longer than a second.\n";
 
 }  // namespace

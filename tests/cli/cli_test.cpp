@@ -1812,15 +1812,6 @@ CsvTable parseCsv(const std::string& text) {
     return table;
 }
 
-// The JSON lines export prints, one per file.
-std::vector<json> jsonLines(const std::string& text) {
-    std::vector<json> lines;
-    std::istringstream in(text);
-    for (std::string line; std::getline(in, line);)
-        lines.push_back(json::parse(line));
-    return lines;
-}
-
 // The little-endian 32-bit word at offset of bytes.
 std::uint32_t word(const std::string& bytes, std::size_t offset) {
     std::uint32_t w = 0;
@@ -1900,7 +1891,8 @@ TEST_F(CliTest, ExportCsvOfAMotionIsEvalAtTheSameTimes) {
         ASSERT_EQ(table.rows[k].size(), 9u);
         const double t = table.rows[k][1];
         EXPECT_NEAR(t, k == 80 ? 3.3 : static_cast<double>(k) / 24.0, 1e-12) << k;
-        times += (k == 0 ? "" : ",") + text::formatNumber(t);
+        if (k > 0) times += ',';
+        times += text::formatNumber(t);
     }
     EXPECT_EQ(table.rows.front()[0], 0.0);
     EXPECT_EQ(table.rows.back()[0], 1.0);
@@ -1945,7 +1937,8 @@ TEST_F(CliTest, ExportRefusesBadOptionsNamingThem) {
         {{"export", motion, "--gltf", out, "--fps", "0"}, "--fps must be a number from 1 to 1000"},
         {{"export", motion, "--gltf", out, "--fps", "1001"}, "--fps must be a number from 1"},
         {{"export", motion, "--gltf", out, "--fps", "nan"}, "--fps must be a number"},
-        {{"export", motion, "--gltf", out, "--duration", "0"}, "--duration must be > 0"},
+        {{"export", motion, "--gltf", out, "--duration", "0"},
+         "--duration must be a number from 0.001 to 1e+06, got '0'"},
         {{"export", motion, "--gltf", out, "--duration", "-1"}, "--duration must be a number"},
         {{"export", motion, "--gltf", out, "--duration", "inf"}, "--duration must be a number"},
         {{"export", bugs, "--gltf", out, "--steps", "-1"}, "--steps"},
@@ -1959,6 +1952,14 @@ TEST_F(CliTest, ExportRefusesBadOptionsNamingThem) {
         {{"export", bugs, "--gltf", out, "--content", "motion"}, "has no motion section"},
         {{"export", motion, "--gltf", out, "--content", "bugs"}, "has no bugs section"},
         {{"export", (dir_ / "missing.json").string(), "--gltf", out}, "missing.json"},
+        // Over the limits of one export: refused before anything is built, naming the preset
+        // and the option that lowers it.
+        {{"export", motion, "--csv", csv, "--duration", "1000000", "--fps", "1000"},
+         "error: " + motion +
+             ": --fps: the motion's 1e+06 s at 1000 samples per second are "
+             "over the limit of 5000000 samples of one export"},
+        {{"export", bugs, "--gltf", out, "--steps", "1000000000"},
+         "error: " + bugs + ": --steps: 1000000001 states of "},
     };
     for (const Case& c : cases) {
         std::string where;
@@ -2016,4 +2017,51 @@ TEST_F(CliTest, ExportWarnsAboutOptionsThatChangeNothing) {
                                (dir_ / "m.csv").string(), "--no-keyposes"});
     ASSERT_EQ(csv.exitCode, 0) << csv.err;
     EXPECT_NE(csv.err.find("warning: --no-keyposes is used only"), std::string::npos) << csv.err;
+}
+
+TEST_F(CliTest, ExportCsvOfABugWorldIsSimulatesStates) {
+    // Every 3rd step (60 steps a second at 20 states a second) and the last, as simulate
+    // --every 3 prints them; --duration 1 is 60 steps.
+    const fs::path csv = dir_ / "bugs.csv";
+    const std::string file = preset("forest.json");
+    const RunResult r =
+        run({"export", file, "--csv", csv.string(), "--fps", "20", "--duration", "1"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const json line = json::parse(r.out);
+    EXPECT_EQ(line.at("content"), "bugs");
+    EXPECT_EQ(line.at("frames"), 21);
+    const RunResult s = run({"simulate", file, "--steps", "60", "--every", "3"});
+    ASSERT_EQ(s.exitCode, 0) << s.err;
+    std::vector<json> states = jsonLines(s.out);
+    states.pop_back();  // the summary
+    ASSERT_EQ(states.size(), 21u);
+
+    const CsvTable table = parseCsv(readFile(csv));
+    ASSERT_TRUE(table.header.starts_with("step,time,id,x,y,heading,vx,vy,omega,out,foot0_x,"))
+        << table.header;
+    const std::size_t bugs = states[0].at("bugs").size();
+    const std::size_t legs = states[0]["bugs"][0].at("feet").size();
+    ASSERT_EQ(table.rows.size(), states.size() * bugs);
+    std::size_t row = 0;
+    for (const json& state : states) {
+        for (const json& bug : state.at("bugs")) {
+            const std::vector<double>& x = table.rows[row++];
+            ASSERT_EQ(x.size(), 10 + 4 * legs);
+            const double step = state.at("step").get<double>();
+            EXPECT_EQ(x[0], step);
+            EXPECT_EQ(x[1], step / 60.0);
+            EXPECT_EQ(x[2], bug.at("id").get<double>());
+            const char* fields[] = {"x", "y", "heading", "vx", "vy", "omega"};
+            for (std::size_t c = 0; c < 6; ++c)
+                EXPECT_EQ(x[3 + c], bug.at(fields[c]).get<double>()) << fields[c] << " " << row;
+            EXPECT_EQ(x[9], bug.at("out").get<bool>() ? 1.0 : 0.0);
+            for (std::size_t k = 0; k < legs; ++k) {
+                const json& foot = bug["feet"][k];
+                EXPECT_EQ(x[10 + 4 * k], foot.at("x").get<double>());
+                EXPECT_EQ(x[11 + 4 * k], foot.at("y").get<double>());
+                EXPECT_EQ(x[12 + 4 * k], foot.at("z").get<double>());
+                EXPECT_EQ(x[13 + 4 * k], foot.at("down").get<bool>() ? 1.0 : 0.0);
+            }
+        }
+    }
 }

@@ -9,11 +9,14 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "cli.h"
@@ -97,6 +100,65 @@ void expectFiniteCsv(const std::string& text, const std::string& where) {
             EXPECT_TRUE(ec == std::errc() && ptr == line.data() + end && std::isfinite(v))
                 << where << ": " << line;
             begin = end + 1;
+        }
+    }
+}
+
+// The bytes of a base64 text (RFC 4648, with padding).
+std::string decodeBase64(std::string_view text) {
+    auto value = [](char c) -> int {
+        if (c >= 'A' && c <= 'Z') return c - 'A';
+        if (c >= 'a' && c <= 'z') return c - 'a' + 26;
+        if (c >= '0' && c <= '9') return c - '0' + 52;
+        if (c == '+') return 62;
+        if (c == '/') return 63;
+        return -1;
+    };
+    std::string bytes;
+    unsigned bits = 0;
+    int count = 0;
+    for (const char c : text) {
+        const int v = value(c);
+        if (v < 0) break;  // '=' padding ends it
+        bits = (bits << 6) | static_cast<unsigned>(v);
+        count += 6;
+        if (count >= 8) {
+            count -= 8;
+            bytes.push_back(static_cast<char>((bits >> count) & 0xFF));
+        }
+    }
+    return bytes;
+}
+
+// An exported .gltf: every number of its JSON finite, and every float of its embedded buffer
+// that an accessor reads (componentType FLOAT) finite.
+void expectFiniteGltf(const fs::path& file, const std::string& where) {
+    std::ifstream in(file, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    const json doc = json::parse(text.str(), nullptr, false);
+    ASSERT_FALSE(doc.is_discarded()) << where << ": not JSON";
+    expectFinite(doc, where);
+    const std::string uri = doc.at("buffers").at(0).at("uri").get<std::string>();
+    const std::string prefix = "data:application/octet-stream;base64,";
+    ASSERT_TRUE(uri.starts_with(prefix)) << where;
+    const std::string buffer = decodeBase64(std::string_view(uri).substr(prefix.size()));
+    ASSERT_EQ(buffer.size(), doc["buffers"][0].at("byteLength").get<std::size_t>()) << where;
+    constexpr int kFloat = 5126;
+    for (const json& accessor : doc.at("accessors")) {
+        if (accessor.at("componentType").get<int>() != kFloat) continue;
+        const json& view = doc.at("bufferViews").at(accessor.at("bufferView").get<std::size_t>());
+        const std::size_t viewBegin = view.value("byteOffset", std::size_t{0});
+        const std::size_t begin = viewBegin + accessor.value("byteOffset", std::size_t{0});
+        const std::size_t end = viewBegin + view.at("byteLength").get<std::size_t>();
+        ASSERT_LE(end, buffer.size()) << where;
+        for (std::size_t at = begin; at + 4 <= end; at += 4) {
+            float f = 0.0f;
+            std::memcpy(&f, buffer.data() + at, 4);
+            if (!std::isfinite(f)) {
+                ADD_FAILURE() << where << ": a float that is not finite at byte " << at;
+                return;
+            }
         }
     }
 }
@@ -388,14 +450,38 @@ TEST_F(FiniteOutput, EveryCommandPrintsFiniteNumbersForValidMotionsAtTheBounds) 
             {"analyze", file, "--samples", "7"},
         };
         if (screw) calls.push_back({"contact", file});
+        // The export at 5 samples a second, when that is at most 5,000 samples.
+        const std::optional<double> lastTime = preset.motion.keyPoses.back().time;
+        const std::string csv = (dir_ / "export.csv").string();
+        const std::string gltf = (dir_ / "export.gltf").string();
+        if (!lastTime || *lastTime <= 1000.0) {
+            calls.push_back({"export", file, "--csv", csv, "--gltf", gltf, "--fps", "5"});
+            if (!lastTime) calls.push_back({"export", file, "--gltf", gltf, "--duration", "0.001"});
+        }
         for (const std::vector<std::string>& call : calls) {
             std::string where = "preset " + std::to_string(n) + ":";
             for (const std::string& a : call)
                 where += " " + a;
             const Output r = runCli(call);
+            // An export over its limits (key times closer than a float tells apart) is refused
+            // with the option that lowers it, exit 2.
+            if (call[0] == "export" && r.exitCode == 2 &&
+                r.err.find(": --fps: ") != std::string::npos) {
+                EXPECT_EQ(r.out, "") << where;
+                continue;
+            }
             ASSERT_EQ(r.exitCode, 0) << where << "\n" << r.err;
             if (call[0] == "validate") continue;
-            if (call.back() == "csv") {
+            if (call[0] == "export") {
+                expectFiniteJson(r.out, where, true);
+                if (std::find(call.begin(), call.end(), csv) != call.end()) {
+                    std::ifstream in(csv);
+                    std::stringstream text;
+                    text << in.rdbuf();
+                    expectFiniteCsv(text.str(), where + " (the CSV)");
+                }
+                expectFiniteGltf(gltf, where + " (the glTF)");
+            } else if (call.back() == "csv") {
                 expectFiniteCsv(r.out, where);
             } else {
                 expectFiniteJson(r.out, where);

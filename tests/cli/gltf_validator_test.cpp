@@ -150,7 +150,7 @@ TEST_F(GltfValidatorTest, AnExportedBugWorldHasNoErrorsAndNoWarnings) {
 }
 
 TEST_F(GltfValidatorTest, AnExportedForestHasNoErrorsAndNoWarnings) {
-    exportAndValidate("forest.json", {"--steps", "120"});
+    exportAndValidate("forest.json", {});
 }
 
 TEST_F(GltfValidatorTest, AMeshWithObstaclesHasNoErrorsAndNoWarnings) {
