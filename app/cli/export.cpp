@@ -238,21 +238,24 @@ constexpr std::string_view kDetails =
     "(--no-obstacles drops them). OBJ files are read relative to the preset's folder (the\n"
     "working folder for -). CSV: u,time,px,py,pz,qx,qy,qz,qw, one row per sample, the\n"
     "editor's axes.\n\n"
-    "Bugs: one node per bug (body, head) and per foot; step s at time s / 60 s; --steps N\n"
+    "Bugs: one node per bug (its body, the head a child) and per foot, the trees and the ring\n"
+    "static; the world stepped as simulate steps it, step s at time s / 60 s; --steps N\n"
     "(default 600) or --duration SECONDS (steps = round(SECONDS x 60)); a state every\n"
-    "round(60 / fps) steps. CSV: one row per bug and recorded step, the bug world's axes.\n\n"
+    "round(60 / fps) steps and the last. CSV: one row per recorded state and bug,\n"
+    "step,time,id,x,y,heading,vx,vy,omega,out, then foot<k>_x,_y,_z,_down for each foot: the\n"
+    "bug world's axes (z up), simulate's numbers.\n\n"
     "output: one line per file written,\n"
     "  "
     "{\"file\":F,\"format\":\"gltf\"|\"glb\"|\"csv\",\"content\":\"motion\"|\"bugs\",\"frames\":N,"
     "\n"
     "   \"nodes\":M,\"bytes\":B}\n"
     "frames: the baked samples (motion) or recorded states (bugs); nodes: the glTF nodes (not\n"
-    "for CSV); bytes: the file's size. The lines are printed once every file is\n"
-    "written; warnings go to standard error. Exit 2 for a bad option or preset, or an export\n"
-    "over the limits of one (5,000,000 samples of a motion; 50,000,000 values of a bug world:\n"
-    "the message says which option lowers it); 1 when a file cannot be written (its folder\n"
-    "must exist). A progress bar is drawn on standard\n"
-    "error when it is a terminal and the export runs longer than a second.\n";
+    "for CSV); bytes: the file's size. The lines are printed once every file is written;\n"
+    "warnings go to standard error. Exit 2 for a bad option or preset, or an export over the\n"
+    "limits of one (5,000,000 samples of a motion; 50,000,000 values of a bug world: the\n"
+    "message says which option lowers it); 1 when a file cannot be written (its folder must\n"
+    "exist). A progress bar is drawn on standard error when it is a terminal and the export\n"
+    "runs longer than a second.\n";
 
 }  // namespace
 
