@@ -2019,7 +2019,7 @@ TEST_F(CliTest, ExportWarnsAboutOptionsThatChangeNothing) {
     EXPECT_NE(csv.err.find("warning: --no-keyposes is used only"), std::string::npos) << csv.err;
 }
 
-TEST_F(CliTest, ExportCsvOfABugWorldIsSimulatesStates) {
+TEST_F(CliTest, ExportCsvOfABugWorldIsSimulateAtTheSameSteps) {
     // Every 3rd step (60 steps a second at 20 states a second) and the last, as simulate
     // --every 3 prints them; --duration 1 is 60 steps.
     const fs::path csv = dir_ / "bugs.csv";
@@ -2064,4 +2064,16 @@ TEST_F(CliTest, ExportCsvOfABugWorldIsSimulatesStates) {
             }
         }
     }
+}
+
+TEST_F(CliTest, ExportTakesExtensionsInAnyCaseAndPrintsAnyFileNameAsJson) {
+    const fs::path file = dir_ / "we\"ird \\ name.GLB";
+    const RunResult r = run({"export", preset("two-poses.json"), "--gltf", file.string(), "--fps",
+                             "10", "--duration", "1"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const json line = json::parse(r.out);
+    EXPECT_EQ(line.at("file"), file.string());
+    EXPECT_EQ(line.at("format"), "glb");
+    EXPECT_EQ(line.at("frames"), 11);  // 0 to 1 s at 10 a second
+    EXPECT_EQ(readFile(file).substr(0, 4), "glTF");
 }
