@@ -71,6 +71,8 @@ std::optional<std::string> missingFolder(const std::string& file) {
     const fs::path parent = fs::path(file).parent_path();
     std::error_code ec;
     if (parent.empty() || fs::is_directory(parent, ec)) return std::nullopt;
+    if (fs::exists(parent, ec))
+        return "cannot write " + file + ": " + parent.string() + " is not a folder";
     return "cannot write " + file + ": the folder " + parent.string() + " does not exist";
 }
 
@@ -202,16 +204,16 @@ int runExport(const Arguments& args, std::ostream& out, std::ostream& err) {
         if (!result.ok()) {
             // Settings over the limits of one export are the caller's to lower: exit 2, like
             // withinLimits; any other failure (the file cannot be written) is exit 1.
-            const std::optional<std::string> settings = settingsError(result.error);
-            if (settings) {
-                err << "error: " << presetLabel(args) << ": " << *settings << '\n';
+            const std::optional<std::string> limit = settingsError(result.error);
+            if (limit) {
+                err << "error: " << presetLabel(args) << ": " << *limit << '\n';
             } else {
                 err << "error: " << (result.cancelled ? "the export was cancelled" : result.error)
                     << '\n';
             }
             for (const std::string& file : written)
                 err << "note: " << file << " was written\n";
-            return settings ? kExitUsage : kExitFailure;
+            return limit ? kExitUsage : kExitFailure;
         }
         written.push_back(target.file);
         appendFileLine(text, target, settings.content, result);

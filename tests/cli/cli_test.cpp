@@ -1982,6 +1982,16 @@ TEST_F(CliTest, ExportToAMissingFolderFailsNamingItAndLeavesAnOldFileAsItWas) {
     EXPECT_NE(r.err.find(missing.string()), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("does not exist"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(missing.parent_path()));
+    // A file where the folder should be.
+    std::ofstream(dir_ / "plain") << "a file";
+    const fs::path underFile = dir_ / "plain" / "out.csv";
+    const RunResult f = run({"export", preset("screwbender.json"), "--csv", underFile.string()});
+    EXPECT_EQ(f.exitCode, 1);
+    EXPECT_NE(f.err.find("cannot write " + underFile.string() + ": " + (dir_ / "plain").string() +
+                         " is not a folder"),
+              std::string::npos)
+        << f.err;
+    fs::remove(dir_ / "plain");
 
     // A failed call leaves the previous file byte for byte; nothing is left beside it.
     const fs::path old = dir_ / "old.gltf";
