@@ -140,9 +140,8 @@ int runExport(const Arguments& args, std::ostream& out, std::ostream& err) {
     std::optional<Preset> preset = load(args, err);
     if (!preset) return kExitUsage;
     // A preset with a motion exports its motion by default, else its bug world.
-    settings.content = content
-                           ? (*content == "bugs" ? ExportContent::Bugs : ExportContent::Motion)
-                           : (preset->hasMotion() ? ExportContent::Motion : ExportContent::Bugs);
+    settings.content = content ? (*content == "bugs" ? ExportContent::Bugs : ExportContent::Motion)
+                               : defaultExportContent(*preset);
     const bool motion = settings.content == ExportContent::Motion;
     if (motion && !preset->hasMotion()) {
         err << "error: " << presetLabel(args)
