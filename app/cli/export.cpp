@@ -143,6 +143,12 @@ int runExport(const Arguments& args, std::ostream& out, std::ostream& err) {
     settings.content = content ? (*content == "bugs" ? ExportContent::Bugs : ExportContent::Motion)
                                : defaultExportContent(*preset);
     const bool motion = settings.content == ExportContent::Motion;
+    if (!preset->hasMotion() && !preset->bugs) {
+        err << "error: " << presetLabel(args)
+            << ": has neither a motion nor a bug world to export (a twister is exported with "
+               "warp --obj)\n";
+        return kExitUsage;
+    }
     if (motion && !preset->hasMotion()) {
         err << "error: " << presetLabel(args)
             << ": has no motion section (it holds a bug world: try --content bugs)\n";
@@ -150,7 +156,7 @@ int runExport(const Arguments& args, std::ostream& out, std::ostream& err) {
     }
     if (!motion && !preset->bugs) {
         err << "error: " << presetLabel(args)
-            << ": has no bugs section: --content bugs needs a bug world\n";
+            << ": has no bugs section (it holds a motion: leave out --content bugs)\n";
         return kExitUsage;
     }
     if (motion && settings.steps)

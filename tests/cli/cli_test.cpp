@@ -1951,6 +1951,8 @@ TEST_F(CliTest, ExportRefusesBadOptionsNamingThem) {
         {{"export", motion, "--gltf", out, "--colour"}, "--colour"},
         {{"export", bugs, "--gltf", out, "--content", "motion"}, "has no motion section"},
         {{"export", motion, "--gltf", out, "--content", "bugs"}, "has no bugs section"},
+        {{"export", preset("twister-bar.json"), "--gltf", out},
+         "has neither a motion nor a bug world to export"},
         {{"export", (dir_ / "missing.json").string(), "--gltf", out}, "missing.json"},
         // Over the limits of one export: refused before anything is built, naming the preset
         // and the option that lowers it.
