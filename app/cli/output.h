@@ -26,25 +26,6 @@ void appendQuat(std::string& s, const Quat& q);
 // Appends "text" as a JSON string. Only for names from fixed tables: nothing is escaped.
 void appendString(std::string& s, std::string_view text);
 
-// Rotations of consecutive poses, kept on one hemisphere: Pose::rotation() (w >= 0), negated
-// when it is on the other side of the previous one, so that consumers that interpolate the
-// quaternions linearly (glTF LINEAR) take the short way.
-class HemisphereKeeper {
-  public:
-    // The next pose's rotation, on the previous one's hemisphere.
-    Quat next(const Pose& pose) {
-        Quat q = pose.rotation();
-        if (started_ && glm::dot(q, previous_) < 0.0) q = -q;
-        previous_ = q;
-        started_ = true;
-        return q;
-    }
-
-  private:
-    Quat previous_{1, 0, 0, 0};
-    bool started_ = false;
-};
-
 // [SECTION] Writing
 
 // Writes the whole output at once; false (with a message on err) when it could not be written.

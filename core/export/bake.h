@@ -37,26 +37,6 @@ inline constexpr long long kMaxExportValues = 50'000'000;
 // How often the builders report progress: every this many samples, steps or rows.
 inline constexpr long long kProgressInterval = 256;
 
-// Rotations of consecutive poses kept on one hemisphere: Pose::rotation() (w >= 0), negated when
-// it is on the other side of the previous one, so that glTF's LINEAR (short-arc slerp) and
-// clients that blend quaternions linearly take the short way. The same rule as motionlab-cli
-// eval's (app/cli/output.h).
-class HemisphereKeeper {
-  public:
-    Quat next(const Quat& rotation) {
-        Quat q = rotation;
-        if (started_ && glm::dot(q, previous_) < 0.0) q = -q;
-        previous_ = q;
-        started_ = true;
-        return q;
-    }
-    Quat next(const Pose& pose) { return next(pose.rotation()); }
-
-  private:
-    Quat previous_{1, 0, 0, 0};
-    bool started_ = false;
-};
-
 // [SECTION] Motion samples
 
 // The samples of a motion export: t_k = k / fps from 0 while below the end time, then one last

@@ -48,4 +48,25 @@ struct Pose {
 // Composition: (a * b).transformPoint(p) == a.transformPoint(b.transformPoint(p)).
 Pose operator*(const Pose& a, const Pose& b);
 
+// Rotations of consecutive poses kept on one hemisphere: Pose::rotation() (w >= 0), negated when
+// it is on the other side of the previous one, so that glTF's LINEAR (short-arc slerp) and
+// clients that blend quaternions linearly take the short way (motionlab-cli eval and refine,
+// core/export).
+class HemisphereKeeper {
+  public:
+    // The next rotation, on the previous one's hemisphere.
+    Quat next(const Quat& rotation) {
+        Quat q = rotation;
+        if (started_ && glm::dot(q, previous_) < 0.0) q = -q;
+        previous_ = q;
+        started_ = true;
+        return q;
+    }
+    Quat next(const Pose& pose) { return next(pose.rotation()); }
+
+  private:
+    Quat previous_{1, 0, 0, 0};
+    bool started_ = false;
+};
+
 }  // namespace motionlab

@@ -36,14 +36,10 @@ Output runShell(const std::vector<std::string>& words) {
     for (const std::string& w : words)
         command.append(command.empty() ? "" : " ").append(motionlab::test::shellQuote(w));
     command += " 2>&1";
+    const motionlab::test::ShellResult shell = motionlab::test::runShell(command);
     Output result;
-    FILE* pipe = ::popen(command.c_str(), "r");
-    if (pipe == nullptr) return result;
-    char buffer[4096];
-    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;)
-        result.text.append(buffer, n);
-    const int status = ::pclose(pipe);
-    result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    result.exitCode = shell.exitCode;
+    result.text = shell.out;
     return result;
 }
 

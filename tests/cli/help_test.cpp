@@ -43,14 +43,10 @@ Output runCli(const std::vector<std::string>& args) {
     std::string command = motionlab::test::shellQuote(kCli);
     for (const std::string& a : args)
         command.append(" ").append(motionlab::test::shellQuote(a));
+    const motionlab::test::ShellResult shell = motionlab::test::runShell(command);
     Output result;
-    FILE* pipe = ::popen(command.c_str(), "r");
-    if (pipe == nullptr) return result;
-    char buffer[4096];
-    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;)
-        result.out.append(buffer, n);
-    const int status = ::pclose(pipe);
-    result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    result.exitCode = shell.exitCode;
+    result.out = shell.out;
     return result;
 }
 

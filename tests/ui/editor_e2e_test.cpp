@@ -90,13 +90,9 @@ class EditorEndToEnd : public ::testing::Test {
             " xvfb-run -a -s '-screen 0 " + screen + "' " + test::shellQuote(kEditor);
         for (const std::string& a : args)
             command.append(" ").append(test::shellQuote(a));
-        command.append(" >").append(test::shellQuote((dir_ / "out.txt").string())).append(" 2>&1");
-        const int status = std::system(command.c_str());
-        std::ifstream in(dir_ / "out.txt");
-        std::stringstream s;
-        s << in.rdbuf();
-        if (output) *output = s.str();
-        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        const test::ShellResult result = test::runShell(command + " 2>&1");
+        if (output) *output = result.out;
+        return result.exitCode;
     }
 
     fs::path dir_;
@@ -716,5 +712,5 @@ TEST_F(EditorEndToEnd, FileExportWritesAnImageSequenceOfTheViewport) {
         names.push_back(e.path().filename().string());
     std::sort(names.begin(), names.end());
     EXPECT_EQ(names, (std::vector<std::string>{"done.png", "export.json", "motion.json",
-                                               "motion_frames", "out.txt"}));
+                                               "motion_frames"}));
 }

@@ -138,14 +138,10 @@ const Rendered& render(const std::string& scene) {
     fs::create_directories(dir);
     const std::string command = "xvfb-run -a -s '-screen 0 640x480x24' " +
                                 test::shellQuote(kProgram) + " " + test::shellQuote(dir.string()) +
-                                " " + test::shellQuote(scene) + " >" +
-                                test::shellQuote((dir / "out.txt").string()) + " 2>&1";
-    const int status = std::system(command.c_str());
-    r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::ifstream out(dir / "out.txt");
-    std::stringstream text;
-    text << out.rdbuf();
-    r.output = text.str();
+                                " " + test::shellQuote(scene) + " 2>&1";
+    const test::ShellResult shell = test::runShell(command);
+    r.status = shell.exitCode;
+    r.output = shell.out;
     r.image = test::readPng(dir / (scene + ".png"));
     std::ifstream stats(dir / "stats.txt");
     std::string name;

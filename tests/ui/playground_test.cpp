@@ -444,13 +444,7 @@ std::string cliStateHash(const fs::path& file, std::int64_t steps) {
     const std::string command = test::shellQuote(MOTIONLAB_CLI_PATH) + " simulate " +
                                 test::shellQuote(file.string()) + " --steps " +
                                 std::to_string(steps) + " --every 0 2>&1";
-    std::string output;
-    if (FILE* pipe = ::popen(command.c_str(), "r")) {
-        char buffer[512];
-        while (std::fgets(buffer, sizeof buffer, pipe))
-            output += buffer;
-        ::pclose(pipe);
-    }
+    const std::string output = test::runShell(command).out;
     const std::size_t at = output.find("\"state_hash\":\"");
     return at == std::string::npos ? output : output.substr(at + 14, 16);
 }

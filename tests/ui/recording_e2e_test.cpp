@@ -92,13 +92,7 @@ long probedFrames(const fs::path& video, int* width = nullptr, int* height = nul
         "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
         "stream=nb_read_frames,width,height -of default=noprint_wrappers=1 " +
         test::shellQuote(video.string()) + " 2>&1";
-    std::string out;
-    if (FILE* pipe = ::popen(command.c_str(), "r")) {
-        char buffer[256];
-        while (std::fgets(buffer, sizeof buffer, pipe))
-            out += buffer;
-        ::pclose(pipe);
-    }
+    const std::string out = test::runShell(command).out;
     long frames = -1;
     std::istringstream lines(out);
     for (std::string line; std::getline(lines, line);) {
@@ -134,13 +128,9 @@ class RecordingEndToEnd : public ::testing::Test {
             test::shellQuote(kEditor);
         for (const std::string& a : args)
             command.append(" ").append(test::shellQuote(a));
-        command.append(" >").append(test::shellQuote((dir_ / "out.txt").string())).append(" 2>&1");
-        const int status = std::system(command.c_str());
-        std::ifstream in(dir_ / "out.txt");
-        std::stringstream s;
-        s << in.rdbuf();
-        if (output) *output = s.str();
-        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        const test::ShellResult result = test::runShell(command + " 2>&1");
+        if (output) *output = result.out;
+        return result.exitCode;
     }
 
     // The viewport's rectangle at the test's window size, for preset.

@@ -62,14 +62,7 @@ void writeFrames(const fs::path& folder, long frames, int w, int h) {
 }
 
 std::string run(const std::string& command) {
-    std::string out;
-    if (FILE* pipe = ::popen(command.c_str(), "r")) {
-        char buffer[256];
-        while (std::fgets(buffer, sizeof buffer, pipe))
-            out += buffer;
-        ::pclose(pipe);
-    }
-    return out;
+    return test::runShell(command).out;
 }
 
 // The video's frames as ffprobe decodes and counts them, and its width and height.
