@@ -106,11 +106,10 @@ const char* kUsage =
     "Scripted runs (--screenshot, --replay, --frames, --sequence, --video) use a fixed\n"
     "1/60 s step, draw every frame and leave the window layout, settings and autosave alone;\n"
     "without a display (DISPLAY and WAYLAND_DISPLAY unset) they restart themselves under\n"
-    "xvfb-run. Otherwise the editor\n"
-    "waits for input while nothing moves, and keeps the layout, settings and recent files in\n"
-    "$XDG_CONFIG_HOME/motionlab (~/.config/motionlab), the autosave in\n"
-    "$XDG_STATE_HOME/motionlab (~/.local/state/motionlab). Press F1 in the editor for the\n"
-    "shortcuts.\n";
+    "xvfb-run. Otherwise the editor waits for input while nothing moves, and keeps the\n"
+    "layout, settings and recent files in $XDG_CONFIG_HOME/motionlab (~/.config/motionlab),\n"
+    "the autosave in $XDG_STATE_HOME/motionlab (~/.local/state/motionlab). Press F1 in the\n"
+    "editor for the shortcuts.\n";
 
 bool parseNumber(const std::string& text, long& out, long lo, long hi) {
     const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
