@@ -81,14 +81,14 @@ BugKeys planBugKeys(const ExportSettings& settings);
 // Steps a world built from spec (valid) as motionlab-cli simulate does (makeDrive, applyDrive
 // before every step, stepWorld) up to keys.steps, calling onKey(world, k) at every key k in
 // order. progress (may be empty) gets the fraction of the steps every kProgressInterval steps;
-// false stops it. Returns false when cancelled; error is set when a step fails (it cannot for a
-// valid spec). Allocates nothing per step once the world's scratch has grown. Steps on one
-// thread (the state is the same for every thread count): with OpenMP's threads spinning between
-// steps, the writers' work at each key ran several times slower on two cores (a 1,000-bug CSV:
-// 25 s against 3 s, docs/benchmarks.md, "Export").
+// false stops it. Returns false when it stopped early: result.cancelled set when cancelled,
+// result.error when a step failed (it cannot for a valid spec). Allocates nothing per step once the
+// world's scratch has grown. Steps on one thread (the state is the same for every thread count):
+// with OpenMP's threads spinning between steps, the writers' work at each key ran several times
+// slower on two cores (a 1,000-bug CSV: 25 s against 3 s, docs/benchmarks.md, "Export").
 template <class OnKey>
 bool simulateBugKeys(const BugWorldSpec& spec, const BugKeys& keys, const ExportProgress& progress,
-                     std::string& error, OnKey&& onKey) {
+                     ExportResult& result, OnKey&& onKey) {
     BugWorld world = makeWorld(spec);
     const BugParams params = spec.params();
     const Drive drive = makeDrive(spec);
@@ -101,11 +101,13 @@ bool simulateBugKeys(const BugWorldSpec& spec, const BugKeys& keys, const Export
             if (++k == keys.count) return true;
         }
         if (progress && s % kProgressInterval == 0 &&
-            !progress(static_cast<double>(s) / static_cast<double>(std::max(keys.steps, 1LL))))
+            !progress(static_cast<double>(s) / static_cast<double>(std::max(keys.steps, 1LL)))) {
+            result.cancelled = true;
             return false;
+        }
         applyDrive(drive, world, params.dt);
         if (const std::optional<FieldError> failed = stepWorld(world, params, options)) {
-            error = failed->toString();
+            result.error = failed->toString();
             return false;
         }
     }

@@ -54,9 +54,8 @@ void writeBugsCsv(const BugWorldSpec& spec, const BugKeys& keys, const ExportPro
     // copied as it grows.
     text.reserve(text.size() +
                  static_cast<std::size_t>(keys.count) * spec.bugs.size() * (10 + 4 * legs) * 12);
-    std::string error;
     const bool done =
-        simulateBugKeys(spec, keys, progress, error, [&](const BugWorld& world, long long key) {
+        simulateBugKeys(spec, keys, progress, result, [&](const BugWorld& world, long long key) {
             const std::string step = std::to_string(keys.step(key));
             const double time = keys.time(key);
             for (std::size_t i = 0; i < world.bugCount(); ++i) {
@@ -82,14 +81,7 @@ void writeBugsCsv(const BugWorldSpec& spec, const BugKeys& keys, const ExportPro
                 text += '\n';
             }
         });
-    if (!done) {
-        if (error.empty()) {
-            result.cancelled = true;
-        } else {
-            result.error = error;
-        }
-        return;
-    }
+    if (!done) return;
     if (progress && !progress(1.0)) {
         result.cancelled = true;
         return;

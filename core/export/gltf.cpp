@@ -495,13 +495,12 @@ void writeBugsGltf(const BugWorldSpec& spec, const BugKeys& keys, bool binary,
     const auto bugOffset = [&](std::size_t i) { return count * 4 + i * perBug; };
 
     std::vector<Quat> previous(bugs, Quat(1.0, 0.0, 0.0, 0.0));
-    std::string error;
     // The simulation is most of the work: 0 to 0.95.
     const ExportProgress simulation =
         progress ? ExportProgress([&](double f) { return progress(0.95 * f); }) : ExportProgress{};
     unsigned char* const data = builder.data(view);
     const bool done =
-        simulateBugKeys(spec, keys, simulation, error, [&](const BugWorld& world, long long key) {
+        simulateBugKeys(spec, keys, simulation, result, [&](const BugWorld& world, long long key) {
             const auto k = static_cast<std::size_t>(key);
             storeFloats(data + k * 4, {keys.time(key)});
             for (std::size_t i = 0; i < bugs; ++i) {
@@ -519,14 +518,7 @@ void writeBugsGltf(const BugWorldSpec& spec, const BugKeys& keys, bool binary,
                 }
             }
         });
-    if (!done) {
-        if (error.empty()) {
-            result.cancelled = true;
-        } else {
-            result.error = error;
-        }
-        return;
-    }
+    if (!done) return;
     if (!setTimes(builder.accessor(input), data, count, result)) return;
 
     tinygltf::Animation animation;

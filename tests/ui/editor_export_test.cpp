@@ -28,7 +28,19 @@ namespace fs = std::filesystem;
 
 namespace {
 
-class EditorExportTest : public test::TempFolderTest {};
+class EditorExportTest : public test::TempFolderTest {
+  protected:
+    // Opens the image-sequence dialog on the folder dir_ / name at 16 x 16 pixels; the tests
+    // then set what they need and start it.
+    ui::ExportOptions& smallImageSequence(ui::Editor& e, const std::string& name = "frames") {
+        e.openExportDialog(ui::ExportKind::ImageSequence);
+        ui::ExportOptions& o = e.exportOptions();
+        o.targets[static_cast<std::size_t>(ui::ExportKind::ImageSequence)] = dir_ / name;
+        o.width = 16;
+        o.height = 16;
+        return o;
+    }
+};
 
 std::string readFile(const fs::path& file) {
     std::ifstream in(file, std::ios::binary);
@@ -383,12 +395,8 @@ TEST_F(EditorExportTest, CancellingAnImageSequenceLeavesNoFramesAndThePlayheadWh
     openMotion(h);
     e.playback().time = 2.0;
     e.playback().playing = true;
-    e.openExportDialog(ui::ExportKind::ImageSequence);
-    ui::ExportOptions& o = e.exportOptions();
-    o.targets[2] = dir_ / "frames";
+    ui::ExportOptions& o = smallImageSequence(e);
     o.fps = 10.0;
-    o.width = 16;
-    o.height = 16;
     ASSERT_TRUE(e.startExport());
     const CaptureLog log = serveCaptures(h, 3);
     EXPECT_EQ(log.frames.size(), 3u);
@@ -405,11 +413,7 @@ TEST_F(EditorExportTest, ACaptureOfTheWrongSizeFailsTheExportAndLeavesNothing) {
     HeadlessEditor h;
     ui::Editor& e = h.editor();
     openMotion(h);
-    e.openExportDialog(ui::ExportKind::ImageSequence);
-    ui::ExportOptions& o = e.exportOptions();
-    o.targets[2] = dir_ / "frames";
-    o.width = 16;
-    o.height = 16;
+    smallImageSequence(e);
     ASSERT_TRUE(e.startExport());
     h.frame();
     ASSERT_TRUE(e.captureRequest().has_value());
@@ -430,13 +434,9 @@ TEST_F(EditorExportTest, TheBugWorldsImageSequenceStepsTheWorldAndPutsItBack) {
         e.playground().step(spec);
     const std::string hashBefore = e.playground().stateHashText();
     ASSERT_EQ(e.playground().world().step, 7);
-    e.openExportDialog(ui::ExportKind::ImageSequence);
-    ui::ExportOptions& o = e.exportOptions();
-    o.targets[2] = dir_ / "walk";
+    ui::ExportOptions& o = smallImageSequence(e, "walk");
     o.fps = 30.0;
     o.steps = 10;  // frames at steps 0, 2, 4, 6, 8, 10
-    o.width = 16;
-    o.height = 16;
     EXPECT_EQ(e.exportFrameCount(), 6);
     ASSERT_TRUE(e.startExport());
     const CaptureLog log = serveCaptures(h);
@@ -575,11 +575,7 @@ TEST_F(EditorExportTest, TheEditorIsBlockedBehindTheProgressWhileAnExportRuns) {
     HeadlessEditor h;
     ui::Editor& e = h.editor();
     openMotion(h);
-    e.openExportDialog(ui::ExportKind::ImageSequence);
-    ui::ExportOptions& o = e.exportOptions();
-    o.targets[2] = dir_ / "frames";
-    o.width = 16;
-    o.height = 16;
+    smallImageSequence(e);
     ASSERT_TRUE(e.startExport());
     h.frame();
     h.frame();
@@ -669,12 +665,8 @@ TEST_F(EditorExportTest, AFrameThatCannotBeWrittenFailsTheExportNamingTheFile) {
     ui::Editor& e = h.editor();
     openMotion(h);
     e.playback().time = 0.75;
-    e.openExportDialog(ui::ExportKind::ImageSequence);
-    ui::ExportOptions& o = e.exportOptions();
-    o.targets[2] = dir_ / "frames";
+    ui::ExportOptions& o = smallImageSequence(e);
     o.fps = 10.0;
-    o.width = 16;
-    o.height = 16;
     ASSERT_TRUE(e.startExport());
     // The export's scratch folder, beside the chosen one, taken away under it.
     const std::vector<std::string> names = listFolder(dir_);
